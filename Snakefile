@@ -1,0 +1,21 @@
+# flexsc: the book "Rigid-Flexible Coupling Dynamics and Control of Flexible Spacecraft
+# with Time-Varying Parameters" (Wang & Li, 2021) as one rebuildable workflow.
+# Stages (one rules file each): mesh -> modal -> (shaping -> control -> simulate) -> report.
+from snakemake.utils import min_version
+
+min_version("8.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/mesh.smk"
+include: "workflow/rules/modal.smk"
+include: "workflow/rules/report.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        beam_report_targets(),

@@ -1,0 +1,172 @@
+"""Tables 3.2-3.6 and Figures 3.2-3.7 of book 3.2.1 from the modal artefacts.
+
+Tables are long-form pandas DataFrames (one value per row).  Wherever the book prints a
+value the table carries it in ``book`` with ``rel_error`` = |value - book| / |book|
+(and ``abs_error``, since the book prints 0 where the relative error is undefined).
+"""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+__all__ = ["speed_index", "modes_at", "table_3_2", "table_3_3", "table_3_4", "table_spin",
+           "plot_mode_shapes", "plot_spin_curves"]
+
+
+def speed_index(modal, omega_star: float) -> int:
+    star = np.asarray(modal["spin/omega_star"])
+    hits = np.flatnonzero(np.isclose(star, omega_star, rtol=0, atol=1e-9))
+    if hits.size == 0:
+        raise KeyError(f"Omega* = {omega_star} is not on the sweep grid of this modal artefact "
+                       f"(grid {star.min()}..{star.max()}, {star.size} points)")
+    return int(hits[0])
+
+
+def modes_at(modal, omega_star: float, n_modes: int, key: str = "omega_star_frequency"):
+    """(values, stable) of the first n_modes (|lam| order) at a spin speed on the grid."""
+    j = speed_index(modal, omega_star)
+    vals = np.asarray(modal[f"modes/{key}"])[j, :n_modes]
+    stable = np.asarray(modal["modes/stable"])[j, :n_modes].astype(bool)
+    if vals.size < n_modes:
+        raise ValueError(f"the modal artefact holds {vals.size} modes, {n_modes} requested")
+    return vals, stable
+
+
+def _compare(df: pd.DataFrame) -> pd.DataFrame:
+    book = df["book"].astype(float)
+    err = (df["value" if "value" in df else "value_hz"] - book).abs()
+    df["abs_error"] = err
+    df["rel_error"] = np.where(book.abs() > 0, err / book.abs(), np.nan)
+    return df
+
+
+def table_3_2(modal, omega_star, n_modes: int, book_rows) -> pd.DataFrame:
+    """Symmetric beam: omega_i* at each Omega* (all branches; the book omits 22.034 - Omega*)."""
+    book = {(float(s), int(m)): float(v) for s, m, v in book_rows}
+    rows = []
+    for s in omega_star:
+        vals, stable = modes_at(modal, s, n_modes)
+        for i in range(n_modes):
+            rows.append({"omega_star": float(s), "mode": i + 1,
+                         "value": float(vals[i]) if stable[i] else np.nan, "stable": bool(stable[i]),
+                         "book": book.get((float(s), i + 1), np.nan)})
+    return _compare(pd.DataFrame(rows))
+
+
+def table_3_3(modals: dict, n_modes: int, book: dict) -> pd.DataFrame:
+    """Examples I and II at rest, with and without warping, Hz.  ``modals`` maps
+    (example, warping) -> modal artefact; ``book`` is the reference's table_3_3."""
+    rows = []
+    for (example, warping), modal in modals.items():
+        vals, _ = modes_at(modal, 0.0, n_modes, key="frequency_hz")
+        ref = book[example]["with_warping" if warping else "without_warping"]
+        lit = book[example]["literature"]
+        for i in range(n_modes):
+            rows.append({"example": example, "mode": i + 1, "warping": bool(warping),
+                         "value_hz": float(vals[i]),
+                         "book": ref[i] if i < len(ref) and ref[i] is not None else np.nan,
+                         "literature": lit[i] if (warping and i < len(lit) and lit[i] is not None) else np.nan})
+    return _compare(pd.DataFrame(rows))
+
+
+def table_3_4(modal, omega_star, n_modes: int, book: dict) -> pd.DataFrame:
+    """Example III: frequencies in Hz against Omega*."""
+    ref = {float(s): v for s, v in zip(book["omega_star"], book["values"])}
+    rows = []
+    for s in omega_star:
+        vals, stable = modes_at(modal, s, n_modes, key="frequency_hz")
+        for i in range(n_modes):
+            b = ref.get(float(s))
+            rows.append({"omega_star": float(s), "mode": i + 1,
+                         "value_hz": float(vals[i]) if stable[i] else np.nan,
+                         "book": b[i] if b is not None and i < len(b) else np.nan})
+    return _compare(pd.DataFrame(rows))
+
+
+def table_spin(modal, omega_star, n_modes: int) -> pd.DataFrame:
+    """Tables 3.5/3.6: omega_i* against Omega*, and the critical speed as its own rows."""
+    rows = []
+    for s in omega_star:
+        vals, stable = modes_at(modal, s, n_modes)
+        for i in range(n_modes):
+            rows.append({"omega_star": float(s), "mode": i + 1,
+                         "value": float(vals[i]) if stable[i] else np.nan,
+                         "stable": bool(stable[i]), "critical": False})
+    crit = float(modal.attrs["critical_omega_star"])
+    if np.isfinite(crit):
+        f = np.asarray(modal["critical/omega_star_frequency"])[:n_modes]
+        for i in range(n_modes):
+            rows.append({"omega_star": crit, "mode": i + 1, "value": 0.0 if i == 0 else float(f[i]),
+                         "stable": True, "critical": True})
+    df = pd.DataFrame(rows)
+    df["book"] = np.nan      # the book's Tables 3.5/3.6 are not in the available text
+    return df
+
+
+def _fig():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def plot_mode_shapes(modal, omega_star: float, n_modes: int, path, title: str) -> None:
+    """Real and imaginary parts of v, w and phi along the span (Figs 3.2, 3.3)."""
+    plt = _fig()
+    j = speed_index(modal, omega_star)
+    dof_map = np.asarray(modal["dof_map"])
+    x = np.asarray(modal["nodes_x"])
+    Phi = np.asarray(modal["modes/Phi"])[j]
+    N = Phi.shape[0] // 2
+    freq = np.asarray(modal["modes/frequency_hz"])[j]
+    fig, axes = plt.subplots(1, n_modes, figsize=(3.2 * n_modes, 3.4), sharey=True, constrained_layout=True)
+    for i, ax in enumerate(np.atleast_1d(axes)):
+        u = Phi[N:, i]
+        nodal = np.zeros(dof_map.shape, dtype=complex)
+        mask = dof_map >= 0
+        nodal[mask] = u[dof_map[mask]]
+        # phase: the largest component real; translations (m) and twist (rad) are
+        # normalised separately, each to a largest magnitude of one
+        nodal /= nodal.ravel()[np.argmax(np.abs(nodal))]
+        vw = nodal[:, 1:3] / max(np.abs(nodal[:, 1:3]).max(), 1e-300)
+        phi = nodal[:, 3] / max(np.abs(nodal[:, 3]).max(), 1e-300)
+        for k, (name, color) in enumerate((("v", "C0"), ("w", "C1"), ("φ", "C2"))):
+            field = vw[:, k] if k < 2 else phi
+            ax.plot(x / x[-1], field.real, color=color, label=f"Re {name}")
+            ax.plot(x / x[-1], field.imag, color=color, ls="--", label=f"Im {name}")
+        ax.set_title(f"mode {i + 1}: {freq[i]:.3f} Hz")
+        ax.set_xlabel("x / L")
+        ax.grid(alpha=0.3)
+    np.atleast_1d(axes)[0].set_ylabel("normalised amplitude (v, w and φ each)")
+    np.atleast_1d(axes)[-1].legend(fontsize=7, loc="best")
+    fig.suptitle(title)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def plot_spin_curves(series, n_modes: int, path, title: str) -> None:
+    """omega* against Omega* along MAC-tracked branches (Figs 3.4-3.7).  ``series`` is a list
+    of (label, linestyle, modal artefact); unstable stretches are left blank."""
+    plt = _fig()
+    fig, ax = plt.subplots(figsize=(6.4, 4.6), constrained_layout=True)
+    for label, ls, modal in series:
+        star = np.asarray(modal["spin/omega_star"])
+        w = np.asarray(modal["modes/omega_star_frequency"])
+        branch = np.asarray(modal["modes/branch"])
+        for i, b in enumerate(branch[0, :n_modes]):
+            curve = np.full(star.size, np.nan)
+            for j in range(star.size):
+                hit = np.flatnonzero(branch[j] == b)
+                if hit.size:
+                    curve[j] = w[j, hit[0]]
+            ax.plot(star, curve, ls=ls, color=f"C{i}", label=f"{label} mode {i + 1}")
+        crit = float(modal.attrs["critical_omega_star"])
+        if np.isfinite(crit) and crit <= star.max():
+            ax.axvline(crit, color="k", ls=ls, lw=0.8, label=f"{label} critical Ω* = {crit:.4f}".strip())
+    ax.set_xlabel("spin speed parameter Ω*")
+    ax.set_ylabel("natural frequency parameter ω*")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

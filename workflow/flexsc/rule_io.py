@@ -1,0 +1,35 @@
+"""What every rule script shares: logging to the rule's log file and timing."""
+from __future__ import annotations
+
+import contextlib
+import logging
+import sys
+import time
+
+__all__ = ["rule_log"]
+
+
+@contextlib.contextmanager
+def rule_log(smk):
+    """Send the script's logging, stdout and stderr to ``smk.log[0]`` and time the run."""
+    path = smk.log[0] if len(smk.log) else None
+    stream = open(path, "w") if path else sys.stderr
+    handler = logging.StreamHandler(stream)
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger()
+    root.addHandler(handler)
+    root.setLevel(logging.INFO)
+    log = logging.getLogger(f"rule.{smk.rule}")
+    t0 = time.perf_counter()
+    try:
+        with contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream):
+            log.info("start: outputs %s", list(smk.output))
+            yield log
+            log.info("done in %.3f s", time.perf_counter() - t0)
+    except BaseException:
+        log.exception("failed after %.3f s", time.perf_counter() - t0)
+        raise
+    finally:
+        root.removeHandler(handler)
+        if path:
+            stream.close()

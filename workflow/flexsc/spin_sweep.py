@@ -1,0 +1,119 @@
+"""Complex modes of a spinning structure over a range of spin speeds (book 3.2.1.4).
+
+The matrices' spin dependence is explicit (C = D + Omega G1, K = K0 - Omega^2 K_Omega),
+so a sweep costs one sparse LU and one shift-invert Arnoldi run per speed, warm-started
+from the previous speed's modes.  Modes are tracked from speed to speed by the modal
+assurance criterion (MAC), not by sorting, and the critical spin speed (the first speed at
+which a rotating-frame frequency reaches zero and the beam diverges) is the smallest root
+of det(K0 - Omega^2 K_Omega) = 0, refined by Brent's method on the smallest eigenvalue of
+the effective stiffness.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as la
+import scipy.sparse.linalg as spla
+from scipy.optimize import brentq, linear_sum_assignment
+from threadpoolctl import threadpool_limits
+
+from .complex_modes import ComplexModes, complex_modes
+
+__all__ = ["SweepResult", "spin_sweep", "lowest_frequency", "mac_matrix", "track_branches", "critical_spin_speed"]
+
+
+@dataclass
+class SweepResult:
+    Omega: np.ndarray          # (ns,) rad/s
+    lam: np.ndarray            # (ns, 2n) eigenvalues, 1/s
+    Phi: np.ndarray            # (ns, 2N, 2n) right state eigenvectors
+    Psi: np.ndarray            # (ns, 2N, 2n) left state eigenvectors, Psi^T A Phi = I
+    frequency: np.ndarray      # (ns, n) rotating-frame circular frequency, rad/s (nan if unstable)
+    stable: np.ndarray         # (ns, n) bool
+    branch: np.ndarray         # (ns, n) tracked branch id of each (|lam|-sorted) mode
+    mac: np.ndarray            # (ns,) smallest MAC of the tracking step into this speed
+
+
+def mac_matrix(Ua: np.ndarray, Ub: np.ndarray) -> np.ndarray:
+    """MAC between the columns of Ua and Ub, insensitive to complex conjugation (a mode whose
+    frequency passes through zero comes back as its conjugate)."""
+    na = np.sum(np.abs(Ua) ** 2, axis=0)
+    nb = np.sum(np.abs(Ub) ** 2, axis=0)
+    direct = np.abs(Ua.conj().T @ Ub) ** 2
+    conj = np.abs(Ua.T @ Ub) ** 2
+    return np.maximum(direct, conj) / np.outer(na, nb)
+
+
+def track_branches(shapes: list[np.ndarray], threshold: float = 0.5):
+    """Branch ids for a sequence of mode-shape matrices (N, n): Hungarian assignment on MAC."""
+    n = shapes[0].shape[1]
+    branch = np.zeros((len(shapes), n), dtype=np.int64)
+    branch[0] = np.arange(n)
+    min_mac = np.ones(len(shapes))
+    next_id = n
+    for j in range(1, len(shapes)):
+        mac = mac_matrix(shapes[j - 1], shapes[j])
+        rows, cols = linear_sum_assignment(-mac)
+        for a, b in zip(rows, cols):
+            if mac[a, b] >= threshold:
+                branch[j, b] = branch[j - 1, a]
+            else:
+                branch[j, b] = next_id
+                next_id += 1
+        min_mac[j] = mac[rows, cols].min()
+    return branch, min_mac
+
+
+def lowest_frequency(mats) -> float:
+    """Lowest natural frequency of the non-spinning structure [rad/s]."""
+    val = spla.eigsh(mats.K0, k=1, M=mats.M, sigma=0.0, which="LM", v0=np.ones(mats.M.shape[0]))[0]
+    return float(np.sqrt(val[0]))
+
+
+def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
+               shift_fraction: float = 0.5) -> SweepResult:
+    """Complex modes at every spin speed in ``Omegas`` [rad/s] (``mats``: see beam_fe.BeamMatrices).
+
+    The shift-invert pole sits at -shift_fraction times the lowest non-spinning frequency:
+    near the critical speed an eigenvalue passes through zero and a pole at zero would
+    make that one mode swamp the Krylov space.
+    """
+    Omegas = np.asarray(Omegas, dtype=float)
+    results: list[ComplexModes] = []
+    v0 = None
+    with threadpool_limits(limits=1, user_api="blas"):  # tiny dense kernels: threads only cost
+        sigma = -shift_fraction * lowest_frequency(mats)
+        for Om in Omegas:
+            M, C, K = mats.at_spin(Om, damping)
+            cm = complex_modes(M, C, K, n_pairs, sigma=sigma, tol=tol, v0=v0)
+            results.append(cm)
+            # warm start: the previous modes span most of the next speed's invariant subspace
+            v0 = np.real(cm.Phi.sum(axis=1)) + 1e-3 * np.ones(cm.Phi.shape[0])
+    n = n_pairs
+    lam = np.stack([r.lam for r in results])
+    stable = np.stack([r.stable() for r in results])
+    freq = np.where(stable, np.abs(lam[:, :n].imag), np.nan)
+    shapes = [r.displacement() for r in results]
+    branch, min_mac = track_branches(shapes)
+    return SweepResult(Omega=Omegas, lam=lam, Phi=np.stack([r.Phi for r in results]),
+                       Psi=np.stack([r.Psi for r in results]), frequency=freq, stable=stable,
+                       branch=branch, mac=min_mac)
+
+
+def _lambda_min(mats, Omega: float) -> float:
+    K = (mats.K0 - Omega**2 * mats.K_Omega).toarray()
+    return float(la.eigh(K, mats.M.toarray(), eigvals_only=True, subset_by_index=[0, 0])[0])
+
+
+def critical_spin_speed(mats) -> float:
+    """First spin speed [rad/s] at which the effective stiffness K0 - Omega^2 K_Omega becomes
+    singular (a rotating-frame frequency reaches zero).  ``inf`` if it never does."""
+    K0, KO = mats.K0.toarray(), mats.K_Omega.toarray()
+    with threadpool_limits(limits=1, user_api="blas"):
+        nu = la.eigh(KO, K0, eigvals_only=True)[-1]   # det(K0 - mu K_O) = 0  <=>  nu = 1/mu
+        if nu <= 0:
+            return float("inf")
+        guess = 1.0 / np.sqrt(nu)
+        lo, hi = 0.999 * guess, 1.001 * guess
+        return float(brentq(lambda Om: _lambda_min(mats, Om), lo, hi, xtol=1e-13 * guess, rtol=1e-14))

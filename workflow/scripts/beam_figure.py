@@ -1,0 +1,13 @@
+"""Rules fig_3_2 ... fig_3_7: mode shapes and frequency-versus-spin curves of 3.2.1."""
+from flexsc import beam_reports as br
+from flexsc.artefacts import atomic_output, load
+from flexsc.rule_io import rule_log
+
+with rule_log(snakemake) as log:
+    p = snakemake.params
+    with atomic_output(snakemake.output[0]) as tmp:
+        if p.kind == "mode_shapes":
+            br.plot_mode_shapes(load(snakemake.input[0]), p.omega_star, p.n_modes, tmp, p.title)
+        else:
+            series = [(label, ls, load(path)) for (label, ls), path in zip(p.series, snakemake.input)]
+            br.plot_spin_curves(series, p.n_modes, tmp, p.title)

@@ -1,0 +1,12 @@
+"""Rule mesh_beam: beam mesh of a modal case -> results/mesh/beam_<case>.h5."""
+from flexsc.artefacts import write_h5
+from flexsc.beam_stage import case_mesh, mesh_data
+from flexsc.rule_io import rule_log
+
+with rule_log(snakemake) as log:
+    p = snakemake.params
+    mesh = case_mesh(p.beam, p.case)
+    data, attrs = mesh_data(mesh)
+    attrs.update(case=snakemake.wildcards.case, beam=p.case["beam"])
+    write_h5(snakemake.output[0], data, config={"beam": p.beam, "case": p.case}, attrs=attrs)
+    log.info("%d elements, %d free DOFs", len(mesh.elements), mesh.n_free)
