@@ -1,15 +1,24 @@
 # flexsc: the book "Rigid-Flexible Coupling Dynamics and Control of Flexible Spacecraft
 # with Time-Varying Parameters" (Wang & Li, 2021) as one rebuildable workflow.
 # Stages (one rules file each): mesh -> modal -> (shaping -> control -> simulate) -> report.
+from pathlib import Path
+
 from snakemake.utils import min_version
 
 min_version("8.0")
 
 
-configfile: "config/config.yaml"
+# the default config (with the book's values); `--configfile other.yaml` overrides it
+configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
 
 
 include: "workflow/rules/common.smk"
+
+
+wildcard_constraints:
+    case="|".join(CASES),
+
+
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/modal.smk"
 include: "workflow/rules/report.smk"

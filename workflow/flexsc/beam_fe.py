@@ -133,8 +133,8 @@ def element_matrices(section: BeamSection, l) -> dict[str, np.ndarray]:
     Hm, Hs, Hg = el.hermite_mass(l), el.hermite_stiffness(l), el.hermite_geometric(l)
     f = np.zeros(l.shape + (2 * NDOF,))
     if s.EA is not None:
-        _add(M, _IU, _IU, s.m, el.linear_mass(l))
-        _add(K0, _IU, _IU, s.EA, el.linear_stiffness(l))
+        _add(M, _IU, _IU, s.m, el.linear_mass(l), _ONE[:2], _ONE[:2])
+        _add(K0, _IU, _IU, s.EA, el.linear_stiffness(l), _ONE[:2], _ONE[:2])
     # bending in v and w: mass, stiffness, spin softening (Eq 2.44, 2.46)
     _add(M, _IV, _IV, s.m, Hm)
     _add(M, _IW, _IW, s.m, Hm, _SW, _SW)

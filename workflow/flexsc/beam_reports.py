@@ -153,14 +153,33 @@ def plot_spin_curves(series, n_modes: int, path, title: str) -> None:
         star = np.asarray(modal["spin/omega_star"])
         w = np.asarray(modal["modes/omega_star_frequency"])
         branch = np.asarray(modal["modes/branch"])
+        crit = float(modal.attrs["critical_omega_star"])
+        below = np.flatnonzero(star < crit)
+        to_zero = branch[below[-1], 0] if np.isfinite(crit) and below.size else None
+        shown = np.zeros(w.shape, dtype=bool)
         for i, b in enumerate(branch[0, :n_modes]):
             curve = np.full(star.size, np.nan)
             for j in range(star.size):
                 hit = np.flatnonzero(branch[j] == b)
                 if hit.size:
                     curve[j] = w[j, hit[0]]
-            ax.plot(star, curve, ls=ls, color=f"C{i}", label=f"{label} mode {i + 1}")
-        crit = float(modal.attrs["critical_omega_star"])
+                    shown[j, hit[0]] = True
+            x, y = star, curve
+            if b == to_zero and crit <= star.max():     # the branch that reaches zero at Omega*_c
+                k = below[-1] + 1
+                x, y = np.insert(star, k, crit), np.insert(curve, k, 0.0)
+            ax.plot(x, y, ls=ls, color=f"C{i}", label=f"{label} mode {i + 1}".strip())
+            pad = np.r_[np.nan, y, np.nan]
+            lone = np.isfinite(y) & np.isnan(pad[:-2]) & np.isnan(pad[2:])   # isolated stable points
+            ax.plot(x[lone], y[lone], ls="none", marker="o", ms=3, color=f"C{i}")
+        # frequencies below the top plotted branch that belong to no plotted branch
+        # (e.g. a mode restabilised past a divergence band)
+        top = np.nanmax(w[:, :n_modes])
+        other = ~shown & np.isfinite(w) & (w <= top)
+        if other.any():
+            jj, kk = np.nonzero(other)
+            ax.plot(star[jj], w[jj, kk], ls="none", marker=".", ms=3, color="0.4",
+                    label=f"{label} other branches".strip())
         if np.isfinite(crit) and crit <= star.max():
             ax.axvline(crit, color="k", ls=ls, lw=0.8, label=f"{label} critical Ω* = {crit:.4f}".strip())
     ax.set_xlabel("spin speed parameter Ω*")

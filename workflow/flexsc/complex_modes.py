@@ -150,11 +150,15 @@ def complex_modes(M, C, K, n_pairs: int, sigma: float = 0.0, tol: float = 1e-8,
     k = min(2 * n_pairs + 2, 2 * N - 2)
     lu, sigma = _factorise(M, C, K, sigma)
 
+    # the velocity half is scaled by 1/s: with s near the frequencies sought both halves of
+    # an eigenvector have similar norms, so Arnoldi's residual controls the displacements
+    s = abs(sigma) if sigma != 0 else np.sqrt(abs(K.diagonal()).min() / M.diagonal().max())
+
     def make_op(trans: str, Cm):
         def matvec(z):
-            z1, z2 = z[:N], z[N:]
+            z1, z2 = s * z[:N], z[N:]
             x2 = lu.solve(np.ascontiguousarray(M @ z1 + Cm @ z2 + sigma * (M @ z2)), trans=trans)
-            return np.concatenate([sigma * x2 - z2, x2])
+            return np.concatenate([(sigma * x2 - z2) / s, x2])
         return spla.LinearOperator((2 * N, 2 * N), matvec=matvec, dtype=float)
 
     if v0 is None:
@@ -184,12 +188,22 @@ def complex_modes(M, C, K, n_pairs: int, sigma: float = 0.0, tol: float = 1e-8,
 
 
 def dense_complex_modes(M, C, K, n_pairs: int) -> ComplexModes:
-    """Baseline: dense eigen-decomposition of the full first-order pencil (scipy.linalg.eig)."""
-    A, B = first_order_matrices(sp.csc_matrix(M), sp.csc_matrix(C), sp.csc_matrix(K))
-    Ad, Bd = A.toarray(), B.toarray()
-    w, vl, vr = la.eig(-Bd, Ad, left=True, right=True)
+    """Baseline: dense eigen-decomposition of the full first-order system.
+
+    The pencil of Eq 2.51 is used in its standard form S = -A^-1 B =
+    [[-M^-1 C, -M^-1 K], [I, 0]], whose eigenproblem LAPACK balances (the pencil itself
+    mixes kg and N/m blocks badly).  Right eigenvectors of S are those of the pencil; a
+    left eigenvector y of S gives psi = A^-T conj(y).  Only M is ever factorised."""
+    Md, Cd, Kd = (np.asarray(sp.csc_matrix(X).toarray()) for X in (M, C, K))
+    N = Md.shape[0]
+    chol = la.cho_factor(Md)
+    S = np.block([[-la.cho_solve(chol, Cd), -la.cho_solve(chol, Kd)], [np.eye(N), np.zeros((N, N))]])
+    w, vl, vr = la.eig(S, left=True, right=True)
     order = pair_modes(w, n_pairs)
     lam, Phi = w[order], vr[:, order]
-    Psi = np.conj(vl[:, order])
+    c = np.conj(vl[:, order])
+    psi2 = la.cho_solve(chol, c[:N])                  # A^T psi = c, A^T = [[0, M], [M, C^T]]
+    Psi = np.vstack([la.cho_solve(chol, c[N:] - Cd.T @ psi2), psi2])
+    A, _ = first_order_matrices(sp.csc_matrix(M), sp.csc_matrix(C), sp.csc_matrix(K))
     lam, Phi, Psi = _normalise(lam, Phi, Psi, A)
     return ComplexModes(lam=lam, Phi=Phi, Psi=Psi, sigma=0.0)

@@ -36,32 +36,53 @@ class SweepResult:
 
 
 def mac_matrix(Ua: np.ndarray, Ub: np.ndarray) -> np.ndarray:
-    """MAC between the columns of Ua and Ub, insensitive to complex conjugation (a mode whose
-    frequency passes through zero comes back as its conjugate)."""
+    """Modal assurance criterion |ua^H ub|^2 / (|ua|^2 |ub|^2) between columns."""
     na = np.sum(np.abs(Ua) ** 2, axis=0)
     nb = np.sum(np.abs(Ub) ** 2, axis=0)
-    direct = np.abs(Ua.conj().T @ Ub) ** 2
-    conj = np.abs(Ua.T @ Ub) ** 2
-    return np.maximum(direct, conj) / np.outer(na, nb)
+    return np.abs(Ua.conj().T @ Ub) ** 2 / np.outer(na, nb)
 
 
-def track_branches(shapes: list[np.ndarray], threshold: float = 0.5):
-    """Branch ids for a sequence of mode-shape matrices (N, n): Hungarian assignment on MAC."""
-    n = shapes[0].shape[1]
-    branch = np.zeros((len(shapes), n), dtype=np.int64)
-    branch[0] = np.arange(n)
-    min_mac = np.ones(len(shapes))
-    next_id = n
-    for j in range(1, len(shapes)):
-        mac = mac_matrix(shapes[j - 1], shapes[j])
-        rows, cols = linear_sum_assignment(-mac)
+def track_branches(lams: np.ndarray, shapes: list[np.ndarray], max_cost: float = 1.5):
+    """Branch ids of the mode pairs along a sweep.
+
+    Every eigenvalue (both members of each pair, Eq 2.65 layout) is followed from speed to
+    speed by a Hungarian assignment whose cost is 1 - MAC plus the eigenvalue's distance
+    from its linear extrapolation.  The eigenvalue term separates modes whose shapes
+    coincide (the forward and backward whirl of a symmetric beam), the MAC term modes that
+    cross in frequency; both members are followed, so a mode whose frequency passes through
+    zero (its members swap sides of the real axis) keeps its branch.  A pair's id is the
+    smaller of its members' ids.  An assignment costing more than ``max_cost`` (shape lost
+    and eigenvalue off its path: a mode entering the retained window) starts a new branch;
+    the MAC alone is no criterion, since near-degenerate modes mix quickly with spin.
+    Returns (branch (ns, n), smallest MAC of the assignment per speed).
+    """
+    ns, n2 = lams.shape
+    n = n2 // 2
+    full = np.zeros((ns, n2), dtype=np.int64)
+    full[0] = np.arange(n2)
+    min_mac = np.ones(ns)
+    next_id = n2
+    order = np.arange(n2)               # order[j][k]: column at speed j of tracked slot k
+    prev_cols = order.copy()
+    lam_floor = 0.05 * max(np.abs(lams[0]).min(), 1e-300)
+    for j in range(1, ns):
+        lam_prev = lams[j - 1, prev_cols]
+        lam_pred = lam_prev if j < 2 else 2 * lam_prev - lams[j - 2, prev_cols_2]
+        # tolerance of the eigenvalue path: relative, plus the last step (fast near a
+        # critical speed, where omega ~ sqrt(Omega_c - Omega)), plus a floor at rest scale
+        scale = (0.05 * np.abs(lam_pred) + 2 * np.abs(lam_pred - lam_prev) + lam_floor)[:, None]
+        mac = mac_matrix(shapes[j - 1][:, prev_cols], shapes[j])
+        cost = (1.0 - mac) + np.abs(lams[j][None, :] - lam_pred[:, None]) / scale
+        rows, cols = linear_sum_assignment(cost)
+        new_cols = np.empty(n2, dtype=np.int64)
+        new_cols[rows] = cols
         for a, b in zip(rows, cols):
-            if mac[a, b] >= threshold:
-                branch[j, b] = branch[j - 1, a]
-            else:
-                branch[j, b] = next_id
-                next_id += 1
+            lost = cost[a, b] > max_cost
+            full[j, b] = next_id if lost else full[j - 1, prev_cols[a]]
+            next_id += lost
         min_mac[j] = mac[rows, cols].min()
+        prev_cols_2, prev_cols = prev_cols, new_cols
+    branch = np.minimum(full[:, :n], full[:, n:])
     return branch, min_mac
 
 
@@ -94,8 +115,8 @@ def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
     lam = np.stack([r.lam for r in results])
     stable = np.stack([r.stable() for r in results])
     freq = np.where(stable, np.abs(lam[:, :n].imag), np.nan)
-    shapes = [r.displacement() for r in results]
-    branch, min_mac = track_branches(shapes)
+    N = results[0].Phi.shape[0] // 2
+    branch, min_mac = track_branches(lam, [r.Phi[N:] for r in results])
     return SweepResult(Omega=Omegas, lam=lam, Phi=np.stack([r.Phi for r in results]),
                        Psi=np.stack([r.Psi for r in results]), frequency=freq, stable=stable,
                        branch=branch, mac=min_mac)

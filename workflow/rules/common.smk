@@ -1,14 +1,11 @@
 # Shared helpers: config validation, case lookups, the targets of each stage.
-import os
 import sys
 from pathlib import Path
 
 from snakemake.utils import validate
 
-# the rule scripts import the checkout's own flexsc package, installed or not
-_PKG = str(Path(workflow.basedir) / "workflow")
-sys.path.insert(0, _PKG)
-os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (_PKG, os.environ.get("PYTHONPATH")) if p)
+# the checkout's own flexsc package, installed or not (see also scripts/_checkout.py)
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 
 from flexsc.config import validate_config  # noqa: E402
 
@@ -18,12 +15,8 @@ validate_config(config, SCHEMA)
 validate(config, schema=SCHEMA)
 
 CASES = list(config["modal_cases"])
-BOOK_VALUES = "workflow/reference/book_values.yaml"
+BOOK_VALUES = str(Path(workflow.basedir) / "workflow" / "reference" / "book_values.yaml")
 ENV = "../envs/flexsc.yaml"
-
-
-wildcard_constraints:
-    case="|".join(CASES),
 
 
 def case_cfg(case):
@@ -78,6 +71,8 @@ def table_points(case):
 
 
 def beam_report_targets():
-    return [f"results/tables/{t}.csv" for t in BEAM_TABLES] + [
-        f"results/figures/{f}.png" for f in BEAM_FIGURES
-    ]
+    return (
+        [f"results/tables/{t}.csv" for t in BEAM_TABLES]
+        + ["results/tables/errata_table_3_1.csv"]
+        + [f"results/figures/{f}.png" for f in BEAM_FIGURES]
+    )

@@ -47,3 +47,20 @@ for _fig, (_kind, _series, _title, _k) in BEAM_FIGURES.items():
             ENV
         script:
             "../scripts/beam_figure.py"
+
+
+rule errata_table_3_1:
+    input:
+        book=BOOK_VALUES,
+    output:
+        "results/tables/errata_table_3_1.csv",
+    params:
+        beams={k: config["beams"][k] for k in ("example_1", "example_2", "example_3")},
+    log:
+        "logs/tables/errata_table_3_1.log",
+    benchmark:
+        "benchmarks/tables/errata_table_3_1.tsv"
+    conda:
+        ENV
+    script:
+        "../scripts/errata_table.py"

@@ -1,4 +1,5 @@
 """Rules table_3_2 ... table_3_6: book tables of 3.2.1 from the modal artefacts."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
 
 from flexsc import beam_reports as br

@@ -1,0 +1,25 @@
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "workflow"))
+
+from flexsc.beam_fe import BeamSection  # noqa: E402
+
+# Table 3.1 of the book, corrected values (see README, deviations)
+EXAMPLES = {
+    "example_1": (BeamSection(EI_y=6380.0, EI_z=2.702e4, GJ=43.46, EGamma=0.10473, I_s=0.501e-3,
+                              m=0.835, e_y=0.0155), 0.82),
+    "example_2": (BeamSection(EI_y=1.436e5, EI_z=2.367e5, GJ=346.71, EGamma=536.51, I_s=3.17e-2,
+                              m=4.256, e_y=0.0735), 2.7),
+    "example_3": (BeamSection(EI_y=185.5, EI_z=1670.0, GJ=0.022, EGamma=0.057, I_s=6.739e-5,
+                              m=0.1134, e_y=0.0218), 5.91),
+}
+SYMMETRIC = (BeamSection(EI_y=582.996, EI_z=582.996, m=2.87), 1.29)
+
+
+@pytest.fixture(scope="session")
+def root():
+    return ROOT

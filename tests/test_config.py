@@ -1,0 +1,79 @@
+"""Bad config is rejected before any work is done, with the key and its allowed range."""
+import copy
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from flexsc.config import ConfigError, beam_properties, validate_config
+
+
+@pytest.fixture(scope="module")
+def cfg(root):
+    with open(root / "config" / "config.yaml") as f:
+        return yaml.safe_load(f)
+
+
+@pytest.fixture(scope="module")
+def schema(root):
+    return root / "workflow" / "schemas" / "config.schema.yaml"
+
+
+def test_default_config_is_valid(cfg, schema):
+    validate_config(copy.deepcopy(cfg), schema)
+
+
+@pytest.mark.parametrize("path,value,words", [
+    (("beams", "example_1", "L"), -1.0, ["beams.example_1.L", "> 0"]),
+    (("beams", "example_2", "EI_y"), 0.0, ["beams.example_2.EI_y", "> 0"]),
+    (("beams", "example_3", "m"), "heavy", ["beams.example_3.m", "type number"]),
+    (("beams", "symmetric", "n_elements"), 0, ["beams.symmetric.n_elements", ">= 1"]),
+    (("beams", "example_1", "n_elements"), 2.5, ["beams.example_1.n_elements", "integer"]),
+    (("modal_cases", "example_1", "root_warping"), "loose", ["modal_cases.example_1.root_warping", "clamped"]),
+    (("modal_cases", "example_3", "beam"), "example_9", ["modal_cases.example_3.beam", "unknown beam"]),
+    (("modal_solver", "shift_fraction"), 2.0, ["modal_solver.shift_fraction", "<= 0.95"]),
+    (("beams", "example_3", "I_s"), 1e-6, ["beams.example_3.I_s", "must exceed"]),
+])
+def test_rejections_name_the_key(cfg, schema, path, value, words):
+    bad = copy.deepcopy(cfg)
+    node = bad
+    for p in path[:-1]:
+        node = node[p]
+    node[path[-1]] = value
+    with pytest.raises(ConfigError) as err:
+        validate_config(bad, schema)
+    for w in words:
+        assert w in str(err.value)
+
+
+def test_missing_key(cfg, schema):
+    bad = copy.deepcopy(cfg)
+    del bad["beams"]["example_2"]["m"]
+    with pytest.raises(ConfigError, match="beams.example_2.m': required key is missing"):
+        validate_config(bad, schema)
+
+
+def test_unknown_key(cfg, schema):
+    bad = copy.deepcopy(cfg)
+    bad["beams"]["example_2"]["EI_x"] = 1.0
+    with pytest.raises(ConfigError, match="EI_x"):
+        validate_config(bad, schema)
+
+
+def test_printed_values_are_selectable(cfg):
+    beam = copy.deepcopy(cfg["beams"]["example_3"])
+    assert beam_properties(beam)["m"] == pytest.approx(0.1134)
+    beam["values"] = "printed"
+    assert beam_properties(beam)["m"] == pytest.approx(0.133)
+
+
+def test_snakemake_refuses_bad_config_before_any_rule(root, tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("beams:\n  example_1:\n    L: -0.82\n")
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory",
+                          str(tmp_path), "--configfile", str(bad), "--cores", "1"],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode != 0
+    assert "beams.example_1.L" in run.stdout + run.stderr
+    assert not (tmp_path / "results").exists()
