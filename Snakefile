@@ -21,10 +21,14 @@ wildcard_constraints:
 
 include: "workflow/rules/mesh.smk"
 include: "workflow/rules/modal.smk"
+include: "workflow/rules/calibration.smk"
+include: "workflow/rules/system.smk"
+include: "workflow/rules/control.smk"
+include: "workflow/rules/simulate.smk"
 include: "workflow/rules/report.smk"
 
 
 rule all:
     default_target: True
     input:
-        beam_report_targets(),
+        [target for stage in TARGETS.values() for target in stage],

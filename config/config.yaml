@@ -114,3 +114,9 @@ beam_reports:
   table_3_6: {omega_star: [0.0, 1.0, 2.0, 3.0, 4.0], n_modes: 6}
   mode_shapes: {omega_star: [0.0, 1.0], n_modes: 4}   # Figs 3.2, 3.3 (Example III)
   spin_curves: {n_modes: 4}                          # Figs 3.4-3.7
+
+# === solar wing (issue 4) ===
+
+# === spacecraft with rotating wings (issue 4) ===
+
+# === smart beam and vibration control (issue 3) ===

@@ -66,7 +66,9 @@ def test_beam_change_reruns_only_that_beam(root, built, tmp_path):
     changed = tmp_path / "changed.yaml"
     changed.write_text(cfg.replace("example_3: {n_elements: 12}", "example_3: {n_elements: 12, EI_y: 190.0}"))
     jobs = _planned_jobs(_snakemake(root, built, "-n", "--quiet", "rules", configfile=changed))
-    assert jobs == {"mesh_beam": 1, "modal_sweep": 1, "table_3_4": 1, "fig_3_2": 1, "fig_3_3": 1, "all": 1}
+    # the errata table reads every Table 3.1 beam, so it depends on this one too
+    assert jobs == {"mesh_beam": 1, "modal_sweep": 1, "table_3_4": 1, "fig_3_2": 1, "fig_3_3": 1,
+                    "errata_table_3_1": 1, "all": 1}
 
 
 def test_rerun_gives_identical_datasets(root, built):

@@ -70,6 +70,10 @@ def table_points(case):
     return sorted(set(float(p) for p in pts))
 
 
+# Final targets of each stage: every rules file registers its own, `rule all` builds them all.
+TARGETS = {}
+
+
 def beam_report_targets():
     return (
         [f"results/tables/{t}.csv" for t in BEAM_TABLES]

@@ -15,3 +15,8 @@ rule mesh_beam:
         ENV
     script:
         "../scripts/mesh_beam.py"
+
+
+# --- solar wing (issue 4) ---
+
+# --- smart beam and vibration control (issue 3) ---

@@ -18,3 +18,8 @@ rule modal_sweep:
         ENV
     script:
         "../scripts/modal_sweep.py"
+
+
+# --- solar wing (issue 4) ---
+
+# --- smart beam and vibration control (issue 3) ---

@@ -1,5 +1,7 @@
 # Stage: tables and figures, named after the book's (results/tables/table_3_2.csv, ...).
 
+TARGETS["spinning_beam"] = beam_report_targets()
+
 for _table, (_cases, _spec) in BEAM_TABLES.items():
 
     rule:
@@ -64,3 +66,10 @@ rule errata_table_3_1:
         ENV
     script:
         "../scripts/errata_table.py"
+
+
+# --- solar wing (issue 4) ---
+
+# --- spacecraft with rotating wings (issue 4) ---
+
+# --- smart beam and vibration control (issue 3) ---

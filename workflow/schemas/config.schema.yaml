@@ -41,6 +41,9 @@ $defs:
       printed: {type: object, additionalProperties: {type: number}}
 
 properties:
+  # --- solar wing (issue 4) ---
+  # --- spacecraft with rotating wings (issue 4) ---
+  # --- smart beam and vibration control (issue 3) ---
   beams:
     type: object
     minProperties: 1

@@ -1,0 +1,3 @@
+# Stage: calibration of models whose geometry the book does not give.
+
+# --- solar wing (issue 4) ---

@@ -1,0 +1,3 @@
+# Stage: controller synthesis.
+
+# --- smart beam and vibration control (issue 3) ---

@@ -1,0 +1,3 @@
+# Stage: system models assembled from component models (spacecraft with rotating wings).
+
+# --- spacecraft with rotating wings (issue 4) ---
