@@ -116,3 +116,18 @@ def test_spin_free_beam_has_no_gyroscopic_coupling():
     M, C, K = mats.at_spin(0.0)
     assert abs(C).max() == 0.0
     assert abs(K - mats.K0).max() == 0.0
+
+
+def test_spin_effect_switches():
+    """Without softening the symmetric beam's frequencies are sqrt(w_n^2 + Omega^2) -+ Omega
+    (pure Coriolis splitting); without the Coriolis term they are sqrt(w_n^2 - Omega^2)."""
+    section, L = SYMMETRIC
+    mats = assemble(build_mesh(section, L, 40))
+    w0 = omega0(section, L)
+    wn, s = BETA[0] ** 2, 1.5
+    no_soft = mats.switched(softening=False)
+    cm = complex_modes(*no_soft.at_spin(s * w0), 2, sigma=-0.5 * lowest_frequency(mats))
+    np.testing.assert_allclose(np.sort(cm.frequency) / w0, [np.hypot(wn, s) - s, np.hypot(wn, s) + s], rtol=1e-6)
+    no_gyro = mats.switched(gyroscopic=False)
+    cm = complex_modes(*no_gyro.at_spin(s * w0), 2, sigma=-0.5 * lowest_frequency(mats))
+    np.testing.assert_allclose(cm.frequency / w0, [np.sqrt(wn**2 - s**2)] * 2, rtol=1e-6)

@@ -85,6 +85,14 @@ class BeamMatrices:
     K_Omega: sp.csc_matrix
     f_c: np.ndarray
 
+    def switched(self, gyroscopic: bool = True, softening: bool = True) -> "BeamMatrices":
+        """The same model with the Coriolis (G1) or spin-softening (K_Omega, f_c) terms
+        switched off, to isolate each spin effect."""
+        zero = sp.csc_matrix(self.M.shape)
+        return BeamMatrices(M=self.M, G1=self.G1 if gyroscopic else zero, K0=self.K0,
+                            K_Omega=self.K_Omega if softening else zero,
+                            f_c=self.f_c if softening else np.zeros_like(self.f_c))
+
     def at_spin(self, Omega: float, damping: Optional[sp.spmatrix] = None):
         """(M, C, K) at spin rate Omega [rad/s]: C = D + Omega G1, K = K0 - Omega^2 K_Omega."""
         C = Omega * self.G1 if damping is None else damping + Omega * self.G1

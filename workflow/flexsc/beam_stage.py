@@ -58,7 +58,8 @@ def spin_grid(spin_cfg: dict, extra_points) -> np.ndarray:
 def modal_data(mesh_art, case_cfg: dict, solver_cfg: dict, extra_points) -> tuple[dict, dict]:
     """Spin sweep of a case: complex modes at every Omega*, tracked branches, critical speed."""
     mesh = mesh_from_artefact(mesh_art)
-    mats = assemble(mesh)
+    effects = {"gyroscopic": True, "softening": True, **case_cfg.get("spin_effects", {})}
+    mats = assemble(mesh).switched(**effects)
     w0 = omega0(mesh.section, mesh.length)
     star = spin_grid(case_cfg["spin"], extra_points)
     n = case_cfg["n_pairs"]
@@ -97,5 +98,6 @@ def modal_data(mesh_art, case_cfg: dict, solver_cfg: dict, extra_points) -> tupl
     if crit:
         data["critical"] = crit
     attrs = {"omega0_rad_s": w0, "critical_Omega_rad_s": Om_c, "critical_omega_star": Om_c / w0,
+             "gyroscopic": effects["gyroscopic"], "softening": effects["softening"],
              "n_pairs": n, "warping": bool(case_cfg["warping"]), "root_warping": case_cfg["root_warping"]}
     return data, attrs

@@ -1,0 +1,118 @@
+"""Input shapers (book chapter 5): classic ZV/ZVD/ZVDD and variable-amplitude shapers."""
+import numpy as np
+import pytest
+from scipy.linalg import expm
+from scipy.spatial.transform import Rotation
+
+from flexsc import shaping as sh
+
+W = 2 * np.pi * 0.32
+
+
+@pytest.mark.parametrize("zeta", [0.0, 0.01, 0.05])
+def test_classic_shapers_cancel_their_mode(zeta):
+    for order, f in enumerate((sh.zv, sh.zvd, sh.zvdd), start=1):
+        s = f(W, zeta)
+        assert s.amplitudes.sum() == pytest.approx(1.0) and s.amplitudes.size == order + 1
+        assert sh.residual_vibration(s.amplitudes, s.times, W, zeta) < 1e-10
+        assert s.duration == pytest.approx(order * np.pi / (W * np.sqrt(1 - zeta**2)))
+
+
+def test_robustness_ordering_and_zero_derivative():
+    eps = np.array([0.9, 0.95, 1.05, 1.1]) * W
+    V = {f.__name__: sh.residual_vibration(f(W).amplitudes, f(W).times, eps) for f in (sh.zv, sh.zvd, sh.zvdd)}
+    assert np.all(V["zv"] > V["zvd"]) and np.all(V["zvd"] > V["zvdd"])
+    # ZVD: V is flat at the design frequency (quadratic, not linear, in the error)
+    s = sh.zvd(W)
+    v1, v2 = sh.residual_vibration(s.amplitudes, s.times, [1.01 * W, 1.02 * W])
+    assert v2 / v1 == pytest.approx(4.0, rel=0.05)
+
+
+def test_multimode_convolution_cancels_both_modes():
+    w2 = 2 * np.pi * 0.88
+    s = sh.convolve(sh.zv(W), sh.zvd(w2))
+    assert s.amplitudes.sum() == pytest.approx(1.0) and s.amplitudes.size == 6
+    for w in (W, w2):
+        assert sh.residual_vibration(s.amplitudes, s.times, w) < 1e-10
+
+
+def test_shaped_step_is_a_staircase_with_the_same_final_value():
+    t = np.linspace(0, 10, 10001)
+    u = np.ones_like(t)
+    s = sh.zv(W)
+    y = sh.shape_signal(t, u, s)
+    assert y[0] == pytest.approx(s.amplitudes[0]) and y[-1] == pytest.approx(1.0)
+
+
+def test_quaternion_propagation_norm_order_and_jacobian():
+    rng = np.random.default_rng(4)
+    w = np.array([0.1, -0.05, 0.2])
+    q0 = np.array([0.0, 0.0, 0.0, 1.0])
+    exact = Rotation.from_rotvec(w * 2.0).as_quat()         # body rate w for 2 s
+    errs = []
+    for n in (20, 40):
+        q = sh.propagate_quaternion(np.tile(w, (n, 1)), 2.0 / n, q0)
+        assert np.linalg.norm(q) == pytest.approx(1.0, abs=1e-14)
+        errs.append(np.linalg.norm(q - exact))
+    assert errs[1] < errs[0] / 3.5                             # second order
+    rates = rng.standard_normal((7, 3)) * 0.3
+    q, J = sh.propagate_quaternion(rates, 0.1, q0, jacobian=True)
+    h = 1e-7
+    for k, c in ((0, 0), (3, 2), (6, 1)):
+        d = rates.copy()
+        d[k, c] += h
+        fd = (sh.propagate_quaternion(d, 0.1, q0) - q) / h
+        np.testing.assert_allclose(J[k, :, c], fd, atol=1e-6)
+
+
+def _problem(order, formulation, n=100):
+    q = Rotation.from_euler("xyz", [60, 45, 30], degrees=True).as_quat()
+
+    def coupling(t):                                          # Eq 3.5 with gamma = 3 deg/s * t
+        g = np.deg2rad(3.0 * t)
+        c, s = np.cos(g), np.sin(g)
+        return np.array([[0, 0, 8.433, 0, 0, -3.4535],
+                         [63.5 * c, -67.3 * s, 0, 19.26 * c, 8.99 * c, 0],
+                         [63.5 * s, 67.3 * c, 0, 19.26 * s, 8.99 * s, 0]])
+
+    return sh.VAProblem(duration=20.0, n_intervals=n, a0=sh.eigenaxis_bang_bang(q, 20.0), q_target=q,
+                        coupling=coupling, omegas=2 * np.pi * np.array([0.32, 0.88, 1.79]), zetas=np.zeros(3),
+                        order=order, formulation=formulation)
+
+
+def _residual_modal_amplitude(p, chi, mode):
+    """Simulate eta'' + omega^2 eta = F(t) exactly (matrix exponential per interval) with the
+    design's staircase modal force F_k = -D(t_k)^T a_k; return the free-vibration amplitude
+    left after the maneuver."""
+    omega = p.omegas[mode]
+    mids = (np.arange(p.n_intervals) + 0.5) * p.dt
+    D = np.array([p.coupling(t)[:, mode] for t in mids])      # (n, 3)
+    F = -np.sum(D.T * p.a0[:, None] * chi, axis=0)
+    A = np.array([[0.0, 1.0], [-omega**2, 0.0]])
+    Phi = expm(A * p.dt)
+    Gam = np.linalg.solve(A, Phi - np.eye(2)) @ np.array([0.0, 1.0])
+    x = np.zeros(2)
+    for f in F:
+        x = Phi @ x + Gam * f
+    return np.hypot(x[0], x[1] / omega)
+
+
+@pytest.mark.parametrize("order", [1, 2, 3])
+@pytest.mark.parametrize("formulation", ["exact", "book"])
+def test_va_shaper_meets_its_constraints(order, formulation):
+    p = _problem(order, formulation)
+    r = sh.solve_va_shaper(p)
+    assert r.success, r.message
+    assert r.residuals["vibration"] < 1e-10 and r.residuals["final_rate"] < 1e-12 and r.residuals["attitude"] < 1e-9
+    if formulation == "book":
+        assert r.intervals_per_period.tolist() == [16, 6, 3] and np.all(np.abs(r.period_rounding) < 0.08)
+
+
+def test_va_zv_suppresses_the_designed_modes_unlike_bang_bang():
+    p = _problem(1, "exact")
+    r = sh.solve_va_shaper(p)
+    bang = np.tile(np.r_[np.ones(50), -np.ones(50)], (3, 1))
+    for mode in range(3):
+        shaped = _residual_modal_amplitude(p, r.chi, mode)
+        unshaped = _residual_modal_amplitude(p, bang, mode)
+        assert shaped < 1e-9 * max(unshaped, 1e-300) + 1e-12 and unshaped > 1e-4

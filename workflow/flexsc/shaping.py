@@ -1,0 +1,359 @@
+"""Input shaping for slew maneuvers of flexible spacecraft (book chapter 5).
+
+Classic shapers (Singer & Seering 1990; Singhose; Vaughan, Yano & Singhose 2008) and the
+book's variable-amplitude shapers for time-varying systems (Eq 5.16-5.47).
+
+Residual vibration.  A mode eta'' + 2 zeta omega eta' + omega^2 eta = f(t) driven by a
+sequence of impulses (or, equivalently for a staircase input, of step increments) f_i at
+times t_i is at rest after the sequence iff
+
+    R(s) = sum_i f_i exp(-s t_i) = 0,      s = -zeta omega + i omega_d,
+
+and the residual amplitude relative to a single unit impulse is |R(s)| exp(-zeta omega t_N)
+(the percentage residual vibration V of a shaper, whose amplitudes sum to one).  ZVD and
+ZVDD add R'(s) = 0 and R''(s) = 0: the insensitivity to frequency errors.
+
+Variable-amplitude (VA) shapers.  The maneuver time is cut into n_int intervals of dt; the
+body angular acceleration is a = chi * a0 with chi constant in each interval (Eq 5.18-5.19);
+the modal force in interval k is F_k = -D(t_k)^T a_k (Eq 5.21) and its increments
+f_k = F_k - F_{k-1} (Eq 5.22-5.23) must satisfy the zero-vibration conditions for every
+designed mode.  Two formulations are offered:
+
+* ``"book"`` (Eq 5.17, 5.24): the mode's damped period is rounded to m_p whole intervals;
+  for even m_p the increments half a period apart (k, k + m_p/2, ...) must cancel with
+  alternating signs, for odd m_p those a whole period apart must cancel (weighted by the
+  damping decay): a sufficient condition with m_p/2 or m_p equations per mode.
+  VA-ZVD/ZVDD add the same conditions on t f and t^2 f, the derivative constraints that
+  make each class's sequence divisible by the ZVD/ZVDD impulse polynomial (Eq 5.33-5.47).  The
+  rounding error of T_p = m_p dt is reported, and its effect shows in the exact residual.
+* ``"exact"``: R(s_p) = 0 (and R', R'' for ZVD/ZVDD) at the exact poles, 2, 4 or 6 real
+  equations per mode and no rounding.
+
+The attitude end-state constraint (Eq 5.25-5.29) propagates the attitude quaternion
+through the intervals with the norm-preserving Cayley form of the book's transition
+matrix I + 1/2 Omega(omega_k) dt, and the rates return to zero; the objective is the
+smoothness function of Eq 5.30.  The problem is solved by SQP (scipy SLSQP) with analytic
+Jacobians for every constraint.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from math import comb
+from typing import Callable
+
+import numpy as np
+from scipy.optimize import minimize
+
+__all__ = ["Shaper", "damping_factor", "zv", "zvd", "zvdd", "classic_shaper", "convolve",
+           "residual_vibration", "shape_signal", "quat_multiply", "quat_conj", "omega_matrix",
+           "eigenaxis_bang_bang", "VAProblem", "VAResult", "solve_va_shaper", "propagate_quaternion",
+           "modal_forces"]
+
+
+# ---------------------------------------------------------------------------
+# classic shapers
+# ---------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Shaper:
+    """An impulse sequence: amplitudes (sum 1 for a unity-gain shaper) at times [s]."""
+
+    amplitudes: np.ndarray
+    times: np.ndarray
+
+    @property
+    def duration(self) -> float:
+        return float(self.times[-1] - self.times[0])
+
+
+def damping_factor(zeta: float) -> float:
+    """K = exp(-zeta pi / sqrt(1 - zeta^2)) (Eq 5.32, 5.41)."""
+    if not 0.0 <= zeta < 1.0:
+        raise ValueError(f"damping ratio must be in [0, 1), got {zeta}")
+    return float(np.exp(-zeta * np.pi / np.sqrt(1.0 - zeta**2)))
+
+
+def classic_shaper(order: int, omega: float, zeta: float = 0.0) -> Shaper:
+    """ZV (order 1), ZVD (2), ZVDD (3): binomial impulses in K at half damped periods."""
+    if omega <= 0:
+        raise ValueError(f"omega must be > 0, got {omega}")
+    K = damping_factor(zeta)
+    amps = np.array([comb(order, k) for k in range(order + 1)], dtype=float) * K ** np.arange(order + 1)
+    half = np.pi / (omega * np.sqrt(1.0 - zeta**2))
+    return Shaper(amplitudes=amps / amps.sum(), times=half * np.arange(order + 1))
+
+
+def zv(omega: float, zeta: float = 0.0) -> Shaper:
+    return classic_shaper(1, omega, zeta)
+
+
+def zvd(omega: float, zeta: float = 0.0) -> Shaper:
+    return classic_shaper(2, omega, zeta)
+
+
+def zvdd(omega: float, zeta: float = 0.0) -> Shaper:
+    return classic_shaper(3, omega, zeta)
+
+
+def convolve(*shapers: Shaper) -> Shaper:
+    """Multi-mode shaper: the convolution of the impulse sequences (times add, amplitudes
+    multiply); coincident impulses are merged."""
+    amps, times = np.array([1.0]), np.array([0.0])
+    for s in shapers:
+        amps = np.outer(amps, s.amplitudes).ravel()
+        times = np.add.outer(times, s.times).ravel()
+    key = np.round(times, 12)
+    uniq, inv = np.unique(key, return_inverse=True)
+    merged = np.zeros(uniq.size)
+    np.add.at(merged, inv, amps)
+    return Shaper(amplitudes=merged, times=uniq)
+
+
+def residual_vibration(amplitudes, times, omega, zeta: float = 0.0) -> np.ndarray:
+    """Percentage residual vibration V(omega, zeta) of an impulse sequence, relative to a
+    single impulse of the same total amplitude (vectorised over omega)."""
+    A = np.asarray(amplitudes, dtype=float)
+    t = np.asarray(times, dtype=float)
+    w = np.atleast_1d(np.asarray(omega, dtype=float))[:, None]
+    wd = w * np.sqrt(1.0 - zeta**2)
+    decay = np.exp(zeta * w * (t - t[-1]))
+    C = (A * decay * np.cos(wd * t)).sum(axis=1)
+    S = (A * decay * np.sin(wd * t)).sum(axis=1)
+    V = 100.0 * np.hypot(C, S) / abs(A.sum())
+    return V if np.ndim(omega) else V[0]
+
+
+def shape_signal(t: np.ndarray, u: np.ndarray, shaper: Shaper) -> np.ndarray:
+    """Convolve a sampled command u(t) with a shaper (linear interpolation between samples,
+    zero before the start and the last value held after the end)."""
+    out = np.zeros_like(np.asarray(u, dtype=float))
+    for a, tau in zip(shaper.amplitudes, shaper.times):
+        out += a * np.interp(t - tau, t, u, left=0.0, right=u[-1])
+    return out
+
+
+# ---------------------------------------------------------------------------
+# quaternion kinematics (scalar-last q = [q1, q2, q3, q4], q4 the scalar part)
+# ---------------------------------------------------------------------------
+def quat_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Hamilton product p (x) q, scalar last."""
+    pv, ps = p[..., :3], p[..., 3:]
+    qv, qs = q[..., :3], q[..., 3:]
+    v = ps * qv + qs * pv + np.cross(pv, qv)
+    s = ps * qs - np.sum(pv * qv, axis=-1, keepdims=True)
+    return np.concatenate([v, s], axis=-1)
+
+
+def quat_conj(q: np.ndarray) -> np.ndarray:
+    return np.concatenate([-q[..., :3], q[..., 3:]], axis=-1)
+
+
+def omega_matrix(w: np.ndarray) -> np.ndarray:
+    """Omega(w) with q' = 1/2 Omega(w) q for a body rate w (Eq 5.25), scalar-last q."""
+    wx, wy, wz = w
+    return np.array([[0.0, wz, -wy, wx], [-wz, 0.0, wx, wy], [wy, -wx, 0.0, wz], [-wx, -wy, -wz, 0.0]])
+
+
+def _omega_basis() -> np.ndarray:
+    return np.stack([omega_matrix(e) for e in np.eye(3)])      # (3, 4, 4), Omega is linear in w
+
+
+def propagate_quaternion(rates: np.ndarray, dt: float, q0: np.ndarray, jacobian: bool = False):
+    """Propagate q through intervals of constant body rate ``rates`` (n, 3) with the Cayley
+    transition E_k = (I - X_k)^-1 (I + X_k), X_k = Omega(w_k) dt / 4: the norm-preserving,
+    second-order form of the book's I + 1/2 Omega(w_k) dt (Eq 5.26-5.28).
+
+    Returns q_end, and with ``jacobian`` also d q_end / d w_k of shape (n, 4, 3).
+    """
+    basis = _omega_basis()
+    n = rates.shape[0]
+    X = np.einsum("kc,cij->kij", rates, basis) * (dt / 4.0)
+    I4 = np.eye(4)
+    inv = np.linalg.inv(I4 - X)
+    E = inv @ (I4 + X)
+    prefix = np.empty((n + 1, 4))
+    prefix[0] = q0
+    for k in range(n):
+        prefix[k + 1] = E[k] @ prefix[k]
+    if not jacobian:
+        return prefix[-1]
+    suffix = np.empty((n + 1, 4, 4))
+    suffix[n] = I4
+    for k in range(n - 1, -1, -1):
+        suffix[k] = suffix[k + 1] @ E[k]
+    # d E_k = (I - X_k)^-1 dX_k (E_k + I),  dX_k = Omega(e_c) dt / 4
+    dE = np.einsum("kij,cjl,klm->kcim", inv, basis * (dt / 4.0), E + I4)
+    J = np.einsum("kij,kcjl,kl->kic", suffix[1:], dE, prefix[:-1])
+    return prefix[-1], J
+
+
+def eigenaxis_bang_bang(q_target: np.ndarray, duration: float):
+    """Rigid rest-to-rest bang-bang about the eigen-axis (Eq 5.10, 5.18-5.19): the body
+    acceleration a0 (rad/s^2) applied for duration/2 and reversed for duration/2 rotates
+    the body from identity to ``q_target`` (scalar last)."""
+    q = np.asarray(q_target, dtype=float)
+    q = q / np.linalg.norm(q)
+    if q[3] < 0:
+        q = -q
+    angle = 2.0 * np.arctan2(np.linalg.norm(q[:3]), q[3])
+    axis = q[:3] / np.linalg.norm(q[:3]) if angle > 0 else np.array([1.0, 0.0, 0.0])
+    ta = duration / 2.0
+    return axis * angle / ta**2
+
+
+# ---------------------------------------------------------------------------
+# variable-amplitude shapers
+# ---------------------------------------------------------------------------
+@dataclass
+class VAProblem:
+    """A variable-amplitude shaper design (Eq 5.16-5.31, 5.33-5.47).
+
+    ``coupling(t)`` returns D(t) (3 x n_modes) at time t; ``omegas``/``zetas`` the designed
+    modes (rad/s, 1); ``order`` 1 (ZV), 2 (ZVD), 3 (ZVDD); ``a0`` the reference body
+    acceleration per axis (rad/s^2), e.g. the eigen-axis bang-bang's.
+    """
+
+    duration: float
+    n_intervals: int
+    a0: np.ndarray
+    q_target: np.ndarray
+    coupling: Callable[[float], np.ndarray]
+    omegas: np.ndarray
+    zetas: np.ndarray
+    order: int = 1
+    formulation: str = "book"
+    q0: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))
+
+    @property
+    def dt(self) -> float:
+        return self.duration / self.n_intervals
+
+
+@dataclass
+class VAResult:
+    chi: np.ndarray                 # (3, n_intervals)
+    torque_accel: np.ndarray        # a = chi * a0, (3, n_intervals), rad/s^2
+    success: bool
+    message: str
+    iterations: int
+    objective: float
+    residuals: dict
+    period_rounding: np.ndarray     # (m_p dt - T_p) / T_p for the book formulation
+    intervals_per_period: np.ndarray
+
+
+def _interval_times(p: VAProblem) -> tuple[np.ndarray, np.ndarray]:
+    dt = p.dt
+    mids = (np.arange(p.n_intervals) + 0.5) * dt
+    steps = np.arange(p.n_intervals + 1) * dt          # times of the increments f_k
+    return mids, steps
+
+
+def modal_forces(p: VAProblem) -> np.ndarray:
+    """Linear map chi (3 n) -> modal force increments (n_modes, n+1): the F_k = -D(t_k)^T a_k
+    of Eq 5.21 (D at the interval's midpoint) differenced as in Eq 5.22-5.23."""
+    mids, _ = _interval_times(p)
+    n, N = p.n_intervals, len(p.omegas)
+    D = np.stack([np.asarray(p.coupling(t), dtype=float)[:, :N] for t in mids])   # (n, 3, N)
+    # F[p_mode, k] = -sum_c D[k, c, p] a0[c] chi[c, k]
+    Fmap = np.zeros((N, n, 3, n))
+    for c in range(3):
+        Fmap[:, np.arange(n), c, np.arange(n)] = -(D[:, c, :] * p.a0[c]).T
+    Fmap = Fmap.reshape(N, n, 3 * n)
+    diff = np.zeros((n + 1, n))
+    diff[np.arange(n), np.arange(n)] = 1.0
+    diff[np.arange(1, n + 1), np.arange(n)] = -1.0                      # f_k = F_k - F_{k-1}, F_n = 0
+    return np.einsum("kj,pjv->pkv", diff, Fmap)                         # (N, n+1, 3n)
+
+
+def _vibration_constraints(p: VAProblem):
+    """Rows G with G chi = 0 for the zero-vibration (and derivative) conditions."""
+    _, t = _interval_times(p)
+    fmap = modal_forces(p)
+    rows, m_list, rounding = [], [], []
+    for j, (w, z) in enumerate(zip(p.omegas, p.zetas)):
+        wd = w * np.sqrt(1 - z**2)
+        Td = 2 * np.pi / wd
+        if p.formulation == "book":
+            m = max(int(round(Td / p.dt)), 1)
+            m_list.append(m)
+            rounding.append((m * p.dt - Td) / Td)
+            # Eq 5.17: m even -> classes half a period apart with alternating signs (m/2
+            # classes); m odd -> classes a whole period apart (m classes)
+            step, n_cls = (m // 2, m // 2) if m % 2 == 0 else (m, m)
+            for k in range(n_cls):
+                cls = np.arange(k, t.size, step)
+                sign = (-1.0) ** np.arange(cls.size) if m % 2 == 0 else np.ones(cls.size)
+                weight = sign * np.exp(z * w * t[cls])
+                for d in range(p.order):
+                    rows.append((weight * t[cls] ** d) @ fmap[j, cls, :])
+        elif p.formulation == "exact":
+            s = -z * w + 1j * wd
+            base = np.exp(-s * t)
+            for d in range(p.order):
+                r = (base * t**d) @ fmap[j]
+                rows += [r.real, r.imag]
+        else:
+            raise ValueError(f"formulation must be 'book' or 'exact', got {p.formulation!r}")
+    G = np.array(rows)
+    scale = np.linalg.norm(G, axis=1, keepdims=True)
+    return G / np.where(scale > 0, scale, 1.0), np.array(m_list), np.array(rounding)
+
+
+def _rates(chi: np.ndarray, p: VAProblem) -> np.ndarray:
+    """Mean body rate in each interval (n, 3) for accelerations chi * a0."""
+    a = chi * p.a0[:, None]
+    cum = np.cumsum(a, axis=1) * p.dt
+    return (cum - 0.5 * a * p.dt).T
+
+
+def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAResult:
+    """Minimise the smoothness function (Eq 5.30) subject to the vibration constraints
+    (Eq 5.24 / 5.36-5.47), zero final rate and the quaternion end state (Eq 5.29), by SQP."""
+    n = p.n_intervals
+    G, m_list, rounding = _vibration_constraints(p)
+    rate_rows = np.kron(np.diag(p.a0) * p.dt, np.ones((1, n)))          # final rate = 0
+    qt_conj = quat_conj(np.asarray(p.q_target, float) / np.linalg.norm(p.q_target))
+    Lq = np.array([quat_multiply(qt_conj, e)[:3] for e in np.eye(4)]).T    # vector part of qt^* (x) q
+
+    # d rate_k / d a_l: dt for l < k, dt/2 for l = k
+    W = np.tril(np.ones((n, n)), -1) * p.dt + np.eye(n) * (p.dt / 2)
+
+    def attitude(x):
+        chi = x.reshape(3, n)
+        return Lq @ propagate_quaternion(_rates(chi, p), p.dt, p.q0)
+
+    def attitude_jac(x):
+        chi = x.reshape(3, n)
+        _, J = propagate_quaternion(_rates(chi, p), p.dt, p.q0, jacobian=True)   # (n, 4, 3)
+        dq = np.einsum("kic,kl->icl", J, W) * p.a0[None, :, None]              # (4, 3, n)
+        return Lq @ dq.reshape(4, 3 * n)
+
+    def objective(x):
+        chi = x.reshape(3, n)
+        dev = chi - chi.mean(axis=1, keepdims=True)
+        return float(np.sum(dev**2)) / n
+
+    def objective_grad(x):
+        chi = x.reshape(3, n)
+        return (2.0 * (chi - chi.mean(axis=1, keepdims=True)) / n).ravel()
+
+    x0 = np.concatenate([np.r_[np.ones(n // 2), -np.ones(n - n // 2)]] * 3)
+    # the book's class conditions are linearly dependent (each mode's classes sum to the
+    # total increment, which is zero for a rest-to-rest staircase): keep an orthonormal
+    # basis of their row space, so SQP sees independent, well-scaled equations
+    A_all = np.vstack([G, rate_rows / np.linalg.norm(rate_rows, axis=1, keepdims=True)])
+    _, sv, Vt = np.linalg.svd(A_all, full_matrices=False)
+    rank = int(np.sum(sv > 1e-10 * sv[0]))
+    A_lin = Vt[:rank]
+    cons = [{"type": "eq", "fun": lambda x: A_lin @ x, "jac": lambda x: A_lin},
+            {"type": "eq", "fun": attitude, "jac": attitude_jac}]
+    res = minimize(objective, x0, jac=objective_grad, constraints=cons, method="SLSQP",
+                   options={"ftol": tol, "maxiter": maxiter})
+    chi = res.x.reshape(3, n)
+    residuals = {"vibration": float(np.abs(G @ res.x).max()) if G.size else 0.0,
+                 "final_rate": float(np.abs(rate_rows @ res.x).max()),
+                 "attitude": float(np.abs(attitude(res.x)).max())}
+    residuals["independent_linear_constraints"] = rank
+    return VAResult(chi=chi, torque_accel=chi * p.a0[:, None], success=bool(res.success), message=str(res.message),
+                    iterations=int(res.nit), objective=float(res.fun), residuals=residuals,
+                    period_rounding=rounding, intervals_per_period=m_list)
