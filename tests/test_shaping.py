@@ -1,7 +1,7 @@
 """Input shapers (book chapter 5): classic ZV/ZVD/ZVDD and variable-amplitude shapers."""
 import numpy as np
 import pytest
-from scipy.linalg import expm
+from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
 from flexsc import shaping as sh
@@ -81,19 +81,15 @@ def _problem(order, formulation, n=100):
 
 
 def _residual_modal_amplitude(p, chi, mode):
-    """Simulate eta'' + omega^2 eta = F(t) exactly (matrix exponential per interval) with the
-    design's staircase modal force F_k = -D(t_k)^T a_k; return the free-vibration amplitude
-    left after the maneuver."""
+    """Integrate eta'' + omega^2 eta = -D(t)^T a(t) (Eq 5.15) through the slew, interval by
+    interval; return the free-vibration amplitude left after it."""
     omega = p.omegas[mode]
-    mids = (np.arange(p.n_intervals) + 0.5) * p.dt
-    D = np.array([p.coupling(t)[:, mode] for t in mids])      # (n, 3)
-    F = -np.sum(D.T * p.a0[:, None] * chi, axis=0)
-    A = np.array([[0.0, 1.0], [-omega**2, 0.0]])
-    Phi = expm(A * p.dt)
-    Gam = np.linalg.solve(A, Phi - np.eye(2)) @ np.array([0.0, 1.0])
+    a = chi * p.a0[:, None]
     x = np.zeros(2)
-    for f in F:
-        x = Phi @ x + Gam * f
+    for k in range(p.n_intervals):
+        def f(t, y, ak=a[:, k]):
+            return [y[1], -omega**2 * y[0] - p.coupling(t)[:, mode] @ ak]
+        x = solve_ivp(f, (k * p.dt, (k + 1) * p.dt), x, rtol=1e-11, atol=1e-13).y[:, -1]
     return np.hypot(x[0], x[1] / omega)
 
 
@@ -109,10 +105,10 @@ def test_va_shaper_meets_its_constraints(order, formulation):
 
 
 def test_va_zv_suppresses_the_designed_modes_unlike_bang_bang():
-    p = _problem(1, "exact")
+    p = _problem(1, "exact", n=50)
     r = sh.solve_va_shaper(p)
-    bang = np.tile(np.r_[np.ones(50), -np.ones(50)], (3, 1))
+    bang = np.tile(np.r_[np.ones(25), -np.ones(25)], (3, 1))
     for mode in range(3):
         shaped = _residual_modal_amplitude(p, r.chi, mode)
         unshaped = _residual_modal_amplitude(p, bang, mode)
-        assert shaped < 1e-9 * max(unshaped, 1e-300) + 1e-12 and unshaped > 1e-4
+        assert shaped < 1e-6 * unshaped and unshaped > 1e-4

@@ -6,12 +6,15 @@ import logging
 import sys
 import time
 
+from threadpoolctl import threadpool_limits
+
 __all__ = ["rule_log"]
 
 
 @contextlib.contextmanager
 def rule_log(smk):
-    """Send the script's logging, stdout and stderr to ``smk.log[0]`` and time the run."""
+    """Send the script's logging, stdout and stderr to ``smk.log[0]``, limit BLAS to the
+    rule's threads, and time the run."""
     path = smk.log[0] if len(smk.log) else None
     stream = open(path, "w") if path else sys.stderr
     handler = logging.StreamHandler(stream)
@@ -22,7 +25,9 @@ def rule_log(smk):
     log = logging.getLogger(f"rule.{smk.rule}")
     t0 = time.perf_counter()
     try:
-        with contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream):
+        # one BLAS thread per Snakemake thread: the matrices are small and jobs run in parallel
+        with contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream), \
+                threadpool_limits(limits=max(int(getattr(smk, "threads", 1)), 1), user_api="blas"):
             log.info("start: outputs %s", list(smk.output))
             yield log
             log.info("done in %.3f s", time.perf_counter() - t0)

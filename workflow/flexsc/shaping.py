@@ -207,9 +207,11 @@ def eigenaxis_bang_bang(q_target: np.ndarray, duration: float):
 class VAProblem:
     """A variable-amplitude shaper design (Eq 5.16-5.31, 5.33-5.47).
 
-    ``coupling(t)`` returns D(t) (3 x n_modes) at time t; ``omegas``/``zetas`` the designed
-    modes (rad/s, 1); ``order`` 1 (ZV), 2 (ZVD), 3 (ZVDD); ``a0`` the reference body
-    acceleration per axis (rad/s^2), e.g. the eigen-axis bang-bang's.
+    ``coupling(t)`` returns D(t) (3 x n_modes) at time t; ``rate_coupling(t)`` optionally the
+    matrix D_r(t) of a forcing term -D_r^T omega (the rotating wings' first-order term
+    gamma' dD/dgamma); ``omegas``/``zetas`` the designed modes (rad/s, 1); ``order`` 1 (ZV),
+    2 (ZVD), 3 (ZVDD); ``a0`` the reference body acceleration per axis (rad/s^2), e.g. the
+    eigen-axis bang-bang's.
     """
 
     duration: float
@@ -220,8 +222,9 @@ class VAProblem:
     omegas: np.ndarray
     zetas: np.ndarray
     order: int = 1
-    formulation: str = "book"
+    formulation: str = "exact"
     q0: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))
+    rate_coupling: Callable[[float], np.ndarray] | None = None
 
     @property
     def dt(self) -> float:
@@ -248,30 +251,54 @@ def _interval_times(p: VAProblem) -> tuple[np.ndarray, np.ndarray]:
     return mids, steps
 
 
+def _forcing_at_nodes(p: VAProblem, n_gauss: int = 4):
+    """Gauss nodes tau (n, g), weights (n, g) and the linear map chi (3 n) -> modal force
+    F(tau) (n_modes, n, g, 3 n) with F = -D(t)^T a(t) - D_r(t)^T omega(t) (Eq 5.15 plus the
+    first-order term of the rotating wings, D_r = gamma' dD/dgamma, when given);
+    a = chi a0 is constant and omega linear in each interval."""
+    n, N, dt = p.n_intervals, len(p.omegas), p.dt
+    xg, wg = np.polynomial.legendre.leggauss(n_gauss)
+    t0 = np.arange(n) * dt
+    tau = t0[:, None] + (xg + 1) / 2 * dt
+    w = np.broadcast_to(wg / 2 * dt, tau.shape)
+    D = np.array([[np.asarray(p.coupling(t), float)[:, :N] for t in row] for row in tau])     # (n, g, 3, N)
+    Dr = (np.array([[np.asarray(p.rate_coupling(t), float)[:, :N] for t in row] for row in tau])
+          if p.rate_coupling is not None else np.zeros_like(D))
+    # coefficient of a_k (own interval) and of each earlier a_l (through omega_k0 = dt sum a_l)
+    own = -(D + Dr * (tau - t0[:, None])[..., None, None])                # (n, g, 3, N)
+    prev = -Dr * dt
+    own = np.moveaxis(own, -1, 0) * p.a0[None, None, None, :]            # (N, n, g, 3)
+    prev = np.moveaxis(prev, -1, 0) * p.a0[None, None, None, :]
+    eye = np.eye(n)[:, None, None, :]                                     # (k, 1, 1, l)
+    lower = np.tril(np.ones((n, n)), -1)[:, None, None, :]
+    Fmap = own[..., None] * eye + prev[..., None] * lower                 # (N, n, g, 3, n)
+    return tau, w, Fmap.reshape(N, n, n_gauss, 3 * n)
+
+
 def modal_forces(p: VAProblem) -> np.ndarray:
-    """Linear map chi (3 n) -> modal force increments (n_modes, n+1): the F_k = -D(t_k)^T a_k
-    of Eq 5.21 (D at the interval's midpoint) differenced as in Eq 5.22-5.23."""
-    mids, _ = _interval_times(p)
-    n, N = p.n_intervals, len(p.omegas)
-    D = np.stack([np.asarray(p.coupling(t), dtype=float)[:, :N] for t in mids])   # (n, 3, N)
-    # F[p_mode, k] = -sum_c D[k, c, p] a0[c] chi[c, k]
-    Fmap = np.zeros((N, n, 3, n))
-    for c in range(3):
-        Fmap[:, np.arange(n), c, np.arange(n)] = -(D[:, c, :] * p.a0[c]).T
-    Fmap = Fmap.reshape(N, n, 3 * n)
+    """Linear map chi (3 n) -> increments of the interval-averaged modal force, (n_modes, n+1, 3 n):
+    the staircase F_k of Eq 5.21 differenced as in Eq 5.22-5.23 (F_n = 0 after the slew)."""
+    _, w, Fmap = _forcing_at_nodes(p)
+    n = p.n_intervals
+    Fbar = np.einsum("kg,pkgv->pkv", w, Fmap) / p.dt                        # (N, n, 3n)
     diff = np.zeros((n + 1, n))
     diff[np.arange(n), np.arange(n)] = 1.0
-    diff[np.arange(1, n + 1), np.arange(n)] = -1.0                      # f_k = F_k - F_{k-1}, F_n = 0
-    return np.einsum("kj,pjv->pkv", diff, Fmap)                         # (N, n+1, 3n)
+    diff[np.arange(1, n + 1), np.arange(n)] = -1.0
+    return np.einsum("kj,pjv->pkv", diff, Fbar)
 
 
 def _vibration_constraints(p: VAProblem):
     """Rows G with G chi = 0 for the zero-vibration (and derivative) conditions."""
     _, t = _interval_times(p)
-    fmap = modal_forces(p)
     rows, m_list, rounding = [], [], []
-    for j, (w, z) in enumerate(zip(p.omegas, p.zetas)):
-        wd = w * np.sqrt(1 - z**2)
+    if p.formulation == "book":
+        fmap = modal_forces(p)
+    elif p.formulation == "exact":
+        tau, w, Fmap = _forcing_at_nodes(p)
+    else:
+        raise ValueError(f"formulation must be 'book' or 'exact', got {p.formulation!r}")
+    for j, (om, z) in enumerate(zip(p.omegas, p.zetas)):
+        wd = om * np.sqrt(1 - z**2)
         Td = 2 * np.pi / wd
         if p.formulation == "book":
             m = max(int(round(Td / p.dt)), 1)
@@ -283,17 +310,16 @@ def _vibration_constraints(p: VAProblem):
             for k in range(n_cls):
                 cls = np.arange(k, t.size, step)
                 sign = (-1.0) ** np.arange(cls.size) if m % 2 == 0 else np.ones(cls.size)
-                weight = sign * np.exp(z * w * t[cls])
+                weight = sign * np.exp(z * om * t[cls])
                 for d in range(p.order):
                     rows.append((weight * t[cls] ** d) @ fmap[j, cls, :])
-        elif p.formulation == "exact":
-            s = -z * w + 1j * wd
-            base = np.exp(-s * t)
-            for d in range(p.order):
-                r = (base * t**d) @ fmap[j]
-                rows += [r.real, r.imag]
         else:
-            raise ValueError(f"formulation must be 'book' or 'exact', got {p.formulation!r}")
+            # the mode is at rest after the slew iff int F(t) e^{-s t} dt = 0 (and t, t^2 moments)
+            s = -z * om + 1j * wd
+            base = w * np.exp(-s * tau)
+            for d in range(p.order):
+                r = np.einsum("kg,kgv->v", base * tau**d, Fmap[j])
+                rows += [r.real, r.imag]
     G = np.array(rows)
     scale = np.linalg.norm(G, axis=1, keepdims=True)
     return G / np.where(scale > 0, scale, 1.0), np.array(m_list), np.array(rounding)

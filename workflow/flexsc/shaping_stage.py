@@ -1,0 +1,163 @@
+"""The input-shaping stage of the workflow (book chapter 5): config -> shaper designs ->
+slew simulations -> residual tables, sensitivity maps and the maneuver-time trade-off."""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from . import slew
+from .artefacts import Q
+from .config import ConfigError
+
+__all__ = ["check_config", "design", "torque_table", "simulate_perturbations", "residual_table",
+           "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
+
+QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
+
+
+def check_config(cfg: dict, model) -> None:
+    slew.check_shaping(cfg, model)
+    rob = cfg.get("robustness")
+    if rob is not None and (0.0 not in rob["freq_error_pct"] or 0.0 not in rob["damping"]):
+        raise ConfigError("config key 'shaping.robustness': the nominal plant (freq_error_pct 0 and damping 0) "
+                          "must be in the lists; the nominal figures are drawn from it")
+    if "sweep" not in cfg:
+        return
+    for axis in ("freq_error_pct", "damping"):
+        ax = cfg["sweep"][axis]
+        if ax["max"] < ax["min"]:
+            raise ConfigError(f"config key 'shaping.sweep.{axis}.max': {ax['max']} < min {ax['min']}; allowed: >= min")
+    if cfg["sweep"]["damping"]["min"] < 0 or cfg["sweep"]["damping"]["max"] >= 1:
+        raise ConfigError("config key 'shaping.sweep.damping': damping ratios must lie in [0, 1)")
+
+
+def design(model, cfg: dict, shaper: str, duration: float | None = None):
+    """(chi, data, attrs) of one shaper; raises if the optimiser misses its tolerances."""
+    man = slew.maneuver_from_config(_with_duration(cfg, duration))
+    chi, res = slew.design_profile(model, man, shaper, cfg["design"])
+    attrs = {"shaper": shaper, "order": slew.ORDERS[shaper], "formulation": cfg["design"]["formulation"],
+             "duration_s": man.duration, "n_intervals": man.n_intervals}
+    data = {"chi": Q(chi, "1", "acceleration ratio per axis and interval (Eq 5.18)"),
+            "acceleration": Q(chi * man.a0[:, None], "rad/s^2", "body angular acceleration a = chi a0"),
+            "a0": Q(man.a0, "rad/s^2", "eigen-axis bang-bang acceleration"),
+            "q_target": Q(man.q_target, "1", "target quaternion, scalar last"),
+            "interval_edges": Q(np.arange(man.n_intervals + 1) * man.dt, "s")}
+    if res is not None:
+        limit = cfg["design"]["max_constraint_residual"]
+        worst = max(res.residuals[k] for k in ("vibration", "final_rate", "attitude"))
+        if not res.success or worst > limit:
+            raise RuntimeError(f"shaper {shaper}: SQP did not meet its tolerances (success={res.success}, "
+                               f"message={res.message!r}, iterations={res.iterations}, residuals={res.residuals}, "
+                               f"allowed {limit}); no artefact written")
+        attrs.update(success=res.success, message=res.message, iterations=res.iterations, objective=res.objective)
+        data["residuals"] = {k: Q(v, "1", "largest constraint residual") for k, v in res.residuals.items()}
+        if res.intervals_per_period.size:
+            data["intervals_per_period"] = Q(res.intervals_per_period, "1", "m_p with T_p ~ m_p dt (Eq 5.20)")
+            data["period_rounding"] = Q(res.period_rounding, "1", "(m_p dt - T_p) / T_p")
+    return chi, data, attrs
+
+
+def _with_duration(cfg, duration):
+    if duration is None:
+        return cfg
+    return {**cfg, "maneuver": {**cfg["maneuver"], "duration": float(duration)}}
+
+
+def torque_table(model, cfg: dict, chi, duration: float | None = None) -> np.ndarray:
+    """Chebyshev table of the open-loop torque of a design (config ``shaping.torque``)."""
+    man = slew.maneuver_from_config(_with_duration(cfg, duration))
+    if cfg["torque"] == "rigid":
+        return slew.chebyshev_table(slew.rigid_torque_law(model, chi, man), man)
+    return slew.flexible_torque_table(model, chi, man, cfg["solver"]["rtol"], cfg["solver"]["atol"])
+
+
+def case_key(freq_error_pct: float, damping: float) -> str:
+    return f"e{freq_error_pct:+.3f}_z{damping:.4f}"
+
+
+def simulate_perturbations(model, cfg: dict, table, cases, duration: float | None = None) -> dict:
+    """Slew simulations of one design's torque (Chebyshev ``table``) on perturbed plants;
+    cases = [(freq_error_pct, damping)]."""
+    c = _with_duration(cfg, duration)
+    man = slew.maneuver_from_config(c)
+    tau = slew.chebyshev_torque(table, man)
+    s = cfg["solver"]
+    out = {}
+    for e, z in cases:
+        out[(e, z)] = slew.simulate_slew(slew.plant(model, e / 100.0, z), tau, man, c["maneuver"]["settle"],
+                                         s["rtol"], s["atol"], s["output_step"])
+    return out
+
+
+def sim_data(sims: dict, n_modes: int) -> dict:
+    data = {}
+    for (e, z), sim in sims.items():
+        data[case_key(e, z)] = {
+            "freq_error_pct": Q(e, "%"), "damping": Q(z, "1"),
+            "t": Q(sim["t"], "s"), "torque": Q(sim["torque"], "N m", "torque on the platform, body axes"),
+            "omega": Q(sim["omega"], "rad/s", "body angular velocity"),
+            "q": Q(sim["q"], "1", "attitude quaternion, scalar first, body -> inertial"),
+            "euler_deg": Q(sim["euler_deg"], "deg", "Euler angles, scipy 'xyz' (extrinsic) = 3-2-1"),
+            "attitude_error_deg": Q(sim["attitude_error_deg"], "deg", "rotation angle from the target"),
+            "eta": Q(sim["eta"], "kg^0.5 m", "modal coordinates"),
+            "tip": Q(sim["tip"], "m", "tip displacement of wing 1, wing axes"),
+        }
+    return data
+
+
+def residual_rows(sims: dict, shaper: str, t_from: float, t_to: float) -> list[dict]:
+    rows = []
+    for (e, z), sim in sims.items():
+        for q, (peak, rms) in slew.residuals(sim, t_from, t_to).items():
+            rows.append({"shaper": shaper, "freq_error_pct": e, "damping_ratio": z, "quantity": q,
+                         "peak": peak, "rms": rms})
+    return rows
+
+
+def residual_table(sim_arts: dict, t_from: float, t_to: float) -> pd.DataFrame:
+    """Long-form residual table from loaded simulation artefacts {shaper: artefact}."""
+    rows = []
+    for shaper, art in sim_arts.items():
+        sims = {}
+        for key, g in art.data.items():
+            if not isinstance(g, dict) or "t" not in g:
+                continue
+            sims[(float(g["freq_error_pct"]), float(g["damping"]))] = {
+                "t": g["t"], "eta": g["eta"], "tip": g["tip"], "attitude_error_deg": g["attitude_error_deg"]}
+        rows += residual_rows(sims, shaper, t_from, t_to)
+    return pd.DataFrame(rows)
+
+
+def sweep_grid(cfg: dict) -> list[tuple[float, float]]:
+    s = cfg["sweep"]
+    E = np.linspace(s["freq_error_pct"]["min"], s["freq_error_pct"]["max"], s["freq_error_pct"]["n"])
+    Z = np.linspace(s["damping"]["min"], s["damping"]["max"], s["damping"]["n"])
+    return [(float(e), float(z)) for e in E for z in Z]
+
+
+def sweep_chunk(model, cfg: dict, table_by_shaper: dict, chunk: int) -> pd.DataFrame:
+    """Residuals of every shaper on the chunk-th slice of the (freq error, damping) grid."""
+    grid = sweep_grid(cfg)
+    mine = grid[chunk::cfg["sweep"]["chunks"]]
+    settle = cfg["maneuver"]["settle"]
+    T = cfg["maneuver"]["duration"]
+    rows = []
+    for shaper, table in table_by_shaper.items():
+        rows += residual_rows(simulate_perturbations(model, cfg, table, mine), shaper, T, T + settle)
+    return pd.DataFrame(rows)
+
+
+def tradeoff_table(model, cfg: dict) -> pd.DataFrame:
+    """Residual vibration and peak torque against slew duration (unshaped and the chosen shaper)."""
+    rows = []
+    for T in cfg["tradeoff"]["durations"]:
+        for shaper in dict.fromkeys(["unshaped", cfg["tradeoff"]["shaper"]]):
+            chi, _, _ = design(model, cfg, shaper, duration=T)
+            table = torque_table(model, cfg, chi, duration=T)
+            sims = simulate_perturbations(model, cfg, table, [(0.0, 0.0)], duration=T)
+            sim = sims[(0.0, 0.0)]
+            res = slew.residuals(sim, T, T + cfg["maneuver"]["settle"])
+            rows.append({"duration_s": T, "shaper": shaper, "peak_torque_Nm": float(np.abs(sim["torque"]).max()),
+                         "eta1_peak": res["eta1"][0], "tip_z_peak_m": res["tip_z_m"][0],
+                         "attitude_error_peak_deg": res["attitude_error_deg"][0]})
+    return pd.DataFrame(rows)

@@ -1,0 +1,253 @@
+"""Rest-to-rest slews of the spacecraft with rotating wings by input shaping (book 5.2-5.4).
+
+The rigid-body reference is the eigen-axis bang-bang of Eq 5.10, 5.18-5.19: the body
+angular acceleration a(t) = chi(t) a0 with chi = +1 for the first half of the maneuver and
+-1 for the second, a0 chosen so that the rigid body reaches the target attitude at rest.
+The variable-amplitude shapers (flexsc.shaping) replace chi by a piecewise-constant profile
+whose modal forcing -D(gamma(t))^T a(t) (Eq 5.15) leaves the designed modes at rest.  In
+both cases the torque applied to the platform is the rigid model's inverse dynamics for
+that acceleration (Eq 5.10 with the time-varying inertia of the rotating wings),
+
+    tau = J a + omega x (J omega + gamma' h) + gamma' J_gamma omega + gamma'^2 h_gamma,
+
+and the response is that of the flexible, time-varying spacecraft model
+(flexsc.spacecraft, first-order model of Eq 2.132).
+
+Quaternions: scalar LAST in this module and in flexsc.shaping (scipy's convention); the
+spacecraft model stores them scalar first.  Both are Hamilton quaternions of the body ->
+inertial rotation.  Euler angles for targets: scipy's sequences (``"xyz"``: extrinsic x, y,
+z = intrinsic 3-2-1, R = R_z(psi) R_y(theta) R_x(phi)).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.spatial.transform import Rotation
+
+from . import shaping as sh
+from .config import ConfigError
+from .spacecraft import SpacecraftModel, rhs_factory
+
+__all__ = ["Maneuver", "target_quaternion", "maneuver_from_config", "bang_bang_chi", "design_profile",
+           "rigid_rates", "rigid_torque_law", "chebyshev_table", "chebyshev_torque", "flexible_torque_table",
+           "plant", "simulate_slew", "residuals",
+           "check_shaping", "ORDERS"]
+
+ORDERS = {"unshaped": 0, "zv": 1, "zvd": 2, "zvdd": 3}
+
+
+@dataclass(frozen=True)
+class Maneuver:
+    duration: float                 # s
+    n_intervals: int
+    q_target: np.ndarray            # scalar last
+    gamma0: float                   # rad
+    wing_rate: float                # rad/s
+
+    @property
+    def dt(self) -> float:
+        return self.duration / self.n_intervals
+
+    @property
+    def a0(self) -> np.ndarray:
+        return sh.eigenaxis_bang_bang(self.q_target, self.duration)
+
+    def gamma(self, t):
+        return self.gamma0 + self.wing_rate * t, self.wing_rate, 0.0
+
+
+def target_quaternion(target: dict) -> np.ndarray:
+    """Target attitude (scalar last) from ``{"quaternion": [x, y, z, w]}`` or
+    ``{"euler_deg": [...], "sequence": "xyz"}``."""
+    if target.get("quaternion") is not None:
+        q = np.asarray(target["quaternion"], float)
+        return q / np.linalg.norm(q)
+    return Rotation.from_euler(target["sequence"], target["euler_deg"], degrees=True).as_quat()
+
+
+def maneuver_from_config(cfg: dict) -> Maneuver:
+    m = cfg["maneuver"]
+    return Maneuver(duration=float(m["duration"]), n_intervals=int(cfg["design"]["n_intervals"]),
+                    q_target=target_quaternion(m["target"]), gamma0=np.radians(m["gamma0_deg"]),
+                    wing_rate=np.radians(m["wing_rate_dps"]))
+
+
+def check_shaping(cfg: dict, model: SpacecraftModel) -> None:
+    """Checks a schema cannot make: the slew must be longer than the longest shaped period,
+    the designed modes must exist in the model."""
+    n_modes = cfg["design"]["n_modes"]
+    if n_modes > model.N:
+        raise ConfigError(f"config key 'shaping.design.n_modes': {n_modes} > {model.N} modes in the model; "
+                          f"allowed: 1..{model.N}")
+    longest = 2 * np.pi / model.omega[:n_modes].min()
+    for key, T in [("shaping.maneuver.duration", cfg["maneuver"]["duration"])] + \
+                  [("shaping.tradeoff.durations", d) for d in cfg.get("tradeoff", {}).get("durations", [])]:
+        if T <= longest:
+            raise ConfigError(f"config key '{key}': slew time {T} s is not longer than the longest shaped "
+                              f"period {longest:.3f} s; allowed: > {longest:.3f} s")
+
+
+def bang_bang_chi(n: int) -> np.ndarray:
+    half = n // 2
+    return np.tile(np.r_[np.ones(half), -np.ones(n - half)], (3, 1))
+
+
+def design_profile(model: SpacecraftModel, man: Maneuver, shaper: str, design: dict):
+    """chi (3, n) of a shaper ('unshaped' = rigid bang-bang) and the optimiser's result."""
+    if shaper not in ORDERS:
+        raise ValueError(f"unknown shaper {shaper!r}; allowed: {sorted(ORDERS)}")
+    if ORDERS[shaper] == 0:
+        return bang_bang_chi(man.n_intervals), None
+    n = design["n_modes"]
+    prob = sh.VAProblem(duration=man.duration, n_intervals=man.n_intervals, a0=man.a0, q_target=man.q_target,
+                        coupling=lambda t: model.fast_coefficients(man.gamma(t)[0])[1],
+                        rate_coupling=lambda t: man.gamma(t)[1] * model.fast_coefficients(man.gamma(t)[0])[5],
+                        omegas=model.omega[:n], zetas=np.full(n, float(design["zeta"])),
+                        order=ORDERS[shaper], formulation=design["formulation"])
+    res = sh.solve_va_shaper(prob, tol=design["tol"], maxiter=design["maxiter"])
+    return res.chi, res
+
+
+def _accel_table(chi: np.ndarray, man: Maneuver):
+    a = (chi * man.a0[:, None]).T                                   # (n, 3)
+    start = np.vstack([np.zeros(3), np.cumsum(a, axis=0)[:-1] * man.dt])
+    return a, start
+
+
+def rigid_rates(chi: np.ndarray, man: Maneuver, t) -> tuple[np.ndarray, np.ndarray]:
+    """Rigid body rate omega(t) and acceleration a(t), each (len(t), 3), of the profile chi."""
+    a, start = _accel_table(chi, man)
+    t = np.atleast_1d(np.asarray(t, float))
+    k = np.clip((t // man.dt).astype(int), 0, man.n_intervals - 1)
+    w = start[k] + a[k] * (t - k * man.dt)[:, None]
+    acc = a[k].copy()
+    after = t >= man.duration
+    w[after] = a.sum(axis=0) * man.dt
+    acc[after] = 0.0
+    return w, acc
+
+
+def rigid_torque_law(model: SpacecraftModel, chi: np.ndarray, man: Maneuver):
+    """Eq 5.10 for the time-varying rigid spacecraft: (t, x) -> the torque that gives the rigid
+    body the acceleration chi a0 (zero after the maneuver), the wings' flexibility ignored."""
+    a, start = _accel_table(chi, man)
+
+    def tau(t, x=None):
+        if t >= man.duration:
+            return np.zeros(3)
+        k = min(int(t // man.dt), man.n_intervals - 1)
+        w = start[k] + a[k] * (t - k * man.dt)
+        g, gd, _ = man.gamma(t)
+        J, _, _, h, J_g, _, _, h_g = model.fast_coefficients(g)
+        return J @ a[k] + np.cross(w, J @ w + gd * h) + gd * (J_g @ w) + gd * gd * h_g
+
+    return tau
+
+
+N_CHEB = 12
+
+
+def chebyshev_table(law, man: Maneuver, state=None) -> np.ndarray:
+    """Tabulate a torque law that is smooth inside each interval: Chebyshev coefficients
+    (n_intervals, N_CHEB, 3) at N_CHEB points per interval (fit error far below the solver
+    tolerances).  ``state(k, t)`` gives the state the law needs, if any."""
+    nodes = np.cos(np.pi * (np.arange(N_CHEB) + 0.5) / N_CHEB)
+    coef = np.empty((man.n_intervals, N_CHEB, 3))
+    for k in range(man.n_intervals):
+        ts = (k + (nodes + 1) / 2) * man.dt
+        vals = np.array([law(t, None if state is None else state(k, t)) for t in ts])
+        coef[k] = np.polynomial.chebyshev.chebfit(nodes, vals, N_CHEB - 1)
+    return coef
+
+
+def chebyshev_torque(coef: np.ndarray, man: Maneuver):
+    """t -> torque from a table of :func:`chebyshev_table` (zero after the maneuver)."""
+    def tau(t, x=None):
+        if t >= man.duration:
+            return np.zeros(3)
+        k = min(int(t // man.dt), man.n_intervals - 1)
+        return np.polynomial.chebyshev.chebval(2 * (t - k * man.dt) / man.dt - 1, coef[k])
+    return tau
+
+
+def _integrate(f, x0, edges, t_out, rtol, atol, dense=False):
+    """Integrate interval by interval (the input jumps at each edge); samples at t_out."""
+    X = np.empty((t_out.size, x0.size))
+    x, sols, nfev = x0, [], 0
+    for a, b in zip(edges[:-1], edges[1:]):
+        if b <= a:
+            continue
+        sel = (t_out >= a) & (t_out < b)
+        sol = solve_ivp(f, (a, b), x, method="DOP853", rtol=rtol, atol=atol, t_eval=np.r_[t_out[sel], b],
+                        dense_output=dense)
+        if not sol.success:
+            raise RuntimeError(f"slew integration failed on [{a}, {b}] s: {sol.message}")
+        X[sel] = sol.y[:, :-1].T
+        x = sol.y[:, -1]
+        nfev += sol.nfev
+        if dense:
+            sols.append((a, b, sol.sol))
+    X[t_out >= edges[-1]] = x
+    return X, sols, nfev
+
+
+def flexible_torque_table(model: SpacecraftModel, chi: np.ndarray, man: Maneuver, rtol: float,
+                          atol: float) -> np.ndarray:
+    """Chebyshev table of the open-loop torque under which the NOMINAL flexible model's
+    platform follows the designed acceleration exactly: tau = (J - D D^T)(a - w'_0(x)) along
+    the nominal motion, w'_0 the platform acceleration of the model's right-hand side at zero
+    torque.  This is the inverse dynamics of Eq 2.132 along the trajectory for which the
+    shaper's modal forcing -D^T a (Eq 5.15) is exact; on a perturbed plant it stays the same
+    function of time."""
+    f0 = rhs_factory(model, man.gamma, order=1)
+    a_tab, _ = _accel_table(chi, man)
+
+    def law(t, x):
+        g = man.gamma(t)[0]
+        J, D = model.fast_coefficients(g)[:2]
+        return (J - D @ D.T) @ (a_tab[min(int(t // man.dt), man.n_intervals - 1)] - f0(t, x)[4:7])
+
+    f = rhs_factory(model, man.gamma, order=1, torque=law)
+    x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], np.zeros(3 + 2 * model.N)])
+    edges = np.r_[np.arange(man.n_intervals + 1) * man.dt]
+    _, sols, _ = _integrate(f, x0, edges, np.zeros(0), rtol, atol, dense=True)
+    return chebyshev_table(law, man, state=lambda k, t: sols[k][2](t))
+
+
+def simulate_slew(model: SpacecraftModel, torque, man: Maneuver, settle: float, rtol: float, atol: float,
+                  output_step: float) -> dict:
+    """Open-loop slew of ``model`` (first-order time-varying model, Eq 2.132) under the torque
+    function ``torque(t)``, then ``settle`` seconds of free motion."""
+    f = rhs_factory(model, man.gamma, order=1, torque=lambda t, x: torque(t))
+    N = model.N
+    x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], np.zeros(3 + 2 * N)])
+    t_end = man.duration + settle
+    t_out = np.arange(0.0, t_end + 0.5 * output_step, output_step)
+    t_out = t_out[t_out <= t_end + 1e-12]
+    edges = np.r_[np.arange(man.n_intervals + 1) * man.dt, t_end]
+    X, _, nfev = _integrate(f, x0, edges, t_out, rtol, atol)
+    q_first = X[:, :4] / np.linalg.norm(X[:, :4], axis=1, keepdims=True)
+    q_last = np.column_stack([q_first[:, 1:], q_first[:, :1]])
+    err = Rotation.from_quat(man.q_target).inv() * Rotation.from_quat(q_last)
+    eta = X[:, 7:7 + N]
+    return {"t": t_out, "q": q_first, "omega": X[:, 4:7], "eta": eta, "eta_dot": X[:, 7 + N:],
+            "tip": model.tip_displacement(eta, 0), "torque": np.array([torque(t) for t in t_out]),
+            "euler_deg": np.degrees(Rotation.from_quat(q_last).as_euler("xyz")),
+            "attitude_error_deg": np.degrees(err.magnitude()), "nfev": nfev}
+
+
+def plant(model: SpacecraftModel, freq_error: float, zeta: float) -> SpacecraftModel:
+    """The simulated plant: frequencies (1 + freq_error) times the design's, modal damping zeta."""
+    return replace(model, omega=model.omega * (1.0 + freq_error), zeta=np.full(model.N, float(zeta)))
+
+
+def residuals(sim: dict, t_from: float, t_to: float, n_modes: int = 3) -> dict:
+    """Peak and RMS of each residual quantity over [t_from, t_to]."""
+    w = (sim["t"] >= t_from) & (sim["t"] <= t_to)
+    series = {f"eta{k + 1}": sim["eta"][w, k] for k in range(n_modes)}
+    series["tip_y_m"] = sim["tip"][w, 1]
+    series["tip_z_m"] = sim["tip"][w, 2]
+    series["attitude_error_deg"] = sim["attitude_error_deg"][w]
+    return {k: (float(np.abs(v).max()), float(np.sqrt(np.mean(v**2)))) for k, v in series.items()}

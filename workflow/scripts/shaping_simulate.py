@@ -1,0 +1,23 @@
+"""Rule shaping_simulate: slews of one design on the nominal and perturbed plants
+-> results/sim/slew_<shaper>.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import itertools
+
+import numpy as np
+
+from flexsc import shaping_stage as st
+from flexsc.artefacts import load, write_h5
+from flexsc.rule_io import rule_log
+from flexsc.spacecraft import model_from_artefact
+
+with rule_log(snakemake) as log:
+    cfg = snakemake.params.cfg
+    model = model_from_artefact(load(snakemake.input.system))
+    st.check_config(cfg, model)
+    table = np.asarray(load(snakemake.input.design)["torque_chebyshev"])
+    r = cfg["robustness"]
+    cases = list(itertools.product(r["freq_error_pct"], r["damping"]))
+    sims = st.simulate_perturbations(model, cfg, table, cases)
+    write_h5(snakemake.output[0], st.sim_data(sims, cfg["design"]["n_modes"]), config=cfg,
+             attrs={"shaper": snakemake.wildcards.shaper, "torque_model": cfg["torque"]})
+    log.info("%d simulations, %d RHS evaluations", len(sims), sum(s["nfev"] for s in sims.values()))

@@ -1,0 +1,14 @@
+"""Rule shaping_residuals: residual vibration after the slew, every shaper and perturbation."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+
+from flexsc import shaping_stage as st
+from flexsc.artefacts import load, write_table
+from flexsc.rule_io import rule_log
+
+with rule_log(snakemake) as log:
+    cfg = snakemake.params.cfg
+    arts = {s: load(p) for s, p in zip(cfg["shapers"], snakemake.input)}
+    T = cfg["maneuver"]["duration"]
+    df = st.residual_table(arts, T, T + cfg["maneuver"]["settle"])
+    write_table(snakemake.output[0], df)
+    log.info("%d rows", len(df))
