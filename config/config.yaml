@@ -85,6 +85,7 @@ beams:
 #   root_warping  clamped: warping DOF restrained at the root (the book's convention,
 #                 also for its "without warping" results); free: free Saint-Venant torsion
 #   n_pairs       conjugate mode pairs kept per spin speed (Eq 2.64-2.66)
+#   spin_effects  optional {gyroscopic: bool, softening: bool} to switch spin terms off
 #   spin          Omega* = Omega / omega0 (Eq 3.1-3.2) from 0 to omega_star_max in
 #                 n_points steps; the tables' spin speeds are added to the grid
 # ---------------------------------------------------------------------------
@@ -110,13 +111,269 @@ beam_reports:
   table_3_2: {omega_star: [0.0, 2.0, 3.5, 4.0], n_modes: 4}
   table_3_3: {n_modes: 7}
   table_3_4: {omega_star: [0.0, 0.2, 0.4, 0.6, 0.8, 1.0], n_modes: 5}
-  table_3_5: {omega_star: [0.0, 1.0, 2.0, 3.0, 4.0], n_modes: 6}
-  table_3_6: {omega_star: [0.0, 1.0, 2.0, 3.0, 4.0], n_modes: 6}
+  table_3_5: {omega_star: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0], n_modes: 6}
+  table_3_6: {omega_star: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0], n_modes: 6}
   mode_shapes: {omega_star: [0.0, 1.0], n_modes: 4}   # Figs 3.2, 3.3 (Example III)
   spin_curves: {n_modes: 4}                          # Figs 3.4-3.7
 
 # === solar wing (issue 4) ===
+# Spinning solar wing of book 2.3.3 / 3.2.2: yoke (two arms + cross bar, aluminium tubes)
+# and three honeycomb panels in a row along x_s (the span and spin axis), rigidly connected.
+# The book does not give the geometry (Fig 3.8 missing): `geometry` holds the CALIBRATED
+# values (pinned; `calibration.refit: true` re-fits them, see docs/solar_wing.md).
+solar_wing:
+  materials:                       # Table 3.7
+    yoke:  {E: 70.0e+9, nu: 0.3, rho: 2700.0}    # Pa, 1, kg/m^3 (aluminium alloy)
+    panel: {E: 28.0e+9, nu: 0.3, rho: 150.0}     # Pa, 1, kg/m^3 (Al honeycomb sandwich)
+  geometry:
+    panel_length: 1.349                # m, each panel along x_s
+    panel_width: 2.33032                # m, along y_s
+    panel_thickness: 0.0124981          # m, equivalent homogeneous plate
+    nonstructural_mass: 4.93242          # kg/m^2, cells and harness (mass, no stiffness)
+    yoke_length: 1.16749                 # m, hinge to the panels' root edge
+    yoke_root_half_spacing: 0.02     # m, arm root points at y = +-this (clamped)
+    yoke_tip_fraction: 1.0          # 1, arm tips at y = +-fraction * panel_width/2
+    yoke_tube_radius: 0.0209579          # m, outer radius of the yoke tubes
+    yoke_tube_wall: 0.01           # m, wall thickness of the yoke tubes
+    joint_gap: 0.497593                  # m, width of the panel-to-panel joint strips
+    joint_thickness: 0.00818979          # m, equivalent plate thickness of the joint strips
+    joint_nonstructural_mass: 15.6218   # kg/m^2, hinge mass on the joint strips
+  drilling_factor: 1.0e-3            # 1, drilling penalty in units of G t per unit area
+  mesh:
+    n_span: 12                       # plate elements along x_s per panel
+    n_width_inner: 12                # plate elements across, between the arm tips (even)
+    n_width_outer: 1                 # plate elements across each strip outside the arm tips
+                                     # (unused when yoke_tip_fraction = 1)
+    n_arm: 16                        # beam elements per yoke arm
+  calibration:
+    refit: false                     # false: verify the pinned geometry; true: re-fit it
+    tolerance_frequency: 0.03        # 1, relative, each target mode
+    tolerance_mass: 0.03             # 1, relative, mass and each hinge inertia
+    max_evaluations: 60              # least-squares steps (each Jacobian costs len(free) more)
+    free: [panel_length, panel_width, panel_thickness, nonstructural_mass, yoke_length,
+           yoke_root_half_spacing, yoke_tube_radius, yoke_tube_wall, joint_gap,
+           joint_thickness, joint_nonstructural_mass]
+    bounds:                          # [lower, upper] of each free parameter (SI)
+      panel_length: [0.5, 3.0]
+      panel_width: [1.0, 4.0]
+      panel_thickness: [0.003, 0.1]
+      nonstructural_mass: [0.1, 30.0]
+      yoke_length: [0.2, 3.0]
+      yoke_root_half_spacing: [0.02, 1.5]
+      yoke_tip_fraction: [0.1, 1.0]
+      yoke_tube_radius: [0.005, 0.15]
+      yoke_tube_wall: [0.0005, 0.01]
+      joint_thickness: [0.0005, 0.1]
+      joint_nonstructural_mass: [0.01, 400.0]
+      joint_gap: [0.01, 0.5]
+    targets:                         # Table 3.8 (first six) and 3.3.1
+      mass_kg: 118.6
+      hinge_inertia_kg_m2: [53.6, 1607.9, 1661.6]
+      modes:
+        - {description: "1st out-of-plane bending", frequency_hz: 0.318}
+        - {description: "1st in-plane bending", frequency_hz: 0.857}
+        - {description: "1st torsion", frequency_hz: 1.774}
+        - {description: "2nd out-of-plane bending", frequency_hz: 1.797}
+        - {description: "3rd out-of-plane bending", frequency_hz: 4.514}
+        - {description: "2nd torsion", frequency_hz: 5.185}
+  modal:
+    n_modes: 10                      # cantilever modes and mode pairs per spin speed
+    tol: 1.0e-6                      # ARPACK tolerance of the sweep (overrides modal_solver.tol;
+                                     # the Rayleigh-quotient refinement brings f to ~1e-9)
+    spin:                            # Omega* = Omega / omega_1,0 (Eq 3.3)
+      omega_star_max: 0.5
+      n_points: 21
+      extra_points: [0.1, 0.5]       # the book's anchors (3.2.2.2)
+  figures:
+    n_modes: 10                      # modes drawn in Figs 3.13-3.15
 
 # === spacecraft with rotating wings (issue 4) ===
+# Platform with two solar wings hinged at +r_os and -r_os, each rotating about its x_s axis
+# (parallel to the body x axis) by the prescribed angle gamma(t) (book 2.4, 3.3.1).
+# Frames and signs: see workflow/flexsc/spacecraft.py and docs/spacecraft.md.
+spacecraft:
+  parameter_set: book        # book | fe: the set the simulations and later stages use
+  platform_inertia: [2666.7, 2666.7, 1666.7]   # kg m^2, platform about o, body axes (3.3.1)
+  wing:
+    mass: 118.6                                # kg, each wing (3.3.1)
+    hinge_inertia: [53.6, 1607.9, 1661.6]      # kg m^2, each wing about its hinge, wing axes
+    r_os: [1.0, 0.0, 0.0]                      # m, hinge of wing 1 (wing 2 at -r_os, mirrored)
+  damping_ratio: 0.0         # 1, modal damping of the wing modes (book: zero)
+  book:                      # the printed parameter set (Eq 3.4, 3.5, Table 3.8)
+    J_gamma0: [[2774.0, 0.0, 0.0], [0.0, 7187.7, 0.0], [0.0, 0.0, 5695.0]]   # kg m^2, Eq 3.4 at gamma = 0
+    D_gamma0:                # kg^0.5 m, Eq 3.5 at gamma = 0 (rows x, y, z; six modes)
+      - [0.0, 0.0, 8.433, 0.0, 0.0, -3.4535]
+      - [63.5, 0.0, 0.0, 19.26, 8.99, 0.0]
+      - [0.0, 67.3, 0.0, 0.0, 0.0, 0.0]
+    frequency_hz: [0.318, 0.857, 1.774, 1.797, 4.514, 5.185]   # Hz, Table 3.8
+    mode_types: [out_of_plane, in_plane, torsion, out_of_plane, out_of_plane, torsion]
+    # m kg^-0.5: z_s displacement of wing 1's tip per modal coordinate (assumption: the print
+    # has no mode shapes; a uniform cantilever has |phi(L)| = 2/sqrt(m) per wing and the six
+    # coordinates are two-wing combinations, so 2/sqrt(2 m) for the out-of-plane modes)
+    tip_modal_displacement: [0.12986, 0.0, 0.0, 0.12986, 0.12986, 0.0]
+    # m kg^-0.5: y_s displacement of wing 1's tip per modal coordinate (same assumption, in-plane mode)
+    tip_modal_displacement_y: [0.0, 0.12986, 0.0, 0.0, 0.0, 0.0]
+  fe:
+    enabled: true            # needs results/modal/solar_wing.h5 (issue 4, wing FE stage)
+    n_modes: 6               # cantilever modes per wing (2 n coordinates for the two wings)
+  gamma_grid_deg: {start: 0.0, stop: 360.0, step: 2.5}   # deg, grid of the system artefacts
+  frequency_angles_deg: [0.0, 45.0, 90.0]   # deg, Table 3.9 and Fig 3.20
+  n_system_modes: 6          # elastic modes reported in Table 3.9
+  bode: {f_min_hz: 0.01, f_max_hz: 10.0, n_points: 1500}   # Hz, Fig 3.20
+  simulation:                # zero-input responses (3.3.4, Figs 3.21-3.28)
+    wing_rates_dps: [5.0, 20.0]   # deg/s, constant wing rates
+    gamma0_deg: 0.0          # deg, wing angle at t = 0
+    duration: 30.0           # s
+    output_step: 0.02        # s, sampling of the stored histories
+    method: DOP853           # scipy.integrate.solve_ivp method
+    rtol: 1.0e-10            # 1, relative tolerance
+    atol: 1.0e-12            # state units, absolute tolerance
+    momentum_rtols: [1.0e-7, 1.0e-9, 1.0e-11]   # 1, tolerances of the momentum-drift study
+    initial:
+      tip_deflection: 0.1    # m, quasi-static deflection of the panel's free end (point A)
+      direction: z           # x | y | z: wing axis of the deflection (z: out of plane)
+      wing_pattern: antisymmetric   # antisymmetric | symmetric | single (fe set: second wing)
+      attitude_quaternion: [1.0, 0.0, 0.0, 0.0]   # 1, scalar first, body -> inertial
+      angular_velocity: [0.0, 0.0, 0.0]           # rad/s, body axes
 
 # === smart beam and vibration control (issue 3) ===
+# Spinning smart beam (book 2.3.2, 4.2-4.4).  The host beam is the Example III beam of
+# Table 3.1 (corrected mass, see beams.example_3), kept as its own block so that this stage
+# and the spinning-beam tables are independent.
+smart_beam:
+  beam:
+    EI_y: 185.5            # N m^2
+    EI_z: 1670.0           # N m^2
+    GJ: 0.022              # N m^2
+    EGamma: 0.057          # N m^4
+    I_s: 6.739e-5          # kg m
+    m: 0.1134              # kg/m (printed 0.133: erratum)
+    L: 5.91                # m
+    e_y: 0.0218            # m
+    e_z: 0.0               # m
+  n_elements: 50
+  patch:                   # PZT, 4.2.3.1 and Table 4.1
+    length: 0.054          # m
+    width: 0.020           # m
+    thickness: 0.001       # m
+    E: 5.0e+10             # Pa
+    rho: 7600.0            # kg/m^3
+    e31: -7.5              # C/m^2
+    d31: -1.5e-10          # m/V (not used by the model)
+    eps33: 1.5e-8          # F/m, permittivity (not in the book: typical PZT, 1700 eps0)
+    max_field: 2.0e+6      # V/m
+    surface_distance: 0.0109   # m, neutral axis to bonded surface (slit tube radius e_y/2)
+  voltage_limit: 1000.0    # V, actuator saturation (Eq 4.18-4.19)
+  patches:                 # actuator/sensor patches: face y|z, side +1|-1, x_start m from root
+    - {name: a_root_z, role: actuator, face: z, side: 1, x_start: 0.0}
+    - {name: a_root_y, role: actuator, face: y, side: 1, x_start: 0.0}
+    - {name: a_1_z, role: actuator, face: z, side: 1, x_start: 1.0}
+    - {name: a_2_z, role: actuator, face: z, side: 1, x_start: 2.2}
+    - {name: a_3_z, role: actuator, face: z, side: 1, x_start: 3.5}
+    - {name: s_root_z, role: sensor, face: z, side: -1, x_start: 0.0}
+    - {name: s_root_y, role: sensor, face: y, side: -1, x_start: 0.0}
+    - {name: s_1_z, role: sensor, face: z, side: -1, x_start: 1.0}
+    - {name: s_2_z, role: sensor, face: z, side: -1, x_start: 2.2}
+    - {name: s_3_z, role: sensor, face: z, side: -1, x_start: 3.5}
+  modal:
+    Omega: [0.0, 1.8849556, 3.1415927, 3.7699112]   # rad/s: 0, 0.6pi, 1.0pi, 1.2pi
+    n_pairs: 8
+  lqr:                     # complex-mode LQR (4.2.1), multi-input case of 4.2.3.2
+    Omega: 3.0             # rad/s, design spin speed
+    n_pairs: 2             # first two modes
+    actuators: [a_root_z, a_root_y]
+    q_energy: 1.0e+4       # weight on 2 x mechanical energy [1/J]
+    r: 1.0e-6              # weight on voltages [1/V^2]
+  saturated:               # low-gain / nested / gain-scheduled control under saturation (4.2.2-4.2.3.2)
+    Omega: 3.0             # rad/s, spin speed (not printed in 4.2.3)
+    n_pairs: 2             # first two modes
+    actuators: [a_root_z, a_root_y]
+    x0: [[1.0, 1.0], [1.0, -1.0]]   # initial modal coordinates (re, im): 1+i, 1-i (book)
+    x0_scale: 0.01         # scale of x0 (modes normalised to max |q| = 1; book's scaling unknown)
+    N: 2                   # nested levels beyond the low-gain one (Case II, III)
+    eps_ratio: 10.0        # eps_{i+1} / eps_i
+    alpha_max: 100.0       # upper end of the search for each level's alpha cap
+    t_end: 50.0            # s
+    dt: 0.01               # s, output step (and switch check)
+    rtol: 1.0e-8           # solve_ivp (Case III)
+    atol: 1.0e-10          # solve_ivp, relative to x0_scale
+    settle_fraction: 0.02  # settling: tip envelope below this fraction of its peak
+  smc:                     # sliding-mode control vs LQR, both saturated (4.4); model, x0: saturated
+    sliding_poles: [-1.0, -1.5]   # 1/s, eigenvalues of the sliding dynamics
+    k: 0.01                # reaching gain [modal units/s]
+    Phi: 0.01              # boundary layer of sat(sigma / Phi) [modal units]
+    lam: 0.5               # 1/s, linear reaching term
+    lqr_q_energy: 1.0e+4   # LQR compared with: weight on 2 x energy
+    lqr_r: 1.0e-6          # 1/V^2
+    t_end: 20.0            # s
+  ppf:                     # gain-scheduled PPF (4.3)
+    Omega_book: 3.7699112  # rad/s, 1.2 pi, the book's case
+    Omega_if_divergent: 3.4  # rad/s, used when Omega_book is past the critical speed
+    n_filters: 5           # controlled modes (one filter each)
+    pairs:                 # [actuator, sensor] of filter j (tuned to mode j)
+      - [a_root_z, s_root_z]
+      - [a_root_y, s_root_y]
+      - [a_1_z, s_1_z]
+      - [a_2_z, s_2_z]
+      - [a_3_z, s_3_z]
+    n_pairs: 5             # retained complex mode pairs of the design/simulation model
+    spillover_pairs: 8     # pairs of the model used for the spillover check
+    zeta_structure: 0.005  # structural modal damping ratio
+    zeta_c: 0.5            # compensator damping ratio (book: C_c = omega_i)
+    q_energy: 1.0          # state weight on 2 x mechanical energy [1/J]
+    r_rel: 1.0e-2          # voltage weight r = r_rel / voltage_limit^2 [1/V^2]
+    log10_gain_bounds: [-2.0, 4.0]   # search range of log10 G_i (G in V/V)
+    de: {seed: 1, popsize: 10, maxiter: 300, tol: 1.0e-6}
+  ramp:                    # spin ramp with invariable / scheduled PPF (4.3.2.3, Fig 4.7)
+    Omega_end: 3.1415927   # rad/s, 1.0 pi
+    t_ramp: 50.0           # s, linear ramp 0 -> Omega_end
+    t_end: 50.0            # s
+    dt_out: 0.02           # s, output step
+    tip_w0: 0.02           # m, initial static z tip displacement
+    n_basis: 10            # real non-spinning modes of the fixed reduced basis
+    schedule_Omega: [0.0, 0.7853982, 1.5707963, 2.3561945, 3.1415927]   # rad/s, PPF design grid
+    settle_fraction: 0.05  # settling: |tip| below this fraction of its peak
+    rtol: 1.0e-7           # solve_ivp
+    atol: 1.0e-9           # solve_ivp, relative to tip_w0
+  sim:                     # 4.3.2 simulations (exact discretisation)
+    dt: 0.01               # s, step (zero-order hold of the load)
+    t_end: 50.0            # s
+    envelope_window: 5.0   # s, window of the envelope at t_end
+    impulse: {amplitude: 0.1, duration: 0.1}   # N, s; tip, z direction
+    random: {amplitude: 0.01, seed: 7}         # N (std of a Gaussian, held over dt), seed
+
+# === input shaping (issue 5) ===
+# Rest-to-rest slews of the spacecraft with rotating wings by variable-amplitude input
+# shaping (book 5.2-5.4).  The plant is the spacecraft model of spacecraft.parameter_set.
+shaping:
+  maneuver:
+    duration: 20.0             # s, slew time (bang-bang: accelerate duration/2, decelerate duration/2)
+    target:                    # attitude to reach from identity; quaternion (x, y, z, w) or Euler
+      quaternion: null         # 1, scalar last; when given it overrides euler_deg
+      euler_deg: [60.0, 45.0, 30.0]   # deg, roll, pitch, yaw (book 5.3.2)
+      sequence: xyz            # scipy sequence: extrinsic x-y-z = intrinsic 3-2-1 (R = Rz Ry Rx)
+    wing_rate_dps: 3.0         # deg/s, wings' rotation rate about x_s
+    gamma0_deg: 0.0            # deg, wing angle at t = 0
+    settle: 20.0               # s, free motion simulated after the slew (residuals over it)
+  design:
+    n_intervals: 100           # piecewise-constant intervals of the slew (dt = duration / n)
+    n_modes: 3                 # designed modes: the first n of the model (book: 3)
+    formulation: exact         # exact | book (Eq 5.17/5.24 class conditions, periods rounded to dt)
+    zeta: 0.0                  # 1, damping ratio assumed by the design
+    tol: 1.0e-10               # SLSQP ftol
+    maxiter: 300               # SLSQP iterations
+    max_constraint_residual: 1.0e-8   # a design whose constraints miss this fails its rule
+  torque: flexible             # flexible: inverse dynamics of the nominal flexible model along the
+                               # designed acceleration; rigid: Eq 5.10 rigid-body torque only
+  shapers: [unshaped, zv, zvd, zvdd]
+  robustness:
+    freq_error_pct: [0.0, 5.0, 10.0]   # %, plant frequencies (1 + e) times the design's
+    damping: [0.0, 0.01]               # 1, plant modal damping ratio
+  sweep:                       # beyond the book: residual vibration maps, one job per chunk
+    freq_error_pct: {min: -20.0, max: 20.0, n: 5}
+    damping: {min: 0.0, max: 0.05, n: 3}
+    chunks: 4
+  tradeoff:
+    durations: [10.0, 20.0, 30.0, 40.0]   # s, slew times of the trade-off study
+    shaper: zv
+  solver: {rtol: 1.0e-8, atol: 1.0e-10, output_step: 0.05}   # solve_ivp (DOP853); s

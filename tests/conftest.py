@@ -1,12 +1,14 @@
+import copy
 import sys
 from pathlib import Path
 
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc.beam_fe import BeamSection  # noqa: E402
+from flexsc.beam_fe import BeamSection  # noqa: E402,F401
 
 # Table 3.1 of the book, corrected values (see README, deviations)
 EXAMPLES = {
@@ -23,3 +25,23 @@ SYMMETRIC = (BeamSection(EI_y=582.996, EI_z=582.996, m=2.87), 1.29)
 @pytest.fixture(scope="session")
 def root():
     return ROOT
+
+
+@pytest.fixture(scope="session")
+def default_config(root):
+    """config/config.yaml as loaded; copy it before changing anything."""
+    with open(root / "config" / "config.yaml") as f:
+        return yaml.safe_load(f)
+
+
+@pytest.fixture(scope="session")
+def schema_path(root):
+    return root / "workflow" / "schemas" / "config.schema.yaml"
+
+
+@pytest.fixture(scope="module")
+def smart_beam_cfg(default_config):
+    """The smart-beam config on a 16-element mesh (fast tests)."""
+    c = copy.deepcopy(default_config["smart_beam"])
+    c["n_elements"] = 16
+    return c

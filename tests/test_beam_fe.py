@@ -6,7 +6,7 @@ import pytest
 
 from conftest import EXAMPLES, SYMMETRIC
 from flexsc import beam_analytic as ba
-from flexsc.beam_fe import BeamSection, assemble, build_mesh, element_matrices, omega0
+from flexsc.beam_fe import assemble, build_mesh, element_matrices, omega0
 from flexsc.complex_modes import complex_modes
 from flexsc.spin_sweep import lowest_frequency
 

@@ -4,20 +4,18 @@ import subprocess
 import sys
 
 import pytest
-import yaml
 
 from flexsc.config import ConfigError, beam_properties, validate_config
 
 
 @pytest.fixture(scope="module")
-def cfg(root):
-    with open(root / "config" / "config.yaml") as f:
-        return yaml.safe_load(f)
+def cfg(default_config):
+    return copy.deepcopy(default_config)
 
 
 @pytest.fixture(scope="module")
-def schema(root):
-    return root / "workflow" / "schemas" / "config.schema.yaml"
+def schema(schema_path):
+    return schema_path
 
 
 def test_default_config_is_valid(cfg, schema):

@@ -80,3 +80,14 @@ def test_rerun_gives_identical_datasets(root, built):
     for key in ("modes/lam", "modes/Phi", "modes/Psi", "modes/frequency", "modes/branch"):
         np.testing.assert_array_equal(before[key], after[key])
     assert before.attrs["config_sha256"] == after.attrs["config_sha256"]
+
+
+def test_shaping_stage(built):
+    for k in range(13, 32):
+        assert (built / "results" / "figures" / f"fig_5_{k}.png").stat().st_size > 5000
+    res = pd.read_csv(built / "results/tables/shaping_residuals.csv")
+    assert set(res.columns) == {"shaper", "freq_error_pct", "damping_ratio", "quantity", "peak", "rms"}
+    nominal = res[(res.freq_error_pct == 0) & (res.damping_ratio == 0) & (res.quantity == "eta1")].set_index("shaper")
+    assert nominal.loc["unshaped", "peak"] > 5 * nominal.loc["zv", "peak"]
+    sweep = pd.read_csv(built / "results/tables/shaping_sweep.csv")
+    assert len(sweep) == 2 * 4 * 6                      # 2 grid points x 4 shapers x 6 quantities

@@ -1,5 +1,12 @@
 # Reduced config for the integration test: same cases, coarse meshes and sweeps.
 # Passed with --configfile, it is merged over config/config.yaml.
+shaping:
+  maneuver: {duration: 8.0, settle: 3.0}
+  design: {n_intervals: 20}
+  robustness: {freq_error_pct: [0.0, 10.0], damping: [0.0]}
+  sweep: {freq_error_pct: {min: -10.0, max: 10.0, n: 2}, damping: {min: 0.0, max: 0.0, n: 1}, chunks: 1}
+  tradeoff: {durations: [6.0]}
+  solver: {rtol: 1.0e-7, atol: 1.0e-9, output_step: 0.1}
 beams:
   symmetric: {n_elements: 12}
   example_1: {n_elements: 12}
@@ -14,3 +21,18 @@ modal_cases:
   example_1_saint_venant: {n_pairs: 7}
   example_2_saint_venant: {n_pairs: 7}
   example_3:        {n_pairs: 5, spin: {omega_star_max: 1.0, n_points: 6}}
+smart_beam:
+  n_elements: 16
+  modal: {Omega: [0.0, 3.0], n_pairs: 5}
+  ppf: {de: {seed: 1, popsize: 6, maxiter: 200, tol: 1.0e-4}}
+  sim: {t_end: 20.0, dt: 0.02}
+  saturated: {t_end: 20.0, dt: 0.02}
+  ramp: {t_end: 10.0, t_ramp: 10.0, dt_out: 0.05, n_basis: 8, schedule_Omega: [0.0, 3.1415927]}
+  smc: {t_end: 10.0}
+spacecraft:
+  gamma_grid_deg: {start: 0.0, stop: 180.0, step: 15.0}
+  bode: {f_min_hz: 0.05, f_max_hz: 10.0, n_points: 200}
+  simulation: {duration: 3.0, output_step: 0.05, rtol: 1.0e-8, atol: 1.0e-10, momentum_rtols: [1.0e-7, 1.0e-9]}
+solar_wing:
+  mesh: {n_span: 6, n_width_inner: 6, n_width_outer: 1, n_arm: 8}
+  modal: {n_modes: 8, spin: {omega_star_max: 0.5, n_points: 3, extra_points: [0.1]}}

@@ -63,7 +63,7 @@ def track_branches(lams: np.ndarray, shapes: list[np.ndarray], max_cost: float =
     min_mac = np.ones(ns)
     next_id = n2
     order = np.arange(n2)               # order[j][k]: column at speed j of tracked slot k
-    prev_cols = order.copy()
+    prev_cols = prev_cols_2 = order.copy()
     lam_floor = 0.05 * max(np.abs(lams[0]).min(), 1e-300)
     for j in range(1, ns):
         lam_prev = lams[j - 1, prev_cols]

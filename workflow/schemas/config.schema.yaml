@@ -41,9 +41,498 @@ $defs:
       printed: {type: object, additionalProperties: {type: number}}
 
 properties:
+  # --- input shaping (issue 5) ---
+  shaping:
+    type: object
+    additionalProperties: false
+    required: [maneuver, design, torque, shapers, robustness, sweep, tradeoff, solver]
+    properties:
+      maneuver:
+        type: object
+        additionalProperties: false
+        required: [duration, target, wing_rate_dps, gamma0_deg, settle]
+        properties:
+          duration: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "slew time [s], (0, 1000]"}
+          target:
+            type: object
+            additionalProperties: false
+            required: [euler_deg, sequence]
+            properties:
+              quaternion:
+                anyOf: [{type: "null"}, {type: array, items: {type: number}, minItems: 4, maxItems: 4}]
+              euler_deg: {type: array, items: {type: number, minimum: -360, maximum: 360}, minItems: 3, maxItems: 3}
+              sequence: {type: string, pattern: "^([xyz]{3}|[XYZ]{3})$", description: "scipy Euler sequence"}
+          wing_rate_dps: {type: number, minimum: -360, maximum: 360, description: "deg/s, [-360, 360]"}
+          gamma0_deg: {type: number, minimum: -360, maximum: 360}
+          settle: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "s, (0, 1000]"}
+      design:
+        type: object
+        additionalProperties: false
+        required: [n_intervals, n_modes, formulation, zeta, tol, maxiter, max_constraint_residual]
+        properties:
+          n_intervals: {type: integer, minimum: 4, maximum: 2000, description: "4..2000"}
+          n_modes: {type: integer, minimum: 1, maximum: 50, description: "designed modes, 1..50"}
+          formulation: {type: string, enum: [exact, book]}
+          zeta: {type: number, minimum: 0, exclusiveMaximum: 1, description: "[0, 1)"}
+          tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          maxiter: {type: integer, minimum: 1, maximum: 100000}
+          max_constraint_residual: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2}
+      torque: {type: string, enum: [flexible, rigid]}
+      shapers:
+        type: array
+        minItems: 1
+        items: {type: string, enum: [unshaped, zv, zvd, zvdd]}
+      robustness:
+        type: object
+        additionalProperties: false
+        required: [freq_error_pct, damping]
+        properties:
+          freq_error_pct: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: -100, maximum: 100}}
+          damping: {type: array, minItems: 1, items: {type: number, minimum: 0, exclusiveMaximum: 1}}
+      sweep:
+        type: object
+        additionalProperties: false
+        required: [freq_error_pct, damping, chunks]
+        properties:
+          freq_error_pct: &sweep_axis
+            type: object
+            additionalProperties: false
+            required: [min, max, n]
+            properties:
+              min: {type: number, exclusiveMinimum: -100, maximum: 100}
+              max: {type: number, exclusiveMinimum: -100, maximum: 100}
+              n: {type: integer, minimum: 1, maximum: 1000}
+          damping: *sweep_axis
+          chunks: {type: integer, minimum: 1, maximum: 1000}
+      tradeoff:
+        type: object
+        additionalProperties: false
+        required: [durations, shaper]
+        properties:
+          durations: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1000}}
+          shaper: {type: string, enum: [unshaped, zv, zvd, zvdd]}
+      solver:
+        type: object
+        additionalProperties: false
+        required: [rtol, atol, output_step]
+        properties:
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          output_step: {type: number, exclusiveMinimum: 0, maximum: 10}
   # --- solar wing (issue 4) ---
+  solar_wing:
+    type: object
+    additionalProperties: false
+    required: [materials, geometry, mesh, calibration, modal]
+    properties:
+      materials:
+        type: object
+        additionalProperties: false
+        required: [yoke, panel]
+        properties:
+          yoke:
+            type: object
+            additionalProperties: false
+            required: [E, nu, rho]
+            properties:
+              E: {type: number, exclusiveMinimum: 0, description: "Young's modulus [Pa], > 0"}
+              nu: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio, (-1, 0.5)"}
+              rho: {type: number, exclusiveMinimum: 0, description: "density [kg/m^3], > 0"}
+          panel:
+            type: object
+            additionalProperties: false
+            required: [E, nu, rho]
+            properties:
+              E: {type: number, exclusiveMinimum: 0, description: "Young's modulus [Pa], > 0"}
+              nu: {type: number, exclusiveMinimum: -1, exclusiveMaximum: 0.5, description: "Poisson's ratio, (-1, 0.5)"}
+              rho: {type: number, exclusiveMinimum: 0, description: "density [kg/m^3], > 0"}
+      geometry:
+        type: object
+        additionalProperties: false
+        required: [panel_length, panel_width, panel_thickness, nonstructural_mass, yoke_length,
+                   yoke_root_half_spacing, yoke_tip_fraction, yoke_tube_radius, yoke_tube_wall,
+                   joint_gap, joint_thickness, joint_nonstructural_mass]
+        properties:
+          panel_length: {type: number, exclusiveMinimum: 0, maximum: 50, description: "m, (0, 50]"}
+          panel_width: {type: number, exclusiveMinimum: 0, maximum: 50, description: "m, (0, 50]"}
+          panel_thickness: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, (0, 1]"}
+          nonstructural_mass: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "kg/m^2, (0, 1000]"}
+          yoke_length: {type: number, exclusiveMinimum: 0, maximum: 50, description: "m, (0, 50]"}
+          yoke_root_half_spacing: {type: number, exclusiveMinimum: 0, maximum: 25, description: "m, (0, 25]"}
+          yoke_tip_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "1, (0, 1]"}
+          yoke_tube_radius: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, (0, 1]"}
+          yoke_tube_wall: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, (0, 1], < radius"}
+          joint_gap: {type: number, exclusiveMinimum: 0, maximum: 5, description: "m, (0, 5]"}
+          joint_thickness: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, (0, 1]"}
+          joint_nonstructural_mass: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "kg/m^2, (0, 1e4]"}
+      drilling_factor: {type: number, exclusiveMinimum: 0, maximum: 1, description: "drilling penalty / (G t), (0, 1]"}
+      mesh:
+        type: object
+        additionalProperties: false
+        required: [n_span, n_width_inner, n_width_outer, n_arm]
+        properties:
+          n_span: {type: integer, minimum: 2, maximum: 200, description: "plate elements along the span per panel, 2..200 (fewer cannot resolve six modes)"}
+          n_width_inner: {type: integer, minimum: 2, maximum: 200, description: "even, 2..200"}
+          n_width_outer: {type: integer, minimum: 0, maximum: 100, description: "0..100"}
+          n_arm: {type: integer, minimum: 1, maximum: 200, description: "beam elements per yoke arm, 1..200"}
+      calibration:
+        type: object
+        additionalProperties: false
+        required: [refit, tolerance_frequency, tolerance_mass, max_evaluations, free, bounds, targets]
+        properties:
+          refit: {type: boolean}
+          tolerance_frequency: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "relative, (0, 0.5]"}
+          tolerance_mass: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "relative, (0, 0.5]"}
+          max_evaluations: {type: integer, minimum: 1, maximum: 100000, description: "1..1e5"}
+          free:
+            type: array
+            minItems: 1
+            items: {type: string, enum: [panel_length, panel_width, panel_thickness, nonstructural_mass,
+                                         yoke_length, yoke_root_half_spacing, yoke_tip_fraction,
+                                         yoke_tube_radius, yoke_tube_wall, joint_gap, joint_thickness,
+                                         joint_nonstructural_mass]}
+          bounds:
+            type: object
+            additionalProperties:
+              type: array
+              minItems: 2
+              maxItems: 2
+              items: {type: number, exclusiveMinimum: 0, description: "[lower, upper] > 0"}
+          targets:
+            type: object
+            additionalProperties: false
+            required: [mass_kg, hinge_inertia_kg_m2, modes]
+            properties:
+              mass_kg: {type: number, exclusiveMinimum: 0, description: "kg, > 0"}
+              hinge_inertia_kg_m2:
+                type: array
+                minItems: 3
+                maxItems: 3
+                items: {type: number, exclusiveMinimum: 0, description: "kg m^2, > 0"}
+              modes:
+                type: array
+                minItems: 1
+                items:
+                  type: object
+                  additionalProperties: false
+                  required: [description, frequency_hz]
+                  properties:
+                    description: {type: string, pattern: "^[0-9]+(st|nd|rd|th) (out-of-plane bending|in-plane bending|in plane bending|torsion|in-plane extension)$"}
+                    frequency_hz: {type: number, exclusiveMinimum: 0, description: "Hz, > 0"}
+      modal:
+        type: object
+        additionalProperties: false
+        required: [n_modes, spin]
+        properties:
+          n_modes: {type: integer, minimum: 6, maximum: 100, description: "6..100"}
+          tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4, description: "ARPACK tolerance, (0, 1e-4]"}
+          spin:
+            type: object
+            additionalProperties: false
+            required: [omega_star_max, n_points]
+            properties:
+              omega_star_max: {type: number, minimum: 0, maximum: 5, description: "Omega/omega_1,0, 0..5"}
+              n_points: {type: integer, minimum: 1, maximum: 10000, description: "1..10000"}
+              extra_points:
+                type: array
+                items: {type: number, minimum: 0, maximum: 5, description: "Omega*, 0..5"}
+      figures:
+        type: object
+        additionalProperties: false
+        properties:
+          n_modes: {type: integer, minimum: 1, maximum: 100, description: "1..100"}
   # --- spacecraft with rotating wings (issue 4) ---
+  spacecraft:
+    type: object
+    additionalProperties: false
+    description: "spacecraft with two rotating wings (book 2.4, 3.3)"
+    required: [parameter_set, platform_inertia, wing, damping_ratio, book, fe, gamma_grid_deg,
+               frequency_angles_deg, n_system_modes, bode, simulation]
+    properties:
+      parameter_set: {type: string, enum: [book, fe], description: "book or fe"}
+      platform_inertia:
+        type: array
+        minItems: 3
+        maxItems: 3
+        items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7, description: "kg m^2, (0, 1e7]"}
+      wing:
+        type: object
+        additionalProperties: false
+        required: [mass, hinge_inertia, r_os]
+        properties:
+          mass: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, description: "kg, (0, 1e5]"}
+          hinge_inertia:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+7, description: "kg m^2, (0, 1e7]"}
+          r_os:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number, minimum: -100, maximum: 100, description: "m, [-100, 100]"}
+      damping_ratio: {type: number, minimum: 0, maximum: 1, description: "1, [0, 1]"}
+      book:
+        type: object
+        additionalProperties: false
+        required: [J_gamma0, D_gamma0, frequency_hz, mode_types, tip_modal_displacement]
+        properties:
+          J_gamma0:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: array, minItems: 3, maxItems: 3, items: {type: number}}
+          D_gamma0:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: array, minItems: 1, maxItems: 50, items: {type: number}}
+          frequency_hz:
+            type: array
+            minItems: 1
+            maxItems: 50
+            items: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "Hz, (0, 1000]"}
+          mode_types:
+            type: array
+            items: {type: string, enum: [out_of_plane, in_plane, torsion, other]}
+          tip_modal_displacement:
+            type: array
+            items: {type: number, minimum: -100, maximum: 100, description: "m kg^-0.5, [-100, 100]"}
+          tip_modal_displacement_y:
+            type: array
+            items: {type: number, minimum: -100, maximum: 100, description: "m kg^-0.5, [-100, 100]"}
+      fe:
+        type: object
+        additionalProperties: false
+        required: [enabled, n_modes]
+        properties:
+          enabled: {type: boolean}
+          n_modes: {type: integer, minimum: 1, maximum: 50, description: "modes per wing, 1..50"}
+      gamma_grid_deg:
+        type: object
+        additionalProperties: false
+        required: [start, stop, step]
+        properties:
+          start: {type: number, minimum: -360, maximum: 360, description: "deg, [-360, 360]"}
+          stop: {type: number, minimum: -360, maximum: 720, description: "deg, [-360, 720]"}
+          step: {type: number, exclusiveMinimum: 0, maximum: 90, description: "deg, (0, 90]"}
+      frequency_angles_deg:
+        type: array
+        minItems: 1
+        items: {type: number, minimum: -360, maximum: 360, description: "deg, [-360, 360]"}
+      n_system_modes: {type: integer, minimum: 1, maximum: 100, description: "1..100"}
+      bode:
+        type: object
+        additionalProperties: false
+        required: [f_min_hz, f_max_hz, n_points]
+        properties:
+          f_min_hz: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "Hz, (0, 1000]"}
+          f_max_hz: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "Hz, (0, 1e4]"}
+          n_points: {type: integer, minimum: 10, maximum: 100000, description: "10..1e5"}
+      simulation:
+        type: object
+        additionalProperties: false
+        required: [wing_rates_dps, gamma0_deg, duration, output_step, method, rtol, atol,
+                   momentum_rtols, initial]
+        properties:
+          wing_rates_dps:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 360, description: "deg/s, (0, 360]"}
+          gamma0_deg: {type: number, minimum: -360, maximum: 360, description: "deg, [-360, 360]"}
+          duration: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "s, (0, 1e5]"}
+          output_step: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "s, (0, 1000]"}
+          method: {type: string, enum: [RK45, DOP853, Radau, BDF, LSODA]}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4, description: "1, (0, 1e-4]"}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "(0, 1e-3]"}
+          momentum_rtols:
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4, description: "1, (0, 1e-4]"}
+          initial:
+            type: object
+            additionalProperties: false
+            required: [tip_deflection, direction, wing_pattern, attitude_quaternion, angular_velocity]
+            properties:
+              tip_deflection: {type: number, minimum: -10, maximum: 10, description: "m, [-10, 10]"}
+              direction: {type: string, enum: [x, y, z]}
+              wing_pattern: {type: string, enum: [antisymmetric, symmetric, single]}
+              attitude_quaternion:
+                type: array
+                minItems: 4
+                maxItems: 4
+                items: {type: number, minimum: -1, maximum: 1, description: "unit quaternion, scalar first"}
+              angular_velocity:
+                type: array
+                minItems: 3
+                maxItems: 3
+                items: {type: number, minimum: -10, maximum: 10, description: "rad/s, [-10, 10]"}
   # --- smart beam and vibration control (issue 3) ---
+  smart_beam:
+    type: object
+    description: "spinning smart beam and its vibration control (book 2.3.2, 4.2-4.4)"
+    additionalProperties: false
+    required: [beam, n_elements, patch, voltage_limit, patches, modal, lqr, saturated, smc, ppf, ramp, sim]
+    properties:
+      beam:
+        type: object
+        additionalProperties: false
+        required: [EI_y, EI_z, GJ, EGamma, I_s, m, L, e_y, e_z]
+        properties:
+          EI_y: {type: number, exclusiveMinimum: 0, description: "N m^2, > 0"}
+          EI_z: {type: number, exclusiveMinimum: 0, description: "N m^2, > 0"}
+          GJ: {type: number, exclusiveMinimum: 0, description: "N m^2, > 0"}
+          EGamma: {type: number, minimum: 0, description: "N m^4, >= 0"}
+          I_s: {type: number, exclusiveMinimum: 0, description: "kg m, > 0"}
+          m: {type: number, exclusiveMinimum: 0, description: "kg/m, > 0"}
+          L: {type: number, exclusiveMinimum: 0, description: "m, > 0"}
+          e_y: {type: number, minimum: -10, maximum: 10, description: "m, -10..10"}
+          e_z: {type: number, minimum: -10, maximum: 10, description: "m, -10..10"}
+      n_elements: {type: integer, minimum: 2, maximum: 500, description: "finite elements, 2..500"}
+      patch:
+        type: object
+        additionalProperties: false
+        required: [length, width, thickness, E, rho, e31, eps33, surface_distance]
+        properties:
+          length: {type: number, exclusiveMinimum: 0, maximum: 10, description: "m, 0..10"}
+          width: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, 0..1"}
+          thickness: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "m, 0..0.1"}
+          E: {type: number, exclusiveMinimum: 0, description: "Pa, > 0"}
+          rho: {type: number, exclusiveMinimum: 0, description: "kg/m^3, > 0"}
+          e31: {type: number, description: "C/m^2"}
+          d31: {type: number, description: "m/V (not used)"}
+          eps33: {type: number, exclusiveMinimum: 0, description: "F/m, > 0"}
+          max_field: {type: number, exclusiveMinimum: 0, description: "V/m, > 0"}
+          surface_distance: {type: number, minimum: 0, maximum: 1, description: "m, 0..1"}
+      voltage_limit: {type: number, description: "V, > 0 (checked with a message naming the key)"}
+      patches:
+        type: array
+        minItems: 2
+        items:
+          type: object
+          additionalProperties: false
+          required: [name, role, face, x_start]
+          properties:
+            name: {type: string}
+            role: {type: string, enum: [actuator, sensor]}
+            face: {type: string, enum: [y, z]}
+            side: {type: integer, enum: [-1, 1], default: 1}
+            x_start: {type: number, description: "m from the root, 0..L - patch length (checked)"}
+      modal:
+        type: object
+        additionalProperties: false
+        required: [Omega, n_pairs]
+        properties:
+          Omega: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1000}, description: "rad/s, 0..1000"}
+          n_pairs: {type: integer, minimum: 1, maximum: 50, description: "1..50"}
+      lqr:
+        type: object
+        additionalProperties: false
+        required: [Omega, n_pairs, actuators, q_energy, r]
+        properties:
+          Omega: {type: number, minimum: 0, maximum: 1000, description: "rad/s, 0..1000"}
+          n_pairs: {type: integer, minimum: 1, maximum: 50, description: "1..50"}
+          actuators: {type: array, minItems: 1, items: {type: string}}
+          q_energy: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          r: {type: number, exclusiveMinimum: 0, description: "1/V^2, > 0"}
+      saturated:
+        type: object
+        additionalProperties: false
+        required: [Omega, n_pairs, actuators, x0, x0_scale, N, eps_ratio, alpha_max, t_end, dt, rtol, atol,
+                   settle_fraction]
+        properties:
+          Omega: {type: number, minimum: 0, maximum: 1000, description: "rad/s, 0..1000"}
+          n_pairs: {type: integer, minimum: 1, maximum: 50, description: "1..50"}
+          actuators: {type: array, minItems: 1, items: {type: string}}
+          x0: {type: array, minItems: 1, items: {type: array, minItems: 2, maxItems: 2, items: {type: number}}}
+          x0_scale: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          N: {type: integer, minimum: 0, maximum: 10, description: "0..10"}
+          eps_ratio: {type: number, exclusiveMinimum: 1, description: "> 1"}
+          alpha_max: {type: number, minimum: 0, description: ">= 0"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "s, 0..10000"}
+          dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: "s, 0..1"}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
+          settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "0..1"}
+      smc:
+        type: object
+        additionalProperties: false
+        required: [sliding_poles, k, Phi, lam, lqr_q_energy, lqr_r, t_end]
+        properties:
+          sliding_poles: {type: array, minItems: 1, items: {type: number, exclusiveMaximum: 0}, description: "1/s, < 0"}
+          k: {type: number, minimum: 0, description: ">= 0"}
+          Phi: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          lam: {type: number, minimum: 0, description: "1/s, >= 0"}
+          lqr_q_energy: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          lqr_r: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "s, 0..10000"}
+      ppf:
+        type: object
+        additionalProperties: false
+        required: [Omega_book, Omega_if_divergent, n_filters, pairs, n_pairs, spillover_pairs, zeta_structure, zeta_c,
+                   q_energy, r_rel, log10_gain_bounds, de]
+        properties:
+          Omega_book: {type: number, minimum: 0, maximum: 1000, description: "rad/s, 0..1000"}
+          Omega_if_divergent: {type: number, minimum: 0, maximum: 1000, description: "rad/s, below critical"}
+          n_filters: {type: integer, minimum: 1, maximum: 20, description: "1..20"}
+          pairs:
+            type: array
+            minItems: 1
+            items: {type: array, minItems: 2, maxItems: 2, items: {type: string}}
+            description: "[actuator, sensor] patch names of each filter"
+          n_pairs: {type: integer, minimum: 1, maximum: 50, description: "1..50, >= n_filters"}
+          spillover_pairs: {type: integer, minimum: 1, maximum: 50, description: "1..50"}
+          zeta_structure: {type: number, minimum: 0, maximum: 1, description: "0..1"}
+          zeta_c: {type: number, exclusiveMinimum: 0, maximum: 5, description: "0..5"}
+          q_energy: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          r_rel: {type: number, exclusiveMinimum: 0, description: "> 0"}
+          log10_gain_bounds: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: -10, maximum: 10}}
+          de:
+            type: object
+            additionalProperties: false
+            required: [seed, popsize, maxiter, tol]
+            properties:
+              seed: {type: integer, minimum: 0}
+              popsize: {type: integer, minimum: 2, maximum: 1000, description: "2..1000"}
+              maxiter: {type: integer, minimum: 1, maximum: 100000, description: "1..100000"}
+              tol: {type: number, exclusiveMinimum: 0, maximum: 1, description: "0..1"}
+      ramp:
+        type: object
+        additionalProperties: false
+        required: [Omega_end, t_ramp, t_end, dt_out, tip_w0, n_basis, schedule_Omega, settle_fraction, rtol, atol]
+        properties:
+          Omega_end: {type: number, minimum: 0, maximum: 1000, description: "rad/s, 0..1000"}
+          t_ramp: {type: number, exclusiveMinimum: 0, description: "s, > 0"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "s, 0..10000"}
+          dt_out: {type: number, exclusiveMinimum: 0, maximum: 1, description: "s, 0..1"}
+          tip_w0: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, 0..1"}
+          n_basis: {type: integer, minimum: 1, maximum: 200, description: "1..200"}
+          schedule_Omega: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 1000}}
+          settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "0..1"}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
+      sim:
+        type: object
+        additionalProperties: false
+        required: [dt, t_end, envelope_window, impulse, random]
+        properties:
+          dt: {type: number, exclusiveMinimum: 0, maximum: 1, description: "s, 0..1"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "s, 0..10000"}
+          envelope_window: {type: number, exclusiveMinimum: 0, description: "s, > 0"}
+          impulse:
+            type: object
+            additionalProperties: false
+            required: [amplitude, duration]
+            properties:
+              amplitude: {type: number, description: "N"}
+              duration: {type: number, exclusiveMinimum: 0, description: "s, > 0"}
+          random:
+            type: object
+            additionalProperties: false
+            required: [amplitude, seed]
+            properties:
+              amplitude: {type: number, minimum: 0, description: "N, >= 0"}
+              seed: {type: integer, minimum: 0}
   beams:
     type: object
     minProperties: 1
@@ -60,6 +549,13 @@ properties:
         warping: {type: boolean}
         root_warping: {type: string, enum: [clamped, free]}
         n_pairs: {type: integer, minimum: 1, maximum: 100, description: "conjugate mode pairs kept, 1..100"}
+        spin_effects:
+          type: object
+          additionalProperties: false
+          description: "switch spin terms off to isolate them (default: both on)"
+          properties:
+            gyroscopic: {type: boolean, default: true}
+            softening: {type: boolean, default: true}
         spin:
           type: object
           additionalProperties: false

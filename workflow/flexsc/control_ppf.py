@@ -1,0 +1,103 @@
+"""Gain-scheduled positive position feedback in complex mode space (book 4.3.1, Eq 4.50-4.61).
+
+Structure: the reduced complex-mode model x' = A x + B u + Bd f, V_s = C x (Eq 2.86-2.87)
+at spin rate Omega, with structural damping.  Compensator (Eq 4.50-4.51): one second-order
+filter per controlled mode,
+
+    xi'' + C_c xi' + K_c xi = K_c B_s^T eta,    modal actuator forces  B_a G xi,
+
+with K_c = diag(omega_i(Omega)^2) and C_c = diag(2 zeta_c omega_i(Omega)) following the
+structure's rotating-frame frequencies (the book's printed K_c and C_c are exactly
+omega_i^2 and 2 * 0.5 * omega_i: zeta_c = 0.5).  As in the book (n_f filters, a gain vector
+G of n_f entries), the compensator is decentralised: filter j is fed by the voltage of
+sensor j (B_s^T eta = V_s, Eq 2.83) and drives actuator j (u_j = G_j xi_j, so B_a is the
+actuators' modal participation), the pairs named in the config, filter j tuned to mode j.
+
+Gain optimisation (Eq 4.56-4.61): with u = C_u z, the closed-loop state z = [x; xi; xi'] and
+the Lyapunov solution A_cl^H P + P A_cl + Q + C_u^H R C_u = 0 (P = P_s + P_u of Eq 4.58-4.59),
+minimise trace(P)/dim(P) subject to Re eig(A_cl) < 0, over log10 G by differential
+evolution (the book's genetic algorithm), seeded from the config.  Q weights the beam's
+mechanical energy (see control_lqr.energy_weight), R = r I.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.linalg as la
+from scipy.optimize import differential_evolution
+
+__all__ = ["ppf_maps", "ppf_closed_loop", "ppf_cost", "optimise_ppf_gains"]
+
+
+def ppf_maps(sb, pairs, n_f: int = None):
+    """(Ta, Ts) of the book's decentralised PPF: filter j is fed by sensor j and drives
+    actuator j (``pairs`` = [[actuator, sensor], ...], filter j tuned to mode j).
+
+    Ta (n_a, n_f) is the identity (u_j = G_j xi_j, Eq 4.51 up to the sign of the amplifier)
+    and Ts (n_f, n_s) = diag(s_j), s_j = sign(chi_a,j . chi_s,j), the polarity that makes
+    the loop positive position feedback (a collocated pair on opposite faces has
+    chi_s = -chi_a).  G is then dimensionless (V/V), like the book's printed gains."""
+    from .config import ConfigError
+
+    names = {p.name: i for i, p in enumerate(sb.patches)}
+    ia, isn = [], []
+    for k, (a, s_) in enumerate(pairs):
+        for nm, role, lst in ((a, "actuator", ia), (s_, "sensor", isn)):
+            if nm not in names or sb.patches[names[nm]].role != role:
+                raise ConfigError(f"config key 'smart_beam.ppf.pairs[{k}]': {nm!r} is not a {role} patch")
+            lst.append(names[nm])
+    sign = np.array([np.sign(sb.chi[i] @ sb.chi[j]) or 1.0 for i, j in zip(ia, isn)])
+    return np.eye(len(ia)), np.diag(sign), [sb.patches[i].name for i in ia], [sb.patches[i].name for i in isn]
+
+
+def ppf_closed_loop(model, Kc, Cc, G, Ta, Ts):
+    """(A_cl, B_f, C_u): closed-loop matrix on z = [x; xi; xi'], tip-load input, voltages."""
+    n2, nf = model.A.shape[0], len(Kc)
+    Kc, Cc = np.diag(Kc), np.diag(Cc)
+    BaG = model.B @ Ta @ np.diag(G)
+    Z = np.zeros
+    A = np.block([[model.A, BaG, Z((n2, nf))],
+                  [Z((nf, n2)), Z((nf, nf)), np.eye(nf)],
+                  [Kc @ Ts @ model.C, -Kc, -Cc]])
+    Bf = np.vstack([model.Bd, Z((2 * nf, model.Bd.shape[1]))])
+    Cu = np.hstack([Z((Ta.shape[0], n2)), Ta @ np.diag(G), Z((Ta.shape[0], nf))])
+    return A, Bf, Cu
+
+
+def ppf_cost(A_cl, Q, Cu, r: float, margin: float = 0.0):
+    """(J = trace(P)/dim, max Re eig).  J = inf when unstable."""
+    ev = np.linalg.eigvals(A_cl)
+    mre = float(ev.real.max())
+    if mre >= -margin:
+        return np.inf, mre
+    W = Q + r * (Cu.conj().T @ Cu)
+    P = la.solve_continuous_lyapunov(A_cl.conj().T, -W)
+    return float(np.real(np.trace(P)) / P.shape[0]), mre
+
+
+def optimise_ppf_gains(model, Kc, Cc, Ta, Ts, Q, r, bounds_log10, seed, popsize=15, maxiter=200,
+                       tol=1e-6, margin=0.0):
+    """Differential evolution over log10 G; raise RuntimeError with diagnostics if not converged."""
+    nf = len(Kc)
+    Qz = np.zeros((model.A.shape[0] + 2 * nf,) * 2, dtype=complex)
+    Qz[: model.A.shape[0], : model.A.shape[0]] = Q
+
+    def f(logg):
+        A, _, Cu = ppf_closed_loop(model, Kc, Cc, 10.0 ** logg, Ta, Ts)
+        J, mre = ppf_cost(A, Qz, Cu, r, margin)
+        return J if np.isfinite(J) else 1e30 * (1.0 + max(mre, 0.0))
+
+    res = differential_evolution(f, [tuple(bounds_log10)] * nf, seed=seed, popsize=popsize, maxiter=maxiter,
+                                 tol=tol, polish=False, updating="immediate")
+    if not res.success or not np.isfinite(res.fun) or res.fun >= 1e29:
+        raise RuntimeError(f"PPF gain optimisation did not converge: {res.message}; nit={res.nit}, "
+                           f"nfev={res.nfev}, best J={res.fun:.6g}, best log10 G={res.x}")
+    G = 10.0 ** res.x
+    A, Bf, Cu = ppf_closed_loop(model, Kc, Cc, G, Ta, Ts)
+    J, mre = ppf_cost(A, Qz, Cu, r, margin)
+    P = la.solve_continuous_lyapunov(A.conj().T, -(Qz + r * Cu.conj().T @ Cu))
+    W = Qz + r * Cu.conj().T @ Cu
+    resid = float(np.linalg.norm(A.conj().T @ P + P @ A + W) /
+                  (2 * np.linalg.norm(A) * np.linalg.norm(P) + np.linalg.norm(W)))
+    at_bound = np.isclose(res.x, bounds_log10[0], atol=1e-3) | np.isclose(res.x, bounds_log10[1], atol=1e-3)
+    return {"G": G, "J": J, "P": P, "eig": np.linalg.eigvals(A), "lyapunov_residual": resid, "nit": res.nit,
+            "nfev": res.nfev, "message": res.message, "at_bound": at_bound, "max_real": mre}

@@ -1,0 +1,79 @@
+"""Sliding-mode control in complex mode space with input saturation (book 4.4, Eq 4.62-4.91).
+
+The book's text for 4.4.4 (results) is missing and its equations are garbled; this is the
+standard construction (Utkin; Edwards & Spurgeon) applied to the complex-mode model:
+
+1. State transformation (4.4.1): the conjugate-structured complex state x = [x1; x1*] is
+   mapped to real coordinates z_r = [Re x1; Im x1] (x = W z_r, W = [[I, iI], [I, -iI]]), in
+   which A_r = W^-1 A W and B_r = W^-1 B are real; an orthogonal T (QR of B_r) brings the
+   system to regular form z = T z_r = [z1; z2], z1' = A11 z1 + A12 z2,
+   z2' = A21 z1 + A22 z2 + B2 u with B2 square and invertible.
+2. Sliding surface (4.4.2): sigma = z2 + F z1 (real, as the book requires of its switching
+   function); on sigma = 0 the reduced dynamics z1' = (A11 - A12 F) z1 have the poles
+   placed by eigenvalue assignment (scipy.signal.place_poles).
+3. Reaching law under saturation (4.4.3, Eq 4.87): sigma' = -k sat(sigma / Phi) - lam sigma,
+   u = B2^-1 (-(A21 + F A11) z1 - (A22 + F A12) z2 - k sat(sigma/Phi) - lam sigma), then
+   clipped to +-u_max (the saturated actuator).
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.signal import place_poles
+
+__all__ = ["real_coordinates", "smc_design", "smc_control", "simulate_feedback"]
+
+
+def real_coordinates(A, B):
+    n = A.shape[0] // 2
+    I = np.eye(n)
+    W = np.block([[I, 1j * I], [I, -1j * I]])
+    Wi = np.linalg.inv(W)
+    Ar, Br = Wi @ A @ W, Wi @ B
+    imag = max(np.abs(Ar.imag).max() / np.abs(Ar).max(), np.abs(Br.imag).max() / np.abs(Br).max())
+    if imag > 1e-9:
+        raise ValueError(f"model is not conjugate-structured (relative imaginary part {imag:.3g})")
+    return Ar.real, Br.real, W, Wi
+
+
+def smc_design(A, B, poles):
+    """Regular form and sliding surface.  Returns a dict with T, F, the blocks and checks."""
+    Ar, Br, W, Wi = real_coordinates(A, B)
+    nx, m = Br.shape
+    Qf, _ = np.linalg.qr(Br, mode="complete")
+    T = np.vstack([Qf[:, m:].T, Qf[:, :m].T])           # T Br = [0; B2]
+    At, Bt = T @ Ar @ T.T, T @ Br
+    k1 = nx - m
+    A11, A12, A21, A22 = At[:k1, :k1], At[:k1, k1:], At[k1:, :k1], At[k1:, k1:]
+    B2 = Bt[k1:]
+    if np.abs(Bt[:k1]).max() > 1e-10 * np.abs(Bt).max():
+        raise RuntimeError("regular form failed")
+    if np.linalg.matrix_rank(B2) < m:
+        raise ValueError("B2 is singular: the inputs are not independent")
+    pp = place_poles(A11, A12, np.asarray(poles, dtype=float))
+    F = pp.gain_matrix
+    return {"T": T, "W": W, "Wi": Wi, "A11": A11, "A12": A12, "A21": A21, "A22": A22, "B2": B2, "F": F,
+            "sliding_eig": np.linalg.eigvals(A11 - A12 @ F), "k1": k1}
+
+
+def smc_control(d, x, k, Phi, lam, u_max):
+    z = d["T"] @ (d["Wi"] @ x).real
+    z1, z2 = z[: d["k1"]], z[d["k1"]:]
+    sigma = z2 + d["F"] @ z1
+    v = (-(d["A21"] + d["F"] @ d["A11"]) @ z1 - (d["A22"] + d["F"] @ d["A12"]) @ z2
+         - k * np.clip(sigma / Phi, -1.0, 1.0) - lam * sigma)
+    u = np.linalg.solve(d["B2"], v)
+    return np.clip(u, -u_max, u_max), sigma
+
+
+def simulate_feedback(A, B, Ctip, law, x0, t_eval, rtol=1e-8, atol=1e-12):
+    """x' = A x + B law(x) (law returns real saturated voltages), by solve_ivp (RK45)."""
+    def rhs(t, x):
+        return A @ x + B @ law(x)
+
+    sol = solve_ivp(rhs, (t_eval[0], t_eval[-1]), x0.astype(complex), t_eval=t_eval, rtol=rtol, atol=atol)
+    if not sol.success:
+        raise RuntimeError(sol.message)
+    X = sol.y.T
+    U = np.array([law(x) for x in X])
+    return X, U, (X @ Ctip.T).real

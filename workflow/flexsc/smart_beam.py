@@ -1,0 +1,300 @@
+"""Spinning smart beam: PZT patches on the 7-DOF spinning beam (book 2.3.2, Eq 2.67-2.87).
+
+Each patch (length l_p, width b, thickness t_p, Young's modulus E_p, density rho_p) is bonded
+flat on one face of the host beam: face ``z`` (normal along z, it bends with w and adds to
+EI_y) or face ``y`` (bends with v, adds to EI_z), on the positive or negative side.
+
+* Mass (Eq 2.68-2.70): the patch mass per length m_p = rho_p b t_p is added over the patch
+  length, with the translational, spin-softening and Coriolis terms of the beam (Eq 2.44-2.46)
+  and the eccentric coupling of its own centroid (p_y, p_z) measured from the shear centre;
+  its polar moment about the shear centre m_p (p_y^2 + p_z^2 + (b^2 + t_p^2)/12) is added to
+  the torsional inertia.  (The book keeps only the beam's eccentricity in Eq 2.68; using the
+  patch's own offset is the consistent generalisation and equals it on a z face.)
+* Stiffness (Eq 2.72-2.74): k_p = E_p b t_p (z_s^2 + z_s t_p + t_p^2/3) int N''^T N'' dx,
+  z_s the distance from the bending neutral axis to the bonded surface.
+* Electromechanics (Eq 2.75-2.78): with V = t_p E_3 the generalised force of an actuator is
+  chi^T V with chi = -e31 b (z_s + t_p/2) int_{l_p} N''(x) dx (a uniform moment
+  e31 b (z_s + t_p/2) V over the patch), and a sensor's voltage is V_s = gamma^-1 chi q
+  with its capacitance gamma = eps33 b l_p / t_p (Eq 2.78, 2.82-2.83).
+* Partial elements: a patch need not coincide with an element; the integrals are taken over
+  the overlap of patch and element by Gauss-Legendre quadrature (exact for the polynomials).
+
+The host beam geometry the book does not print (distance to the bonded surface) defaults to
+the radius of the slit circular tube of Example III, R = e_y / 2 (shear centre of a thin slit
+tube at 2R from its centre), see config ``smart_beam.patch.surface_distance``.
+The permittivity eps33 is not in Table 4.1: a typical PZT value is configured.
+
+Reduced complex-mode model (Eq 2.84-2.87): the first n pairs of complex modes of
+M q'' + (D + Omega G1) q' + (K0 - Omega^2 K_Omega) q = P + chi_a^T u, with the partners
+set to the exact complex conjugates, so that x = [x_1..n; x*_1..n],
+A = diag(lam, lam*), B = Psi_c^T [0; chi_a^T] (rows n..2n-1 the conjugates of rows 0..n-1)
+and V_s = C x with C = gamma^-1 chi_s Phi_c(displacement rows).  A real input then gives a
+conjugate-structured state and real outputs exactly.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as la
+import scipy.sparse as sp
+from threadpoolctl import threadpool_limits
+
+from .beam_fe import (NDOF, BeamMatrices, BeamSection, _IT, _IV, _IW, _ONE, _SW, _add, assemble,
+                      build_mesh)
+from .complex_modes import complex_modes, first_order_matrices
+from .config import ConfigError
+
+__all__ = ["Patch", "SmartBeam", "ReducedModel", "check_smart_beam", "build_smart_beam",
+           "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs"]
+
+_GAUSS = np.polynomial.legendre.leggauss(5)
+
+
+@dataclass(frozen=True)
+class Patch:
+    name: str
+    role: str          # "actuator" | "sensor"
+    face: str          # "y" | "z"
+    side: int          # +1 | -1
+    x_start: float     # m, from the root
+
+
+@dataclass
+class SmartBeam:
+    mesh: object
+    mats: BeamMatrices           # beam + patches
+    bare: BeamMatrices           # beam alone (same mesh)
+    patches: list
+    chi: np.ndarray              # (n_patches, N) electromechanical coupling rows [C]
+    gamma: np.ndarray            # (n_patches,) capacitances [F]
+    tip: dict                    # free-DOF index of v, w, theta_x at the tip
+
+    def rows(self, role: str, names=None) -> np.ndarray:
+        idx = [i for i, p in enumerate(self.patches) if p.role == role and (names is None or p.name in names)]
+        if names is not None:
+            order = {n: k for k, n in enumerate(names)}
+            idx.sort(key=lambda i: order[self.patches[i].name])
+        return np.asarray(idx, dtype=int)
+
+
+def _section(beam: dict) -> BeamSection:
+    return BeamSection(EI_y=beam["EI_y"], EI_z=beam["EI_z"], m=beam["m"], GJ=beam.get("GJ"),
+                       EGamma=beam.get("EGamma") or 0.0, I_s=beam.get("I_s"), e_y=beam.get("e_y", 0.0),
+                       e_z=beam.get("e_z", 0.0), EA=beam.get("EA"))
+
+
+def check_smart_beam(cfg: dict) -> None:
+    """Semantic checks of the ``smart_beam`` config section (raise ConfigError naming the key)."""
+    L = cfg["beam"]["L"]
+    lp = cfg["patch"]["length"]
+    if cfg["voltage_limit"] <= 0:
+        raise ConfigError(f"config key 'smart_beam.voltage_limit': {cfg['voltage_limit']} not allowed; allowed: > 0 V")
+    names = set()
+    spans = {}
+    for i, p in enumerate(cfg["patches"]):
+        key = f"smart_beam.patches[{i}]"
+        if p["name"] in names:
+            raise ConfigError(f"config key '{key}.name': duplicate patch name {p['name']!r}")
+        names.add(p["name"])
+        if p["x_start"] < 0 or p["x_start"] + lp > L * (1 + 1e-12):
+            raise ConfigError(f"config key '{key}.x_start': patch [{p['x_start']}, {p['x_start'] + lp}] m lies "
+                              f"off the beam; allowed: 0 <= x_start <= L - length = {L - lp:.6g} m")
+        k = (p["face"], p.get("side", 1))
+        for j, (a, b) in spans.get(k, []):
+            if p["x_start"] < b - 1e-12 and a < p["x_start"] + lp - 1e-12:
+                raise ConfigError(f"config key '{key}.x_start': patch {p['name']!r} overlaps patch "
+                                  f"smart_beam.patches[{j}] on face {p['face']}{'+' if k[1] > 0 else '-'}")
+        spans.setdefault(k, []).append((i, (p["x_start"], p["x_start"] + lp)))
+    for role in ("actuator", "sensor"):
+        if not any(p["role"] == role for p in cfg["patches"]):
+            raise ConfigError(f"config key 'smart_beam.patches': at least one {role} patch is needed")
+
+
+def _hermite(xi, l):
+    H = np.stack([1 - 3 * xi**2 + 2 * xi**3, l * (xi - 2 * xi**2 + xi**3),
+                  3 * xi**2 - 2 * xi**3, l * (-(xi**2) + xi**3)], axis=-1)
+    ddH = np.stack([(-6 + 12 * xi) / l**2, (-4 + 6 * xi) / l, (6 - 12 * xi) / l**2, (-2 + 6 * xi) / l], axis=-1)
+    return H, ddH
+
+
+def _partial_integrals(x0, l, a, b):
+    """int_a^b N^T N dx, int_a^b N''^T N'' dx and int_a^b N'' dx on the element [x0, x0 + l]."""
+    g, w = _GAUSS
+    x = 0.5 * (b - a) * g + 0.5 * (a + b)
+    wx = 0.5 * (b - a) * w
+    H, ddH = _hermite((x - x0) / l, l)
+    return (np.einsum("q,qi,qj->ij", wx, H, H), np.einsum("q,qi,qj->ij", wx, ddH, ddH),
+            np.einsum("q,qi->i", wx, ddH))
+
+
+def build_smart_beam(cfg: dict) -> SmartBeam:
+    """FE matrices of the beam with its patches (Eq 2.69-2.74, 2.80-2.81), chi and gamma (Eq 2.78)."""
+    check_smart_beam(cfg)
+    beam, pc = cfg["beam"], cfg["patch"]
+    section = _section(beam)
+    mesh = build_mesh(section, beam["L"], cfg["n_elements"], root_warping="clamped")
+    bare = assemble(mesh)
+    lp, bw, tp, zs = pc["length"], pc["width"], pc["thickness"], pc["surface_distance"]
+    Ep, rho, e31, eps = pc["E"], pc["rho"], pc["e31"], pc["eps33"]
+    mp = rho * bw * tp
+    zbar = zs + tp / 2
+    kp = Ep * bw * tp * (zs**2 + zs * tp + tp**2 / 3)
+    patches = [Patch(p["name"], p["role"], p["face"], int(p.get("side", 1)), float(p["x_start"]))
+               for p in cfg["patches"]]
+    N = mesh.n_free
+    trip = {k: ([], [], []) for k in ("M", "G1", "K0", "K_Omega")}
+    chi = np.zeros((len(patches), N))
+    x = mesh.x
+    for ip, p in enumerate(patches):
+        a, b = p.x_start, p.x_start + lp
+        py = section.e_y + (p.side * zbar if p.face == "y" else 0.0)
+        pz = section.e_z + (p.side * zbar if p.face == "z" else 0.0)
+        Ip = mp * (py**2 + pz**2 + (bw**2 + tp**2) / 12)
+        for e, (i, j) in enumerate(mesh.elements):
+            lo, hi = max(a, x[i]), min(b, x[j])
+            if hi - lo <= 1e-12:
+                continue
+            l = x[j] - x[i]
+            Hm, Hs, dd = _partial_integrals(x[i], l, lo, hi)
+            E = {k: np.zeros((2 * NDOF, 2 * NDOF)) for k in trip}
+            _add(E["M"], _IV, _IV, mp, Hm)
+            _add(E["M"], _IW, _IW, mp, Hm, _SW, _SW)
+            _add(E["K_Omega"], _IV, _IV, mp, Hm)
+            _add(E["K_Omega"], _IW, _IW, mp, Hm, _SW, _SW)
+            _add(E["G1"], _IV, _IW, -2.0 * mp, Hm, _ONE, _SW)
+            _add(E["G1"], _IW, _IV, 2.0 * mp, Hm, _SW, _ONE)
+            if section.torsion:
+                _add(E["M"], _IT, _IT, Ip, Hm)
+                for ecc, I, sI, sgn in ((py, _IW, _SW, 1.0), (pz, _IV, _ONE, -1.0)):
+                    if ecc == 0.0:
+                        continue
+                    for k in ("M", "K_Omega"):
+                        _add(E[k], I, _IT, sgn * mp * ecc, Hm, sI, _ONE)
+                        _add(E[k], _IT, I, sgn * mp * ecc, Hm, _ONE, sI)
+                if py != 0.0:
+                    _add(E["G1"], _IV, _IT, -2.0 * mp * py, Hm)
+                    _add(E["G1"], _IT, _IV, 2.0 * mp * py, Hm)
+                if pz != 0.0:
+                    _add(E["G1"], _IW, _IT, -2.0 * mp * pz, Hm, _SW, _ONE)
+                    _add(E["G1"], _IT, _IW, 2.0 * mp * pz, Hm, _ONE, _SW)
+            fv = np.zeros(2 * NDOF)
+            if p.face == "z":       # bends with w (strain -z w''), stiffens EI_y
+                _add(E["K0"], _IW, _IW, kp, Hs, _SW, _SW)
+                fv[_IW] = -p.side * e31 * bw * zbar * dd * _SW
+            else:                   # bends with v (strain -y v''), stiffens EI_z
+                _add(E["K0"], _IV, _IV, kp, Hs)
+                fv[_IV] = -p.side * e31 * bw * zbar * dd
+            edofs = np.concatenate([i * NDOF + np.arange(NDOF), j * NDOF + np.arange(NDOF)])
+            free = mesh.dof_map.ravel()[edofs]
+            keep = free >= 0
+            rr, cc = np.meshgrid(free[keep], free[keep], indexing="ij")
+            for k in trip:
+                blk = E[k][np.ix_(keep, keep)]
+                trip[k][0].append(rr.ravel()); trip[k][1].append(cc.ravel()); trip[k][2].append(blk.ravel())
+            chi[ip, free[keep]] += fv[keep]
+    add = {}
+    for k, (r, c, v) in trip.items():
+        add[k] = sp.csc_matrix((np.concatenate(v), (np.concatenate(r), np.concatenate(c))), shape=(N, N))
+    mats = BeamMatrices(M=sp.csc_matrix(bare.M + add["M"]), G1=sp.csc_matrix(bare.G1 + add["G1"]),
+                        K0=sp.csc_matrix(bare.K0 + add["K0"]),
+                        K_Omega=sp.csc_matrix(bare.K_Omega + add["K_Omega"]), f_c=bare.f_c.copy())
+    gamma = np.full(len(patches), eps * bw * lp / tp)
+    return SmartBeam(mesh=mesh, mats=mats, bare=bare, patches=patches, chi=chi, gamma=gamma,
+                     tip=tip_dofs(mesh))
+
+
+def tip_dofs(mesh) -> dict:
+    last = mesh.dof_map[-1]
+    return {"v": int(last[1]), "w": int(last[2]), "theta_x": int(last[3])}
+
+
+def modal_damping(mats: BeamMatrices, zeta: float) -> np.ndarray:
+    """Damping matrix D = M Phi diag(2 zeta omega) Phi^T M (every non-spinning mode has the
+    damping ratio zeta; Phi mass-normalised).  Dense (N x N)."""
+    M, K = mats.M.toarray(), mats.K0.toarray()
+    w2, Phi = la.eigh(K, M)
+    MP = M @ Phi
+    return (MP * (2 * zeta * np.sqrt(np.maximum(w2, 0.0)))) @ MP.T
+
+
+def real_modal_basis(mats: BeamMatrices, n: int):
+    """First n mass-normalised real modes of the non-spinning beam: (omega^2, Phi (N, n))."""
+    w2, Phi = la.eigh(mats.K0.toarray(), mats.M.toarray(), subset_by_index=[0, n - 1])
+    return w2, Phi
+
+
+@dataclass
+class ReducedModel:
+    """x' = A x + B u + Bd f, V_s = C x, tip = Ctip x (Eq 2.86-2.87), x = [x_1..n; conj]."""
+
+    Omega: float
+    lam: np.ndarray        # (2n,)
+    A: np.ndarray          # (2n, 2n) diagonal
+    B: np.ndarray          # (2n, na)
+    Bd: np.ndarray         # (2n, 3) tip forces in y, z and a tip torque
+    C: np.ndarray          # (ns, 2n) sensor voltages
+    Ctip: np.ndarray       # (3, 2n) tip v, w [m], theta_x [rad]
+    Phi: np.ndarray        # (2N, 2n)
+    Psi: np.ndarray        # (2N, 2n)
+    biorth_error: float    # max |Psi_c^T A_fo Phi_c - I|
+    actuators: list
+    sensors: list
+
+    @property
+    def n(self) -> int:
+        return self.lam.size // 2
+
+    @property
+    def frequency(self) -> np.ndarray:
+        return np.abs(self.lam[: self.n].imag)
+
+
+def reduced_model(sb: SmartBeam, *args, **kw) -> "ReducedModel":
+    """See :func:`_reduced_model` (run with single-threaded BLAS: tiny dense kernels)."""
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _reduced_model(sb, *args, **kw)
+
+
+def _reduced_model(sb: SmartBeam, Omega: float, n_pairs: int, zeta: float = 0.0, actuators=None,
+                  sensors=None, D=None, tol: float = 1e-10) -> ReducedModel:
+    """Reduced complex-mode state space of the smart beam at spin rate Omega [rad/s].
+
+    Raises ValueError when a retained mode is divergent (real eigenvalue pair: Omega past
+    the critical speed) and ConfigError when a retained mode is uncontrollable."""
+    if D is None and zeta > 0:
+        D = modal_damping(sb.mats, zeta)
+    M, C, K = sb.mats.at_spin(Omega, None if D is None else sp.csc_matrix(D))
+    w1 = np.sqrt(la.eigh(sb.mats.K0.toarray(), sb.mats.M.toarray(), eigvals_only=True, subset_by_index=[0, 0])[0])
+    cm = complex_modes(M, C, K, n_pairs, sigma=-0.5 * w1, tol=tol)
+    n = n_pairs
+    lam1 = cm.lam[:n]
+    if np.any(np.abs(lam1.imag) <= 1e-9 * np.abs(lam1)) or np.any(cm.lam.real > 1e-9 * np.abs(cm.lam)):
+        raise ValueError(f"smart beam at Omega = {Omega:.6g} rad/s has a divergent mode (real eigenvalues "
+                         f"{lam1[np.abs(lam1.imag) <= 1e-9 * np.abs(lam1)]}): past the critical spin speed")
+    Phi1, Psi1 = cm.Phi[:, :n], cm.Psi[:, :n]
+    Phi = np.hstack([Phi1, Phi1.conj()])
+    Psi = np.hstack([Psi1, Psi1.conj()])
+    lam = np.concatenate([lam1, lam1.conj()])
+    Afo, _ = first_order_matrices(M, C, K)
+    err = float(np.abs(Psi.T @ (Afo @ Phi) - np.eye(2 * n)).max())
+    N = M.shape[0]
+    ia = sb.rows("actuator", actuators)
+    isn = sb.rows("sensor", sensors)
+    Fa = np.vstack([np.zeros((N, ia.size)), sb.chi[ia].T])
+    B = Psi.T @ Fa
+    Fd = np.zeros((2 * N, 3))
+    for k, dof in enumerate(("v", "w", "theta_x")):
+        Fd[N + sb.tip[dof], k] = 1.0
+    Bd = Psi.T @ Fd
+    Cs = (sb.chi[isn] / sb.gamma[isn, None]) @ Phi[N:]
+    Ctip = Phi[N:][[sb.tip["v"], sb.tip["w"], sb.tip["theta_x"]]]
+    names_a = [sb.patches[i].name for i in ia]
+    rownorm = np.abs(B[:n]).max(axis=1)
+    bad = np.where(rownorm <= 1e-9 * max(rownorm.max(), 1e-300))[0]
+    if bad.size:
+        raise ConfigError(f"config key 'smart_beam.patches': modes {list(bad + 1)} are uncontrollable by the "
+                          f"actuators {names_a} at Omega = {Omega} rad/s (B row is zero)")
+    return ReducedModel(Omega=float(Omega), lam=lam, A=np.diag(lam), B=B, Bd=Bd, C=Cs, Ctip=Ctip, Phi=Phi,
+                        Psi=Psi, biorth_error=err, actuators=names_a,
+                        sensors=[sb.patches[i].name for i in isn])

@@ -1,0 +1,255 @@
+"""Tables and figures of book 3.3 (spacecraft with rotating wings) from the system and
+simulation artefacts: Table 3.9, the parameter comparison, Figs 3.17, 3.18, 3.20-3.28."""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from . import spacecraft as sc
+
+__all__ = ["table_3_9", "parameters_table", "fig_inertia", "fig_coupling", "fig_sigma",
+           "sim_figures", "first_vs_zero_table", "momentum_drift_table", "sim_to_h5",
+           "sigma_response", "combo_coupling"]
+
+AXES = ("roll", "pitch", "yaw")
+
+
+def _plt():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def table_3_9(models: dict, angles_deg, n_modes: int) -> pd.DataFrame:
+    """Six lowest elastic frequencies of the linearised free-free spacecraft (Eq 2.135) that
+    take part in the attitude motion, per parameter set and wing angle.  Modes with no
+    platform rotation at all (two-wing combinations that only couple with the skipped
+    translation; they stay at the cantilever frequencies) are left out and counted in
+    ``n_decoupled_skipped``."""
+    rows = []
+    for name, model in models.items():
+        for gdeg in angles_deg:
+            f, V, _ = sc.linear_modes(model, np.radians(gdeg))
+            att = np.linalg.norm(V[:3], axis=0) / np.linalg.norm(V, axis=0)
+            keep = att > 1e-9
+            desc = sc.classify(model, V)
+            idx = np.flatnonzero(keep)[:n_modes]
+            for m, k in enumerate(idx):
+                rows.append({"parameter_set": name, "gamma_deg": float(gdeg), "mode": m + 1,
+                             "value_hz": float(f[k]), "description": desc[k],
+                             "n_decoupled_skipped": int((~keep[:k]).sum())})
+    return pd.DataFrame(rows)
+
+
+def combo_coupling(model: sc.SpacecraftModel, g: float = 0.0) -> tuple[np.ndarray, list[str]]:
+    """D at gamma for the coordinates that couple with the attitude: the book set as it is;
+    for a two-wing fe set the combinations (eta_1 -+ eta_2)/sqrt 2 of each wing mode, the one
+    with the larger coupling (the book's six coordinates are these combinations)."""
+    D = model.coefficients(g, derivatives=False)["D"]
+    if len(model.parts) == 1:
+        return D, list(model.mode_types)
+    n = model.parts[0].n
+    out = np.zeros((3, n))
+    for k in range(n):
+        a = (D[:, k] - D[:, n + k]) / np.sqrt(2)
+        b = (D[:, k] + D[:, n + k]) / np.sqrt(2)
+        out[:, k] = a if np.linalg.norm(a) >= np.linalg.norm(b) else b
+    return out, list(model.mode_types[:n])
+
+
+def parameters_table(book: sc.SpacecraftModel, fe: sc.SpacecraftModel, angles_deg) -> pd.DataFrame:
+    """J entries at the given angles and |D| entries at gamma = 0 of both sets, with the
+    relative difference fe vs book."""
+    rows = []
+    names = "xyz"
+    for gdeg in angles_deg:
+        Jb = book.coefficients(np.radians(gdeg), derivatives=False)["J"]
+        Jf = fe.coefficients(np.radians(gdeg), derivatives=False)["J"]
+        for i in range(3):
+            for j in range(i, 3):
+                rows.append({"quantity": f"J_{names[i]}{names[j]}", "gamma_deg": float(gdeg), "mode": 0,
+                             "book_set": Jb[i, j], "fe_set": Jf[i, j], "units": "kg m^2"})
+    Db, _ = combo_coupling(book)
+    Df, _ = combo_coupling(fe)
+    n = min(Db.shape[1], Df.shape[1])
+    for i in range(3):
+        for k in range(n):
+            rows.append({"quantity": f"|D_{names[i]}{k + 1}|", "gamma_deg": 0.0, "mode": k + 1,
+                         "book_set": abs(Db[i, k]), "fe_set": abs(Df[i, k]), "units": "kg^0.5 m"})
+    df = pd.DataFrame(rows)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.maximum(np.abs(df.book_set), 1e-9)
+        df["rel_difference"] = np.where(np.abs(df.book_set) > 1e-6, (df.fe_set - df.book_set) / scale,
+                                        np.where(np.abs(df.fe_set) > 1e-6, np.inf, 0.0))
+    return df
+
+
+def fig_inertia(arts: dict, path: str) -> None:
+    """Fig 3.17: system inertia entries against the wing angle."""
+    plt = _plt()
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4))
+    for (name, art), ls in zip(arts.items(), ("-", "--")):
+        g = np.asarray(art["gamma_deg"])
+        J = np.asarray(art["coefficients/J"])
+        for (i, j), col in zip(((0, 0), (1, 1), (2, 2)), ("C0", "C1", "C2")):
+            axs[0].plot(g, J[:, i, j], ls, color=col, label=f"J_{'xyz'[i]}{'xyz'[j]} ({name})")
+        axs[1].plot(g, J[:, 1, 2], ls, color="C3", label=f"J_yz ({name})")
+    for ax in axs:
+        ax.set_xlabel("wing angle γ (deg)")
+        ax.set_ylabel("kg m²")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    axs[0].set_title("diagonal inertia")
+    axs[1].set_title("product of inertia")
+    fig.suptitle("Fig 3.17: influence of the wing rotation on the spacecraft inertia")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def fig_coupling(art, path: str, series=((1, 0), (1, 3), (1, 4), (2, 1))) -> None:
+    """Fig 3.18: coupling coefficients D_y1, D_y4, D_y5 (out-of-plane) and D_z2 (in-plane)."""
+    plt = _plt()
+    g = np.asarray(art["gamma_deg"])
+    D = np.asarray(art["coefficients/D"])
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for i, k in series:
+        if k < D.shape[2]:
+            ax.plot(g, D[:, i, k], label=f"D_{'xyz'[i]}{k + 1}")
+    ax.set_xlabel("wing angle γ (deg)")
+    ax.set_ylabel("coupling coefficient (kg$^{1/2}$ m)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    ax.set_title("Fig 3.18: rigid-flexible coupling coefficients during the wing rotation")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def sigma_response(model: sc.SpacecraftModel, g: float, f_hz: np.ndarray) -> np.ndarray:
+    """Singular values (3, n) of the open loop torques -> attitude angles (python-control)."""
+    import control
+    sys = sc.state_space(model, g)
+    resp = control.singular_values_response(sys, omega=2 * np.pi * f_hz)
+    return np.asarray(resp.fresp)[:, 0, :] if np.asarray(resp.fresp).ndim == 3 else np.asarray(resp.fresp)
+
+
+def fig_sigma(model: sc.SpacecraftModel, angles_deg, f_hz: np.ndarray, path: str) -> None:
+    """Fig 3.20: singular-value Bode diagram of the open loop at the wing angles."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for gdeg, col in zip(angles_deg, ("C0", "C1", "C2", "C3", "C4")):
+        s = sigma_response(model, np.radians(gdeg), f_hz)
+        for k in range(s.shape[0]):
+            ax.semilogx(f_hz, 20 * np.log10(s[k]), color=col, lw=1.0, label=f"γ = {gdeg:g}°" if k == 0 else None)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("singular values (dB, rad/(N m))")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+    ax.set_title(f"Fig 3.20: singular values, torques -> attitude angles ({model.name} set)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def sim_to_h5(model: sc.SpacecraftModel, runs: dict, rate_dps: float, eta0: np.ndarray) -> dict:
+    """Datasets of a zero-input artefact: both models' histories."""
+    from .artefacts import Q
+    out = {"wing_rate": Q(np.radians(rate_dps), "rad/s", "constant wing rate"),
+           "eta0": Q(eta0, "kg^0.5 m", "initial modal coordinates (quasi-static tip deflection)")}
+    N = model.N
+    for name, r in runs.items():
+        out[name] = {
+            "t": Q(r.t, "s", "time"),
+            "gamma": Q(r.gamma, "rad", "wing angle"),
+            "quaternion": Q(r.X[:, :4], "1", "attitude quaternion, scalar first, body -> inertial"),
+            "angular_velocity": Q(r.X[:, 4:7], "rad/s", "platform angular velocity, body axes"),
+            "eta": Q(r.X[:, 7:7 + N], "kg^0.5 m", "modal coordinates"),
+            "eta_dot": Q(r.X[:, 7 + N:], "kg^0.5 m/s", "modal velocities"),
+            "euler_321": Q(r.euler, "rad", "roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)"),
+            "tip": Q(r.tip, "m", "point A (wing 1 tip) displacement, wing axes x_s, y_s, z_s"),
+            "H_inertial": Q(r.H_inertial, "N m s", "angular momentum about o, inertial axes"),
+            "nfev": Q(r.nfev, "1", "right-hand side evaluations"),
+            "cpu_seconds": Q(r.seconds, "s", "integration wall time"),
+        }
+    return out
+
+
+def sim_figures(art, paths: list[str], rate_dps: float) -> None:
+    """Figs 3.21-3.24 (or 3.25-3.28): tip displacement, angular velocities, Euler angles
+    and the Euler-angle deviation first-order minus zero-order."""
+    plt = _plt()
+    fo, zo = art["first_order"], art["zero_order"]
+    t = np.asarray(fo["t"])
+    titles = [f"tip (point A) displacements (Ω = {rate_dps:g} °/s)",
+              f"angular velocities (Ω = {rate_dps:g} °/s)",
+              f"Euler angles 3-2-1 (Ω = {rate_dps:g} °/s)",
+              f"Euler angle deviation, first-order minus zero-order (Ω = {rate_dps:g} °/s)"]
+    for k, (path, title) in enumerate(zip(paths, titles)):
+        fig, axs = plt.subplots(3 if k in (1, 2) else (2 if k == 0 else 3), 1, figsize=(8, 7), sharex=True)
+        if k == 0:
+            for ax, j, lab in zip(axs, (1, 2), ("y_s", "z_s")):
+                ax.plot(t, np.asarray(fo["tip"])[:, j], label="first-order")
+                ax.plot(t, np.asarray(zo["tip"])[:, j], "--", label="zero-order")
+                ax.set_ylabel(f"{lab} (m)")
+        elif k == 1:
+            for j, ax in enumerate(axs):
+                ax.plot(t, np.degrees(np.asarray(fo["angular_velocity"])[:, j]), label="first-order")
+                ax.plot(t, np.degrees(np.asarray(zo["angular_velocity"])[:, j]), "--", label="zero-order")
+                ax.set_ylabel(f"ω_{'xyz'[j]} (°/s)")
+        elif k == 2:
+            for j, ax in enumerate(axs):
+                ax.plot(t, np.degrees(np.asarray(fo["euler_321"])[:, j]), label="first-order")
+                ax.plot(t, np.degrees(np.asarray(zo["euler_321"])[:, j]), "--", label="zero-order")
+                ax.set_ylabel(f"{AXES[j]} (°)")
+        else:
+            d = np.degrees(np.asarray(fo["euler_321"]) - np.asarray(zo["euler_321"]))
+            for j, ax in enumerate(axs):
+                ax.plot(t, d[:, j], color="C3")
+                ax.set_ylabel(f"Δ{AXES[j]} (°)")
+        for ax in np.atleast_1d(axs):
+            ax.grid(True, alpha=0.3)
+        if k < 3:
+            np.atleast_1d(axs)[0].legend()
+        np.atleast_1d(axs)[-1].set_xlabel("time (s)")
+        fig.suptitle(title)
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+
+
+def first_vs_zero_table(arts: dict, book: dict) -> pd.DataFrame:
+    """Largest Euler-angle deviation first-order vs zero-order model per rate and axis."""
+    rows = []
+    for rate, art in arts.items():
+        d = np.degrees(np.asarray(art["first_order/euler_321"]) - np.asarray(art["zero_order/euler_321"]))
+        for j, ax in enumerate(AXES):
+            b = book.get(f"{rate:g}", {}).get(ax)
+            v = float(np.abs(d[:, j]).max())
+            rows.append({"wing_rate_dps": rate, "axis": ax, "max_euler_deviation_deg": v,
+                         "book": b if b is not None else np.nan,
+                         "rel_error": (v - b) / b if b else np.nan})
+    return pd.DataFrame(rows)
+
+
+def momentum_drift_table(model: sc.SpacecraftModel, rates_dps, rtols, sim: dict, eta0) -> pd.DataFrame:
+    """Drift max_t |H_I(t) - H_I(0)| (and |H_I(T) - H_I(0)| at the end) of the inertial
+    angular momentum, both models, each rate and solver tolerance (atol = rtol / 100)."""
+    rows = []
+    ini = sim["initial"]
+    for rate in rates_dps:
+        for rtol in rtols:
+            for order, name in ((1, "first_order"), (0, "zero_order")):
+                r = sc.simulate(model, rate=np.radians(rate), duration=sim["duration"], order=order, eta0=eta0,
+                                q0=ini["attitude_quaternion"], w0=ini["angular_velocity"],
+                                gamma0=np.radians(sim["gamma0_deg"]), output_step=sim["output_step"],
+                                method=sim["method"], rtol=rtol, atol=rtol * 1e-2)
+                H = r.H_inertial
+                drift = float(np.linalg.norm(H - H[0], axis=1).max())
+                rows.append({"wing_rate_dps": rate, "model": name, "rtol": rtol, "drift_N_m_s": drift,
+                             "drift_final_N_m_s": float(np.linalg.norm(H[-1] - H[0])),
+                             "H0_N_m_s": float(np.linalg.norm(H[0])),
+                             "relative_drift": drift / max(float(np.linalg.norm(H[0])), 1e-300),
+                             "nfev": r.nfev, "seconds": r.seconds})
+    return pd.DataFrame(rows)

@@ -1,0 +1,129 @@
+"""Calibration of the solar wing's geometry to Table 3.8 and the 3.3.1 mass properties.
+
+The book does not give the wing's dimensions (Fig 3.8 is missing).  The free parameters
+(a subset of :data:`flexsc.solar_wing.GEOMETRY_KEYS`, the rest held at their configured
+values) are fitted by bounded nonlinear least squares (scipy.optimize.least_squares, trust
+region reflective, in log-parameters) to the relative residuals of
+
+- the cantilever frequencies of the target modes, each matched to the computed mode of the
+  same type and rank (``1st torsion`` to the first mode the energy classification calls
+  torsion), so that two close modes of different type (Table 3.8 #3 and #4 are 1.3 %
+  apart) cannot be confused by frequency sorting;
+- the wing's mass and its hinge inertia (diagonal), from the FE mass matrix.
+
+:func:`verify` checks a geometry against the tolerances and the mode-type order; a failed
+check raises :class:`CalibrationError` with every residual in the message.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from . import solar_wing as sw
+
+__all__ = ["CalibrationError", "Evaluation", "evaluate", "verify", "calibrate"]
+
+
+class CalibrationError(RuntimeError):
+    """The calibrated wing misses a tolerance or the mode-type order (residuals in the text)."""
+
+
+@dataclass
+class Evaluation:
+    frequency_hz: np.ndarray          # lowest modes, ascending
+    description: list
+    fractions: np.ndarray
+    matched_hz: np.ndarray            # computed frequency of each target mode (nan if absent)
+    mass_kg: float
+    inertia: np.ndarray               # (3,) diagonal of the hinge inertia
+    residuals: dict                   # name -> relative residual
+
+
+def _targets(targets: dict):
+    modes = targets["modes"]
+    fams = sw.mode_families([m["description"] for m in modes])
+    return fams, np.array([float(m["frequency_hz"]) for m in modes])
+
+
+def evaluate(cfg: dict, geometry: dict, n_modes: int = 14) -> Evaluation:
+    """Frequencies, mode types, mass properties and residuals of one geometry."""
+    tg = cfg["calibration"]["targets"]
+    mesh = sw.wing_from_config(cfg, geometry=geometry)
+    full = sw.assemble(mesh, full=True)
+    mats = sw.restrict(mesh, full)
+    f, Phi = sw.cantilever_modes(mats, n_modes)
+    fam, fr = sw.classify_modes(mesh, mats.M, Phi)
+    desc = sw.describe(fam)
+    fams, ft = _targets(tg)
+    matched = np.full(ft.size, np.nan)
+    for k, (fi, rank) in enumerate(fams):
+        hits = np.flatnonzero(fam == fi)
+        if hits.size >= rank:
+            matched[k] = f[hits[rank - 1]]
+    mp = sw.mass_properties(mesh, full["M"])
+    J = np.diag(mp["hinge_inertia_kg_m2"])
+    res = {}
+    for k, m in enumerate(tg["modes"]):
+        # a target mode the mesh or the geometry does not produce: a large finite residual
+        res[f"mode_{k + 1}"] = (matched[k] / ft[k] - 1.0) if np.isfinite(matched[k]) else 10.0
+    res["mass"] = mp["mass_kg"] / tg["mass_kg"] - 1.0
+    for a, Jt, Ja in zip("xyz", tg["hinge_inertia_kg_m2"], J):
+        res[f"I_{a}{a}"] = Ja / Jt - 1.0
+    return Evaluation(frequency_hz=f, description=desc, fractions=fr, matched_hz=matched,
+                      mass_kg=mp["mass_kg"], inertia=J, residuals=res)
+
+
+def _report(ev: Evaluation) -> str:
+    return ", ".join(f"{k}: {v:+.4f}" for k, v in ev.residuals.items())
+
+
+def verify(cfg: dict, geometry: dict, ev: Evaluation | None = None) -> Evaluation:
+    """Raise :class:`CalibrationError` unless every residual is within its tolerance and the
+    lowest modes come in the target order of types."""
+    cal = cfg["calibration"]
+    ev = ev or evaluate(cfg, geometry)
+    bad = []
+    for k, v in ev.residuals.items():
+        tol = cal["tolerance_frequency"] if k.startswith("mode_") else cal["tolerance_mass"]
+        if not abs(v) <= tol:
+            bad.append(k)
+    n = len(cal["targets"]["modes"])
+    want = [m["description"].lower().replace("in plane", "in-plane") for m in cal["targets"]["modes"]]
+    got = ev.description[:n]
+    if got != want:
+        bad.append(f"mode order {got} != {want}")
+    if bad:
+        raise CalibrationError(f"solar wing calibration misses its tolerances ({'; '.join(bad)}); "
+                               f"residuals: {_report(ev)}")
+    return ev
+
+
+def calibrate(cfg: dict, x0: dict | None = None):
+    """Fit ``calibration.free`` parameters from ``x0`` (default: the configured geometry).
+    Returns (geometry, Evaluation, optimiser result)."""
+    cal = cfg["calibration"]
+    base = dict(cfg["geometry"] if x0 is None else x0)
+    free = list(cal["free"])
+    lo = np.log([cal["bounds"][k][0] for k in free])
+    hi = np.log([cal["bounds"][k][1] for k in free])
+    z0 = np.clip(np.log([base[k] for k in free]), lo + 1e-9, hi - 1e-9)
+
+    def geom(z):
+        g = dict(base)
+        g.update({k: float(np.exp(v)) for k, v in zip(free, z)})
+        return g
+
+    def fun(z):
+        try:
+            ev = evaluate(cfg, geom(z))
+        except ValueError:          # an infeasible layout (e.g. arm tips beyond the panel edge)
+            return np.full(len(cal["targets"]["modes"]) + 4, 10.0)
+        return np.array(list(ev.residuals.values()))
+
+    # max_nfev counts the residual evaluations of the steps (a Jacobian costs len(free) more)
+    opt = least_squares(fun, z0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-4,
+                        xtol=1e-6, ftol=1e-8, gtol=1e-8, max_nfev=int(cal["max_evaluations"]), verbose=0)
+    g = geom(opt.x)
+    return g, evaluate(cfg, g), opt

@@ -1,0 +1,17 @@
+"""Rule mesh_solar_wing: the calibrated solar wing's mesh -> results/mesh/solar_wing.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc import wing_stage as ws
+from flexsc.artefacts import load, write_h5
+from flexsc.rule_io import rule_log
+from flexsc.solar_wing import check_solar_wing
+
+with rule_log(snakemake) as log:
+    cfg = snakemake.params.wing
+    check_solar_wing(cfg)
+    cal = load(snakemake.input.calibration)
+    geo = ws.geometry_from_calibration(cal)
+    data, attrs, mesh = ws.mesh_data(cfg, geo)
+    write_h5(snakemake.output[0], data, config={"wing": cfg, "calibration": cal.attrs["config_sha256"]},
+             attrs=attrs)
+    log.info("%d nodes, %d plates, %d beams, %d free DOFs", mesh.n_nodes, len(mesh.plates), len(mesh.beams),
+             mesh.n_free)

@@ -1,0 +1,13 @@
+"""Rule smart_beam_model: smart-beam FE model, coupling, critical speed and reduced
+complex-mode models -> results/modal/smart_beam.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.artefacts import write_h5
+from flexsc.rule_io import rule_log
+from flexsc.smart_stage import model_data
+
+with rule_log(snakemake) as log:
+    p = snakemake.params
+    data, attrs = model_data(p.model, p.modal)
+    write_h5(snakemake.output[0], data, config={"model": p.model, "modal": p.modal}, attrs=attrs)
+    log.info("critical spin speed %.6g rad/s with patches, %.6g rad/s bare",
+             attrs["critical_Omega_rad_s"], attrs["critical_Omega_bare_rad_s"])

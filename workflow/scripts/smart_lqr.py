@@ -1,0 +1,13 @@
+"""Rule control_lqr: complex-mode LQR (book 4.2.1) -> results/control/lqr.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.artefacts import write_h5
+from flexsc.rule_io import rule_log
+from flexsc.smart_stage import lqr_data
+
+with rule_log(snakemake) as log:
+    cfg = {**snakemake.params.model, "lqr": snakemake.params.lqr}
+    data, attrs = lqr_data(cfg)
+    if attrs["max_real_eig"] >= 0 or attrs["riccati_residual"] > 1e-8:
+        raise RuntimeError(f"LQR design failed its checks: {attrs}")
+    write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
+    log.info("%s", attrs)

@@ -1,0 +1,15 @@
+"""Rule control_ppf_schedule: PPF designs on a spin-speed grid (gain scheduling, book 4.3.1)
+-> results/control/ppf_schedule.h5.  A non-converged optimisation raises."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.artefacts import write_h5
+from flexsc.rule_io import rule_log
+from flexsc.smart_stage import ppf_schedule_data
+
+with rule_log(snakemake) as log:
+    p = snakemake.params
+    cfg = {**p.model, "ppf": p.ppf, "ramp": p.ramp}
+    data, attrs = ppf_schedule_data(cfg)
+    if attrs["max_real_eig"] >= 0:
+        raise RuntimeError(f"a scheduled PPF design is unstable: {attrs}")
+    write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
+    log.info("%s\nG =\n%s", attrs, data["G"].value)

@@ -1,0 +1,14 @@
+"""Rule control_saturated: low-gain and nested-ellipsoid designs (book 4.2.2)
+-> results/control/saturated.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.artefacts import write_h5
+from flexsc.rule_io import rule_log
+from flexsc.smart_stage import saturated_data
+
+with rule_log(snakemake) as log:
+    cfg = {**snakemake.params.model, "saturated": snakemake.params.saturated}
+    data, attrs = saturated_data(cfg)
+    if attrs["max_real_eig"] >= 0 or attrs["max_riccati_residual"] > 1e-8:
+        raise RuntimeError(f"saturated design failed its checks: {attrs}")
+    write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
+    log.info("%s", attrs)

@@ -1,0 +1,44 @@
+"""Rules of the spacecraft report (book 3.3): Table 3.9, the parameter comparison, Figs 3.17,
+3.18, 3.20, Figs 3.21-3.28 and the first- vs zero-order table."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import numpy as np
+import yaml
+
+from flexsc import spacecraft as sc
+from flexsc import spacecraft_reports as rep
+from flexsc.artefacts import load, write_table
+from flexsc.rule_io import rule_log
+
+with rule_log(snakemake) as log:
+    p = snakemake.params
+    inp = snakemake.input
+    kind = p.kind
+    if kind == "table_3_9":
+        models = {name: sc.model_from_artefact(load(inp[name])) for name in p.sets}
+        df = rep.table_3_9(models, p.angles_deg, p.n_modes)
+        log.info("\n%s", df.to_string())
+        write_table(snakemake.output[0], df)
+    elif kind == "parameters":
+        df = rep.parameters_table(sc.model_from_artefact(load(inp.book)), sc.model_from_artefact(load(inp.fe)),
+                                  p.angles_deg)
+        log.info("\n%s", df.to_string())
+        write_table(snakemake.output[0], df)
+    elif kind == "fig_3_17":
+        rep.fig_inertia({name: load(inp[name]) for name in p.sets}, snakemake.output[0])
+    elif kind == "fig_3_18":
+        rep.fig_coupling(load(inp.system), snakemake.output[0])
+    elif kind == "fig_3_20":
+        b = p.bode
+        f = np.logspace(np.log10(b["f_min_hz"]), np.log10(b["f_max_hz"]), b["n_points"])
+        rep.fig_sigma(sc.model_from_artefact(load(inp.system)), p.angles_deg, f, snakemake.output[0])
+    elif kind == "sim_figures":
+        rep.sim_figures(load(inp.sim), list(snakemake.output), p.rate_dps)
+    elif kind == "first_vs_zero":
+        with open(inp.book) as fh:
+            book = yaml.safe_load(fh)["first_vs_zero_order"]
+        arts = {float(r): load(path) for r, path in zip(p.rates, inp.sims)}
+        df = rep.first_vs_zero_table(arts, book)
+        log.info("\n%s", df.to_string())
+        write_table(snakemake.output[0], df)
+    else:
+        raise ValueError(f"unknown report kind {kind}")

@@ -1,0 +1,35 @@
+"""Rules spacecraft_zero_input and spacecraft_momentum_drift: zero-input responses of the
+first- and zero-order models (book 3.3.4) -> results/sim/zero_input_<rate>.h5, and the drift
+of the inertial angular momentum against the solver tolerance -> momentum_drift.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import numpy as np
+
+from flexsc import spacecraft as sc
+from flexsc import spacecraft_reports as rep
+from flexsc.artefacts import load, write_h5, write_table
+from flexsc.rule_io import rule_log
+
+with rule_log(snakemake) as log:
+    p = snakemake.params
+    sim = dict(p.simulation)
+    sc.check_spacecraft({"simulation": sim})
+    model = sc.model_from_artefact(load(snakemake.input.system))
+    eta0 = sc.initial_state(model, sim)
+    ini = sim["initial"]
+    if p.kind == "zero_input":
+        rate = float(p.rate_dps)
+        runs = {}
+        for order, name in ((1, "first_order"), (0, "zero_order")):
+            runs[name] = sc.simulate(model, rate=np.radians(rate), duration=sim["duration"], order=order,
+                                     eta0=eta0, q0=ini["attitude_quaternion"], w0=ini["angular_velocity"],
+                                     gamma0=np.radians(sim["gamma0_deg"]), output_step=sim["output_step"],
+                                     method=sim["method"], rtol=sim["rtol"], atol=sim["atol"])
+            H = runs[name].H_inertial
+            log.info("%s at %g deg/s: %d evaluations, %.2f s, momentum drift %.3g N m s", name, rate,
+                     runs[name].nfev, runs[name].seconds, np.linalg.norm(H - H[0], axis=1).max())
+        write_h5(snakemake.output[0], rep.sim_to_h5(model, runs, rate, eta0),
+                 config={"simulation": sim, "rate_dps": rate}, attrs={"parameter_set": model.name})
+    else:
+        df = rep.momentum_drift_table(model, sim["wing_rates_dps"], sim["momentum_rtols"], sim, eta0)
+        log.info("\n%s", df.to_string())
+        write_table(snakemake.output[0], df)
