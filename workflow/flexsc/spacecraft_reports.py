@@ -1,5 +1,5 @@
 """Tables and figures of book 3.3 (spacecraft with rotating wings) from the system and
-simulation artefacts: Table 3.9, the parameter comparison, Figs 3.17, 3.18, 3.20-3.28."""
+simulation artefacts: Table 3.9, the parameter comparison, Figs 3.16-3.28."""
 from __future__ import annotations
 
 import numpy as np
@@ -9,7 +9,7 @@ from . import spacecraft as sc
 
 __all__ = ["table_3_9", "parameters_table", "fig_inertia", "fig_coupling", "fig_sigma",
            "sim_figures", "first_vs_zero_table", "momentum_drift_table", "sim_to_h5",
-           "sigma_response", "combo_coupling"]
+           "sigma_response", "combo_coupling", "fig_schematic", "fig_system_mode_shapes"]
 
 AXES = ("roll", "pitch", "yaw")
 
@@ -21,6 +21,14 @@ def _plt():
     return plt
 
 
+def attitude_modes(model: sc.SpacecraftModel, g: float):
+    """Free-free modes at wing angle g with their descriptions and a mask of those that move
+    the platform (the others are two-wing combinations coupled only with the translation)."""
+    f, V, _ = sc.linear_modes(model, g)
+    att = np.linalg.norm(V[:3], axis=0) / np.linalg.norm(V, axis=0)
+    return f, V, sc.classify(model, V), att > 1e-9
+
+
 def table_3_9(models: dict, angles_deg, n_modes: int) -> pd.DataFrame:
     """Six lowest elastic frequencies of the linearised free-free spacecraft (Eq 2.135) that
     take part in the attitude motion, per parameter set and wing angle.  Modes with no
@@ -30,10 +38,7 @@ def table_3_9(models: dict, angles_deg, n_modes: int) -> pd.DataFrame:
     rows = []
     for name, model in models.items():
         for gdeg in angles_deg:
-            f, V, _ = sc.linear_modes(model, np.radians(gdeg))
-            att = np.linalg.norm(V[:3], axis=0) / np.linalg.norm(V, axis=0)
-            keep = att > 1e-9
-            desc = sc.classify(model, V)
+            f, V, desc, keep = attitude_modes(model, np.radians(gdeg))
             idx = np.flatnonzero(keep)[:n_modes]
             for m, k in enumerate(idx):
                 rows.append({"parameter_set": name, "gamma_deg": float(gdeg), "mode": m + 1,
@@ -253,3 +258,84 @@ def momentum_drift_table(model: sc.SpacecraftModel, rates_dps, rtols, sim: dict,
                              "relative_drift": drift / max(float(np.linalg.norm(H[0])), 1e-300),
                              "nfev": r.nfev, "seconds": r.seconds})
     return pd.DataFrame(rows)
+
+
+def _wing_geometry(wing_art):
+    """Wing-frame node coordinates (n_nodes, 3) and the free index of each node's ux, uy, uz."""
+    return np.asarray(wing_art["nodes/xyz"], float), np.asarray(wing_art["dof_map"])[:, :3]
+
+
+def _to_body(part, g: float, pts: np.ndarray) -> np.ndarray:
+    """Wing-frame points -> body frame at wing angle g: r = r_os + T_sb^T rho, T_sb = P R_x(g)."""
+    Q = part.P @ sc.Rx(g)
+    return part.r + pts @ Q
+
+
+def _platform_box(ax, half=(1.0, 1.0, 1.0)):
+    hx, hy, hz = half
+    corners = np.array([[sx * hx, sy * hy, sz * hz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    for i in range(8):
+        for j in range(i + 1, 8):
+            if np.sum(corners[i] != corners[j]) == 1:
+                ax.plot(*corners[[i, j]].T, color="0.3", lw=0.8)
+
+
+def fig_schematic(model: sc.SpacecraftModel, wing_art, angles_deg, path: str) -> None:
+    """Fig 3.16: the platform (a 2 m box, for scale only: the book gives its inertia, not its
+    shape) and the two wings of the fe model at the wing angles ``angles_deg``, body axes."""
+    plt = _plt()
+    xyz, _ = _wing_geometry(wing_art)
+    fig = plt.figure(figsize=(8, 5.5), constrained_layout=True)
+    ax = fig.add_subplot(projection="3d")
+    _platform_box(ax)
+    for g_deg, color in zip(angles_deg, ("C0", "C1", "C2", "C3")):
+        for k, part in enumerate(model.parts):
+            p = _to_body(part, np.radians(g_deg), xyz)
+            ax.scatter(*p.T, s=1, color=color, label=f"γ = {g_deg:g}°" if k == 0 else None)
+    L = 2.0
+    for v, name in zip(np.eye(3), "xyz"):
+        ax.quiver(0, 0, 0, *(L * v), color="k", lw=1)
+        ax.text(*(1.1 * L * v), name)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    ax.set_title("Spacecraft with rotating solar wings (fe set; wings turn about x_s ∥ x)")
+    ax.legend(markerscale=6, fontsize=8)
+    ax.set_box_aspect((np.ptp(ax.get_xlim()), np.ptp(ax.get_ylim()), np.ptp(ax.get_zlim())))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_system_mode_shapes(model: sc.SpacecraftModel, wing_art, g_deg: float, n_modes: int, path: str) -> None:
+    """Fig 3.19: the first free-free system modes that move the platform (those of Table 3.9)
+    at wing angle g_deg (Eq 2.135 form): both
+    wings' deformation u = Phi eta_i from the mass-normalised cantilever modes, scaled so the
+    largest displacement is 8 % of the span, drawn in the body frame (the platform's small
+    rotation is left out of the picture)."""
+    plt = _plt()
+    g = np.radians(g_deg)
+    freq, V, desc, keep = attitude_modes(model, g)
+    xyz, tmap = _wing_geometry(wing_art)
+    Phi = np.asarray(wing_art["cantilever/Phi"], float)
+    span = np.ptp(xyz[:, 0])
+    cols = 3
+    rows = int(np.ceil(n_modes / cols))
+    fig = plt.figure(figsize=(4.2 * cols, 3.6 * rows), constrained_layout=True)
+    for m, k in enumerate(np.flatnonzero(keep)[:n_modes]):
+        ax = fig.add_subplot(rows, cols, m + 1, projection="3d")
+        eta = V[3:, k]
+        disp = []
+        for part, sl in zip(model.parts, model._slices):
+            u_free = Phi[:, : sl.stop - sl.start] @ eta[sl]
+            u = np.where(tmap >= 0, u_free[np.maximum(tmap, 0)], 0.0)
+            disp.append((part, u))
+        scale = 0.08 * span / max(max(np.abs(u).max() for _, u in disp), 1e-300)
+        for part, u in disp:
+            ax.scatter(*_to_body(part, g, xyz).T, s=0.5, color="0.75")
+            ax.scatter(*_to_body(part, g, xyz + scale * u).T, s=0.8, c=np.linalg.norm(u, axis=1), cmap="viridis")
+        ax.set_title(f"mode {m + 1}: {freq[k]:.3f} Hz\n{desc[k].split(';')[0]}", fontsize=8)
+        ax.set_axis_off()
+        ax.view_init(elev=25, azim=-60)
+    fig.suptitle(f"Mode shapes of the spacecraft for γ = {g_deg:g}° (fe set)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -193,6 +193,49 @@ rule fig_3_18:
         "../scripts/spacecraft_report.py"
 
 
+# Figs 3.16 (schematic) and 3.19 (system mode shapes) draw the FE wing: fe set only
+if "fe" in SC_SETS:
+
+    rule fig_3_16:
+        input:
+            system="results/system/spacecraft_fe.h5",
+            wing="results/modal/solar_wing.h5",
+        output:
+            "results/figures/fig_3_16.png",
+        params:
+            kind="fig_3_16",
+            angles_deg=SC["frequency_angles_deg"],
+        log:
+            "logs/figures/fig_3_16.log",
+        benchmark:
+            "benchmarks/figures/fig_3_16.tsv"
+        conda:
+            ENV
+        script:
+            "../scripts/spacecraft_report.py"
+
+    rule fig_3_19:
+        input:
+            system="results/system/spacecraft_fe.h5",
+            wing="results/modal/solar_wing.h5",
+        output:
+            "results/figures/fig_3_19.png",
+        params:
+            kind="fig_3_19",
+            gamma_deg=0.0,
+            n_modes=SC["n_system_modes"],
+        log:
+            "logs/figures/fig_3_19.log",
+        benchmark:
+            "benchmarks/figures/fig_3_19.tsv"
+        conda:
+            ENV
+        script:
+            "../scripts/spacecraft_report.py"
+
+    TARGETS["spacecraft_fe_figures"] = ["results/figures/fig_3_16.png", "results/figures/fig_3_19.png"]
+
+
 rule fig_3_20:
     input:
         system=SC_SIM_SYSTEM,

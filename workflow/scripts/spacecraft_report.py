@@ -6,7 +6,7 @@ import yaml
 
 from flexsc import spacecraft as sc
 from flexsc import spacecraft_reports as rep
-from flexsc.artefacts import load, write_table
+from flexsc.artefacts import atomic_output, load, write_table
 from flexsc.rule_io import rule_log
 
 with rule_log(snakemake) as log:
@@ -31,6 +31,14 @@ with rule_log(snakemake) as log:
         b = p.bode
         f = np.logspace(np.log10(b["f_min_hz"]), np.log10(b["f_max_hz"]), b["n_points"])
         rep.fig_sigma(sc.model_from_artefact(load(inp.system)), p.angles_deg, f, snakemake.output[0])
+    elif kind in ("fig_3_16", "fig_3_19"):
+        model = sc.model_from_artefact(load(inp.system))
+        wing = load(inp.wing)
+        with atomic_output(snakemake.output[0]) as tmp:
+            if kind == "fig_3_16":
+                rep.fig_schematic(model, wing, p.angles_deg, tmp)
+            else:
+                rep.fig_system_mode_shapes(model, wing, p.gamma_deg, p.n_modes, tmp)
     elif kind == "sim_figures":
         rep.sim_figures(load(inp.sim), list(snakemake.output), p.rate_dps)
     elif kind == "first_vs_zero":
