@@ -45,3 +45,18 @@ def smart_beam_cfg(default_config):
     c = copy.deepcopy(default_config["smart_beam"])
     c["n_elements"] = 16
     return c
+
+
+def expect_config_error(cfg, schema, path, value, words, root_key=None):
+    """Set cfg[root_key][path...] = value in a copy and check that validation fails with
+    every one of ``words`` in the message."""
+    from flexsc.config import ConfigError, validate_config
+    bad = copy.deepcopy(cfg)
+    node = bad if root_key is None else bad[root_key]
+    for p in path[:-1]:
+        node = node[p]
+    node[path[-1]] = value
+    with pytest.raises(ConfigError) as err:
+        validate_config(bad, schema)
+    for w in words:
+        assert w in str(err.value)

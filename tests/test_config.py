@@ -5,6 +5,8 @@ import sys
 
 import pytest
 
+from conftest import expect_config_error
+
 from flexsc.config import ConfigError, beam_properties, validate_config
 
 
@@ -34,15 +36,7 @@ def test_default_config_is_valid(cfg, schema):
     (("beams", "example_3", "I_s"), 1e-6, ["beams.example_3.I_s", "must exceed"]),
 ])
 def test_rejections_name_the_key(cfg, schema, path, value, words):
-    bad = copy.deepcopy(cfg)
-    node = bad
-    for p in path[:-1]:
-        node = node[p]
-    node[path[-1]] = value
-    with pytest.raises(ConfigError) as err:
-        validate_config(bad, schema)
-    for w in words:
-        assert w in str(err.value)
+    expect_config_error(cfg, schema, path, value, words)
 
 
 def test_missing_key(cfg, schema):

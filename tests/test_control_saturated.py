@@ -1,17 +1,17 @@
 """Saturated control (book 4.2.2-4.2.3.2): low-gain Riccati solutions, nested ellipsoids,
 inputs inside the saturation, Case III settles fastest."""
+import copy
+
 import numpy as np
 import pytest
-import yaml
 
 from flexsc.control_saturated import low_gain
 from flexsc.smart_stage import _ellipsoid_inside, _sat_setup, saturated_data, saturated_simulations
 
 
 @pytest.fixture(scope="module")
-def cfg(root):
-    c = yaml.safe_load(open(root / "config" / "config.yaml"))["smart_beam"]
-    c["n_elements"] = 16
+def cfg(smart_beam_cfg):
+    c = copy.deepcopy(smart_beam_cfg)
     c["saturated"]["t_end"] = 25.0
     return c
 

@@ -1,17 +1,17 @@
 """Sliding-mode control in complex mode space (book 4.4): regular form, sliding poles,
 saturated reaching, comparison run with the LQR."""
+import copy
+
 import numpy as np
 import pytest
-import yaml
 
 from flexsc.control_smc import real_coordinates, smc_control
 from flexsc.smart_stage import _smc_setup, smc_data, smc_simulations
 
 
 @pytest.fixture(scope="module")
-def cfg(root):
-    c = yaml.safe_load(open(root / "config" / "config.yaml"))["smart_beam"]
-    c["n_elements"] = 16
+def cfg(smart_beam_cfg):
+    c = copy.deepcopy(smart_beam_cfg)
     c["smc"]["t_end"] = 15.0
     return c
 

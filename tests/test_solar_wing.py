@@ -5,11 +5,13 @@ import copy
 import numpy as np
 import pytest
 
+from conftest import expect_config_error
+
 from flexsc import solar_wing as sw
 from flexsc import wing_calibration as wc
 from flexsc import wing_stage as ws
 from flexsc.complex_modes import complex_modes
-from flexsc.config import ConfigError, validate_config
+from flexsc.config import ConfigError
 
 
 @pytest.fixture(scope="module")
@@ -138,15 +140,7 @@ def schema(root):
     (("mesh", "n_span"), 1, ["solar_wing.mesh.n_span", ">= 2", "six modes"]),
 ])
 def test_schema_rejects_bad_wing_config(cfg, schema, path, value, words):
-    bad = copy.deepcopy(cfg)
-    node = bad["solar_wing"]
-    for p in path[:-1]:
-        node = node[p]
-    node[path[-1]] = value
-    with pytest.raises(ConfigError) as err:
-        validate_config(bad, schema)
-    for w in words:
-        assert w in str(err.value)
+    expect_config_error(cfg, schema, path, value, words, root_key="solar_wing")
 
 
 def test_semantic_checks(wing):
