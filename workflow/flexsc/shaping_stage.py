@@ -48,7 +48,11 @@ def design(model, cfg: dict, shaper: str, duration: float | None = None):
         if not res.success or worst > limit:
             raise RuntimeError(f"shaper {shaper}: SQP did not meet its tolerances (success={res.success}, "
                                f"message={res.message!r}, iterations={res.iterations}, residuals={res.residuals}, "
-                               f"allowed {limit}); no artefact written")
+                               f"allowed {limit} = config key 'shaping.design.max_constraint_residual'); the "
+                               f"constraints may be infeasible for 'shaping.design.n_intervals' = "
+                               f"{cfg['design']['n_intervals']} with 'shaping.design.formulation' = "
+                               f"{cfg['design']['formulation']!r}, or need more 'shaping.design.maxiter' "
+                               f"(= {cfg['design']['maxiter']}); no artefact written")
         attrs.update(success=res.success, message=res.message, iterations=res.iterations, objective=res.objective)
         data["residuals"] = {k: Q(v, "1", "largest constraint residual") for k, v in res.residuals.items()}
         if res.intervals_per_period.size:
