@@ -252,8 +252,8 @@ def test_static_tip_initial(book, fe):
     assert fe.tip_displacement(eta, 1)[2] == pytest.approx(-0.1)
 
 
-def _bad(path, value):
-    cfg = copy.deepcopy(CONFIG)
+def _bad(path, value, base=None):
+    cfg = copy.deepcopy(CONFIG if base is None else base)
     node = cfg
     keys = path.split(".")
     for k in keys[:-1]:
@@ -288,14 +288,8 @@ def test_schema_rejects_unknown_key():
     ("simulation.output_step", 100.0, "spacecraft.simulation.output_step"),
 ])
 def test_semantic_check_rejects(path, value, key):
-    cfg = copy.deepcopy(CFG)
-    node = cfg
-    keys = path.split(".")
-    for k in keys[:-1]:
-        node = node[k]
-    node[keys[-1]] = value
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
-        sc.check_spacecraft(cfg)
+        sc.check_spacecraft(_bad(path, value, base=CFG))
 
 
 def test_fe_rejects_too_many_modes(synth):

@@ -27,7 +27,7 @@ import scipy.sparse as sp
 from . import elements as el
 
 __all__ = ["DOF_NAMES", "BeamSection", "BeamMesh", "BeamMatrices", "build_mesh", "assemble",
-           "element_matrices", "omega0", "expand", "mesh_from_artefact"]
+           "element_matrices", "add_inertia", "add_bending", "bending_dofs", "omega0", "expand", "mesh_from_artefact"]
 
 DOF_NAMES = ("u", "v", "w", "theta_x", "theta_y", "theta_z", "warp")
 NDOF = 7
@@ -132,6 +132,47 @@ def _add(E, I, J, coef, block, si=_ONE, sj=_ONE):
     E[..., I[:, None], J[None, :]] += coef * (si[:, None] * block * sj[None, :])
 
 
+def bending_dofs(plane: str):
+    """Local indices of a bending field in the 14-DOF element vector and the signs that map
+    the Hermite slope DOF onto the node rotation (theta_z = v', theta_y = -w', Eq 2.31)."""
+    return (_IV, _ONE) if plane == "v" else (_IW, _SW)
+
+
+def add_bending(K, EI, H, plane: str) -> None:
+    """Add EI times a Hermite integral block H to the bending field ``plane`` ('v' or 'w')."""
+    I, sgn = bending_dofs(plane)
+    _add(K, I, I, EI, H, sgn, sgn)
+
+
+def add_inertia(E: dict, m, I_s, e_y, e_z, Hm, torsion: bool) -> None:
+    """Add the inertia of a mass m per length, with polar moment I_s about the shear centre and
+    centroid at (e_y, e_z), over the span whose Hermite mass integral is Hm: mass (Eq 2.44),
+    spin softening per Omega^2 (Eq 2.46) and Coriolis coupling per Omega (Eq 2.45), to the
+    blocks E["M"], E["K_Omega"], E["G1"].  Shared by the beam element and bonded patches."""
+    M, KO, G1 = E["M"], E["K_Omega"], E["G1"]
+    for X in (M, KO):
+        _add(X, _IV, _IV, m, Hm)
+        _add(X, _IW, _IW, m, Hm, _SW, _SW)
+    _add(G1, _IV, _IW, -2.0 * m, Hm, _ONE, _SW)
+    _add(G1, _IW, _IV, 2.0 * m, Hm, _SW, _ONE)
+    if not torsion:
+        return
+    _add(M, _IT, _IT, I_s, Hm)
+    # eccentricity: inertial, softening and Coriolis coupling of bending and torsion
+    for e, I, sI, sgn in ((e_y, _IW, _SW, 1.0), (e_z, _IV, _ONE, -1.0)):
+        if e == 0.0:
+            continue
+        for X in (M, KO):
+            _add(X, I, _IT, sgn * m * e, Hm, sI, _ONE)
+            _add(X, _IT, I, sgn * m * e, Hm, _ONE, sI)
+    if e_y != 0.0:
+        _add(G1, _IV, _IT, -2.0 * m * e_y, Hm)
+        _add(G1, _IT, _IV, 2.0 * m * e_y, Hm)
+    if e_z != 0.0:
+        _add(G1, _IW, _IT, -2.0 * m * e_z, Hm, _SW, _ONE)
+        _add(G1, _IT, _IW, 2.0 * m * e_z, Hm, _ONE, _SW)
+
+
 def element_matrices(section: BeamSection, l) -> dict[str, np.ndarray]:
     """Element matrices (Eq 2.36-2.46) of shape (..., 14, 14) for element lengths ``l``."""
     s = section
@@ -143,34 +184,12 @@ def element_matrices(section: BeamSection, l) -> dict[str, np.ndarray]:
     if s.EA is not None:
         _add(M, _IU, _IU, s.m, el.linear_mass(l), _ONE[:2], _ONE[:2])
         _add(K0, _IU, _IU, s.EA, el.linear_stiffness(l), _ONE[:2], _ONE[:2])
-    # bending in v and w: mass, stiffness, spin softening (Eq 2.44, 2.46)
-    _add(M, _IV, _IV, s.m, Hm)
-    _add(M, _IW, _IW, s.m, Hm, _SW, _SW)
-    _add(K0, _IV, _IV, s.EI_z, Hs)
-    _add(K0, _IW, _IW, s.EI_y, Hs, _SW, _SW)
-    _add(KO, _IV, _IV, s.m, Hm)
-    _add(KO, _IW, _IW, s.m, Hm, _SW, _SW)
-    # Coriolis coupling of v and w (Eq 2.45)
-    _add(G1, _IV, _IW, -2.0 * s.m, Hm, _ONE, _SW)
-    _add(G1, _IW, _IV, 2.0 * s.m, Hm, _SW, _ONE)
+    add_inertia({"M": M, "G1": G1, "K_Omega": KO}, s.m, s.I_s, s.e_y, s.e_z, Hm, s.torsion)
+    add_bending(K0, s.EI_z, Hs, "v")
+    add_bending(K0, s.EI_y, Hs, "w")
     if s.torsion:
-        _add(M, _IT, _IT, s.I_s, Hm)
         _add(K0, _IT, _IT, s.GJ, Hg)
         _add(K0, _IT, _IT, s.EGamma, Hs)
-        # eccentricity: inertial, softening and Coriolis coupling of bending and torsion
-        for e, I, sI, sgn in ((s.e_y, _IW, _SW, 1.0), (s.e_z, _IV, _ONE, -1.0)):
-            if e == 0.0:
-                continue
-            _add(M, I, _IT, sgn * s.m * e, Hm, sI, _ONE)
-            _add(M, _IT, I, sgn * s.m * e, Hm, _ONE, sI)
-            _add(KO, I, _IT, sgn * s.m * e, Hm, sI, _ONE)
-            _add(KO, _IT, I, sgn * s.m * e, Hm, _ONE, sI)
-        if s.e_y != 0.0:
-            _add(G1, _IV, _IT, -2.0 * s.m * s.e_y, Hm)
-            _add(G1, _IT, _IV, 2.0 * s.m * s.e_y, Hm)
-        if s.e_z != 0.0:
-            _add(G1, _IW, _IT, -2.0 * s.m * s.e_z, Hm, _SW, _ONE)
-            _add(G1, _IT, _IW, 2.0 * s.m * s.e_z, Hm, _ONE, _SW)
     # centrifugal load of the eccentric mass per unit Omega^2 (Eq 2.37)
     q = el.hermite_load(l)
     f[..., _IV] += s.m * s.e_y * q

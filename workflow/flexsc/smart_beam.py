@@ -40,7 +40,7 @@ import scipy.linalg as la
 import scipy.sparse as sp
 from threadpoolctl import threadpool_limits
 
-from .beam_fe import (NDOF, BeamMatrices, BeamSection, _IT, _IV, _IW, _ONE, _SW, _add, assemble,
+from .beam_fe import (NDOF, BeamMatrices, BeamSection, add_bending, add_inertia, assemble, bending_dofs,
                       build_mesh)
 from .complex_modes import complex_modes, first_order_matrices
 from .config import ConfigError
@@ -158,33 +158,13 @@ def build_smart_beam(cfg: dict) -> SmartBeam:
             l = x[j] - x[i]
             Hm, Hs, dd = _partial_integrals(x[i], l, lo, hi)
             E = {k: np.zeros((2 * NDOF, 2 * NDOF)) for k in trip}
-            _add(E["M"], _IV, _IV, mp, Hm)
-            _add(E["M"], _IW, _IW, mp, Hm, _SW, _SW)
-            _add(E["K_Omega"], _IV, _IV, mp, Hm)
-            _add(E["K_Omega"], _IW, _IW, mp, Hm, _SW, _SW)
-            _add(E["G1"], _IV, _IW, -2.0 * mp, Hm, _ONE, _SW)
-            _add(E["G1"], _IW, _IV, 2.0 * mp, Hm, _SW, _ONE)
-            if section.torsion:
-                _add(E["M"], _IT, _IT, Ip, Hm)
-                for ecc, I, sI, sgn in ((py, _IW, _SW, 1.0), (pz, _IV, _ONE, -1.0)):
-                    if ecc == 0.0:
-                        continue
-                    for k in ("M", "K_Omega"):
-                        _add(E[k], I, _IT, sgn * mp * ecc, Hm, sI, _ONE)
-                        _add(E[k], _IT, I, sgn * mp * ecc, Hm, _ONE, sI)
-                if py != 0.0:
-                    _add(E["G1"], _IV, _IT, -2.0 * mp * py, Hm)
-                    _add(E["G1"], _IT, _IV, 2.0 * mp * py, Hm)
-                if pz != 0.0:
-                    _add(E["G1"], _IW, _IT, -2.0 * mp * pz, Hm, _SW, _ONE)
-                    _add(E["G1"], _IT, _IW, 2.0 * mp * pz, Hm, _ONE, _SW)
+            add_inertia(E, mp, Ip, py, pz, Hm, section.torsion)
+            # the patch bends with w (face z: strain -z w'', stiffens EI_y) or v (face y)
+            plane = "w" if p.face == "z" else "v"
+            add_bending(E["K0"], kp, Hs, plane)
+            idx, sgn = bending_dofs(plane)
             fv = np.zeros(2 * NDOF)
-            if p.face == "z":       # bends with w (strain -z w''), stiffens EI_y
-                _add(E["K0"], _IW, _IW, kp, Hs, _SW, _SW)
-                fv[_IW] = -p.side * e31 * bw * zbar * dd * _SW
-            else:                   # bends with v (strain -y v''), stiffens EI_z
-                _add(E["K0"], _IV, _IV, kp, Hs)
-                fv[_IV] = -p.side * e31 * bw * zbar * dd
+            fv[idx] = -p.side * e31 * bw * zbar * dd * sgn
             edofs = np.concatenate([i * NDOF + np.arange(NDOF), j * NDOF + np.arange(NDOF)])
             free = mesh.dof_map.ravel()[edofs]
             keep = free >= 0
