@@ -8,7 +8,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc.beam_fe import BeamSection  # noqa: E402,F401
+from flexsc.fe.beam import BeamSection  # noqa: E402,F401
 
 # Table 3.1 of the book, corrected values (see README, deviations)
 EXAMPLES = {
@@ -50,7 +50,7 @@ def smart_beam_cfg(default_config):
 def expect_config_error(cfg, schema, path, value, words, root_key=None):
     """Set cfg[root_key][path...] = value in a copy and check that validation fails with
     every one of ``words`` in the message."""
-    from flexsc.config import ConfigError, validate_config
+    from flexsc.io.config import ConfigError, validate_config
     bad = copy.deepcopy(cfg)
     node = bad if root_key is None else bad[root_key]
     for p in path[:-1]:

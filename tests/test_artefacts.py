@@ -5,8 +5,8 @@ import pandas as pd
 import pytest
 import scipy.sparse as sp
 
-from flexsc.artefacts import Q, load, write_h5, write_table
-from flexsc.config import config_hash
+from flexsc.io.artefacts import Q, load, write_h5, write_table
+from flexsc.io.config import config_hash
 
 
 def _data():

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from flexsc.beam_analytic import characteristic_matrix, natural_frequencies
+from flexsc.fe.beam_analytic import characteristic_matrix, natural_frequencies
 
 BETA = np.array([1.875104069, 4.694091133, 7.854757438])  # cantilever beta_n L
 HZ = 2 * np.pi

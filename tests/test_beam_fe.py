@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, SYMMETRIC
-from flexsc import beam_analytic as ba
-from flexsc.beam_fe import assemble, build_mesh, element_matrices, omega0
-from flexsc.complex_modes import complex_modes
-from flexsc.spin_sweep import lowest_frequency
+from flexsc.fe import beam_analytic as ba
+from flexsc.fe.beam import assemble, build_mesh, element_matrices, omega0
+from flexsc.modal.complex_modes import complex_modes
+from flexsc.modal.spin_sweep import lowest_frequency
 
 BETA = [1.875104068712, 4.694091132974, 7.854757438238]
 

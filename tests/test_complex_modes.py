@@ -4,10 +4,10 @@ import pytest
 import scipy.sparse as sp
 
 from conftest import EXAMPLES, SYMMETRIC
-from flexsc import beam_analytic as ba
-from flexsc.beam_fe import assemble, build_mesh, omega0
-from flexsc.complex_modes import complex_modes, dense_complex_modes, first_order_matrices
-from flexsc.spin_sweep import _lambda_min, critical_spin_speed, lowest_frequency, spin_sweep
+from flexsc.fe import beam_analytic as ba
+from flexsc.fe.beam import assemble, build_mesh, omega0
+from flexsc.modal.complex_modes import complex_modes, dense_complex_modes, first_order_matrices
+from flexsc.modal.spin_sweep import _lambda_min, critical_spin_speed, lowest_frequency, spin_sweep
 
 
 def _model(name="example_3", n_el=20):

@@ -7,7 +7,7 @@ import pytest
 
 from conftest import expect_config_error
 
-from flexsc.config import ConfigError, beam_properties, validate_config
+from flexsc.io.config import ConfigError, beam_properties, validate_config
 
 
 @pytest.fixture(scope="module")

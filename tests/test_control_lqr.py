@@ -4,9 +4,9 @@ import control
 import numpy as np
 import pytest
 
-from flexsc.control_lqr import block_swap, complex_lqr, energy_weight
-from flexsc.smart_beam import build_smart_beam, reduced_model
-from flexsc.smart_stage import lqr_data
+from flexsc.control.lqr import block_swap, complex_lqr, energy_weight
+from flexsc.structures.smart_beam import build_smart_beam, reduced_model
+from flexsc.stages.smart_beam import lqr_data
 
 
 @pytest.fixture(scope="module")

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 import yaml
 
-from flexsc.control_ppf import optimise_ppf_gains, ppf_closed_loop
-from flexsc.smart_stage import _ppf_setup, ppf_data, ppf_simulations, ppf_tables
-from flexsc.control_lqr import energy_weight
+from flexsc.control.ppf import optimise_ppf_gains, ppf_closed_loop
+from flexsc.stages.smart_beam import _ppf_setup, ppf_data, ppf_simulations, ppf_tables
+from flexsc.control.lqr import energy_weight
 
 
 @pytest.fixture(scope="module")

@@ -5,8 +5,8 @@ import copy
 import numpy as np
 import pytest
 
-from flexsc.control_saturated import low_gain
-from flexsc.smart_stage import _ellipsoid_inside, _sat_setup, saturated_data, saturated_simulations
+from flexsc.control.saturated import low_gain
+from flexsc.stages.smart_beam import _ellipsoid_inside, _sat_setup, saturated_data, saturated_simulations
 
 
 @pytest.fixture(scope="module")

@@ -5,8 +5,8 @@ import copy
 import numpy as np
 import pytest
 
-from flexsc.control_smc import real_coordinates, smc_control
-from flexsc.smart_stage import _smc_setup, smc_data, smc_simulations
+from flexsc.control.smc import real_coordinates, smc_control
+from flexsc.stages.smart_beam import _smc_setup, smc_data, smc_simulations
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from flexsc import elements as el
+from flexsc.fe import elements as el
 
 
 def _quad(l, fn, n=8):

@@ -4,7 +4,7 @@ import copy
 
 import yaml
 
-from flexsc.errata import errata_table
+from flexsc.stages.beam_errata import errata_table
 
 
 def test_each_erratum_is_decided_by_the_book_tables(root):

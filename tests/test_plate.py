@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from flexsc.plate import (acm_shape, beam_element, beam_frame, plate_element, rigid_body_vectors,
+from flexsc.fe.plate import (acm_shape, beam_element, beam_frame, plate_element, rigid_body_vectors,
                           spin_integrals, transform)
 
 MAT = dict(E=28e9, nu=0.3, rho=150.0)

@@ -4,7 +4,7 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
-from flexsc import shaping as sh
+from flexsc.shaping import shapers as sh
 
 W = 2 * np.pi * 0.32
 

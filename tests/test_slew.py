@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 import yaml
 
-from flexsc import shaping as sh
-from flexsc import shaping_stage as st
-from flexsc import slew
-from flexsc.config import ConfigError
+from flexsc.shaping import shapers as sh
+from flexsc.stages import shaping as st
+from flexsc.shaping import slew
+from flexsc.io.config import ConfigError
 from flexsc.spacecraft import book_model
 
 

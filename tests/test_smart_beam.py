@@ -7,12 +7,13 @@ import pytest
 import scipy.linalg as la
 import yaml
 
-from flexsc import elements as el
-from flexsc.config import ConfigError
-from flexsc.control_lqr import energy_weight
-from flexsc.smart_beam import (_partial_integrals, build_smart_beam, check_smart_beam, reduced_model)
-from flexsc.smart_sim import simulate_lti, zoh
-from flexsc.spin_sweep import critical_spin_speed
+from flexsc.fe import elements as el
+from flexsc.io.config import ConfigError
+from flexsc.control.lqr import energy_weight
+from flexsc.structures.smart_beam import (_partial_integrals, build_smart_beam, reduced_model)
+from flexsc.stages.smart_beam import check_smart_beam
+from flexsc.control.lti_sim import simulate_lti, zoh
+from flexsc.modal.spin_sweep import critical_spin_speed
 
 
 @pytest.fixture(scope="module")
@@ -87,7 +88,7 @@ def test_bad_config_names_the_key(cfg, edit, key):
 
 def test_uncontrollable_pair_is_rejected(sb):
     # a y-face actuator alone cannot move the first (w-bending/torsion) mode at rest
-    with pytest.raises(ConfigError, match="smart_beam.patches"):
+    with pytest.raises(ValueError, match="uncontrollable"):
         reduced_model(sb, 0.0, 2, actuators=["a_root_y"])
 
 
@@ -102,7 +103,7 @@ def test_reduced_model_conjugate_structure_and_accuracy(sb):
     Z = simulate_lti(rm.A, rm.Bd, np.zeros(2 * n, complex), f, 0.05)
     assert np.abs((Z @ rm.C.T).imag).max() <= 1e-12 * np.abs(Z @ rm.C.T).max()
     # eigenvalues agree with the dense first-order system
-    from flexsc.smart_beam import modal_damping
+    from flexsc.structures.smart_beam import modal_damping
     import scipy.sparse as sp
     M, C, K = sb.mats.at_spin(2.5, sp.csc_matrix(modal_damping(sb.mats, 0.005)))
     Md, Cd, Kd = M.toarray(), C.toarray(), K.toarray()
@@ -154,7 +155,7 @@ def test_zero_input_undamped_energy_conserved(sb):
     (("sim", "dt"), 0.0, "smart_beam.sim.dt"),
 ])
 def test_schema_rejects_bad_values(root, path, value, key):
-    from flexsc.config import validate_config
+    from flexsc.io.config import validate_config
 
     full = yaml.safe_load(open(root / "config" / "config.yaml"))
     node = full["smart_beam"]

@@ -7,11 +7,12 @@ import pytest
 
 from conftest import expect_config_error
 
-from flexsc import solar_wing as sw
-from flexsc import wing_calibration as wc
-from flexsc import wing_stage as ws
-from flexsc.complex_modes import complex_modes
-from flexsc.config import ConfigError
+from flexsc.structures import solar_wing as sw
+from flexsc.structures import wing_calibration as wc
+from flexsc.stages import solar_wing as ws
+from flexsc.stages.solar_wing import check_solar_wing
+from flexsc.modal.complex_modes import complex_modes
+from flexsc.io.config import ConfigError
 
 
 @pytest.fixture(scope="module")
@@ -46,7 +47,7 @@ def test_inset_arms_mesh_is_consistent(wing):
     full = sw.assemble(mesh, full=True)
     fe, geo = sw.mass_properties(mesh, full["M"]), sw.geometric_mass_properties(mesh)
     assert np.allclose(fe["hinge_inertia_kg_m2"], geo["hinge_inertia_kg_m2"], rtol=1e-9, atol=1e-8)
-    from flexsc.plate import rigid_body_vectors
+    from flexsc.fe.plate import rigid_body_vectors
     R = rigid_body_vectors(mesh.xyz)
     assert abs(full["K"] @ R).max() < 1e-9 * abs(full["K"]).max()
 
@@ -147,11 +148,11 @@ def test_semantic_checks(wing):
     bad = copy.deepcopy(wing)
     bad["geometry"]["yoke_tube_wall"] = bad["geometry"]["yoke_tube_radius"]
     with pytest.raises(ConfigError, match="yoke_tube_wall"):
-        sw.check_solar_wing(bad)
+        check_solar_wing(bad)
     bad = copy.deepcopy(wing)
     bad["mesh"]["n_width_inner"] = 3
     with pytest.raises(ConfigError, match="n_width_inner"):
-        sw.check_solar_wing(bad)
+        check_solar_wing(bad)
 
 
 def test_refit_recovers_a_perturbed_geometry(wing):

@@ -9,8 +9,10 @@ import pytest
 import yaml
 
 from flexsc import spacecraft as sc
-from flexsc.artefacts import Q, load, write_h5
-from flexsc.config import ConfigError, validate_config
+from flexsc.stages.spacecraft import check_spacecraft
+from spacecraft_fixtures import _DictArt, synthetic_wing
+from flexsc.io.artefacts import Q, load, write_h5
+from flexsc.io.config import ConfigError, validate_config
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
@@ -29,8 +31,8 @@ def synth():
     """A two-wing model from a synthetic point-mass wing written and read in the artefact
     interface of results/modal/solar_wing.h5."""
     rng = np.random.default_rng(7)
-    w = sc.synthetic_wing(rng, nx=5, ny=3)
-    return w, sc._DictArt(w)
+    w = synthetic_wing(rng, nx=5, ny=3)
+    return w, _DictArt(w)
 
 
 @pytest.fixture(scope="module")
@@ -289,11 +291,11 @@ def test_schema_rejects_unknown_key():
 ])
 def test_semantic_check_rejects(path, value, key):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
-        sc.check_spacecraft(_bad(path, value, base=CFG))
+        check_spacecraft(_bad(path, value, base=CFG))
 
 
 def test_fe_rejects_too_many_modes(synth):
-    with pytest.raises(ConfigError, match=r"spacecraft\.fe\.n_modes"):
+    with pytest.raises(ValueError, match="exceeds the"):
         sc.wing_from_artefact(synth[1], 1000)
 
 

@@ -6,8 +6,8 @@ import pytest
 import yaml
 from threadpoolctl import threadpool_limits
 
-from flexsc.smart_beam import build_smart_beam
-from flexsc.spin_ramp import project, ramp, simulate_full_fe, simulate_ramp, static_tip_shape
+from flexsc.structures.smart_beam import build_smart_beam
+from flexsc.structures.spin_ramp import project, ramp, simulate_full_fe, simulate_ramp, static_tip_shape
 
 
 @pytest.fixture(scope="module")

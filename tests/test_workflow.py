@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from flexsc.artefacts import load
+from flexsc.io.artefacts import load
 
 pytestmark = pytest.mark.integration
 

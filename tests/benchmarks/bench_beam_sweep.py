@@ -16,9 +16,9 @@ from threadpoolctl import threadpool_limits
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "workflow"))
 
-from flexsc.beam_fe import BeamSection, assemble, build_mesh, omega0  # noqa: E402
-from flexsc.complex_modes import dense_complex_modes  # noqa: E402
-from flexsc.spin_sweep import spin_sweep  # noqa: E402
+from flexsc.fe.beam import BeamSection, assemble, build_mesh, omega0  # noqa: E402
+from flexsc.modal.complex_modes import dense_complex_modes  # noqa: E402
+from flexsc.modal.spin_sweep import spin_sweep  # noqa: E402
 
 EXAMPLE_III = BeamSection(EI_y=185.5, EI_z=1670.0, GJ=0.022, EGamma=0.057, I_s=6.739e-5, m=0.1134, e_y=0.0218)
 

@@ -17,9 +17,9 @@ from threadpoolctl import threadpool_limits
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc import shaping as sh  # noqa: E402
-from flexsc import shaping_stage as st  # noqa: E402
-from flexsc import slew  # noqa: E402
+from flexsc.shaping import shapers as sh  # noqa: E402
+from flexsc.stages import shaping as st  # noqa: E402
+from flexsc.shaping import slew  # noqa: E402
 from flexsc.spacecraft import book_model  # noqa: E402
 
 

@@ -12,7 +12,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc import smart_stage as st  # noqa: E402
+from flexsc.stages import smart_beam as st  # noqa: E402
 
 
 def main():

@@ -18,9 +18,9 @@ from threadpoolctl import threadpool_limits
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc import solar_wing as sw  # noqa: E402
-from flexsc.complex_modes import dense_complex_modes  # noqa: E402
-from flexsc.spin_sweep import spin_sweep  # noqa: E402
+from flexsc.structures import solar_wing as sw  # noqa: E402
+from flexsc.modal.complex_modes import dense_complex_modes  # noqa: E402
+from flexsc.modal.spin_sweep import spin_sweep  # noqa: E402
 
 
 def main() -> None:

@@ -20,7 +20,8 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc import spacecraft as sc  # noqa: E402
-from flexsc.artefacts import load  # noqa: E402
+from flexsc.stages import spacecraft as stage
+from flexsc.io.artefacts import load  # noqa: E402
 
 
 def main() -> None:
@@ -39,7 +40,7 @@ def main() -> None:
     print(f"{'set':5s} {'rate':>5s} {'model':>6s} {'fast s':>7s} {'ref s':>7s} {'ratio':>6s} {'nfev':>7s} "
           f"{'drift N m s':>12s}  target < 5 s")
     for name, model in models.items():
-        eta0 = sc.initial_state(model, sim)
+        eta0 = stage.initial_state(model, sim)
         for rate in sim["wing_rates_dps"]:
             for order in (1, 0):
                 kw = dict(rate=np.radians(rate), duration=args.duration, order=order, eta0=eta0,

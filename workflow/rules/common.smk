@@ -7,7 +7,7 @@ from snakemake.utils import validate
 # the checkout's own flexsc package, installed or not (see also scripts/_checkout.py)
 sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 
-from flexsc.config import validate_config  # noqa: E402
+from flexsc.io.config import validate_config  # noqa: E402
 
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 # friendly message naming the key and its range first, then Snakemake's own validation

@@ -1,8 +1,8 @@
 """Rules fig_3_2 ... fig_3_7: mode shapes and frequency-versus-spin curves of 3.2.1."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc import beam_reports as br
-from flexsc.artefacts import atomic_output, load
-from flexsc.rule_io import rule_log
+from flexsc.reports import spinning_beam as br
+from flexsc.io.artefacts import atomic_output, load
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -2,9 +2,9 @@
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
 
-from flexsc import beam_reports as br
-from flexsc.artefacts import load, write_table
-from flexsc.rule_io import rule_log
+from flexsc.reports import spinning_beam as br
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -2,9 +2,9 @@
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
 
-from flexsc.artefacts import write_table
-from flexsc.errata import errata_table
-from flexsc.rule_io import rule_log
+from flexsc.io.artefacts import write_table
+from flexsc.stages.beam_errata import errata_table
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     with open(snakemake.input.book) as f:

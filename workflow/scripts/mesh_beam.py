@@ -1,8 +1,8 @@
 """Rule mesh_beam: beam mesh of a modal case -> results/mesh/beam_<case>.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.beam_stage import case_mesh, mesh_data
-from flexsc.rule_io import rule_log
+from flexsc.io.artefacts import write_h5
+from flexsc.stages.spinning_beam import case_mesh, mesh_data
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params

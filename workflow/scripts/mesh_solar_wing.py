@@ -1,9 +1,9 @@
 """Rule mesh_solar_wing: the calibrated solar wing's mesh -> results/mesh/solar_wing.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc import wing_stage as ws
-from flexsc.artefacts import load, write_h5
-from flexsc.rule_io import rule_log
-from flexsc.solar_wing import check_solar_wing
+from flexsc.stages import solar_wing as ws
+from flexsc.io.artefacts import load, write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.solar_wing import check_solar_wing
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.wing

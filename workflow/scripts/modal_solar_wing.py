@@ -2,10 +2,10 @@
 wing -> results/modal/solar_wing.h5 and results/tables/wing_spin_sweep.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
-from flexsc import wing_stage as ws
-from flexsc.artefacts import load, write_h5, write_table
-from flexsc.rule_io import rule_log
-from flexsc.solar_wing import check_solar_wing
+from flexsc.stages import solar_wing as ws
+from flexsc.io.artefacts import load, write_h5, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.solar_wing import check_solar_wing
 
 with rule_log(snakemake) as log:
     p = snakemake.params

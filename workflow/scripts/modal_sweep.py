@@ -1,8 +1,8 @@
 """Rule modal_sweep: complex modes over the spin-speed sweep -> results/modal/beam_<case>.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import load, write_h5
-from flexsc.beam_stage import modal_data
-from flexsc.rule_io import rule_log
+from flexsc.io.artefacts import load, write_h5
+from flexsc.stages.spinning_beam import modal_data
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -1,10 +1,10 @@
 """Rule shaping_design: one (variable-amplitude) shaper -> results/shaping/<shaper>.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-from flexsc import shaping_stage as st
-from flexsc.artefacts import Q, load, write_h5
-from flexsc.rule_io import rule_log
-from flexsc.spacecraft import model_from_artefact
+from flexsc.stages import shaping as st
+from flexsc.io.artefacts import Q, load, write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.spacecraft import model_from_artefact
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.cfg

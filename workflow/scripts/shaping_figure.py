@@ -1,9 +1,9 @@
 """Rules fig_5_13 ... fig_5_31: slew responses of the shapers (book 5.3.2, 5.4.2)."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-from flexsc import shaping_reports as rep
-from flexsc.artefacts import atomic_output, load
-from flexsc.rule_io import rule_log
+from flexsc.reports import shaping as rep
+from flexsc.io.artefacts import atomic_output, load
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -5,10 +5,10 @@ import itertools
 
 import numpy as np
 
-from flexsc import shaping_stage as st
-from flexsc.artefacts import load, write_h5
-from flexsc.rule_io import rule_log
-from flexsc.spacecraft import model_from_artefact
+from flexsc.stages import shaping as st
+from flexsc.io.artefacts import load, write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.spacecraft import model_from_artefact
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.cfg

@@ -4,11 +4,11 @@ import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 import pandas as pd
 
-from flexsc import shaping_reports as rep
-from flexsc import shaping_stage as st
-from flexsc.artefacts import Q, atomic_output, load, write_h5, write_table
-from flexsc.rule_io import rule_log
-from flexsc.spacecraft import model_from_artefact
+from flexsc.reports import shaping as rep
+from flexsc.stages import shaping as st
+from flexsc.io.artefacts import Q, atomic_output, load, write_h5, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.spacecraft import model_from_artefact
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.cfg

@@ -1,9 +1,9 @@
 """Rule shaping_residuals: residual vibration after the slew, every shaper and perturbation."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-from flexsc import shaping_stage as st
-from flexsc.artefacts import load, write_table
-from flexsc.rule_io import rule_log
+from flexsc.stages import shaping as st
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.cfg

@@ -1,11 +1,11 @@
 """Rule shaping_tradeoff: residual vibration and peak torque against slew duration."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-from flexsc import shaping_reports as rep
-from flexsc import shaping_stage as st
-from flexsc.artefacts import atomic_output, load, write_table
-from flexsc.rule_io import rule_log
-from flexsc.spacecraft import model_from_artefact
+from flexsc.reports import shaping as rep
+from flexsc.stages import shaping as st
+from flexsc.io.artefacts import atomic_output, load, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.spacecraft import model_from_artefact
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.cfg

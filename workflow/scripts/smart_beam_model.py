@@ -1,9 +1,9 @@
 """Rule smart_beam_model: smart-beam FE model, coupling, critical speed and reduced
 complex-mode models -> results/modal/smart_beam.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import model_data
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import model_data
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -1,8 +1,8 @@
 """Rule control_lqr: complex-mode LQR (book 4.2.1) -> results/control/lqr.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import lqr_data
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import lqr_data
 
 with rule_log(snakemake) as log:
     cfg = {**snakemake.params.model, "lqr": snakemake.params.lqr}

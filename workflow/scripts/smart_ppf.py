@@ -1,9 +1,9 @@
 """Rule control_ppf: gain-scheduled PPF, gains by differential evolution (book 4.3.1)
 -> results/control/ppf.h5.  A non-converged optimisation raises (no result is written)."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import ppf_data
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import ppf_data
 
 with rule_log(snakemake) as log:
     cfg = {**snakemake.params.model, "ppf": snakemake.params.ppf}

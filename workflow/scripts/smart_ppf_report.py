@@ -8,9 +8,9 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
-from flexsc.artefacts import atomic_output, load, write_table  # noqa: E402
-from flexsc.rule_io import rule_log  # noqa: E402
-from flexsc.smart_stage import ppf_tables  # noqa: E402
+from flexsc.io.artefacts import atomic_output, load, write_table  # noqa: E402
+from flexsc.io.rule_io import rule_log  # noqa: E402
+from flexsc.stages.smart_beam import ppf_tables  # noqa: E402
 
 with rule_log(snakemake) as log:
     book = yaml.safe_load(open(snakemake.input.book))

@@ -1,9 +1,9 @@
 """Rule control_ppf_schedule: PPF designs on a spin-speed grid (gain scheduling, book 4.3.1)
 -> results/control/ppf_schedule.h5.  A non-converged optimisation raises."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import ppf_schedule_data
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import ppf_schedule_data
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -1,9 +1,9 @@
 """Rule control_saturated: low-gain and nested-ellipsoid designs (book 4.2.2)
 -> results/control/saturated.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import saturated_data
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import saturated_data
 
 with rule_log(snakemake) as log:
     cfg = {**snakemake.params.model, "saturated": snakemake.params.saturated}

@@ -2,9 +2,9 @@
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import saturated_simulations
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import saturated_simulations
 
 with rule_log(snakemake) as log:
     cfg = {**snakemake.params.model, "saturated": snakemake.params.saturated}

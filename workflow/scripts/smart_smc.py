@@ -1,9 +1,9 @@
 """Rule control_smc: complex-mode sliding-mode design and the LQR it is compared with
 (book 4.4) -> results/control/smc.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import smc_data
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import smc_data
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -7,8 +7,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from flexsc.artefacts import atomic_output, load, write_table  # noqa: E402
-from flexsc.rule_io import rule_log  # noqa: E402
+from flexsc.io.artefacts import atomic_output, load, write_table  # noqa: E402
+from flexsc.io.rule_io import rule_log  # noqa: E402
 
 with rule_log(snakemake) as log:
     s = load(snakemake.input[0])

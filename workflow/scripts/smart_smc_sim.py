@@ -3,9 +3,9 @@
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 
-from flexsc.artefacts import load, write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import smc_simulations
+from flexsc.io.artefacts import load, write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import smc_simulations
 
 with rule_log(snakemake) as log:
     p = snakemake.params

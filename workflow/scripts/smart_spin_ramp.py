@@ -1,9 +1,9 @@
 """Rule simulate_spin_ramp: spin ramp 0 -> Omega_end, open loop, invariable and scheduled PPF
 (book 4.3.2.3) -> results/sim/spin_ramp.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-from flexsc.artefacts import load, write_h5
-from flexsc.rule_io import rule_log
-from flexsc.smart_stage import ramp_simulations
+from flexsc.io.artefacts import load, write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import ramp_simulations
 
 with rule_log(snakemake) as log:
     p = snakemake.params

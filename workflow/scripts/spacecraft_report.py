@@ -4,22 +4,22 @@ import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 import yaml
 
-from flexsc import spacecraft as sc
-from flexsc import spacecraft_reports as rep
-from flexsc.artefacts import atomic_output, load, write_table
-from flexsc.rule_io import rule_log
+from flexsc.stages import spacecraft as stage
+from flexsc.reports import spacecraft as rep
+from flexsc.io.artefacts import atomic_output, load, write_table
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params
     inp = snakemake.input
     kind = p.kind
     if kind == "table_3_9":
-        models = {name: sc.model_from_artefact(load(inp[name])) for name in p.sets}
+        models = {name: stage.model_from_artefact(load(inp[name])) for name in p.sets}
         df = rep.table_3_9(models, p.angles_deg, p.n_modes)
         log.info("\n%s", df.to_string())
         write_table(snakemake.output[0], df)
     elif kind == "parameters":
-        df = rep.parameters_table(sc.model_from_artefact(load(inp.book)), sc.model_from_artefact(load(inp.fe)),
+        df = rep.parameters_table(stage.model_from_artefact(load(inp.book)), stage.model_from_artefact(load(inp.fe)),
                                   p.angles_deg)
         log.info("\n%s", df.to_string())
         write_table(snakemake.output[0], df)
@@ -30,9 +30,9 @@ with rule_log(snakemake) as log:
     elif kind == "fig_3_20":
         b = p.bode
         f = np.logspace(np.log10(b["f_min_hz"]), np.log10(b["f_max_hz"]), b["n_points"])
-        rep.fig_sigma(sc.model_from_artefact(load(inp.system)), p.angles_deg, f, snakemake.output[0])
+        rep.fig_sigma(stage.model_from_artefact(load(inp.system)), p.angles_deg, f, snakemake.output[0])
     elif kind in ("fig_3_16", "fig_3_19"):
-        model = sc.model_from_artefact(load(inp.system))
+        model = stage.model_from_artefact(load(inp.system))
         wing = load(inp.wing)
         with atomic_output(snakemake.output[0]) as tmp:
             if kind == "fig_3_16":

@@ -5,16 +5,17 @@ import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 
 from flexsc import spacecraft as sc
-from flexsc import spacecraft_reports as rep
-from flexsc.artefacts import load, write_h5, write_table
-from flexsc.rule_io import rule_log
+from flexsc.stages import spacecraft as stage
+from flexsc.reports import spacecraft as rep
+from flexsc.io.artefacts import load, write_h5, write_table
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params
     sim = dict(p.simulation)
-    sc.check_spacecraft({"simulation": sim})
-    model = sc.model_from_artefact(load(snakemake.input.system))
-    eta0 = sc.initial_state(model, sim)
+    stage.check_spacecraft({"simulation": sim})
+    model = stage.model_from_artefact(load(snakemake.input.system))
+    eta0 = stage.initial_state(model, sim)
     ini = sim["initial"]
     if p.kind == "zero_input":
         rate = float(p.rate_dps)

@@ -4,13 +4,14 @@ import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 
 from flexsc import spacecraft as sc
-from flexsc.artefacts import load, write_h5
-from flexsc.rule_io import rule_log
+from flexsc.stages import spacecraft as stage
+from flexsc.io.artefacts import load, write_h5
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params
     cfg = dict(p.cfg)
-    sc.check_spacecraft(cfg)
+    stage.check_spacecraft(cfg)
     if p.parameter_set == "book":
         model = sc.book_model(cfg)
     else:
@@ -18,8 +19,8 @@ with rule_log(snakemake) as log:
         log.info("wing: mass %.4g kg, hinge inertia diag %s, modes %s Hz", blocks["mass"],
                  np.round(np.diag(blocks["J_h"]), 2), np.round(omega / 2 / np.pi, 4))
         model = sc.fe_model(cfg, blocks, omega, desc)
-    grid = sc.gamma_grid(cfg["gamma_grid_deg"])
-    data = sc.model_to_h5(model, grid)
+    grid = stage.gamma_grid(cfg["gamma_grid_deg"])
+    data = stage.model_to_h5(model, grid)
     for g in (0.0, 45.0, 90.0):
         log.info("J(%g deg) = %s", g, np.round(model.coefficients(np.radians(g), False)["J"], 2).tolist())
     write_h5(snakemake.output[0], data, config=cfg, attrs={"parameter_set": p.parameter_set})

@@ -5,10 +5,10 @@ A geometry that misses a tolerance or the mode-type order fails the rule with ev
 residual in the error; nothing is written."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
-from flexsc import wing_stage as ws
-from flexsc.artefacts import write_h5, write_table
-from flexsc.rule_io import rule_log
-from flexsc.solar_wing import check_solar_wing
+from flexsc.stages import solar_wing as ws
+from flexsc.io.artefacts import write_h5, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.solar_wing import check_solar_wing
 
 with rule_log(snakemake) as log:
     cfg = snakemake.params.wing

@@ -1,9 +1,9 @@
 """Rules fig_3_9 ... fig_3_15: solar-wing mode shapes and frequencies against spin speed."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
-from flexsc import wing_stage as ws
-from flexsc.artefacts import atomic_output, load
-from flexsc.rule_io import rule_log
+from flexsc.stages import solar_wing as ws
+from flexsc.io.artefacts import atomic_output, load
+from flexsc.io.rule_io import rule_log
 
 with rule_log(snakemake) as log:
     p = snakemake.params

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from . import solar_wing as sw
+from ..structures import solar_wing as sw
 
 __all__ = ["CalibrationError", "Evaluation", "evaluate", "verify", "calibrate"]
 

@@ -40,13 +40,12 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from .beam_fe import BeamMatrices
-from .config import ConfigError
-from .plate import (beam_element, beam_frame, plate_element, rigid_body_vectors, spin_integrals,
+from ..fe.beam import BeamMatrices
+from ..fe.plate import (beam_element, beam_frame, plate_element, rigid_body_vectors, spin_integrals,
                     transform)
 
 __all__ = ["GEOMETRY_KEYS", "GEOMETRY_UNITS", "Material", "WingMesh", "build_mesh", "assemble", "restrict",
-           "mass_properties", "cantilever_modes", "classify_modes", "describe", "check_solar_wing",
+           "mass_properties", "cantilever_modes", "classify_modes", "describe",
            "geometric_mass_properties", "wing_from_config", "mode_families", "NDOF", "DOF_NAMES"]
 
 NDOF = 6
@@ -388,41 +387,6 @@ def mode_families(descriptions) -> list[tuple[int, int]]:
         words = d.lower().replace("in plane", "in-plane").split(" ", 1)
         out.append((FAMILIES.index(words[1].strip()), int("".join(c for c in words[0] if c.isdigit()))))
     return out
-
-
-def check_solar_wing(cfg: dict) -> None:
-    """Semantic checks of the ``solar_wing`` config a schema cannot express."""
-    g = cfg["geometry"]
-    for k in GEOMETRY_KEYS:
-        if k not in g:
-            raise ConfigError(f"config key 'solar_wing.geometry.{k}': required key is missing")
-        if not g[k] > 0:
-            raise ConfigError(f"config key 'solar_wing.geometry.{k}': value {g[k]!r} not allowed; allowed: > 0")
-    if g["yoke_tip_fraction"] > 1.0:
-        raise ConfigError("config key 'solar_wing.geometry.yoke_tip_fraction': value "
-                          f"{g['yoke_tip_fraction']!r} not allowed; allowed: > 0, <= 1")
-    if g["yoke_tube_wall"] >= g["yoke_tube_radius"]:
-        raise ConfigError("config key 'solar_wing.geometry.yoke_tube_wall': must be < yoke_tube_radius "
-                          f"= {g['yoke_tube_radius']}")
-    for part in ("yoke", "panel"):
-        m = cfg["materials"][part]
-        for k in ("E", "rho"):
-            if not m[k] > 0:
-                raise ConfigError(f"config key 'solar_wing.materials.{part}.{k}': value {m[k]!r} not allowed; "
-                                  "allowed: > 0")
-        if not -1.0 < m["nu"] < 0.5:
-            raise ConfigError(f"config key 'solar_wing.materials.{part}.nu': value {m['nu']!r} not allowed; "
-                              "allowed: > -1, < 0.5")
-    msh = cfg["mesh"]
-    if msh["n_width_inner"] % 2:
-        raise ConfigError("config key 'solar_wing.mesh.n_width_inner': must be even (mirror-symmetric mesh)")
-    if g["yoke_tip_fraction"] < 1.0 and msh["n_width_outer"] < 1:
-        raise ConfigError("config key 'solar_wing.mesh.n_width_outer': must be >= 1 when "
-                          "yoke_tip_fraction < 1")
-    # six target modes need at least three bending half-waves along the span and two in torsion
-    if 3 * msh["n_span"] < 6 or msh["n_width_inner"] + 2 * msh["n_width_outer"] < 2:
-        raise ConfigError("config key 'solar_wing.mesh': too coarse to resolve the six calibration modes "
-                          "(need 3 n_span >= 6 and >= 2 elements across the width)")
 
 
 def wing_from_config(cfg: dict, geometry: dict | None = None, mesh_cfg: dict | None = None) -> WingMesh:

@@ -36,14 +36,12 @@ def ppf_maps(sb, pairs, n_f: int = None):
     and Ts (n_f, n_s) = diag(s_j), s_j = sign(chi_a,j . chi_s,j), the polarity that makes
     the loop positive position feedback (a collocated pair on opposite faces has
     chi_s = -chi_a).  G is then dimensionless (V/V), like the book's printed gains."""
-    from .config import ConfigError
-
     names = {p.name: i for i, p in enumerate(sb.patches)}
     ia, isn = [], []
     for k, (a, s_) in enumerate(pairs):
         for nm, role, lst in ((a, "actuator", ia), (s_, "sensor", isn)):
             if nm not in names or sb.patches[names[nm]].role != role:
-                raise ConfigError(f"config key 'smart_beam.ppf.pairs[{k}]': {nm!r} is not a {role} patch")
+                raise ValueError(f"PPF pair {k}: {nm!r} is not a {role} patch")
             lst.append(names[nm])
     sign = np.array([np.sign(sb.chi[i] @ sb.chi[j]) or 1.0 for i, j in zip(ia, isn)])
     return np.eye(len(ia)), np.diag(sign), [sb.patches[i].name for i in ia], [sb.patches[i].name for i in isn]

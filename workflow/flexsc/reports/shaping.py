@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import shaping as sh
-from .shaping_stage import case_key
+from ..shaping import shapers as sh
+from ..stages.shaping import case_key
 
 __all__ = ["plot_figure", "plot_sensitivity_maps", "plot_tradeoff"]
 

@@ -40,12 +40,11 @@ import scipy.linalg as la
 import scipy.sparse as sp
 from threadpoolctl import threadpool_limits
 
-from .beam_fe import (NDOF, BeamMatrices, BeamSection, add_bending, add_inertia, assemble, bending_dofs,
+from ..fe.beam import (NDOF, BeamMatrices, BeamSection, add_bending, add_inertia, assemble, bending_dofs,
                       build_mesh)
-from .complex_modes import complex_modes, first_order_matrices
-from .config import ConfigError
+from ..modal.complex_modes import complex_modes, first_order_matrices
 
-__all__ = ["Patch", "SmartBeam", "ReducedModel", "check_smart_beam", "build_smart_beam",
+__all__ = ["Patch", "SmartBeam", "ReducedModel", "build_smart_beam",
            "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs"]
 
 _GAUSS = np.polynomial.legendre.leggauss(5)
@@ -84,33 +83,6 @@ def _section(beam: dict) -> BeamSection:
                        e_z=beam.get("e_z", 0.0), EA=beam.get("EA"))
 
 
-def check_smart_beam(cfg: dict) -> None:
-    """Semantic checks of the ``smart_beam`` config section (raise ConfigError naming the key)."""
-    L = cfg["beam"]["L"]
-    lp = cfg["patch"]["length"]
-    if cfg["voltage_limit"] <= 0:
-        raise ConfigError(f"config key 'smart_beam.voltage_limit': {cfg['voltage_limit']} not allowed; allowed: > 0 V")
-    names = set()
-    spans = {}
-    for i, p in enumerate(cfg["patches"]):
-        key = f"smart_beam.patches[{i}]"
-        if p["name"] in names:
-            raise ConfigError(f"config key '{key}.name': duplicate patch name {p['name']!r}")
-        names.add(p["name"])
-        if p["x_start"] < 0 or p["x_start"] + lp > L * (1 + 1e-12):
-            raise ConfigError(f"config key '{key}.x_start': patch [{p['x_start']}, {p['x_start'] + lp}] m lies "
-                              f"off the beam; allowed: 0 <= x_start <= L - length = {L - lp:.6g} m")
-        k = (p["face"], p.get("side", 1))
-        for j, (a, b) in spans.get(k, []):
-            if p["x_start"] < b - 1e-12 and a < p["x_start"] + lp - 1e-12:
-                raise ConfigError(f"config key '{key}.x_start': patch {p['name']!r} overlaps patch "
-                                  f"smart_beam.patches[{j}] on face {p['face']}{'+' if k[1] > 0 else '-'}")
-        spans.setdefault(k, []).append((i, (p["x_start"], p["x_start"] + lp)))
-    for role in ("actuator", "sensor"):
-        if not any(p["role"] == role for p in cfg["patches"]):
-            raise ConfigError(f"config key 'smart_beam.patches': at least one {role} patch is needed")
-
-
 def _hermite(xi, l):
     H = np.stack([1 - 3 * xi**2 + 2 * xi**3, l * (xi - 2 * xi**2 + xi**3),
                   3 * xi**2 - 2 * xi**3, l * (-(xi**2) + xi**3)], axis=-1)
@@ -130,7 +102,6 @@ def _partial_integrals(x0, l, a, b):
 
 def build_smart_beam(cfg: dict) -> SmartBeam:
     """FE matrices of the beam with its patches (Eq 2.69-2.74, 2.80-2.81), chi and gamma (Eq 2.78)."""
-    check_smart_beam(cfg)
     beam, pc = cfg["beam"], cfg["patch"]
     section = _section(beam)
     mesh = build_mesh(section, beam["L"], cfg["n_elements"], root_warping="clamped")
@@ -241,7 +212,7 @@ def _reduced_model(sb: SmartBeam, Omega: float, n_pairs: int, zeta: float = 0.0,
     """Reduced complex-mode state space of the smart beam at spin rate Omega [rad/s].
 
     Raises ValueError when a retained mode is divergent (real eigenvalue pair: Omega past
-    the critical speed) and ConfigError when a retained mode is uncontrollable."""
+    the critical speed) and when a retained mode is uncontrollable."""
     if D is None and zeta > 0:
         D = modal_damping(sb.mats, zeta)
     M, C, K = sb.mats.at_spin(Omega, None if D is None else sp.csc_matrix(D))
@@ -273,7 +244,7 @@ def _reduced_model(sb: SmartBeam, Omega: float, n_pairs: int, zeta: float = 0.0,
     rownorm = np.abs(B[:n]).max(axis=1)
     bad = np.where(rownorm <= 1e-9 * max(rownorm.max(), 1e-300))[0]
     if bad.size:
-        raise ConfigError(f"config key 'smart_beam.patches': modes {list(bad + 1)} are uncontrollable by the "
+        raise ValueError(f"modes {list(bad + 1)} are uncontrollable by the "
                           f"actuators {names_a} at Omega = {Omega} rad/s (B row is zero)")
     return ReducedModel(Omega=float(Omega), lam=lam, A=np.diag(lam), B=B, Bd=Bd, C=Cs, Ctip=Ctip, Phi=Phi,
                         Psi=Psi, biorth_error=err, actuators=names_a,

@@ -39,7 +39,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import elements as el
+from ..fe import elements as el
 
 __all__ = ["gauss", "acm_shape", "bilinear_shape", "PlateElement", "plate_element",
            "BeamElement", "beam_element", "beam_frame", "transform", "spin_integrals",

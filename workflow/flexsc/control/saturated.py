@@ -29,7 +29,7 @@ import numpy as np
 import scipy.linalg as la
 from scipy.integrate import solve_ivp
 
-from .control_lqr import complex_lqr
+from ..control.lqr import complex_lqr
 
 __all__ = ["low_gain", "ellipsoid_level", "largest_eps", "nested_design", "simulate_saturated"]
 

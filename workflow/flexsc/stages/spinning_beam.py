@@ -9,12 +9,12 @@ from dataclasses import replace
 
 import numpy as np
 
-from .artefacts import Q
-from .beam_fe import (DOF_NAMES, BeamSection, assemble, build_mesh, mesh_from_artefact, omega0,
+from ..io.artefacts import Q
+from ..fe.beam import (DOF_NAMES, BeamSection, assemble, build_mesh, mesh_from_artefact, omega0,
                       section_to_dict)
-from .complex_modes import complex_modes
-from .config import beam_properties
-from .spin_sweep import critical_spin_speed, lowest_frequency, spin_sweep
+from ..modal.complex_modes import complex_modes
+from ..io.config import beam_properties
+from ..modal.spin_sweep import critical_spin_speed, lowest_frequency, spin_sweep
 
 __all__ = ["case_mesh", "mesh_data", "spin_grid", "modal_data"]
 

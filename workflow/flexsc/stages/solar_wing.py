@@ -8,11 +8,13 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from . import solar_wing as sw
-from . import wing_calibration as wc
-from .artefacts import Q
-from .plate import rigid_body_vectors
-from .spin_sweep import spin_sweep
+from ..structures import solar_wing as sw
+from ..structures import wing_calibration as wc
+from ..io.artefacts import Q
+from ..io.config import ConfigError
+from ..structures.solar_wing import GEOMETRY_KEYS
+from ..fe.plate import rigid_body_vectors
+from ..modal.spin_sweep import spin_sweep
 
 __all__ = ["calibration_data", "geometry_from_calibration", "mesh_data", "wing_from_mesh_artefact",
            "modal_data", "table_3_8", "spin_table", "tracked", "spin_grid", "plot_mode_shapes",
@@ -22,7 +24,7 @@ __all__ = ["calibration_data", "geometry_from_calibration", "mesh_data", "wing_f
 def calibration_data(cfg: dict, log=None):
     """Verify the pinned geometry (``refit: false``) or re-fit it (``refit: true``); raise
     :class:`flexsc.wing_calibration.CalibrationError` when a tolerance is missed."""
-    sw.check_solar_wing(cfg)
+    check_solar_wing(cfg)
     cal = cfg["calibration"]
     status, message, nfev = "pinned", "configured geometry verified, no re-fit", 0
     if cal["refit"]:
@@ -265,3 +267,38 @@ def plot_spin(modal, kind: str, arg, path, title: str, n_modes: int, book: dict 
     fig.tight_layout()
     fig.savefig(path, dpi=110, format="png")
     plt.close(fig)
+
+
+def check_solar_wing(cfg: dict) -> None:
+    """Semantic checks of the ``solar_wing`` config a schema cannot express."""
+    g = cfg["geometry"]
+    for k in GEOMETRY_KEYS:
+        if k not in g:
+            raise ConfigError(f"config key 'solar_wing.geometry.{k}': required key is missing")
+        if not g[k] > 0:
+            raise ConfigError(f"config key 'solar_wing.geometry.{k}': value {g[k]!r} not allowed; allowed: > 0")
+    if g["yoke_tip_fraction"] > 1.0:
+        raise ConfigError("config key 'solar_wing.geometry.yoke_tip_fraction': value "
+                          f"{g['yoke_tip_fraction']!r} not allowed; allowed: > 0, <= 1")
+    if g["yoke_tube_wall"] >= g["yoke_tube_radius"]:
+        raise ConfigError("config key 'solar_wing.geometry.yoke_tube_wall': must be < yoke_tube_radius "
+                          f"= {g['yoke_tube_radius']}")
+    for part in ("yoke", "panel"):
+        m = cfg["materials"][part]
+        for k in ("E", "rho"):
+            if not m[k] > 0:
+                raise ConfigError(f"config key 'solar_wing.materials.{part}.{k}': value {m[k]!r} not allowed; "
+                                  "allowed: > 0")
+        if not -1.0 < m["nu"] < 0.5:
+            raise ConfigError(f"config key 'solar_wing.materials.{part}.nu': value {m['nu']!r} not allowed; "
+                              "allowed: > -1, < 0.5")
+    msh = cfg["mesh"]
+    if msh["n_width_inner"] % 2:
+        raise ConfigError("config key 'solar_wing.mesh.n_width_inner': must be even (mirror-symmetric mesh)")
+    if g["yoke_tip_fraction"] < 1.0 and msh["n_width_outer"] < 1:
+        raise ConfigError("config key 'solar_wing.mesh.n_width_outer': must be >= 1 when "
+                          "yoke_tip_fraction < 1")
+    # six target modes need at least three bending half-waves along the span and two in torsion
+    if 3 * msh["n_span"] < 6 or msh["n_width_inner"] + 2 * msh["n_width_outer"] < 2:
+        raise ConfigError("config key 'solar_wing.mesh': too coarse to resolve the six calibration modes "
+                          "(need 3 n_span >= 6 and >= 2 elements across the width)")

@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from . import slew
-from .artefacts import Q
-from .config import ConfigError
+from ..shaping import slew
+from ..io.artefacts import Q
+from ..io.config import ConfigError
+from ..spacecraft.model import SpacecraftModel
 
 __all__ = ["check_config", "design", "torque_table", "simulate_perturbations", "residual_table",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
@@ -16,7 +17,7 @@ QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg"
 
 
 def check_config(cfg: dict, model) -> None:
-    slew.check_shaping(cfg, model)
+    check_shaping(cfg, model)
     rob = cfg.get("robustness")
     if rob is not None and (0.0 not in rob["freq_error_pct"] or 0.0 not in rob["damping"]):
         raise ConfigError("config key 'shaping.robustness': the nominal plant (freq_error_pct 0 and damping 0) "
@@ -165,3 +166,18 @@ def tradeoff_table(model, cfg: dict) -> pd.DataFrame:
                          "eta1_peak": res["eta1"][0], "tip_z_peak_m": res["tip_z_m"][0],
                          "attitude_error_peak_deg": res["attitude_error_deg"][0]})
     return pd.DataFrame(rows)
+
+
+def check_shaping(cfg: dict, model: SpacecraftModel) -> None:
+    """Checks a schema cannot make: the slew must be longer than the longest shaped period,
+    the designed modes must exist in the model."""
+    n_modes = cfg["design"]["n_modes"]
+    if n_modes > model.N:
+        raise ConfigError(f"config key 'shaping.design.n_modes': {n_modes} > {model.N} modes in the model; "
+                          f"allowed: 1..{model.N}")
+    longest = 2 * np.pi / model.omega[:n_modes].min()
+    for key, T in [("shaping.maneuver.duration", cfg["maneuver"]["duration"])] + \
+                  [("shaping.tradeoff.durations", d) for d in cfg.get("tradeoff", {}).get("durations", [])]:
+        if T <= longest:
+            raise ConfigError(f"config key '{key}': slew time {T} s is not longer than the longest shaped "
+                              f"period {longest:.3f} s; allowed: > {longest:.3f} s")

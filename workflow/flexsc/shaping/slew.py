@@ -26,14 +26,13 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
-from . import shaping as sh
-from .config import ConfigError
-from .spacecraft import SpacecraftModel, rhs_factory
+from ..shaping import shapers as sh
+from ..spacecraft import SpacecraftModel, rhs_factory
 
 __all__ = ["Maneuver", "target_quaternion", "maneuver_from_config", "bang_bang_chi", "design_profile",
            "rigid_rates", "rigid_torque_law", "chebyshev_table", "chebyshev_torque", "flexible_torque_table",
            "plant", "simulate_slew", "residuals",
-           "check_shaping", "ORDERS"]
+           "ORDERS"]
 
 ORDERS = {"unshaped": 0, "zv": 1, "zvd": 2, "zvdd": 3}
 
@@ -72,21 +71,6 @@ def maneuver_from_config(cfg: dict) -> Maneuver:
     return Maneuver(duration=float(m["duration"]), n_intervals=int(cfg["design"]["n_intervals"]),
                     q_target=target_quaternion(m["target"]), gamma0=np.radians(m["gamma0_deg"]),
                     wing_rate=np.radians(m["wing_rate_dps"]))
-
-
-def check_shaping(cfg: dict, model: SpacecraftModel) -> None:
-    """Checks a schema cannot make: the slew must be longer than the longest shaped period,
-    the designed modes must exist in the model."""
-    n_modes = cfg["design"]["n_modes"]
-    if n_modes > model.N:
-        raise ConfigError(f"config key 'shaping.design.n_modes': {n_modes} > {model.N} modes in the model; "
-                          f"allowed: 1..{model.N}")
-    longest = 2 * np.pi / model.omega[:n_modes].min()
-    for key, T in [("shaping.maneuver.duration", cfg["maneuver"]["duration"])] + \
-                  [("shaping.tradeoff.durations", d) for d in cfg.get("tradeoff", {}).get("durations", [])]:
-        if T <= longest:
-            raise ConfigError(f"config key '{key}': slew time {T} s is not longer than the longest shaped "
-                              f"period {longest:.3f} s; allowed: > {longest:.3f} s")
 
 
 def bang_bang_chi(n: int) -> np.ndarray:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from . import spacecraft as sc
+from .. import spacecraft as sc
 
 __all__ = ["table_3_9", "parameters_table", "fig_inertia", "fig_coupling", "fig_sigma",
            "sim_figures", "first_vs_zero_table", "momentum_drift_table", "sim_to_h5",
@@ -160,7 +160,7 @@ def fig_sigma(model: sc.SpacecraftModel, angles_deg, f_hz: np.ndarray, path: str
 
 def sim_to_h5(model: sc.SpacecraftModel, runs: dict, rate_dps: float, eta0: np.ndarray) -> dict:
     """Datasets of a zero-input artefact: both models' histories."""
-    from .artefacts import Q
+    from ..io.artefacts import Q
     out = {"wing_rate": Q(np.radians(rate_dps), "rad/s", "constant wing rate"),
            "eta0": Q(eta0, "kg^0.5 m", "initial modal coordinates (quasi-static tip deflection)")}
     N = model.N

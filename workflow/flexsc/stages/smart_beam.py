@@ -8,12 +8,13 @@ import numpy as np
 import pandas as pd
 from threadpoolctl import threadpool_limits
 
-from .artefacts import Q
-from .control_lqr import block_swap, complex_lqr, energy_weight
-from .control_ppf import optimise_ppf_gains, ppf_closed_loop, ppf_maps
-from .smart_beam import build_smart_beam, check_smart_beam, modal_damping, reduced_model
-from .smart_sim import envelope_reduction, impulse_load, random_load, simulate_lti
-from .spin_sweep import critical_spin_speed
+from ..io.artefacts import Q
+from ..io.config import ConfigError
+from ..control.lqr import block_swap, complex_lqr, energy_weight
+from ..control.ppf import optimise_ppf_gains, ppf_closed_loop, ppf_maps
+from ..structures.smart_beam import build_smart_beam, modal_damping, reduced_model
+from ..control.lti_sim import envelope_reduction, impulse_load, random_load, simulate_lti
+from ..modal.spin_sweep import critical_spin_speed
 
 __all__ = ["model_cfg", "model_data", "ppf_speed", "lqr_data", "ppf_data", "ppf_simulations", "ppf_tables",
            "saturated_data", "saturated_simulations", "settling_time", "ppf_schedule_data", "ramp_simulations",
@@ -73,7 +74,7 @@ def ppf_speed(cfg: dict, Om_c: float) -> tuple[float, bool]:
     if p["Omega_book"] < Om_c:
         return float(p["Omega_book"]), False
     if p["Omega_if_divergent"] >= Om_c:
-        from .config import ConfigError
+        from ..io.config import ConfigError
         raise ConfigError(f"config key 'smart_beam.ppf.Omega_if_divergent': {p['Omega_if_divergent']} rad/s is not "
                           f"below the smart beam's critical speed {Om_c:.6g} rad/s; allowed: < {Om_c:.6g}")
     return float(p["Omega_if_divergent"]), True
@@ -108,7 +109,7 @@ def _ppf_setup(cfg: dict, n_pairs=None):
     nf = p["n_filters"]
     Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])
     if len(p["pairs"]) != nf:
-        from .config import ConfigError
+        from ..io.config import ConfigError
         raise ConfigError(f"config key 'smart_beam.ppf.pairs': {len(p['pairs'])} pairs for n_filters = {nf}")
     rm = reduced_model(sb, Om, n_pairs or p["n_pairs"], D=D, actuators=acts, sensors=sens)
     w = rm.frequency[:nf]
@@ -219,7 +220,7 @@ SAT_CASES = {"case_1": (0, False, "Case I: low gain"), "case_2": (None, False, "
 
 
 def _sat_setup(cfg: dict):
-    from .control_saturated import nested_design
+    from ..control.saturated import nested_design
 
     c = cfg["saturated"]
     sb = build_smart_beam(cfg)
@@ -229,7 +230,7 @@ def _sat_setup(cfg: dict):
     n = c["n_pairs"]
     z = c["x0_scale"] * np.array([complex(*v) for v in c["x0"]])
     if z.size != n:
-        from .config import ConfigError
+        from ..io.config import ConfigError
         raise ConfigError(f"config key 'smart_beam.saturated.x0': {z.size} values for n_pairs = {n}")
     x0 = np.concatenate([z, z.conj()])
     levels = nested_design(rm.A, rm.B, Q0, cfg["voltage_limit"], x0, c["N"], c["eps_ratio"], c["alpha_max"])
@@ -265,7 +266,7 @@ def settling_time(t, y, fraction):
 
 
 def saturated_simulations(cfg: dict):
-    from .control_saturated import simulate_saturated
+    from ..control.saturated import simulate_saturated
 
     c = cfg["saturated"]
     rm, Q0, x0, levels = _sat_setup(cfg)
@@ -295,7 +296,7 @@ def ppf_schedule_data(cfg: dict):
     r = p["r_rel"] / cfg["voltage_limit"] ** 2
     grid = np.asarray(rp["schedule_Omega"], dtype=float)
     if grid.max() >= Om_c:
-        from .config import ConfigError
+        from ..io.config import ConfigError
         raise ConfigError(f"config key 'smart_beam.ramp.schedule_Omega': {grid.max()} rad/s is past the critical "
                           f"speed {Om_c:.6g} rad/s")
     W, G, eig_max = [], [], []
@@ -317,7 +318,7 @@ def ppf_schedule_data(cfg: dict):
 
 def ramp_simulations(cfg: dict, schedule: dict):
     """Open loop, invariable PPF (designed at Omega = 0) and scheduled PPF along the ramp."""
-    from .spin_ramp import project, ramp, simulate_ramp, static_tip_shape
+    from ..structures.spin_ramp import project, ramp, simulate_ramp, static_tip_shape
 
     p, rp = cfg["ppf"], cfg["ramp"]
     sb = build_smart_beam(cfg)
@@ -359,7 +360,7 @@ def ramp_simulations(cfg: dict, schedule: dict):
 
 # --- sliding-mode control against LQR under saturation (4.4) ---------------------------------
 def _smc_setup(cfg: dict):
-    from .control_smc import smc_design
+    from ..control.smc import smc_design
 
     rm, Q0, x0, levels = _sat_setup(cfg)
     s = cfg["smc"]
@@ -391,7 +392,7 @@ def smc_data(cfg: dict):
 
 
 def smc_simulations(cfg: dict, K_lqr):
-    from .control_smc import simulate_feedback, smc_control
+    from ..control.smc import simulate_feedback, smc_control
 
     s, c = cfg["smc"], cfg["saturated"]
     rm, Q0, x0, d = _smc_setup(cfg)
@@ -406,3 +407,30 @@ def smc_simulations(cfg: dict, K_lqr):
                      "settling_time": Q(settling_time(t, tip[:, :2], c["settle_fraction"]), "s"),
                      "control_energy": Q(float(np.sum(U**2) * c["dt"]), "V^2 s")}
     return out
+
+
+def check_smart_beam(cfg: dict) -> None:
+    """Semantic checks of the ``smart_beam`` config section (raise ConfigError naming the key)."""
+    L = cfg["beam"]["L"]
+    lp = cfg["patch"]["length"]
+    if cfg["voltage_limit"] <= 0:
+        raise ConfigError(f"config key 'smart_beam.voltage_limit': {cfg['voltage_limit']} not allowed; allowed: > 0 V")
+    names = set()
+    spans = {}
+    for i, p in enumerate(cfg["patches"]):
+        key = f"smart_beam.patches[{i}]"
+        if p["name"] in names:
+            raise ConfigError(f"config key '{key}.name': duplicate patch name {p['name']!r}")
+        names.add(p["name"])
+        if p["x_start"] < 0 or p["x_start"] + lp > L * (1 + 1e-12):
+            raise ConfigError(f"config key '{key}.x_start': patch [{p['x_start']}, {p['x_start'] + lp}] m lies "
+                              f"off the beam; allowed: 0 <= x_start <= L - length = {L - lp:.6g} m")
+        k = (p["face"], p.get("side", 1))
+        for j, (a, b) in spans.get(k, []):
+            if p["x_start"] < b - 1e-12 and a < p["x_start"] + lp - 1e-12:
+                raise ConfigError(f"config key '{key}.x_start': patch {p['name']!r} overlaps patch "
+                                  f"smart_beam.patches[{j}] on face {p['face']}{'+' if k[1] > 0 else '-'}")
+        spans.setdefault(k, []).append((i, (p["x_start"], p["x_start"] + lp)))
+    for role in ("actuator", "sensor"):
+        if not any(p["role"] == role for p in cfg["patches"]):
+            raise ConfigError(f"config key 'smart_beam.patches': at least one {role} patch is needed")

@@ -12,10 +12,10 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
-from .beam_fe import BeamSection, assemble, build_mesh, omega0
-from .complex_modes import complex_modes
-from .config import beam_properties
-from .spin_sweep import lowest_frequency
+from ..fe.beam import BeamSection, assemble, build_mesh, omega0
+from ..modal.complex_modes import complex_modes
+from ..io.config import beam_properties
+from ..modal.spin_sweep import lowest_frequency
 
 __all__ = ["section_of", "frequencies_hz", "errata_table"]
 

@@ -18,7 +18,7 @@ import scipy.sparse.linalg as spla
 from scipy.optimize import brentq, linear_sum_assignment
 from threadpoolctl import threadpool_limits
 
-from .complex_modes import ComplexModes, complex_modes
+from ..modal.complex_modes import ComplexModes, complex_modes
 
 __all__ = ["SweepResult", "spin_sweep", "lowest_frequency", "mac_matrix", "track_branches", "critical_spin_speed"]
 

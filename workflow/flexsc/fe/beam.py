@@ -24,7 +24,7 @@ from typing import Optional
 import numpy as np
 import scipy.sparse as sp
 
-from . import elements as el
+from ..fe import elements as el
 
 __all__ = ["DOF_NAMES", "BeamSection", "BeamMesh", "BeamMatrices", "build_mesh", "assemble",
            "element_matrices", "add_inertia", "add_bending", "bending_dofs", "omega0", "expand", "mesh_from_artefact"]

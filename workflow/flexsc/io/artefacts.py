@@ -23,7 +23,7 @@ import h5py
 import numpy as np
 import scipy.sparse as sp
 
-from .config import config_hash, canonical_json
+from ..io.config import config_hash, canonical_json
 
 __all__ = ["Q", "write_h5", "write_table", "atomic_output", "load", "Artefact", "provenance"]
 

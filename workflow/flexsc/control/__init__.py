@@ -1,0 +1,1 @@
+"""Controllers: complex-mode LQR, saturated nested design, PPF, sliding mode, LTI simulation."""

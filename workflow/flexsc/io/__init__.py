@@ -1,0 +1,1 @@
+"""Input/output: HDF5 artefacts, config validation, rule logging, figures."""

@@ -1,0 +1,1 @@
+"""Modal analysis: complex (gyroscopic) modes and spin-speed sweeps."""

@@ -1,0 +1,1 @@
+"""Input shaping (book chapter 5): shaper constraints and the slew of the rotating-wing spacecraft."""

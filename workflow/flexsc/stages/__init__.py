@@ -1,0 +1,1 @@
+"""Stages: one module per subsystem, mapping its config subtree (checked) to datasets and attributes."""

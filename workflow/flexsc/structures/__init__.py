@@ -1,0 +1,1 @@
+"""Structures built from the elements: the solar wing and its calibration, the smart beam, the spin ramp."""
