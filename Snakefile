@@ -1,15 +1,28 @@
 # flexsc: the book "Rigid-Flexible Coupling Dynamics and Control of Flexible Spacecraft
 # with Time-Varying Parameters" (Wang & Li, 2021) as one rebuildable workflow.
-# Stages (one rules file each): mesh -> modal -> (shaping -> control -> simulate) -> report.
+# One rules file per subsystem chain (workflow/rules/<subsystem>.smk), its rules in chain
+# order (mesh -> modal -> design -> simulate -> tables/figures); common.smk validates the
+# whole config when this file is parsed, before any job.
+import sys
 from pathlib import Path
 
 from snakemake.utils import min_version
 
 min_version("8.0")
 
+# the checkout's own flexsc package, installed or not (see also workflow/scripts/_checkout.py)
+sys.path.insert(0, str(Path(workflow.basedir) / "workflow"))
 
-# the default config (with the book's values); `--configfile other.yaml` overrides it
-configfile: str(Path(workflow.basedir) / "config" / "config.yaml")
+from flexsc.io.config import check_yaml_syntax  # noqa: E402
+
+# the default config (with the book's values); `--configfile other.yaml` overrides it.  A YAML
+# syntax error in it is reported with its line and column here (one in a --configfile is
+# reported by Snakemake itself, before this file is read).
+DEFAULT_CONFIG = str(Path(workflow.basedir) / "config" / "config.yaml")
+check_yaml_syntax(DEFAULT_CONFIG)
+
+
+configfile: DEFAULT_CONFIG
 
 
 include: "workflow/rules/common.smk"
@@ -19,14 +32,18 @@ wildcard_constraints:
     case="|".join(CASES),
 
 
-include: "workflow/rules/mesh.smk"
-include: "workflow/rules/modal.smk"
-include: "workflow/rules/calibration.smk"
-include: "workflow/rules/system.smk"
+include: "workflow/rules/spinning_beam.smk"
+include: "workflow/rules/solar_wing.smk"
+include: "workflow/rules/spacecraft.smk"
+include: "workflow/rules/smart_beam.smk"
 include: "workflow/rules/shaping.smk"
-include: "workflow/rules/control.smk"
-include: "workflow/rules/simulate.smk"
-include: "workflow/rules/report.smk"
+
+
+# chapters 6-7: each subsystem's rules file is included once it exists
+for _chain in ["hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbed"]:
+    if (Path(workflow.basedir) / "workflow" / "rules" / f"{_chain}.smk").exists():
+
+        include: f"workflow/rules/{_chain}.smk"
 
 
 rule all:

@@ -187,6 +187,16 @@ solar_wing:
   figures:
     n_modes: 10                      # modes drawn in Figs 3.13-3.15
 
+# Issue 12, item 5: can the calibrated layout reach Table 3.8 modes 7-10?  Its own top-level
+# section so that the wing rules' params (the whole solar_wing section) stay unchanged.
+solar_wing_study:
+  enabled: true                      # false: not built by `rule all`
+  n_modes: 16                        # cantilever modes computed for the type matching
+  step: 1.0e-3                       # relative step of the sensitivities d r / d ln p
+  trust: [0.1, 0.3, 1.0]             # |d ln p| limits of the linearised trade-off
+  mesh: {n_span: 6, n_width_inner: 6, n_arm: 8}   # coarse mesh of the 10-mode re-fit
+  max_evaluations: 20                # least-squares steps of the 10-mode re-fit
+
 # === spacecraft with rotating wings (issue 4) ===
 # Platform with two solar wings hinged at +r_os and -r_os, each rotating about its x_s axis
 # (parallel to the body x axis) by the prescribed angle gamma(t) (book 2.4, 3.3.1).
@@ -341,6 +351,23 @@ smart_beam:
     envelope_window: 5.0   # s, window of the envelope at t_end
     impulse: {amplitude: 0.1, duration: 0.1}   # N, s; tip, z direction
     random: {amplitude: 0.01, seed: 7}         # N (std of a Gaussian, held over dt), seed
+  # ppf.damping_model (optional, absent = nonspinning): how zeta_structure enters, one of
+  #   nonspinning | complex_reduced | complex_full | complex_rate | complex_rate_full
+  #   (structures.smart_beam.DAMPING_MODELS; evidence: results/tables/ppf_damping_models.csv)
+  studies:                 # issue 12 evidence tables (new outputs only; the defaults above are untouched)
+    enabled: true          # false: not built by `rule all` (e.g. a reduced test config)
+    damping_models: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]
+    random:                # 4.3.2.2 readings: load bandwidth, direction, measure
+      damping_models: [nonspinning, complex_rate]
+      seeds: [7, 8, 9]
+      directions: [z, y, yz]   # tip load along z (book), y, both (independent streams)
+      band_limit_factor: 1.25  # band-limited load: Butterworth low-pass at this x the highest filter frequency
+      transient: 10.0      # s, start of the "after the transient" measures
+    ramp:                  # 4.3.2.3: invariable vs scheduled PPF over ramp durations and filter damping
+      damping_models: [nonspinning, complex_rate]
+      zeta_c: [0.5, 0.2]
+      t_ramp: [10.0, 25.0, 50.0]   # s, ramp 0 -> ramp.Omega_end
+      substeps: 2          # exponential-midpoint steps per ramp.dt_out
 
 # === input shaping (issue 5) ===
 # Rest-to-rest slews of the spacecraft with rotating wings by variable-amplitude input
@@ -377,3 +404,183 @@ shaping:
     durations: [10.0, 20.0, 30.0, 40.0]   # s, slew times of the trade-off study
     shaper: zv
   solver: {rtol: 1.0e-8, atol: 1.0e-10, output_step: 0.05}   # solve_ivp (DOP853); s
+
+# Issue 12, item 4: ZV vs ZVD vs ZVDD robustness with one cause of the unreproduced ordering
+# removed per variant (stages.shaping.robustness_variant); own section so that the shaping
+# rules' params stay unchanged.  book_setting = the default workflow's setting (three of six
+# modes shaped, nominal torque), taken from results/sim/slew_<shaper>.h5 (no re-run).
+shaping_study:
+  enabled: true                      # false: not built by `rule all`
+  variants: [three_modes, all_modes_shaped, tracking_torque, three_modes_tracking]   # + book_setting from the slews
+  shapers: [zv, zvd, zvdd]
+  freq_error_pct: [5.0, 10.0]        # %, plant frequencies (1 + e) times the design's (no damping)
+
+# === sliding-mode attitude control on MRPs (issue 9, part 3; book 6.3, Eqs 6.51-6.57) ===
+attitude_smc:
+  error: difference            # difference: sigma_e = sigma - sigma_d, G at sigma (guide 2.1) | composition
+  settle_fraction: 0.01        # 1, settling band: principal-angle error below this fraction of the slew
+  tip_window_s: 10.0           # s, window [0, t] of initial_tip_amplitude_mm ("at the beginning")
+  # per-case metric CSVs gathered into results/tables/attitude_metrics.csv (the hinf_* cases come
+  # from the H-infinity rules, attitude_hinf.smk; drop a case here if its rules are not in the workflow)
+  metrics_cases: [hinf_hub_plate, hinf_spacecraft, hinf_spacecraft_tv, smc_hub_plate, smc_spacecraft]
+  hub_plate:                   # 6.3.2.1, L2545: plant results/system/hub_plate.h5
+    n_modes: 4                 # out-of-plane bending modes kept
+    zeta: 0.01                 # 1, modal damping ratio
+    theta0_deg: 60.0           # deg, initial hub angle (sigma = tan 15 deg = 0.2680)
+    theta_target_deg: 0.0      # deg
+    rate0_dps: 0.0             # deg/s, initial hub rate (not stated; 0)
+    lam: 0.2                   # 1/s, sliding-surface gain lambda
+    k: 0.1                     # N m, switching gain
+    phi: 0.002                 # rad/s, boundary layer Phi (Eq 6.51)
+    J_nom: null                # kg m^2, nominal inertia of the law; null: the plant's J_total
+    torque_limit: null         # N m, actuator limit (null: unlimited, as the book's law)
+    adaptive: {enabled: false, gamma_k: 1.0, k_max: 0.2}   # invented: k' = gamma_k |s| outside the layer (N m s/rad /s), cap N m
+    duration: 50.0             # s
+    solver: {method: DOP853, rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
+  spacecraft:                  # 6.3.2.2, L2633, Table 6.2: plant results/system/spacecraft_book.h5
+    euler0_deg: [0.0, 0.0, 0.0]          # deg, roll, pitch, yaw
+    euler_target_deg: [60.0, 45.0, 30.0] # deg, roll, pitch, yaw
+    euler_convention: "321"    # 321: R = Rz(yaw) Ry(pitch) Rx(roll) (project convention) | 123: R = Rx Ry Rz
+    target_mrp: null           # optional MRP target overriding euler_target_deg (e.g. the printed [0.209, 0.255, 0.227])
+    rate0_dps: [0.05, -0.2, 0.05]        # deg/s, body axes (Table 6.2)
+    wing_rate_dps: 2.0         # deg/s, wings' rotation about x_s
+    gamma0_deg: 0.0            # deg
+    order: 1                   # 1: first-order time-varying model (J', D' kept) | 0: zero-order
+    lam: 0.05                  # 1/s
+    k: 50.0                    # N m
+    phi: 0.002                 # rad/s
+    J_nom_gamma_deg: 45.0      # deg, J_nom = J(gamma) of the plant (Eq 6.57: 45 deg)
+    torque_limit: null         # N m per axis (null: unlimited)
+    adaptive: {enabled: false, gamma_k: 1000.0, k_max: 100.0}   # invented, see hub_plate.adaptive
+    duration: 120.0            # s
+    backend: reference         # reference | fast (compiled plant of flexsc.spacecraft.fast)
+    solver: {method: DOP853, rtol: 1.0e-6, atol: 1.0e-9, max_step: 0.1, output_step: 0.05}
+
+# --- hub-plate system (issue 9 part 1; book 6.2.2.1 / 6.3.2.1, testbed 7.2 L2970) ---
+hub_plate:
+  hub_inertia: 7.33            # kg m^2, platform about the vertical axis y (L2970)
+  yoke_inertia: 0.0            # kg m^2, yoke (not given; 0: r0 absorbs it)
+  target_total_inertia: 10.00  # kg m^2, hub + yoke + plate (L2970; guide 2.3: the 19.8 s of 6.3.2.1)
+  r0_bracket: [0.0, 1.0]       # m, brentq bracket of the plate-root offset from the hub axis
+  calibration_tol: 1.0e-9      # kg m^2, |J_total - target| after calibration
+  plate:                       # aluminium plate "1.5 x 0.4 x 1.4 mm" read as m x m x mm (erratum 10)
+    length: 1.5                # m, radial
+    width: 0.4                 # m, vertical (along the hub axis)
+    thickness: 1.4e-3          # m
+    E: 70.0e+9                 # Pa (Table 3.7 Al; not given in 7.2)
+    nu: 0.3                    # 1
+    rho: 2700.0                # kg/m^3
+  mesh: {n_length: 30, n_width: 8}   # ACM plate elements along the length and (even) across the width
+  drilling_factor: 1.0e-3      # 1, drilling penalty (times G t) of the plate element
+  n_modes: 4                   # out-of-plane bending modes kept (6.3.2.1: four modes)
+  n_eig: 14                    # eigenpairs computed (torsion modes interleave; >= 2 n_modes)
+  eig_residual_tol: 1.0e-6     # 1, max relative eigen-residual ||K phi - lam M phi|| / ||K phi||
+  damping_ratio: 0.01          # 1, modal damping (6.3.2.1)
+  gauge_x: 0.03                # m, root strain-gauge position from the root, mid-width (7.2: "at the root")
+  convergence_meshes: [[10, 4], [20, 4], [30, 8], [60, 8]]   # (n_length, n_width) of the mesh-convergence table
+
+# --- robust H-infinity attitude control (issue 9 part 2; book 6.2, Eq 6.1-6.22) ---
+attitude_hinf:
+  epsilon: 1.0e-6              # 1, regularisation of the aided system (6.11-6.14)
+  level_factor: 2.0            # 1, design level = factor x bisected optimal level (central controller away from the optimum)
+  gamma_bracket: [1.0e-4, 1.0e+4]   # 1, bisection bracket of the level (an unreachable upper level is refused)
+  gamma_rtol: 1.0e-4           # 1, relative tolerance of the level bisection
+  agreement_rtol: 1.0e-6       # 1, own DGKF vs SLICOT SB10FD closed-loop norm at the same level
+  tolerances: {rtol: 1.0e-5, atol: 1.0e-8}   # solve_ivp (DOP853) tolerances of the closed-loop simulations (metrics unchanged to 5 digits at 1e-6)
+  hub_plate:                   # plant results/system/hub_plate.h5
+    n_modes: 4                 # bending modes in design and plant
+    damping_ratio: 0.01        # 1 (6.3.2.1)
+    weights:                   # z = [theta theta; rate theta'; tip tip; torque tau], w = [disturbance tau_d; noise]
+      theta: 2.5               # 1/rad
+      rate: 0.0                # s/rad
+      tip: 0.0                 # 1/m
+      torque: 10.0             # 1/(N m): 1/torque_limit
+      disturbance: 0.01        # N m per unit w
+      noise_theta: 1.0e-3      # rad per unit w
+      noise_rate: 1.0e-3       # rad/s per unit w
+    torque_limit: 0.1          # N m, the testbed wheel (L2967)
+    slew_deg: 10.0             # deg, rest-to-rest slew (6.4.3's 10 deg case)
+    duration: 60.0             # s
+    output_step: 0.05          # s
+    disturbance: {torque: 0.01, start: 5.0, stop: 10.0, duration: 60.0}   # N m pulse on [start, stop) s at rest
+    hinfsyn_initial_level: 1.0e+4   # SLICOT check of the optimal level: SB10FD level search below this (null: control.hinfsyn as shipped, 4-20 s)
+  spacecraft:                  # plant results/system/spacecraft_book.h5
+    gamma_nominal_deg: 45.0    # deg, nominal wing angle (as J_nom of Eq 6.57)
+    wing_rate_deg_s: 2.0       # deg/s (6.3.2.2)
+    gamma0_deg: 0.0            # deg, wing angle at t = 0 of the time-varying case
+    damping_ratio: 0.005       # 1, structural damping of plant and design (book set 0; with 0 the frozen-gamma check fails, docs/attitude.md)
+    weights:
+      theta: 11.46             # 1/rad: 1/(5 deg)
+      rate: 0.0                # s/rad
+      tip: 0.0                 # 1/m
+      torque: 0.02             # 1/(N m): 1/torque_limit
+      disturbance: 0.02        # N m per unit w
+      noise_theta: 1.0e-2      # rad per unit w
+      noise_rate: 1.0e-2       # rad/s per unit w
+    torque_limit: 50.0         # N m per axis (chosen; the SMC case peaks at about 50 N m, Fig 6.15)
+    target_euler321_deg: [5.0, 4.0, 3.0]   # deg, roll, pitch, yaw (small-angle maneuver)
+    duration: 90.0             # s
+    output_step: 0.1           # s
+    disturbance: {torque: [5.0, 5.0, 5.0], start: 40.0, stop: 45.0}   # N m pulse in the time-varying case
+    uncertainty_radius: 1.0e-4 # 1, |delta_i| bound used in the small-gain design (fraction of the normalised box)
+    frozen_grid_step_deg: 5.0  # deg, frozen wing-angle grid 0..360 of the independent check
+    hinfsyn_initial_level: 1.0e+4   # as hub_plate.hinfsyn_initial_level (control.hinfsyn: 5-15 s for this plant)
+
+# --- coupling control with piezo patches (book 6.4, issue 10; docs/coupling_testbed.md) ---
+coupling:
+  n_modes: 4                   # plate bending modes kept (L2861)
+  zeta: 0.01                   # 1, modal damping ratio (L2861; L2841 says "ignored": contradiction, 0.01 kept)
+  patches:                     # MFC M-8514-P1 (Table 6.3) bonded at the plate root (L2841)
+    n_basis: 4                 # bare-plate modes of results/system/hub_plate.h5 in the Rayleigh-Ritz basis
+    mfc: {length: 0.085, width: 0.014, thickness: 3.0e-4, E: 30.336e+9, nu: 0.31, rho: 5440.0,
+          d33: 460.0e-12, d31: -210.0e-12,
+          pitch: 5.0e-4}       # m, interdigitated-electrode pitch: not in the book; Smart Material's P1 IDE pitch (0.5 mm)
+    sites:                     # invented layout: 4 patches side by side on the +z face, 5 mm from the root, one channel
+      - {x0: 0.005, y_c: -0.15, face: 1}
+      - {x0: 0.005, y_c: -0.05, face: 1}
+      - {x0: 0.005, y_c: 0.05, face: 1}
+      - {x0: 0.005, y_c: 0.15, face: 1}
+  ppf: {xi_c: 0.4,             # 1, compensator damping (L2861)
+        kappa: 0.8}            # 1, gain rule: fraction of the 6.62 stability limit (invented; 20 % margin)
+  voltage_limits: [-500.0, 1500.0]   # V, L2841 (Table 6.3's [-1000, 1000] selectable)
+  solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
+  metrics: {trend_window: 2.0, reached_frac: 0.01}   # s, moving-average trend of rate_jitter; 1 % band of attitude_reached_s
+  cases:                       # theta0: initial attitude error (deg), slewed to 0
+    slew_10deg:     {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: false, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
+    slew_10deg_ppf: {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: true, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
+    slew_60deg:     {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: false, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
+    slew_60deg_ppf: {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: true, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
+
+# --- digital twin of the air-bearing testbed (book 7, issue 10; docs/coupling_testbed.md) ---
+testbed:
+  sample_rate_hz: 1000.0       # Hz, controller rate (dSPACE; not in the book)
+  record_step: 0.01            # s, stored history step
+  seed: 20180393               # numpy default_rng seed of the sensor noise (per case + seed_offset)
+  zeta: 0.01                   # 1, plate modal damping of the testbed plant
+  drag: {viscous: 0.03,        # N m s/rad, air drag on the hub (invented: gives the negative rate after the 7.3 slew)
+         quadratic: 0.0}       # N m s^2/rad^2 (off)
+  instruments:
+    fog: {scale_factor_mV_per_dps: 46.9, scale_factor_error: 0.001, bias_dps: 0.005, noise_dps: 0.02, enabled: true}
+    strain: {gauge_factor: 2.15, gauge_factor_error: 0.0, excitation_V: 5.0, amplifier_gain: 1000.0, noise_V: 0.0005,
+             enabled: true}
+    adc: {bits: 16, full_scale_V: 10.0, enabled: true}
+    lpf_rate: {order: 2, cutoff_hz: 5.0, enabled: true}
+    lpf_strain: {order: 2, cutoff_hz: 20.0, enabled: true}
+    wheel: {torque_limit: 0.1, h_max: 4.0, time_constant: 0.05, delay_steps: 10, enabled: true}   # lag s, delay samples (10 ms serial port)
+    amplifier: {gain: 200.0, v_limits: [-500.0, 1500.0], dac_bits: 16, dac_full_scale_V: 10.0, enabled: true}
+  ppf: {xi_c: 0.4, kappa: 0.8, n_c: 4}
+  bang_bang: {t0: 5.0, t_switch: 14.5, t_end: 24.0, level: 0.08}   # s, s, s, N m (L3016)
+  shaped: {t0: 5.0, duration: 22.0, n_intervals: 88, n_modes: 2, order: 1, formulation: exact, tol: 1.0e-12,
+           maxiter: 300, max_residual: 1.0e-8}   # invented VA design (chapter 5 solver), |tau| <= the wheel limit
+  ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}
+  trend_window: 2.0            # s
+  reached_frac: 0.01           # 1
+  cases:
+    bang_bang:     {kind: bang_bang, t_end: 35.0, during: [5.0, 24.0], after: [25.0, 35.0]}   # after: from trend_window/2 past the maneuver
+    shaped:        {kind: shaped, t_end: 35.0, during: [5.0, 27.0], after: [28.0, 35.0]}
+    smc:           {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: false, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
+    smc_ppf:       {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
+    lambda_0.2:    {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0], seed_offset: 1}
+    lambda_0.1:    {kind: smc, theta0_deg: 60.0, lam: 0.1, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0], seed_offset: 2}
+    lambda_0.05:   {kind: smc, theta0_deg: 60.0, lam: 0.05, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0], seed_offset: 3}
+    ideal_smc_ppf: {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: true, ideal: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}

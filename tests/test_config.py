@@ -7,7 +7,7 @@ import pytest
 
 from conftest import expect_config_error
 
-from flexsc.io.config import ConfigError, beam_properties, validate_config
+from flexsc.io.config import ConfigError, beam_properties, check_yaml_syntax, validate_config
 
 
 @pytest.fixture(scope="module")
@@ -34,6 +34,12 @@ def test_default_config_is_valid(cfg, schema):
     (("modal_cases", "example_3", "beam"), "example_9", ["modal_cases.example_3.beam", "unknown beam"]),
     (("modal_solver", "shift_fraction"), 2.0, ["modal_solver.shift_fraction", "<= 0.95"]),
     (("beams", "example_3", "I_s"), 1e-6, ["beams.example_3.I_s", "must exceed"]),
+    # integers must be integers (JSON Schema counts 12.0 as one), no NaN or infinity anywhere
+    (("beams", "symmetric", "n_elements"), 12.0, ["beams.symmetric.n_elements", "12.0", "type integer"]),
+    (("smart_beam", "ppf", "de", "seed"), 1.0, ["smart_beam.ppf.de.seed", "type integer"]),
+    (("beams", "example_2", "EI_y"), float("nan"), ["beams.example_2.EI_y", "nan", "finite"]),
+    (("shaping", "maneuver", "duration"), float("inf"), ["shaping.maneuver.duration", "inf", "finite"]),
+    (("smart_beam", "modal", "Omega"), [0.0, float("nan")], ["smart_beam.modal.Omega.1", "finite"]),
 ])
 def test_rejections_name_the_key(cfg, schema, path, value, words):
     expect_config_error(cfg, schema, path, value, words)
@@ -69,3 +75,17 @@ def test_snakemake_refuses_bad_config_before_any_rule(root, tmp_path):
     assert run.returncode != 0
     assert "beams.example_1.L" in run.stdout + run.stderr
     assert not (tmp_path / "results").exists()
+
+
+def test_yaml_syntax_error_names_file_line_and_column(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("beams:\n  example_1:\n    L: [0.82, 1.0\n    m: 0.835\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml:4:\d+: YAML syntax error"):
+        check_yaml_syntax(bad)
+    good = tmp_path / "good.yaml"
+    good.write_text("beams:\n  example_1: {L: 0.82}\n")
+    check_yaml_syntax(good)
+
+
+def test_default_config_file_is_valid_yaml(root):
+    check_yaml_syntax(root / "config" / "config.yaml")

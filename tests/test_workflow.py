@@ -91,3 +91,35 @@ def test_shaping_stage(built):
     assert nominal.loc["unshaped", "peak"] > 5 * nominal.loc["zv", "peak"]
     sweep = pd.read_csv(built / "results/tables/shaping_sweep.csv")
     assert len(sweep) == 2 * 4 * 6                      # 2 grid points x 4 shapers x 6 quantities
+
+
+def _datasets(path):
+    import h5py
+
+    out = {}
+    with h5py.File(path) as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, obj[()]) if isinstance(obj, h5py.Dataset) else None)
+    return out
+
+
+def test_rule_script_runs_standalone(root, built, tmp_path):
+    """`python workflow/scripts/<rule>.py --target X` (flexsc.io.debug) runs the job of X
+    in-process, from the Snakefile's DAG, and writes what Snakemake wrote."""
+    script = root / "workflow" / "scripts" / "mesh_beam.py"
+    help_ = subprocess.run([sys.executable, str(script), "--help"], capture_output=True, text=True, timeout=60)
+    assert help_.returncode == 0 and "--target" in help_.stdout
+    target = "results/mesh/beam_symmetric.h5"
+    run = subprocess.run([sys.executable, str(script), "--target", target, "--directory", str(tmp_path),
+                          "--configfile", str(root / "tests" / "config" / "config.yaml")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
+    assert (tmp_path / "logs" / "mesh" / "beam_symmetric.log").exists()
+    ours, theirs = _datasets(tmp_path / target), _datasets(built / target)
+    assert ours.keys() == theirs.keys()
+    for key in ours:
+        np.testing.assert_array_equal(ours[key], theirs[key], err_msg=key)
+    assert load(tmp_path / target).attrs["config_sha256"] == load(built / target).attrs["config_sha256"]
+    # a target of another rule's script is refused
+    wrong = subprocess.run([sys.executable, str(script), "--target", "results/tables/table_3_2.csv", "--directory",
+                            str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert wrong.returncode != 0 and "beam_table.py" in wrong.stderr

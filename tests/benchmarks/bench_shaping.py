@@ -2,7 +2,9 @@
 
 Prints the time of each VA design (ZV, ZVD, ZVDD; default config: 100 intervals, three
 modes), beside the same problem with SLSQP's finite-difference Jacobians (the baseline),
-and the sweep's throughput (40 s slews per second per core).
+and the sweep's throughput (40 s slews per second per core) with today's integration
+(``backend="reference"``, the stage functions) and the compiled one (``backend="fast"`` of
+flexsc.shaping.slew; first call compiles or loads numba's cache, excluded).
 Run:  python tests/benchmarks/bench_shaping.py [--sims N]
 """
 import argparse
@@ -53,8 +55,22 @@ def main() -> None:
         for k in range(args.sims):
             st.simulate_perturbations(model, sc, table, [(5.0 * k, 0.0)])
         t_sim = (time.perf_counter() - t) / args.sims
-    print(f"torque table (nominal inverse dynamics) {t_tab:.2f} s")
-    print(f"slew simulation {t_sim:.2f} s each: {1.0 / t_sim:.3f} simulations per second per core")
+        # compiled backend: same table and slews
+        so = sc["solver"]
+        slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"], backend="fast")   # warm-up
+        t = time.perf_counter()
+        table_f = slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"], backend="fast")
+        t_tab_f = time.perf_counter() - t
+        tau = slew.chebyshev_torque(table_f, man)
+        t = time.perf_counter()
+        for k in range(args.sims):
+            slew.simulate_slew(slew.plant(model, 0.05 * k, 0.0), tau, man, sc["maneuver"]["settle"], so["rtol"],
+                               so["atol"], so["output_step"], backend="fast")
+        t_sim_f = (time.perf_counter() - t) / args.sims
+    print(f"torque table (nominal inverse dynamics) {t_tab:.2f} s; compiled backend {t_tab_f:.3f} s "
+          f"(ratio {t_tab / t_tab_f:.0f} x, max difference {np.abs(table_f - table).max():.2e} N m)")
+    print(f"slew simulation {t_sim:.2f} s each: {1.0 / t_sim:.3f} simulations per second per core; compiled "
+          f"backend {t_sim_f:.3f} s each: {1.0 / t_sim_f:.1f} per second per core (ratio {t_sim / t_sim_f:.0f} x)")
 
 
 def _solve_fd(p):

@@ -41,6 +41,414 @@ $defs:
       printed: {type: object, additionalProperties: {type: number}}
 
 properties:
+  coupling:
+    type: object
+    additionalProperties: false
+    required: [n_modes, zeta, patches, ppf, voltage_limits, solver, metrics, cases]
+    properties:
+      n_modes: {type: integer, minimum: 1, maximum: 20, description: "plate bending modes kept, 1..20"}
+      zeta: {type: number, minimum: 0, maximum: 1, description: "modal damping ratio, [0, 1]"}
+      patches:
+        type: object
+        additionalProperties: false
+        required: [n_basis, mfc, sites]
+        properties:
+          n_basis: {type: integer, minimum: 1, maximum: 50, description: "bare-plate modes in the Ritz basis"}
+          mfc: &mfc
+            type: object
+            additionalProperties: false
+            required: [length, width, thickness, E, nu, rho, d33, d31, pitch]
+            properties:
+              length: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m along the fibres, (0, 1]"}
+              width: {type: number, exclusiveMinimum: 0, maximum: 1, description: "m, (0, 1]"}
+              thickness: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "m, (0, 0.01]"}
+              E: {type: number, exclusiveMinimum: 0, description: "Pa, > 0"}
+              nu: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: "[0, 0.5)"}
+              rho: {type: number, exclusiveMinimum: 0, description: "kg/m^3, > 0"}
+              d33: {type: number, exclusiveMinimum: 0, description: "m/V (C/N), > 0"}
+              d31: {type: number, description: "m/V (C/N), recorded only"}
+              pitch: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "m, IDE electrode pitch, (0, 0.01]"}
+          sites: &sites
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [x0, y_c]
+              properties:
+                x0: {type: number, minimum: 0, description: "m, root-side patch edge from the clamped root, >= 0"}
+                y_c: {type: number, description: "m, patch centre from the plate mid-line"}
+                face: {enum: [1, -1], description: "+1: +z face, -1: -z face"}
+                channel: {enum: [0], description: "voltage channel (one)"}
+      ppf: &ppf_cfg
+        type: object
+        additionalProperties: false
+        required: [xi_c, kappa]
+        properties:
+          xi_c: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "compensator damping, (0, 1)"}
+          kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "fraction of the 6.62 limit, (0, 1)"}
+          n_c: {type: integer, minimum: 1, maximum: 20, description: "compensators (first n_c modes)"}
+      voltage_limits: &vlim
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, minimum: -2000, maximum: 2000}
+        description: "V, [lo, hi], lo < 0 < hi"
+      solver:
+        type: object
+        additionalProperties: false
+        required: [rtol, atol, max_step, output_step]
+        properties:
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          max_step: {type: number, exclusiveMinimum: 0, maximum: 1}
+          output_step: {type: number, exclusiveMinimum: 0, maximum: 1}
+      metrics:
+        type: object
+        additionalProperties: false
+        required: [trend_window, reached_frac]
+        properties:
+          trend_window: {type: number, exclusiveMinimum: 0, maximum: 60, description: "s"}
+          reached_frac: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [theta0_deg, lam, k, phi, ppf, t_end, during, after]
+          properties:
+            theta0_deg: {type: number, minimum: -180, maximum: 180, description: "deg, initial attitude error"}
+            lam: {type: number, exclusiveMinimum: 0, maximum: 100, description: "1/s"}
+            k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, description: "N m"}
+            phi: {type: number, exclusiveMinimum: 0, maximum: 10, description: "rad/s"}
+            ppf: {type: boolean}
+            torque_limit: {anyOf: [{type: number, exclusiveMinimum: 0}, {type: "null"}], description: "N m or null"}
+            t_end: {type: number, exclusiveMinimum: 0, maximum: 600, description: "s"}
+            during: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, description: "s, window"}
+            after: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, description: "s, window"}
+  testbed:
+    type: object
+    additionalProperties: false
+    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, ppf, bang_bang, shaped, ideal_solver,
+               trend_window, reached_frac, cases]
+    properties:
+      sample_rate_hz: {type: number, minimum: 10, maximum: 20000, description: "Hz, controller rate, [10, 20000]"}
+      record_step: {type: number, exclusiveMinimum: 0, maximum: 1, description: "s, stored history step"}
+      seed: {type: integer, minimum: 0, description: "noise seed (numpy default_rng)"}
+      zeta: {type: number, minimum: 0, maximum: 1}
+      drag:
+        type: object
+        additionalProperties: false
+        required: [viscous, quadratic]
+        properties:
+          viscous: {type: number, minimum: 0, maximum: 10, description: "N m s/rad, [0, 10]"}
+          quadratic: {type: number, minimum: 0, maximum: 100, description: "N m s^2/rad^2, [0, 100]"}
+      instruments:
+        type: object
+        additionalProperties: false
+        required: [fog, strain, adc, lpf_rate, lpf_strain, wheel, amplifier]
+        properties:
+          fog:
+            type: object
+            additionalProperties: false
+            properties:
+              scale_factor_mV_per_dps: {type: number, exclusiveMinimum: 0}
+              scale_factor_error: {type: number, minimum: -0.1, maximum: 0.1}
+              bias_dps: {type: number, minimum: -10, maximum: 10}
+              noise_dps: {type: number, minimum: 0, maximum: 10}
+              enabled: {type: boolean}
+          strain:
+            type: object
+            additionalProperties: false
+            properties:
+              gauge_factor: {type: number, exclusiveMinimum: 0}
+              gauge_factor_error: {type: number, minimum: -0.1, maximum: 0.1}
+              excitation_V: {type: number, exclusiveMinimum: 0, maximum: 30}
+              amplifier_gain: {type: number, exclusiveMinimum: 0}
+              noise_V: {type: number, minimum: 0, maximum: 1}
+              enabled: {type: boolean}
+          adc:
+            type: object
+            additionalProperties: false
+            properties:
+              bits: {type: integer, minimum: 4, maximum: 32}
+              full_scale_V: {type: number, exclusiveMinimum: 0, maximum: 100}
+              enabled: {type: boolean}
+          lpf_rate: &lpf
+            type: object
+            additionalProperties: false
+            properties:
+              order: {type: integer, minimum: 1, maximum: 8}
+              cutoff_hz: {type: number, exclusiveMinimum: 0, description: "Hz, < sample_rate_hz / 2"}
+              enabled: {type: boolean}
+          lpf_strain: *lpf
+          wheel:
+            type: object
+            additionalProperties: false
+            properties:
+              torque_limit: {type: number, exclusiveMinimum: 0, maximum: 10, description: "N m"}
+              h_max: {type: number, exclusiveMinimum: 0, maximum: 100, description: "N m s"}
+              time_constant: {type: number, minimum: 0, maximum: 5, description: "s"}
+              delay_steps: {type: integer, minimum: 0, maximum: 1000, description: "samples"}
+              enabled: {type: boolean}
+          amplifier:
+            type: object
+            additionalProperties: false
+            properties:
+              gain: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "V/V"}
+              v_limits: *vlim
+              dac_bits: {type: integer, minimum: 4, maximum: 32}
+              dac_full_scale_V: {type: number, exclusiveMinimum: 0, maximum: 100}
+              enabled: {type: boolean}
+      ppf: *ppf_cfg
+      bang_bang:
+        type: object
+        additionalProperties: false
+        required: [t0, t_switch, t_end, level]
+        properties:
+          t0: {type: number, minimum: 0}
+          t_switch: {type: number, minimum: 0}
+          t_end: {type: number, minimum: 0}
+          level: {type: number, minimum: -10, maximum: 10, description: "N m"}
+      shaped:
+        type: object
+        additionalProperties: false
+        required: [t0, duration, n_intervals, n_modes, order, formulation, tol, maxiter, max_residual]
+        properties:
+          t0: {type: number, minimum: 0}
+          duration: {type: number, exclusiveMinimum: 0, maximum: 300}
+          n_intervals: {type: integer, minimum: 2, maximum: 1000}
+          n_modes: {type: integer, minimum: 1, maximum: 20}
+          order: {enum: [1, 2, 3], description: "1 ZV, 2 ZVD, 3 ZVDD"}
+          formulation: {enum: [exact, book]}
+          tol: {type: number, exclusiveMinimum: 0}
+          maxiter: {type: integer, minimum: 1}
+          max_residual: {type: number, exclusiveMinimum: 0}
+      ideal_solver:
+        type: object
+        additionalProperties: false
+        required: [rtol, atol, max_step]
+        properties:
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
+          max_step: {type: number, exclusiveMinimum: 0, maximum: 1}
+      trend_window: {type: number, exclusiveMinimum: 0, maximum: 60}
+      reached_frac: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      cases:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [kind, t_end, during, after]
+          properties:
+            kind: {enum: [bang_bang, shaped, smc]}
+            theta0_deg: {type: number, minimum: -180, maximum: 180}
+            lam: {type: number, exclusiveMinimum: 0, maximum: 100}
+            k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5}
+            phi: {type: number, exclusiveMinimum: 0, maximum: 10}
+            ppf: {type: boolean}
+            ideal: {type: boolean}
+            seed_offset: {type: integer, minimum: 0}
+            t_end: {type: number, exclusiveMinimum: 0, maximum: 600}
+            during: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+            after: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
+  hub_plate:
+    type: object
+    description: hub-plate system (issue 9 part 1; testbed 7.2)
+    additionalProperties: false
+    required: [hub_inertia, yoke_inertia, target_total_inertia, r0_bracket, calibration_tol, plate, mesh,
+               drilling_factor, n_modes, n_eig, eig_residual_tol, damping_ratio, gauge_x, convergence_meshes]
+    properties:
+      hub_inertia: {type: number, exclusiveMinimum: 0, description: "kg m^2, hub about y, > 0"}
+      yoke_inertia: {type: number, minimum: 0, description: "kg m^2, >= 0"}
+      target_total_inertia: {type: number, exclusiveMinimum: 0, description: "kg m^2, > hub + yoke"}
+      r0_bracket: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, description: "m, [lo, hi], 0 <= lo < hi"}
+      calibration_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "kg m^2, (0, 1e-3]"}
+      plate:
+        type: object
+        additionalProperties: false
+        required: [length, width, thickness, E, nu, rho]
+        properties:
+          length: {type: number, exclusiveMinimum: 0, description: "m, > 0"}
+          width: {type: number, exclusiveMinimum: 0, description: "m, > 0"}
+          thickness: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "m, (0, 0.1]"}
+          E: {type: number, exclusiveMinimum: 0, description: "Pa, > 0"}
+          nu: {type: number, minimum: 0, exclusiveMaximum: 0.5, description: "1, [0, 0.5)"}
+          rho: {type: number, exclusiveMinimum: 0, description: "kg/m^3, > 0"}
+      mesh:
+        type: object
+        additionalProperties: false
+        required: [n_length, n_width]
+        properties:
+          n_length: {type: integer, minimum: 2, maximum: 200, description: "elements along the length, 2..200"}
+          n_width: {type: integer, minimum: 2, maximum: 40, multipleOf: 2, description: "elements across the width, even, 2..40"}
+      drilling_factor: {type: number, exclusiveMinimum: 0, maximum: 1, description: "1, (0, 1]"}
+      n_modes: {type: integer, minimum: 1, maximum: 8, description: "bending modes kept, 1..8"}
+      n_eig: {type: integer, minimum: 2, maximum: 60, description: "eigenpairs computed, >= 2 n_modes"}
+      eig_residual_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "1, (0, 1e-3]"}
+      damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, description: "1, [0, 1)"}
+      gauge_x: {type: number, minimum: 0, description: "m, [0, plate.length)"}
+      convergence_meshes:
+        type: array
+        minItems: 2
+        items: {type: array, minItems: 2, maxItems: 2, items: {type: integer, minimum: 2}}
+        description: "(n_length, n_width) pairs of the mesh-convergence table"
+  attitude_hinf:
+    type: object
+    description: robust H-infinity attitude control (issue 9 part 2; book 6.2)
+    additionalProperties: false
+    required: [epsilon, level_factor, gamma_bracket, gamma_rtol, agreement_rtol, tolerances, hub_plate, spacecraft]
+    properties:
+      epsilon: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.01, description: "1, (0, 0.01)"}
+      level_factor: {type: number, exclusiveMinimum: 1, maximum: 100, description: "1, (1, 100]"}
+      gamma_bracket: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0}, description: "1, [lo, hi], 0 < lo < hi"}
+      gamma_rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "1, (0, 0.1]"}
+      agreement_rtol: {type: number, exclusiveMinimum: 0, maximum: 0.01, description: "1, (0, 0.01]"}
+      tolerances:
+        type: object
+        additionalProperties: false
+        required: [rtol, atol]
+        properties:
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "(0, 1e-3]"}
+          atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "(0, 1e-3]"}
+      hub_plate:
+        type: object
+        additionalProperties: false
+        required: [n_modes, damping_ratio, weights, torque_limit, slew_deg, duration, output_step, disturbance,
+                   hinfsyn_initial_level]
+        properties:
+          n_modes: {type: integer, minimum: 1, maximum: 8, description: "1..8"}
+          damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, description: "1, [0, 1)"}
+          weights: &hinf_weights
+            type: object
+            additionalProperties: false
+            required: [theta, rate, tip, torque, disturbance, noise_theta, noise_rate]
+            properties:
+              theta: {type: number, exclusiveMinimum: 0, description: "1/rad, > 0"}
+              rate: {type: number, minimum: 0, description: "s/rad, >= 0"}
+              tip: {type: number, minimum: 0, description: "1/m, >= 0"}
+              torque: {type: number, exclusiveMinimum: 0, description: "1/(N m), > 0"}
+              disturbance: {type: number, exclusiveMinimum: 0, description: "N m, > 0"}
+              noise_theta: {type: number, exclusiveMinimum: 0, description: "rad, > 0"}
+              noise_rate: {type: number, exclusiveMinimum: 0, description: "rad/s, > 0"}
+          torque_limit: {type: number, exclusiveMinimum: 0, description: "N m, > 0"}
+          slew_deg: {type: number, minimum: -20, maximum: 20, description: "deg, 0 < |slew| <= 20"}
+          duration: {type: number, exclusiveMinimum: 0, description: "s, > 0"}
+          output_step: {type: number, exclusiveMinimum: 0, description: "s, (0, duration]"}
+          disturbance:
+            type: object
+            additionalProperties: false
+            required: [torque, start, stop, duration]
+            properties:
+              torque: {type: number, description: "N m"}
+              start: {type: number, minimum: 0, description: "s"}
+              stop: {type: number, minimum: 0, description: "s, > start"}
+              duration: {type: number, exclusiveMinimum: 0, description: "s"}
+          hinfsyn_initial_level: {$ref: "#/$defs/positive_or_null"}
+      spacecraft:
+        type: object
+        additionalProperties: false
+        required: [gamma_nominal_deg, wing_rate_deg_s, gamma0_deg, damping_ratio, weights, torque_limit,
+                   target_euler321_deg, duration, output_step, disturbance, uncertainty_radius,
+                   frozen_grid_step_deg, hinfsyn_initial_level]
+        properties:
+          gamma_nominal_deg: {type: number, minimum: 0, maximum: 360, description: "deg, [0, 360]"}
+          wing_rate_deg_s: {type: number, minimum: -20, maximum: 20, description: "deg/s"}
+          gamma0_deg: {type: number, minimum: 0, maximum: 360, description: "deg"}
+          damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, description: "1, [0, 1)"}
+          weights: *hinf_weights
+          torque_limit: {type: number, exclusiveMinimum: 0, description: "N m, > 0"}
+          target_euler321_deg: {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: -20, maximum: 20}, description: "deg, |angle| <= 20"}
+          duration: {type: number, exclusiveMinimum: 0, description: "s, > 0"}
+          output_step: {type: number, exclusiveMinimum: 0, description: "s"}
+          disturbance:
+            type: object
+            additionalProperties: false
+            required: [torque, start, stop]
+            properties:
+              torque: {type: array, minItems: 3, maxItems: 3, items: {type: number}, description: "N m, body axes"}
+              start: {type: number, minimum: 0, description: "s"}
+              stop: {type: number, minimum: 0, description: "s"}
+          uncertainty_radius: {type: number, exclusiveMinimum: 0, maximum: 1, description: "1, (0, 1]"}
+          frozen_grid_step_deg: {type: number, exclusiveMinimum: 0, maximum: 90, description: "deg, (0, 90]"}
+          hinfsyn_initial_level: {$ref: "#/$defs/positive_or_null"}
+  attitude_smc:
+    type: object
+    additionalProperties: false
+    required: [error, settle_fraction, tip_window_s, metrics_cases, hub_plate, spacecraft]
+    properties:
+      error: {enum: [difference, composition], description: "MRP attitude error definition"}
+      settle_fraction: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "settling band / slew, (0, 0.5]"}
+      tip_window_s: {type: number, exclusiveMinimum: 0, description: "s, > 0"}
+      metrics_cases:
+        type: array
+        minItems: 1
+        items: {enum: [hinf_hub_plate, hinf_spacecraft, hinf_spacecraft_tv, smc_hub_plate, smc_spacecraft]}
+      hub_plate:
+        type: object
+        additionalProperties: false
+        required: [n_modes, zeta, theta0_deg, theta_target_deg, rate0_dps, lam, k, phi, J_nom, torque_limit,
+                   adaptive, duration, solver]
+        properties:
+          n_modes: {type: integer, minimum: 0, maximum: 20, description: "plate modes kept, 0..20"}
+          zeta: {type: number, minimum: 0, maximum: 1, description: "modal damping, [0, 1]"}
+          theta0_deg: {type: number, minimum: -180, maximum: 180, description: "deg, [-180, 180]"}
+          theta_target_deg: {type: number, minimum: -180, maximum: 180, description: "deg, [-180, 180]"}
+          rate0_dps: {type: number, minimum: -90, maximum: 90, description: "deg/s, [-90, 90]"}
+          lam: &smc_lam {type: number, exclusiveMinimum: 0, maximum: 100, description: "lambda 1/s, (0, 100]"}
+          k: &smc_k {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, description: "switching gain N m, (0, 1e5]"}
+          phi: &smc_phi {type: number, exclusiveMinimum: 0, maximum: 10, description: "boundary layer rad/s, (0, 10]"}
+          J_nom: {$ref: "#/$defs/positive_or_null"}
+          torque_limit: &smc_torque_limit
+            anyOf: [{type: number, exclusiveMinimum: 0}, {type: "null"}]
+            description: "actuator torque limit N m, > 0 or null"
+          adaptive: &smc_adaptive
+            type: object
+            additionalProperties: false
+            required: [enabled, gamma_k, k_max]
+            properties:
+              enabled: {type: boolean}
+              gamma_k: {type: number, exclusiveMinimum: 0, description: "adaptation rate, > 0"}
+              k_max: {type: number, exclusiveMinimum: 0, description: "gain cap N m, > 0"}
+          duration: &smc_duration {type: number, exclusiveMinimum: 0, maximum: 2000, description: "s, (0, 2000]"}
+          solver: &smc_solver
+            type: object
+            additionalProperties: false
+            required: [method, rtol, atol, max_step, output_step]
+            properties:
+              method: {enum: [DOP853, RK45, LSODA, Radau, BDF]}
+              rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "(0, 1e-3]"}
+              atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "(0, 1e-3]"}
+              max_step: {type: number, exclusiveMinimum: 0, maximum: 10, description: "s, (0, 10]"}
+              output_step: {type: number, exclusiveMinimum: 0, maximum: 10, description: "s, (0, 10]"}
+      spacecraft:
+        type: object
+        additionalProperties: false
+        required: [euler0_deg, euler_target_deg, euler_convention, target_mrp, rate0_dps, wing_rate_dps, gamma0_deg,
+                   order, lam, k, phi, J_nom_gamma_deg, torque_limit, adaptive, duration, backend, solver]
+        properties:
+          euler0_deg: &smc_euler {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: -360, maximum: 360}}
+          euler_target_deg: *smc_euler
+          euler_convention: {enum: ["321", "123"]}
+          target_mrp:
+            anyOf:
+              - {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: -1, maximum: 1}}
+              - {type: "null"}
+          rate0_dps: {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: -90, maximum: 90}}
+          wing_rate_dps: {type: number, minimum: -360, maximum: 360, description: "deg/s, [-360, 360]"}
+          gamma0_deg: {type: number, minimum: -360, maximum: 360}
+          order: {enum: [0, 1]}
+          lam: *smc_lam
+          k: *smc_k
+          phi: *smc_phi
+          J_nom_gamma_deg: {type: number, minimum: -360, maximum: 360}
+          torque_limit: *smc_torque_limit
+          adaptive: *smc_adaptive
+          duration: *smc_duration
+          backend: {enum: [reference, fast]}
+          solver: *smc_solver
   # --- input shaping (issue 5) ---
   shaping:
     type: object
@@ -242,6 +650,33 @@ properties:
         properties:
           n_modes: {type: integer, minimum: 1, maximum: 100, description: "1..100"}
   # --- spacecraft with rotating wings (issue 4) ---
+  shaping_study:                     # issue 12, item 4
+    type: object
+    additionalProperties: false
+    required: [enabled, variants, shapers, freq_error_pct]
+    properties:
+      enabled: {type: boolean, description: "build the issue-12 tables with rule all"}
+      variants: {type: array, minItems: 1, items: {enum: [book_setting, three_modes, all_modes_shaped, tracking_torque, three_modes_tracking]}}
+      shapers: {type: array, minItems: 1, items: {enum: [zv, zvd, zvdd]}}
+      freq_error_pct: {type: array, minItems: 1, items: {type: number, minimum: -50, maximum: 50}}
+  solar_wing_study:                  # issue 12, item 5
+    type: object
+    additionalProperties: false
+    required: [enabled, n_modes, step, trust, mesh, max_evaluations]
+    properties:
+      enabled: {type: boolean, description: "build the issue-12 tables with rule all"}
+      n_modes: {type: integer, minimum: 10, maximum: 60, description: "10..60"}
+      step: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
+      trust: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}}
+      mesh:
+        type: object
+        additionalProperties: false
+        required: [n_span, n_width_inner, n_arm]
+        properties:
+          n_span: {type: integer, minimum: 2, maximum: 48}
+          n_width_inner: {type: integer, minimum: 2, maximum: 48, multipleOf: 2}
+          n_arm: {type: integer, minimum: 1, maximum: 64}
+      max_evaluations: {type: integer, minimum: 1, maximum: 1000, description: "1..1000"}
   spacecraft:
     type: object
     additionalProperties: false
@@ -487,6 +922,9 @@ properties:
           q_energy: {type: number, exclusiveMinimum: 0, description: "> 0"}
           r_rel: {type: number, exclusiveMinimum: 0, description: "> 0"}
           log10_gain_bounds: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: -10, maximum: 10}}
+          damping_model:
+            enum: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]
+            description: "how zeta_structure enters (absent: nonspinning); issue 12"
           de:
             type: object
             additionalProperties: false
@@ -533,6 +971,32 @@ properties:
             properties:
               amplitude: {type: number, minimum: 0, description: "N, >= 0"}
               seed: {type: integer, minimum: 0}
+      studies:             # issue 12 evidence tables
+        type: object
+        additionalProperties: false
+        required: [enabled, damping_models, random, ramp]
+        properties:
+          enabled: {type: boolean, description: "build the issue-12 tables with rule all"}
+          damping_models: {type: array, minItems: 1, items: {enum: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]}}
+          random:
+            type: object
+            additionalProperties: false
+            required: [damping_models, seeds, directions, band_limit_factor, transient]
+            properties:
+              damping_models: {type: array, minItems: 1, items: {enum: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]}}
+              seeds: {type: array, minItems: 1, items: {type: integer, minimum: 0}}
+              directions: {type: array, minItems: 1, items: {enum: [y, z, yz]}}
+              band_limit_factor: {type: number, exclusiveMinimum: 0, maximum: 100, description: "0..100"}
+              transient: {type: number, minimum: 0, description: "s, >= 0, below sim.t_end"}
+          ramp:
+            type: object
+            additionalProperties: false
+            required: [damping_models, zeta_c, t_ramp, substeps]
+            properties:
+              damping_models: {type: array, minItems: 1, items: {enum: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]}}
+              zeta_c: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}}
+              t_ramp: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+              substeps: {type: integer, minimum: 1, maximum: 100, description: "1..100"}
   beams:
     type: object
     minProperties: 1

@@ -4,11 +4,21 @@ from flexsc.reports import spinning_beam as br
 from flexsc.io.artefacts import atomic_output, load
 from flexsc.io.rule_io import rule_log
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    with atomic_output(snakemake.output[0]) as tmp:
-        if p.kind == "mode_shapes":
-            br.plot_mode_shapes(load(snakemake.input[0]), p.omega_star, p.n_modes, tmp, p.title)
-        else:
-            series = [(label, ls, load(path)) for (label, ls), path in zip(p.series, snakemake.input)]
-            br.plot_spin_curves(series, p.n_modes, tmp, p.title)
+
+def main(snakemake):
+    with rule_log(snakemake):
+        p = snakemake.params
+        with atomic_output(snakemake.output[0]) as tmp:
+            if p.kind == "mode_shapes":
+                br.plot_mode_shapes(load(snakemake.input[0]), p.omega_star, p.n_modes, tmp, p.title)
+            else:
+                series = [(label, ls, load(path)) for (label, ls), path in zip(p.series, snakemake.input)]
+                br.plot_spin_curves(series, p.n_modes, tmp, p.title)
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

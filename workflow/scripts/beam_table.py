@@ -6,23 +6,33 @@ from flexsc.reports import spinning_beam as br
 from flexsc.io.artefacts import load, write_table
 from flexsc.io.rule_io import rule_log
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    with open(snakemake.input.book) as f:
-        book = yaml.safe_load(f)
-    modal = {name: load(path) for name, path in snakemake.input.items() if name != "book"}
-    if p.table == "table_3_2":
-        df = br.table_3_2(modal["symmetric"], p.spec["omega_star"], p.spec["n_modes"], book["table_3_2"])
-    elif p.table in ("table_3_3", "table_3_3_saint_venant"):
-        # inputs are named after their cases: example_N (with warping), example_N_<variant>
-        pairs = {("_".join(name.split("_")[:2]), "_" not in name[len("example_1"):]): art
-                 for name, art in modal.items()}
-        df = br.table_3_3(pairs, p.spec["n_modes"], book["table_3_3"])
-    elif p.table == "table_3_4":
-        df = br.table_3_4(modal["example_3"], p.spec["omega_star"], p.spec["n_modes"], book["table_3_4"])
-    else:
-        (art,) = modal.values()
-        df = br.table_spin(art, p.spec["omega_star"], p.spec["n_modes"])
-    write_table(snakemake.output[0], df)
-    if "rel_error" in df:
-        log.info("largest rel_error vs book: %.3g", df["rel_error"].max())
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        with open(snakemake.input.book) as f:
+            book = yaml.safe_load(f)
+        modal = {name: load(path) for name, path in snakemake.input.items() if name != "book"}
+        if p.table == "table_3_2":
+            df = br.table_3_2(modal["symmetric"], p.spec["omega_star"], p.spec["n_modes"], book["table_3_2"])
+        elif p.table in ("table_3_3", "table_3_3_saint_venant"):
+            # inputs are named after their cases: example_N (with warping), example_N_<variant>
+            pairs = {("_".join(name.split("_")[:2]), "_" not in name[len("example_1"):]): art
+                     for name, art in modal.items()}
+            df = br.table_3_3(pairs, p.spec["n_modes"], book["table_3_3"])
+        elif p.table == "table_3_4":
+            df = br.table_3_4(modal["example_3"], p.spec["omega_star"], p.spec["n_modes"], book["table_3_4"])
+        else:
+            (art,) = modal.values()
+            df = br.table_spin(art, p.spec["omega_star"], p.spec["n_modes"])
+        write_table(snakemake.output[0], df)
+        if "rel_error" in df:
+            log.info("largest rel_error vs book: %.3g", df["rel_error"].max())
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -4,10 +4,20 @@ from flexsc.io.artefacts import write_h5
 from flexsc.stages.spinning_beam import case_mesh, mesh_data
 from flexsc.io.rule_io import rule_log
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    mesh = case_mesh(p.beam, p.case)
-    data, attrs = mesh_data(mesh)
-    attrs.update(case=snakemake.wildcards.case, beam=p.case["beam"])
-    write_h5(snakemake.output[0], data, config={"beam": p.beam, "case": p.case}, attrs=attrs)
-    log.info("%d elements, %d free DOFs", len(mesh.elements), mesh.n_free)
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        mesh = case_mesh(p.beam, p.case)
+        data, attrs = mesh_data(mesh)
+        attrs.update(case=snakemake.wildcards.case, beam=p.case["beam"])
+        write_h5(snakemake.output[0], data, config={"beam": p.beam, "case": p.case}, attrs=attrs)
+        log.info("%d elements, %d free DOFs", len(mesh.elements), mesh.n_free)
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

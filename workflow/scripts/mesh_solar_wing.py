@@ -3,15 +3,23 @@ import _checkout  # noqa: F401  (the checkout's flexsc first)
 from flexsc.stages import solar_wing as ws
 from flexsc.io.artefacts import load, write_h5
 from flexsc.io.rule_io import rule_log
-from flexsc.stages.solar_wing import check_solar_wing
 
-with rule_log(snakemake) as log:
-    cfg = snakemake.params.wing
-    check_solar_wing(cfg)
-    cal = load(snakemake.input.calibration)
-    geo = ws.geometry_from_calibration(cal)
-    data, attrs, mesh = ws.mesh_data(cfg, geo)
-    write_h5(snakemake.output[0], data, config={"wing": cfg, "calibration": cal.attrs["config_sha256"]},
-             attrs=attrs)
-    log.info("%d nodes, %d plates, %d beams, %d free DOFs", mesh.n_nodes, len(mesh.plates), len(mesh.beams),
-             mesh.n_free)
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        cfg = snakemake.params.wing
+        cal = load(snakemake.input.calibration)
+        geo = ws.geometry_from_calibration(cal)
+        data, attrs, mesh = ws.mesh_data(cfg, geo)
+        write_h5(snakemake.output[0], data, config={"wing": cfg, "calibration": cal.attrs["config_sha256"]},
+                 attrs=attrs)
+        log.info("%d nodes, %d plates, %d beams, %d free DOFs", mesh.n_nodes, len(mesh.plates), len(mesh.beams),
+                 mesh.n_free)
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -5,18 +5,26 @@ import yaml
 from flexsc.stages import solar_wing as ws
 from flexsc.io.artefacts import load, write_h5, write_table
 from flexsc.io.rule_io import rule_log
-from flexsc.stages.solar_wing import check_solar_wing
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    check_solar_wing(p.wing)
-    mesh_art = load(snakemake.input.mesh)
-    with open(snakemake.input.book) as f:
-        book = yaml.safe_load(f)
-    mesh = ws.wing_from_mesh_artefact(mesh_art, p.wing)
-    data, attrs = ws.modal_data(mesh, p.wing, p.solver)
-    write_h5(snakemake.output.h5, data, config={"mesh": mesh_art.attrs["config_sha256"], "wing": p.wing,
-                                                "solver": p.solver}, attrs=attrs)
-    table = ws.spin_table(load(snakemake.output.h5), book)
-    write_table(snakemake.output.table, table)
-    log.info("omega_1,0 = %.5g rad/s, %d spin speeds", attrs["omega_10_rad_s"], len(data["spin"]["omega_star"].value))
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        mesh_art = load(snakemake.input.mesh)
+        with open(snakemake.input.book) as f:
+            book = yaml.safe_load(f)
+        mesh = ws.wing_from_mesh_artefact(mesh_art, p.wing)
+        data, attrs = ws.modal_data(mesh, p.wing, p.solver)
+        write_h5(snakemake.output.h5, data, config={"mesh": mesh_art.attrs["config_sha256"], "wing": p.wing,
+                                                    "solver": p.solver}, attrs=attrs)
+        table = ws.spin_table(load(snakemake.output.h5), book)
+        write_table(snakemake.output.table, table)
+        log.info("omega_1,0 = %.5g rad/s, %d spin speeds", attrs["omega_10_rad_s"], len(data["spin"]["omega_star"].value))
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -4,13 +4,23 @@ from flexsc.io.artefacts import load, write_h5
 from flexsc.stages.spinning_beam import modal_data
 from flexsc.io.rule_io import rule_log
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    mesh = load(snakemake.input.mesh)
-    data, attrs = modal_data(mesh, p.case, p.solver, p.extra_omega_star)
-    attrs.update(case=snakemake.wildcards.case, beam=p.case["beam"])
-    write_h5(snakemake.output[0], data, config={"mesh": mesh.attrs["config_sha256"], "case": p.case,
-                                                "solver": p.solver, "extra_omega_star": p.extra_omega_star},
-             attrs=attrs)
-    log.info("%d spin speeds, critical Omega* = %.6g", len(data["spin"]["omega_star"].value),
-             attrs["critical_omega_star"])
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        mesh = load(snakemake.input.mesh)
+        data, attrs = modal_data(mesh, p.case, p.solver, p.extra_omega_star)
+        attrs.update(case=snakemake.wildcards.case, beam=p.case["beam"])
+        write_h5(snakemake.output[0], data, config={"mesh": mesh.attrs["config_sha256"], "case": p.case,
+                                                    "solver": p.solver, "extra_omega_star": p.extra_omega_star},
+                 attrs=attrs)
+        log.info("%d spin speeds, critical Omega* = %.6g", len(data["spin"]["omega_star"].value),
+                 attrs["critical_omega_star"])
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

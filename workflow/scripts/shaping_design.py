@@ -6,12 +6,22 @@ from flexsc.io.artefacts import Q, load, write_h5
 from flexsc.io.rule_io import rule_log
 from flexsc.stages.spacecraft import model_from_artefact
 
-with rule_log(snakemake) as log:
-    cfg = snakemake.params.cfg
-    model = model_from_artefact(load(snakemake.input.system))
-    st.check_config(cfg, model)
-    chi, data, attrs = st.design(model, cfg, snakemake.wildcards.shaper)
-    data["torque_chebyshev"] = Q(st.torque_table(model, cfg, chi), "N m",
-                                 f"open-loop torque ({cfg['torque']} model): Chebyshev coefficients per interval")
-    write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
-    log.info("%s", attrs)
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        cfg = snakemake.params.cfg
+        model = model_from_artefact(load(snakemake.input.system))
+        st.check_shaping_fe(cfg, model)   # fe set: its frequencies; the book set is checked at parse time
+        chi, data, attrs = st.design(model, cfg, snakemake.wildcards.shaper)
+        data["torque_chebyshev"] = Q(st.torque_table(model, cfg, chi), "N m",
+                                     f"open-loop torque ({cfg['torque']} model): Chebyshev coefficients per interval")
+        write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
+        log.info("%s", attrs)
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -9,44 +9,54 @@ from flexsc.reports import spacecraft as rep
 from flexsc.io.artefacts import atomic_output, load, write_table
 from flexsc.io.rule_io import rule_log
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    inp = snakemake.input
-    kind = p.kind
-    if kind == "table_3_9":
-        models = {name: stage.model_from_artefact(load(inp[name])) for name in p.sets}
-        df = rep.table_3_9(models, p.angles_deg, p.n_modes)
-        log.info("\n%s", df.to_string())
-        write_table(snakemake.output[0], df)
-    elif kind == "parameters":
-        df = rep.parameters_table(stage.model_from_artefact(load(inp.book)), stage.model_from_artefact(load(inp.fe)),
-                                  p.angles_deg)
-        log.info("\n%s", df.to_string())
-        write_table(snakemake.output[0], df)
-    elif kind == "fig_3_17":
-        rep.fig_inertia({name: load(inp[name]) for name in p.sets}, snakemake.output[0])
-    elif kind == "fig_3_18":
-        rep.fig_coupling(load(inp.system), snakemake.output[0])
-    elif kind == "fig_3_20":
-        b = p.bode
-        f = np.logspace(np.log10(b["f_min_hz"]), np.log10(b["f_max_hz"]), b["n_points"])
-        rep.fig_sigma(stage.model_from_artefact(load(inp.system)), p.angles_deg, f, snakemake.output[0])
-    elif kind in ("fig_3_16", "fig_3_19"):
-        model = stage.model_from_artefact(load(inp.system))
-        wing = load(inp.wing)
-        with atomic_output(snakemake.output[0]) as tmp:
-            if kind == "fig_3_16":
-                rep.fig_schematic(model, wing, p.angles_deg, tmp)
-            else:
-                rep.fig_system_mode_shapes(model, wing, p.gamma_deg, p.n_modes, tmp)
-    elif kind == "sim_figures":
-        rep.sim_figures(load(inp.sim), list(snakemake.output), p.rate_dps)
-    elif kind == "first_vs_zero":
-        with open(inp.book) as fh:
-            book = yaml.safe_load(fh)["first_vs_zero_order"]
-        arts = {float(r): load(path) for r, path in zip(p.rates, inp.sims)}
-        df = rep.first_vs_zero_table(arts, book)
-        log.info("\n%s", df.to_string())
-        write_table(snakemake.output[0], df)
-    else:
-        raise ValueError(f"unknown report kind {kind}")
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        inp = snakemake.input
+        kind = p.kind
+        if kind == "table_3_9":
+            models = {name: stage.model_from_artefact(load(inp[name])) for name in p.sets}
+            df = rep.table_3_9(models, p.angles_deg, p.n_modes)
+            log.info("\n%s", df.to_string())
+            write_table(snakemake.output[0], df)
+        elif kind == "parameters":
+            df = rep.parameters_table(stage.model_from_artefact(load(inp.book)), stage.model_from_artefact(load(inp.fe)),
+                                      p.angles_deg)
+            log.info("\n%s", df.to_string())
+            write_table(snakemake.output[0], df)
+        elif kind == "fig_3_17":
+            rep.fig_inertia({name: load(inp[name]) for name in p.sets}, snakemake.output[0])
+        elif kind == "fig_3_18":
+            rep.fig_coupling(load(inp.system), snakemake.output[0])
+        elif kind == "fig_3_20":
+            b = p.bode
+            f = np.logspace(np.log10(b["f_min_hz"]), np.log10(b["f_max_hz"]), b["n_points"])
+            rep.fig_sigma(stage.model_from_artefact(load(inp.system)), p.angles_deg, f, snakemake.output[0])
+        elif kind in ("fig_3_16", "fig_3_19"):
+            model = stage.model_from_artefact(load(inp.system))
+            wing = load(inp.wing)
+            with atomic_output(snakemake.output[0]) as tmp:
+                if kind == "fig_3_16":
+                    rep.fig_schematic(model, wing, p.angles_deg, tmp)
+                else:
+                    rep.fig_system_mode_shapes(model, wing, p.gamma_deg, p.n_modes, tmp)
+        elif kind == "sim_figures":
+            rep.sim_figures(load(inp.sim), list(snakemake.output), p.rate_dps)
+        elif kind == "first_vs_zero":
+            with open(inp.book) as fh:
+                book = yaml.safe_load(fh)["first_vs_zero_order"]
+            arts = {float(r): load(path) for r, path in zip(p.rates, inp.sims)}
+            df = rep.first_vs_zero_table(arts, book)
+            log.info("\n%s", df.to_string())
+            write_table(snakemake.output[0], df)
+        else:
+            raise ValueError(f"unknown report kind {kind}")
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -8,19 +8,28 @@ from flexsc.stages import spacecraft as stage
 from flexsc.io.artefacts import load, write_h5
 from flexsc.io.rule_io import rule_log
 
-with rule_log(snakemake) as log:
-    p = snakemake.params
-    cfg = dict(p.cfg)
-    stage.check_spacecraft(cfg)
-    if p.parameter_set == "book":
-        model = sc.book_model(cfg)
-    else:
-        blocks, omega, desc = sc.wing_from_artefact(load(snakemake.input.wing), cfg["fe"]["n_modes"])
-        log.info("wing: mass %.4g kg, hinge inertia diag %s, modes %s Hz", blocks["mass"],
-                 np.round(np.diag(blocks["J_h"]), 2), np.round(omega / 2 / np.pi, 4))
-        model = sc.fe_model(cfg, blocks, omega, desc)
-    grid = stage.gamma_grid(cfg["gamma_grid_deg"])
-    data = stage.model_to_h5(model, grid)
-    for g in (0.0, 45.0, 90.0):
-        log.info("J(%g deg) = %s", g, np.round(model.coefficients(np.radians(g), False)["J"], 2).tolist())
-    write_h5(snakemake.output[0], data, config=cfg, attrs={"parameter_set": p.parameter_set})
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        cfg = dict(p.cfg)
+        if p.parameter_set == "book":
+            model = sc.book_model(cfg)
+        else:
+            blocks, omega, desc = sc.wing_from_artefact(load(snakemake.input.wing), cfg["fe"]["n_modes"])
+            log.info("wing: mass %.4g kg, hinge inertia diag %s, modes %s Hz", blocks["mass"],
+                     np.round(np.diag(blocks["J_h"]), 2), np.round(omega / 2 / np.pi, 4))
+            model = sc.fe_model(cfg, blocks, omega, desc)
+        grid = stage.gamma_grid(cfg["gamma_grid_deg"])
+        data = stage.model_to_h5(model, grid)
+        for g in (0.0, 45.0, 90.0):
+            log.info("J(%g deg) = %s", g, np.round(model.coefficients(np.radians(g), False)["J"], 2).tolist())
+        write_h5(snakemake.output[0], data, config=cfg, attrs={"parameter_set": p.parameter_set})
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

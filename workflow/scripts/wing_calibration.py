@@ -8,18 +8,26 @@ import yaml
 from flexsc.stages import solar_wing as ws
 from flexsc.io.artefacts import write_h5, write_table
 from flexsc.io.rule_io import rule_log
-from flexsc.stages.solar_wing import check_solar_wing
 
-with rule_log(snakemake) as log:
-    cfg = snakemake.params.wing
-    check_solar_wing(cfg)
-    with open(snakemake.input.book) as f:
-        book = yaml.safe_load(f)
-    data, attrs, geo = ws.calibration_data(cfg, log)
-    modal = {"cantilever/frequency_hz": data["achieved"]["lowest_frequency_hz"].value,
-             "cantilever/description": data["achieved"]["description"].value}
-    table = ws.table_3_8(modal, book)
-    write_h5(snakemake.output.h5, data, config=cfg, attrs=attrs)
-    write_table(snakemake.output.table, table)
-    log.info("calibration %s: max |frequency residual| %.4f, max |mass residual| %.4f",
-             attrs["status"], attrs["max_abs_frequency_residual"], attrs["max_abs_mass_residual"])
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        cfg = snakemake.params.wing
+        with open(snakemake.input.book) as f:
+            book = yaml.safe_load(f)
+        data, attrs, geo = ws.calibration_data(cfg, log)
+        modal = {"cantilever/frequency_hz": data["achieved"]["lowest_frequency_hz"].value,
+                 "cantilever/description": data["achieved"]["description"].value}
+        table = ws.table_3_8(modal, book)
+        write_h5(snakemake.output.h5, data, config=cfg, attrs=attrs)
+        write_table(snakemake.output.table, table)
+        log.info("calibration %s: max |frequency residual| %.4f, max |mass residual| %.4f",
+                 attrs["status"], attrs["max_abs_frequency_residual"], attrs["max_abs_mass_residual"])
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

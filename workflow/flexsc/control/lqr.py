@@ -17,6 +17,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as la
 
+from ..fe.errors import NumericalFailure
+
 __all__ = ["block_swap", "energy_weight", "complex_lqr", "riccati_residual"]
 
 
@@ -43,11 +45,32 @@ def riccati_residual(A, B, Q, R, P) -> float:
     return float(np.linalg.norm(res) / sum(np.linalg.norm(t) for t in terms))
 
 
-def complex_lqr(A, B, Q, R):
-    """(K, P, closed-loop eigenvalues, residual) with u = -K x, K = R^-1 B^H P."""
+RICCATI_RTOL = 1e-10      # stated tolerance of the relative Riccati residual (measured: ~1e-13)
+
+
+def complex_lqr(A, B, Q, R, *, check: bool = True, residual_tol: float = RICCATI_RTOL,
+                stability_margin: float = 0.0):
+    """(K, P, closed-loop eigenvalues, residual) with u = -K x, K = R^-1 B^H P.
+
+    With ``check`` (default) raise :class:`~flexsc.fe.errors.NumericalFailure` if the Riccati
+    solver fails, the relative residual (:func:`riccati_residual`) exceeds ``residual_tol`` or the
+    closed loop is not stable, max Re eig(A - B K) >= -``stability_margin`` (Theorem 4.1)."""
     A, B, Q, R = (np.asarray(X, dtype=complex) for X in (A, B, Q, R))
-    P = la.solve_continuous_are(A, B, Q, R)
+    try:
+        P = la.solve_continuous_are(A, B, Q, R)
+    except (np.linalg.LinAlgError, ValueError) as err:
+        raise NumericalFailure(f"complex LQR: the Riccati solver failed ({err})",
+                               {"|Q|": float(np.linalg.norm(Q)), "|R|": float(np.linalg.norm(R))}) from err
     P = 0.5 * (P + P.conj().T)
     K = np.linalg.solve(R, B.conj().T @ P)
     eig = np.linalg.eigvals(A - B @ K)
-    return K, P, eig, riccati_residual(A, B, Q, R, P)
+    res = riccati_residual(A, B, Q, R, P)
+    if check:
+        if not res <= residual_tol:
+            raise NumericalFailure(f"complex LQR: relative Riccati residual {res:.3g} exceeds the tolerance "
+                                   f"{residual_tol:.3g}", {"residual_tol": residual_tol})
+        mre = float(eig.real.max())
+        if not mre < -stability_margin:
+            raise NumericalFailure(f"complex LQR: closed loop not stable, max Re eig(A - B K) = {mre:.6g} 1/s "
+                                   f"(required < {-stability_margin:g})", {"stability_margin": stability_margin})
+    return K, P, eig, res

@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as la
 
+from ..fe.errors import NumericalFailure
+
 __all__ = ["zoh", "simulate_lti", "envelope_reduction", "impulse_load", "random_load"]
 
 
@@ -31,6 +33,10 @@ def simulate_lti(A, B, z0, f, dt):
     Bf = f @ Bd.T
     for k in range(f.shape[0]):
         Z[k + 1] = Ad @ Z[k] + Bf[k]
+    if not np.all(np.isfinite(Z)):
+        bad = int(np.flatnonzero(~np.isfinite(Z).all(axis=1))[0])
+        raise NumericalFailure(f"LTI simulation: non-finite state at step {bad} of {f.shape[0]} "
+                               f"(spectral radius of the step matrix {np.abs(la.eigvals(Ad)).max():.6g})", {"dt": dt})
     return Z
 
 
@@ -48,7 +54,8 @@ def random_load(n_steps, amplitude, column, seed, n_inputs=3):
 
 
 def envelope_reduction(t, y, window):
-    """1 - max|y| over the last ``window`` seconds / max|y| overall (fraction)."""
+    """1 - max|y| over the last ``window`` seconds / max|y| overall (fraction).  NaN for a response
+    that is identically zero (no reduction exists), never a substitute number."""
     peak = np.abs(y).max()
     late = np.abs(y[t >= t[-1] - window]).max()
-    return float(1.0 - late / peak) if peak > 0 else 0.0
+    return float(1.0 - late / peak) if peak > 0 else float("nan")

@@ -25,6 +25,8 @@ import numpy as np
 import scipy.linalg as la
 from scipy.optimize import differential_evolution
 
+from ..fe.errors import NumericalFailure
+
 __all__ = ["ppf_maps", "ppf_closed_loop", "ppf_cost", "optimise_ppf_gains"]
 
 
@@ -72,12 +74,23 @@ def ppf_cost(A_cl, Q, Cu, r: float, margin: float = 0.0):
     return float(np.real(np.trace(P)) / P.shape[0]), mre
 
 
+LYAPUNOV_RTOL = 1e-10     # stated tolerance of the relative Lyapunov residual
+
+
 def optimise_ppf_gains(model, Kc, Cc, Ta, Ts, Q, r, bounds_log10, seed, popsize=15, maxiter=200,
-                       tol=1e-6, margin=0.0):
-    """Differential evolution over log10 G; raise RuntimeError with diagnostics if not converged."""
+                       tol=1e-6, margin=0.0, *, on_bound: str = "flag", lyapunov_tol: float = LYAPUNOV_RTOL):
+    """Differential evolution over log10 G.
+
+    Raises :class:`~flexsc.fe.errors.NumericalFailure` (a ``RuntimeError``) with diagnostics if DE
+    did not converge, found no stable gains, or the Lyapunov residual of the optimum exceeds
+    ``lyapunov_tol``.  A gain at a search bound (within 1e-3 in log10) is returned flagged in
+    ``at_bound`` (``on_bound="flag"``) or raises (``on_bound="raise"``)."""
+    if on_bound not in ("flag", "raise"):
+        raise ValueError(f"on_bound must be 'flag' or 'raise', got {on_bound!r}")
     nf = len(Kc)
     Qz = np.zeros((model.A.shape[0] + 2 * nf,) * 2, dtype=complex)
     Qz[: model.A.shape[0], : model.A.shape[0]] = Q
+    args = {"bounds_log10": list(bounds_log10), "popsize": popsize, "maxiter": maxiter, "tol": tol, "seed": seed}
 
     def f(logg):
         A, _, Cu = ppf_closed_loop(model, Kc, Cc, 10.0 ** logg, Ta, Ts)
@@ -87,8 +100,8 @@ def optimise_ppf_gains(model, Kc, Cc, Ta, Ts, Q, r, bounds_log10, seed, popsize=
     res = differential_evolution(f, [tuple(bounds_log10)] * nf, seed=seed, popsize=popsize, maxiter=maxiter,
                                  tol=tol, polish=False, updating="immediate")
     if not res.success or not np.isfinite(res.fun) or res.fun >= 1e29:
-        raise RuntimeError(f"PPF gain optimisation did not converge: {res.message}; nit={res.nit}, "
-                           f"nfev={res.nfev}, best J={res.fun:.6g}, best log10 G={res.x}")
+        raise NumericalFailure(f"PPF gain optimisation (differential evolution) did not converge: {res.message}; "
+                               f"nit={res.nit}, nfev={res.nfev}, best J={res.fun:.6g}, best log10 G={res.x}", args)
     G = 10.0 ** res.x
     A, Bf, Cu = ppf_closed_loop(model, Kc, Cc, G, Ta, Ts)
     J, mre = ppf_cost(A, Qz, Cu, r, margin)
@@ -96,6 +109,22 @@ def optimise_ppf_gains(model, Kc, Cc, Ta, Ts, Q, r, bounds_log10, seed, popsize=
     W = Qz + r * Cu.conj().T @ Cu
     resid = float(np.linalg.norm(A.conj().T @ P + P @ A + W) /
                   (2 * np.linalg.norm(A) * np.linalg.norm(P) + np.linalg.norm(W)))
+    if not resid <= lyapunov_tol:
+        raise NumericalFailure(f"PPF Lyapunov solve: relative residual {resid:.3g} exceeds the tolerance "
+                               f"{lyapunov_tol:.3g}", {"lyapunov_tol": lyapunov_tol})
     at_bound = np.isclose(res.x, bounds_log10[0], atol=1e-3) | np.isclose(res.x, bounds_log10[1], atol=1e-3)
+    # DE never steps exactly onto a bound: a gain within 1 % of the range from a bound counts as at
+    # the bound if moving it 1 % of the range past the bound lowers the cost (optimum outside the box)
+    lo, hi = float(bounds_log10[0]), float(bounds_log10[1])
+    step = 0.01 * (hi - lo)
+    for i, xi in enumerate(res.x):
+        for edge, out in ((lo, lo - step), (hi, hi + step)):
+            if not at_bound[i] and abs(xi - edge) <= step:
+                probe = np.array(res.x, dtype=float)
+                probe[i] = out
+                at_bound[i] = bool(f(probe) < res.fun)
+    if on_bound == "raise" and at_bound.any():
+        raise NumericalFailure(f"PPF gain optimisation: gain(s) {np.flatnonzero(at_bound).tolist()} at the search "
+                               f"bound (log10 G = {np.round(res.x, 4).tolist()})", args)
     return {"G": G, "J": J, "P": P, "eig": np.linalg.eigvals(A), "lyapunov_residual": resid, "nit": res.nit,
             "nfev": res.nfev, "message": res.message, "at_bound": at_bound, "max_real": mre}

@@ -30,29 +30,39 @@ import scipy.linalg as la
 from scipy.integrate import solve_ivp
 
 from ..control.lqr import complex_lqr
+from ..fe.errors import NumericalFailure, check_solve_ivp
 
 __all__ = ["low_gain", "ellipsoid_level", "largest_eps", "nested_design", "simulate_saturated"]
 
 
-def low_gain(A, B, Q0, u_max, eps):
-    """(K, P, c, eig, residual) of the low-gain design at eps."""
+def low_gain(A, B, Q0, u_max, eps, check: bool = True):
+    """(K, P, c, eig, residual) of the low-gain design at eps.  ``check``: enforce the Riccati
+    residual and closed-loop stability (:func:`complex_lqr`); off only inside the bisection of
+    :func:`largest_eps`, where only the ellipsoid matters."""
     R = np.eye(B.shape[1]) / u_max**2
-    K, P, eig, res = complex_lqr(A, B, eps * Q0, R)
+    K, P, eig, res = complex_lqr(A, B, eps * Q0, R, check=check)
     Pinv = np.linalg.inv(P)
     c = float(min(u_max**2 / np.real(K[j] @ Pinv @ K[j].conj()) for j in range(K.shape[0])))
     return K, P, c, eig, res
 
 
 def largest_eps(A, B, Q0, u_max, x0, lo=1e-14, hi=1e4, iters=60):
-    """Largest eps with x0 in E(P_eps, c_eps) (bisection in log eps)."""
+    """Largest eps with x0 in E(P_eps, c_eps) (bisection in log eps on [lo, hi]).
+
+    Raises :class:`NumericalFailure` if x0 is outside the ellipsoid already at ``lo`` or still
+    inside at ``hi`` (the bracket binds: the cap is no result)."""
     def inside(eps):
-        _, P, c, _, _ = low_gain(A, B, Q0, u_max, eps)
+        _, P, c, _, _ = low_gain(A, B, Q0, u_max, eps, check=False)
         return np.real(x0.conj() @ P @ x0) <= c
 
     if not inside(lo):
-        raise RuntimeError(f"x(0) is outside the low-gain ellipsoid even at eps = {lo}")
+        raise NumericalFailure(f"largest_eps: x(0) is outside the low-gain ellipsoid even at the lower bracket "
+                               f"eps = {lo:g} (initial state too large for the voltage limit)",
+                               {"u_max": u_max, "|x0|": float(np.linalg.norm(x0)), "lo": lo})
     if inside(hi):
-        return hi
+        raise NumericalFailure(f"largest_eps: x(0) is still inside the low-gain ellipsoid at the upper bracket "
+                               f"eps = {hi:g}: the bracket binds, eps_0 is not determined",
+                               {"u_max": u_max, "|x0|": float(np.linalg.norm(x0)), "hi": hi})
     a, b = np.log(lo), np.log(hi)
     for _ in range(iters):
         m = 0.5 * (a + b)
@@ -61,18 +71,31 @@ def largest_eps(A, B, Q0, u_max, x0, lo=1e-14, hi=1e4, iters=60):
 
 
 def alpha_cap(A, B, K, alpha_max, n_grid=200):
-    """alpha in {0} U logspace(-3, log10 alpha_max) minimising max Re eig(A - (1 + alpha) B K)."""
+    """alpha in {0} U logspace(-3, log10 alpha_max) minimising max Re eig(A - (1 + alpha) B K).
+
+    Raises :class:`NumericalFailure` if the minimiser is the grid's upper end ``alpha_max``
+    (the bound binds: a larger alpha might decay faster still)."""
     grid = np.concatenate([[0.0], np.logspace(-3, np.log10(alpha_max), n_grid)])
     absc = [np.linalg.eigvals(A - (1 + a) * B @ K).real.max() for a in grid]
-    return float(grid[int(np.argmin(absc))])
+    i = int(np.argmin(absc))
+    if i == grid.size - 1 and alpha_max > 0:
+        raise NumericalFailure(f"alpha_cap: the spectral abscissa is smallest at the search bound alpha = "
+                               f"{alpha_max:g} (abscissa {absc[i]:.6g} 1/s)", {"alpha_max": alpha_max})
+    return float(grid[i])
 
 
 def nested_design(A, B, Q0, u_max, x0, N, ratio, alpha_max=100.0):
+    """Levels i = 0..N of the nested design (Eq 4.33-4.35), eps_i = eps_0 ratio^i.  Every level's
+    Riccati solution is checked (residual, closed-loop stability: :func:`complex_lqr`)."""
     eps0 = largest_eps(A, B, Q0, u_max, x0)
     levels = []
     for i in range(N + 1):
         eps = eps0 * ratio**i
-        K, P, c, eig, res = low_gain(A, B, Q0, u_max, eps)
+        try:
+            K, P, c, eig, res = low_gain(A, B, Q0, u_max, eps)
+        except NumericalFailure as err:
+            raise NumericalFailure(f"nested design level {i} (eps = {eps:.6g}): {err.what}",
+                                   {**err.arguments, "N": N, "eps_ratio": ratio}) from err
         levels.append({"eps": eps, "K": K, "P": P, "c": c, "eig": eig, "residual": res, "Q": eps * Q0,
                        "alpha_cap": alpha_cap(A, B, K, alpha_max)})
     return levels
@@ -137,6 +160,8 @@ def simulate_saturated(A, B, Ctip, levels, x0, u_max, t_end, dt, schedule=False,
             t_eval = t[k:]
             sol = solve_ivp(rhs, (t0, t[-1]), np.concatenate([x, [0.0]]).astype(complex), t_eval=t_eval,
                             events=events, rtol=rtol, atol=atol, method="RK45")
+            check_solve_ivp(sol, f"saturated gain-scheduled closed loop at level {cur} (RK45)", t_end=t[-1],
+                            rtol=rtol, atol=atol)
             m = sol.t.size
             X[k:k + m] = sol.y[:-1].T
             lvl[k:k + m] = cur
@@ -148,6 +173,11 @@ def simulate_saturated(A, B, Ctip, levels, x0, u_max, t_end, dt, schedule=False,
                 cur += 1
             else:
                 break
+        if k != n_out:
+            raise NumericalFailure(f"saturated gain-scheduled closed loop filled {k} of {n_out} output samples",
+                                   {"rtol": rtol, "atol": atol})
+    if not np.all(np.isfinite(X)):
+        raise NumericalFailure("saturated closed loop: non-finite states", {"rtol": rtol, "atol": atol, "dt": dt})
     U = np.empty((n_out, B.shape[1]))
     for i in range(n_out):
         U[i] = sat(-(1 + alpha[i]) * (levels[lvl[i]]["K"] @ X[i]))

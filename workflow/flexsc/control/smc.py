@@ -21,6 +21,8 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.signal import place_poles
 
+from ..fe.errors import NumericalFailure, check_solve_ivp
+
 __all__ = ["real_coordinates", "smc_design", "smc_control", "simulate_feedback"]
 
 
@@ -50,8 +52,14 @@ def smc_design(A, B, poles):
         raise RuntimeError("regular form failed")
     if np.linalg.matrix_rank(B2) < m:
         raise ValueError("B2 is singular: the inputs are not independent")
-    pp = place_poles(A11, A12, np.asarray(poles, dtype=float))
+    poles = np.asarray(poles, dtype=float)
+    pp = place_poles(A11, A12, poles)
     F = pp.gain_matrix
+    placed = np.sort_complex(np.linalg.eigvals(A11 - A12 @ F))
+    miss = float(np.abs(placed - np.sort_complex(poles.astype(complex))).max() / np.abs(poles).max())
+    if not miss <= 1e-6:
+        raise NumericalFailure(f"sliding-surface pole placement missed the requested poles by {miss:.3g} "
+                               f"(relative): placed {placed}", {"poles": poles.tolist()})
     return {"T": T, "W": W, "Wi": Wi, "A11": A11, "A12": A12, "A21": A21, "A22": A22, "B2": B2, "F": F,
             "sliding_eig": np.linalg.eigvals(A11 - A12 @ F), "k1": k1}
 
@@ -72,8 +80,7 @@ def simulate_feedback(A, B, Ctip, law, x0, t_eval, rtol=1e-8, atol=1e-12):
         return A @ x + B @ law(x)
 
     sol = solve_ivp(rhs, (t_eval[0], t_eval[-1]), x0.astype(complex), t_eval=t_eval, rtol=rtol, atol=atol)
-    if not sol.success:
-        raise RuntimeError(sol.message)
+    check_solve_ivp(sol, "saturated feedback closed loop (RK45)", t_end=float(t_eval[-1]), rtol=rtol, atol=atol)
     X = sol.y.T
     U = np.array([law(x) for x in X])
     return X, U, (X @ Ctip.T).real

@@ -1,21 +1,28 @@
-"""One writer and one reader for the workflow's HDF5 artefacts.
+"""One writer and one reader for the workflow's HDF5 artefacts, and the atomic writer of every output.
 
-Every artefact carries, as root attributes, the provenance of the run that made it:
-the SHA-256 of the canonical JSON of the config subtree the rule used, the config
-subtree itself, the package and library versions and the git commit.  Every dataset
-carries a ``units`` attribute (SI, ``"1"`` for dimensionless).  Files are written to a
-temporary name and renamed, so an interrupted run never leaves a half-written
-artefact, and datasets are written without time stamps so that the same config gives
-identical datasets run after run.
+Every artefact carries, as root attributes, the provenance of the run that made it
+(:mod:`flexsc.io.provenance`): the SHA-256 of the canonical JSON of the config subtree the rule
+used and the subtree itself, the records of the input artefacts it was made from (``inputs=``),
+optionally the hash of the code that ran (``code=``), a ``content_sha256`` of its own datasets,
+the library and BLAS versions and the git commit (with a dirty flag) of the checkout that ran.
+Every dataset carries a ``units`` attribute (SI, ``"1"`` for dimensionless).
+
+Recovery: every output (HDF5, CSV and its provenance sidecar, PNG) is written to a temporary
+``.<name>.<random>.tmp<suffix>`` beside it, flushed to disk (``fsync``), renamed into place and the
+directory entry ``fsync``-ed, so a job killed at any moment leaves either the old file or the new
+one on the output path, never a partial one.  The temporaries a killed job leaves behind are
+removed by the next write of the same output (:func:`remove_stale_temporaries`).  Datasets are
+written without time stamps so that the same config gives identical datasets run after run.
 """
 from __future__ import annotations
 
 import contextlib
+import hashlib
+import json
 import os
-import subprocess
+import re
 import tempfile
 from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -23,9 +30,12 @@ import h5py
 import numpy as np
 import scipy.sparse as sp
 
-from ..io.config import config_hash, canonical_json
+from . import provenance as _prov
 
-__all__ = ["Q", "write_h5", "write_table", "atomic_output", "load", "Artefact", "provenance"]
+__all__ = ["Q", "write_h5", "write_table", "atomic_output", "load", "Artefact", "provenance",
+           "remove_stale_temporaries", "fsync_directory", "sidecar_path", "SIDECAR_SUFFIX"]
+
+SIDECAR_SUFFIX = ".provenance.json"
 
 
 @dataclass(frozen=True)
@@ -37,37 +47,10 @@ class Q:
     description: str = ""
 
 
-def _version(dist: str) -> str:
-    try:
-        return metadata.version(dist)
-    except metadata.PackageNotFoundError:
-        return "not-installed"
-
-
-def _git_commit() -> str:
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True,
-                             text=True, timeout=5, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, timeout=5).stdout.strip()
-        return out + ("-dirty" if dirty else "")
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
-
-def provenance(config: Any) -> dict[str, str]:
-    """Root attributes describing how an artefact was made (no time stamps: determinism)."""
-    return {
-        "config_sha256": config_hash(config),
-        "config_json": canonical_json(config),
-        "flexsc_version": _version("flexsc"),
-        "numpy_version": np.__version__,
-        "scipy_version": _version("scipy"),
-        "control_version": _version("control"),
-        "h5py_version": h5py.__version__,
-        "git_commit": _git_commit(),
-    }
+def provenance(config: Any, *, inputs=None, code: str | None = None) -> dict[str, Any]:
+    """Root attributes describing how an artefact was made (no time stamps: determinism);
+    see :func:`flexsc.io.provenance.provenance_record`."""
+    return _prov.provenance_record(config, inputs=inputs, code=code)
 
 
 def _write_node(group: h5py.Group, name: str, item: Any) -> None:
@@ -105,46 +88,123 @@ def _write_node(group: h5py.Group, name: str, item: Any) -> None:
         ds.attrs["description"] = item.description
 
 
+def _tmp_pattern(path: Path) -> re.Pattern:
+    """Names of the temporaries of ``path``: ``.<name>.<8 random>.tmp<suffix>`` (this writer) and
+    ``.<stem>.<8 random>.tmp<suffix>`` (the writer before it).  The random part of
+    ``tempfile.mkstemp`` has no dots, so another output's temporaries never match."""
+    suffix = re.escape(".tmp" + path.suffix)
+    return re.compile(rf"^\.(?:{re.escape(path.name)}|{re.escape(path.stem)})\.[A-Za-z0-9_]{{8}}{suffix}$")
+
+
+def remove_stale_temporaries(path: str | os.PathLike) -> list[Path]:
+    """Delete the temporaries a killed writer of ``path`` left beside it; returns them.
+
+    Only one job writes a given output at a time (Snakemake), so a temporary of the same output
+    found when a new write starts belongs to a job that died."""
+    path = Path(path)
+    if not path.parent.is_dir():
+        return []
+    pat = _tmp_pattern(path)
+    removed = []
+    for entry in path.parent.iterdir():
+        if pat.match(entry.name):
+            with contextlib.suppress(FileNotFoundError):
+                entry.unlink()
+                removed.append(entry)
+    return removed
+
+
+def fsync_directory(directory: str | os.PathLike) -> None:
+    """Flush a directory entry (a rename into it) to disk."""
+    fd = os.open(directory, os.O_RDONLY | getattr(os, "O_DIRECTORY", 0))
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _fsync_file(path: str | os.PathLike) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
 @contextlib.contextmanager
 def atomic_output(path: str | os.PathLike):
-    """Yield a temporary path beside ``path``; rename it to ``path`` only on success."""
+    """Yield a temporary path beside ``path``; on success flush it to disk, rename it to ``path``
+    and flush the directory.  Stale temporaries of ``path`` from a killed job are removed first;
+    on failure the temporary is removed and ``path`` is left as it was."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".tmp" + path.suffix, dir=path.parent)
+    remove_stale_temporaries(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp" + path.suffix, dir=path.parent)
     os.close(fd)
     try:
         yield tmp
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)          # mkstemp's 0600 would survive the rename
+        _fsync_file(tmp)
         os.replace(tmp, path)
+        fsync_directory(path.parent)
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
 
 
 def write_h5(path: str | os.PathLike, data: Mapping[str, Any], *, config: Any,
-             attrs: Mapping[str, Any] | None = None) -> Path:
+             attrs: Mapping[str, Any] | None = None, inputs=None, code: str | None = None) -> Path:
     """Write ``data`` (nested mapping of groups -> ``Q`` leaves) atomically to ``path``.
 
     ``config`` is the config subtree the rule used; its hash and content go into the
-    provenance attributes.  ``attrs`` are extra root attributes (scalars or strings).
+    provenance attributes.  ``inputs``: the artefacts the data was made from (paths, or a mapping
+    name -> path; recorded with their hashes in ``inputs_json``).  ``code``: the hash of the code
+    that ran (``code_sha256``, e.g. :func:`flexsc.io.provenance.script_code_hash`).  ``attrs`` are
+    extra root attributes (scalars or strings).  ``content_sha256`` hashes the datasets written.
     """
+    prov = provenance(config, inputs=inputs, code=code)
     with atomic_output(path) as tmp:
         with h5py.File(tmp, "w", track_order=True) as f:
-            f.attrs.update(provenance(config))
+            f.attrs.update(prov)
             for key, value in (attrs or {}).items():
                 f.attrs[key] = value
             for key, value in data.items():
                 _write_node(f, str(key), value)
+            f.attrs["content_sha256"] = _prov.h5_content_sha256(f)
     return Path(path)
 
 
-def write_table(path: str | os.PathLike, table) -> Path:
-    """Write a pandas DataFrame as CSV atomically (floats with 10 significant digits)."""
+def sidecar_path(path: str | os.PathLike) -> Path:
+    """``<name>.csv`` -> ``<name>.csv.provenance.json``."""
+    path = Path(path)
+    return path.with_name(path.name + SIDECAR_SUFFIX)
+
+
+def _write_bytes_atomic(path: Path, payload: bytes) -> None:
     with atomic_output(path) as tmp:
-        table.to_csv(tmp, index=False, float_format="%.10g")
-    return Path(path)
+        with open(tmp, "wb") as f:
+            f.write(payload)
+
+
+def write_table(path: str | os.PathLike, table, *, config: Any = None, inputs=None,
+                code: str | None = None) -> Path:
+    """Write a pandas DataFrame as CSV atomically (floats with 10 significant digits), with its
+    provenance in the sidecar ``<name>.csv.provenance.json`` (the same fields as an HDF5
+    artefact's attributes, plus the ``sha256`` of the CSV bytes it describes).  The sidecar is
+    written first, each file atomically: a job killed between the two leaves a sidecar whose
+    ``sha256`` does not match the CSV on disk (or no CSV), never a CSV without provenance."""
+    path = Path(path)
+    payload = table.to_csv(None, index=False, float_format="%.10g").encode("utf-8")
+    record: dict[str, Any] = {"file": path.name, "sha256": hashlib.sha256(payload).hexdigest(),
+                              **provenance(config, inputs=inputs, code=code)}
+    for key in ("inputs", "blas", "config"):             # JSON strings as JSON in the JSON sidecar
+        if f"{key}_json" in record:
+            record[key] = json.loads(record.pop(f"{key}_json"))
+    _write_bytes_atomic(sidecar_path(path), (json.dumps(record, sort_keys=True, indent=1) + "\n").encode())
+    _write_bytes_atomic(path, payload)
+    return path
 
 
 @dataclass

@@ -1,21 +1,26 @@
 """Config validation and hashing.
 
-The workflow's config is validated twice before any rule runs: against the JSON schema
-(types, required keys, allowed ranges; the message names the dotted key and the allowed
-range) and by :func:`check_references` for what a schema cannot say (a case naming a beam
-that does not exist, a printed-value override of an unknown property).
+The workflow's config is validated when the Snakefile is parsed, before any rule runs
+(workflow/rules/common.smk): here against the JSON schema (types, required keys, allowed
+ranges; integers must be integers, 12.0 is refused; no NaN or infinity anywhere; the
+message names the dotted key and the allowed range) and by :func:`check_references` for
+what a schema cannot say (a case naming a beam that does not exist, a printed-value
+override of an unknown property); then by each subsystem's ``check_<subsystem>`` in
+``flexsc.stages``.  :func:`check_yaml_syntax` reports a YAML syntax error with its file,
+line and column.
 """
 from __future__ import annotations
 
 import hashlib
 import json
+import math
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 __all__ = ["ConfigError", "canonical_json", "config_hash", "validate_config", "check_references",
-           "load_schema", "beam_properties"]
+           "check_finite", "check_yaml_syntax", "load_schema", "beam_properties"]
 
 
 class ConfigError(ValueError):
@@ -53,13 +58,55 @@ def _allowed(schema: dict) -> str:
     return ", ".join(parts)
 
 
-def validate_config(config: dict, schema: dict | str | Path) -> None:
-    """Raise :class:`ConfigError` naming the first offending key and its allowed range."""
+def check_yaml_syntax(path: str | Path) -> None:
+    """Raise :class:`ConfigError` with file, line and column if ``path`` is not valid YAML."""
+    try:
+        with open(path) as f:
+            yaml.safe_load(f)
+    except yaml.MarkedYAMLError as err:
+        mark = err.problem_mark or err.context_mark
+        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark is not None else str(path)
+        raise ConfigError(f"{where}: YAML syntax error: {err.problem or err.context}") from None
+    except yaml.YAMLError as err:
+        raise ConfigError(f"{path}: YAML syntax error: {err}") from None
+
+
+def _walk(node, path=()):
+    yield path, node
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from _walk(v, path + (str(k),))
+    elif isinstance(node, (list, tuple)):
+        for i, v in enumerate(node):
+            yield from _walk(v, path + (str(i),))
+
+
+def check_finite(config: dict) -> None:
+    """Raise :class:`ConfigError` naming every NaN or infinite number in the config (a schema
+    range does not exclude NaN: every comparison with it is false)."""
+    bad = [(".".join(p), v) for p, v in _walk(config) if isinstance(v, float) and not math.isfinite(v)]
+    if bad:
+        raise ConfigError("invalid config:\n  " + "\n  ".join(
+            f"config key '{k}': value {v!r} not allowed; allowed: a finite number" for k, v in bad[:10]))
+
+
+def _strict_validator(schema: dict):
+    """Draft 2020-12 validator whose ``integer`` is a Python int (not 12.0, which the draft
+    counts as an integer): a count given as a float is a typo."""
     import jsonschema
 
+    base = jsonschema.Draft202012Validator
+    checker = base.TYPE_CHECKER.redefine(
+        "integer", lambda _checker, inst: isinstance(inst, int) and not isinstance(inst, bool))
+    return jsonschema.validators.extend(base, type_checker=checker)(schema)
+
+
+def validate_config(config: dict, schema: dict | str | Path) -> None:
+    """Raise :class:`ConfigError` naming the first offending key and its allowed range."""
     if not isinstance(schema, dict):
         schema = load_schema(schema)
-    validator = jsonschema.Draft202012Validator(schema)
+    check_finite(config)
+    validator = _strict_validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
         lines = []

@@ -10,6 +10,7 @@ the effective stiffness.
 """
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,9 +19,13 @@ import scipy.sparse.linalg as spla
 from scipy.optimize import brentq, linear_sum_assignment
 from threadpoolctl import threadpool_limits
 
+from ..fe.errors import NumericalFailure
 from ..modal.complex_modes import ComplexModes, complex_modes
 
-__all__ = ["SweepResult", "spin_sweep", "lowest_frequency", "mac_matrix", "track_branches", "critical_spin_speed"]
+_log = logging.getLogger(__name__)
+
+__all__ = ["SweepResult", "spin_sweep", "lowest_frequency", "mac_matrix", "track_branches", "critical_spin_speed",
+           "check_mac"]
 
 
 @dataclass
@@ -86,6 +91,23 @@ def track_branches(lams: np.ndarray, shapes: list[np.ndarray], max_cost: float =
     return branch, min_mac
 
 
+def check_mac(mac, Omegas, min_mac_allowed: float, on_low_mac: str = "warn", label: str = "") -> list[int]:
+    """Speeds whose tracking step has a smallest MAC below ``min_mac_allowed``: logged as a warning
+    (``on_low_mac="warn"``) or raised as :class:`~flexsc.fe.errors.NumericalFailure` (``"raise"``).
+    Returns the indices of the low speeds."""
+    mac = np.asarray(mac, float)
+    low = [int(j) for j in np.flatnonzero(mac < min_mac_allowed)]
+    if low:
+        worst = low[int(np.argmin(mac[low]))]
+        what = (f"mode tracking{' of ' + label if label else ''}: smallest MAC {mac[worst]:.4g} at Omega = "
+                f"{Omegas[worst]:.6g} rad/s is below {min_mac_allowed:g} ({len(low)} of {mac.size} speeds low: "
+                + ", ".join(f"{Omegas[j]:.4g} rad/s MAC {mac[j]:.3g}" for j in low[:8]) + ")")
+        if on_low_mac == "raise":
+            raise NumericalFailure(what, {"min_mac": min_mac_allowed})
+        _log.warning("%s", what)
+    return low
+
+
 def lowest_frequency(mats) -> float:
     """Lowest natural frequency of the non-spinning structure [rad/s]."""
     val = spla.eigsh(mats.K0, k=1, M=mats.M, sigma=0.0, which="LM", v0=np.ones(mats.M.shape[0]))[0]
@@ -93,13 +115,21 @@ def lowest_frequency(mats) -> float:
 
 
 def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
-               shift_fraction: float = 0.5) -> SweepResult:
+               shift_fraction: float = 0.5, *, min_mac: float | None = None, on_low_mac: str = "warn",
+               label: str = "") -> SweepResult:
     """Complex modes at every spin speed in ``Omegas`` [rad/s] (``mats``: see beam_fe.BeamMatrices).
 
     The shift-invert pole sits at -shift_fraction times the lowest non-spinning frequency:
     near the critical speed an eigenvalue passes through zero and a pole at zero would
     make that one mode swamp the Krylov space.
+
+    Failures: an eigen-solver that does not converge to ``tol`` raises
+    :class:`~flexsc.fe.errors.NumericalFailure` naming the speed.  With ``min_mac`` given, a
+    tracking step whose smallest MAC is below it is logged as a warning (``on_low_mac="warn"``,
+    naming ``label``, the speed and the MAC) or raises (``on_low_mac="raise"``).
     """
+    if on_low_mac not in ("warn", "raise"):
+        raise ValueError(f"on_low_mac must be 'warn' or 'raise', got {on_low_mac!r}")
     Omegas = np.asarray(Omegas, dtype=float)
     results: list[ComplexModes] = []
     v0 = None
@@ -107,7 +137,12 @@ def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
         sigma = -shift_fraction * lowest_frequency(mats)
         for Om in Omegas:
             M, C, K = mats.at_spin(Om, damping)
-            cm = complex_modes(M, C, K, n_pairs, sigma=sigma, tol=tol, v0=v0)
+            try:
+                cm = complex_modes(M, C, K, n_pairs, sigma=sigma, tol=tol, v0=v0)
+            except (spla.ArpackNoConvergence, spla.ArpackError) as err:
+                raise NumericalFailure(f"spin sweep{' of ' + label if label else ''} at Omega = {Om:.6g} rad/s: shift-invert Arnoldi "
+                                       f"did not converge ({err})",
+                                       {"tol": tol, "n_pairs": n_pairs, "shift_fraction": shift_fraction}) from err
             results.append(cm)
             # warm start: the previous modes span most of the next speed's invariant subspace
             v0 = np.real(cm.Phi.sum(axis=1)) + 1e-3 * np.ones(cm.Phi.shape[0])
@@ -116,10 +151,12 @@ def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
     stable = np.stack([r.stable() for r in results])
     freq = np.where(stable, np.abs(lam[:, :n].imag), np.nan)
     N = results[0].Phi.shape[0] // 2
-    branch, min_mac = track_branches(lam, [r.Phi[N:] for r in results])
+    branch, step_mac = track_branches(lam, [r.Phi[N:] for r in results])
+    if min_mac is not None:
+        check_mac(step_mac, Omegas, min_mac_allowed=min_mac, on_low_mac=on_low_mac, label=label)
     return SweepResult(Omega=Omegas, lam=lam, Phi=np.stack([r.Phi for r in results]),
                        Psi=np.stack([r.Psi for r in results]), frequency=freq, stable=stable,
-                       branch=branch, mac=min_mac)
+                       branch=branch, mac=step_mac)
 
 
 def _lambda_min(mats, Omega: float) -> float:
@@ -137,4 +174,9 @@ def critical_spin_speed(mats) -> float:
             return float("inf")
         guess = 1.0 / np.sqrt(nu)
         lo, hi = 0.999 * guess, 1.001 * guess
-        return float(brentq(lambda Om: _lambda_min(mats, Om), lo, hi, xtol=1e-13 * guess, rtol=1e-14))
+        try:
+            return float(brentq(lambda Om: _lambda_min(mats, Om), lo, hi, xtol=1e-13 * guess, rtol=1e-14))
+        except (ValueError, RuntimeError) as err:   # no sign change in the bracket / no convergence
+            raise NumericalFailure(f"critical spin speed: Brent's method failed on [{lo:.6g}, {hi:.6g}] rad/s "
+                                   f"around the generalized-eigenvalue guess {guess:.6g} rad/s ({err})",
+                                   {"bracket": [lo, hi]}) from err

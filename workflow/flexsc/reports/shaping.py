@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..io.figures import plt, save_figure
 from ..shaping import shapers as sh
 from ..stages.shaping import case_key
 
@@ -17,11 +18,6 @@ _LABELS = {"torque": ("torque", "N m", ["x", "y", "z"]),
 _NAMES = {"unshaped": "bang-bang", "zv": "VA-ZV", "zvd": "VA-ZVD", "zvdd": "VA-ZVDD"}
 
 
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def _series(arts, shaper, e, z, quantity):
@@ -35,7 +31,6 @@ def _series(arts, shaper, e, z, quantity):
 def plot_figure(spec: dict, arts: dict, cfg: dict, path) -> None:
     """One figure from a spec: {"quantity", "components", "series": [[shaper, e, z], ...], "title"}
     or {"quantity": "schematic", "order": k} for the shaper principle (Figs 5.21, 5.22)."""
-    plt = _plt()
     if spec["quantity"] == "schematic":
         return _schematic(spec, path, plt)
     name, unit, comp_names = _LABELS[spec["quantity"]]
@@ -56,8 +51,7 @@ def plot_figure(spec: dict, arts: dict, cfg: dict, path) -> None:
     axes[-1].set_xlabel("t [s]")
     torque = next(iter(arts.values())).attrs.get("torque_model", "")
     fig.suptitle(f"{spec['title']} ({torque} torque model)" if torque else spec["title"])
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def _schematic(spec, path, plt):
@@ -80,14 +74,12 @@ def _schematic(spec, path, plt):
     for a in (a1, a2):
         a.grid(alpha=0.3)
     fig.suptitle(spec["title"])
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def plot_sensitivity_maps(df, path, quantity: str = "eta1") -> None:
     """Heat maps of the residual peak of ``quantity`` over (frequency error, damping), one
     panel per shaper, shared log colour scale."""
-    plt = _plt()
     from matplotlib.colors import LogNorm
     d = df[df["quantity"] == quantity]
     shapers = list(dict.fromkeys(d["shaper"]))
@@ -103,12 +95,10 @@ def plot_sensitivity_maps(df, path, quantity: str = "eta1") -> None:
         ax.set_xlabel("frequency error [%]")
     axes[0].set_ylabel("damping ratio")
     fig.colorbar(im, ax=list(axes), label=f"residual peak of {quantity} after the slew")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def plot_tradeoff(df, path) -> None:
-    plt = _plt()
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4), constrained_layout=True)
     for shaper, g in df.groupby("shaper", sort=False):
         a1.semilogy(g["duration_s"], g["eta1_peak"], "o-", label=_NAMES[shaper])
@@ -119,5 +109,4 @@ def plot_tradeoff(df, path) -> None:
         a.set_xlabel("slew duration [s]")
         a.grid(alpha=0.3)
         a.legend(fontsize=8)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)

@@ -6,6 +6,7 @@ import numpy as np
 import pandas as pd
 
 from .. import spacecraft as sc
+from ..io.figures import plt, save_figure
 
 __all__ = ["table_3_9", "parameters_table", "fig_inertia", "fig_coupling", "fig_sigma",
            "sim_figures", "first_vs_zero_table", "momentum_drift_table", "sim_to_h5",
@@ -14,11 +15,6 @@ __all__ = ["table_3_9", "parameters_table", "fig_inertia", "fig_coupling", "fig_
 AXES = ("roll", "pitch", "yaw")
 
 
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def attitude_modes(model: sc.SpacecraftModel, g: float):
@@ -92,7 +88,6 @@ def parameters_table(book: sc.SpacecraftModel, fe: sc.SpacecraftModel, angles_de
 
 def fig_inertia(arts: dict, path: str) -> None:
     """Fig 3.17: system inertia entries against the wing angle."""
-    plt = _plt()
     fig, axs = plt.subplots(1, 2, figsize=(10, 4))
     for (name, art), ls in zip(arts.items(), ("-", "--")):
         g = np.asarray(art["gamma_deg"])
@@ -109,13 +104,11 @@ def fig_inertia(arts: dict, path: str) -> None:
     axs[1].set_title("product of inertia")
     fig.suptitle("Fig 3.17: influence of the wing rotation on the spacecraft inertia")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def fig_coupling(art, path: str, series=((1, 0), (1, 3), (1, 4), (2, 1))) -> None:
     """Fig 3.18: coupling coefficients D_y1, D_y4, D_y5 (out-of-plane) and D_z2 (in-plane)."""
-    plt = _plt()
     g = np.asarray(art["gamma_deg"])
     D = np.asarray(art["coefficients/D"])
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -128,8 +121,7 @@ def fig_coupling(art, path: str, series=((1, 0), (1, 3), (1, 4), (2, 1))) -> Non
     ax.legend()
     ax.set_title("Fig 3.18: rigid-flexible coupling coefficients during the wing rotation")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def sigma_response(model: sc.SpacecraftModel, g: float, f_hz: np.ndarray) -> np.ndarray:
@@ -142,7 +134,6 @@ def sigma_response(model: sc.SpacecraftModel, g: float, f_hz: np.ndarray) -> np.
 
 def fig_sigma(model: sc.SpacecraftModel, angles_deg, f_hz: np.ndarray, path: str) -> None:
     """Fig 3.20: singular-value Bode diagram of the open loop at the wing angles."""
-    plt = _plt()
     fig, ax = plt.subplots(figsize=(8, 5))
     for gdeg, col in zip(angles_deg, ("C0", "C1", "C2", "C3", "C4")):
         s = sigma_response(model, np.radians(gdeg), f_hz)
@@ -154,8 +145,7 @@ def fig_sigma(model: sc.SpacecraftModel, angles_deg, f_hz: np.ndarray, path: str
     ax.legend()
     ax.set_title(f"Fig 3.20: singular values, torques -> attitude angles ({model.name} set)")
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def sim_to_h5(model: sc.SpacecraftModel, runs: dict, rate_dps: float, eta0: np.ndarray) -> dict:
@@ -184,7 +174,6 @@ def sim_to_h5(model: sc.SpacecraftModel, runs: dict, rate_dps: float, eta0: np.n
 def sim_figures(art, paths: list[str], rate_dps: float) -> None:
     """Figs 3.21-3.24 (or 3.25-3.28): tip displacement, angular velocities, Euler angles
     and the Euler-angle deviation first-order minus zero-order."""
-    plt = _plt()
     fo, zo = art["first_order"], art["zero_order"]
     t = np.asarray(fo["t"])
     titles = [f"tip (point A) displacements (Ω = {rate_dps:g} °/s)",
@@ -220,8 +209,7 @@ def sim_figures(art, paths: list[str], rate_dps: float) -> None:
         np.atleast_1d(axs)[-1].set_xlabel("time (s)")
         fig.suptitle(title)
         fig.tight_layout()
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
+        save_figure(fig, path, dpi=110)
 
 
 def first_vs_zero_table(arts: dict, book: dict) -> pd.DataFrame:
@@ -283,7 +271,6 @@ def _platform_box(ax, half=(1.0, 1.0, 1.0)):
 def fig_schematic(model: sc.SpacecraftModel, wing_art, angles_deg, path: str) -> None:
     """Fig 3.16: the platform (a 2 m box, for scale only: the book gives its inertia, not its
     shape) and the two wings of the fe model at the wing angles ``angles_deg``, body axes."""
-    plt = _plt()
     xyz, _ = _wing_geometry(wing_art)
     fig = plt.figure(figsize=(8, 5.5), constrained_layout=True)
     ax = fig.add_subplot(projection="3d")
@@ -302,8 +289,7 @@ def fig_schematic(model: sc.SpacecraftModel, wing_art, angles_deg, path: str) ->
     ax.set_title("Spacecraft with rotating solar wings (fe set; wings turn about x_s ∥ x)")
     ax.legend(markerscale=6, fontsize=8)
     ax.set_box_aspect((np.ptp(ax.get_xlim()), np.ptp(ax.get_ylim()), np.ptp(ax.get_zlim())))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)
 
 
 def fig_system_mode_shapes(model: sc.SpacecraftModel, wing_art, g_deg: float, n_modes: int, path: str) -> None:
@@ -312,7 +298,6 @@ def fig_system_mode_shapes(model: sc.SpacecraftModel, wing_art, g_deg: float, n_
     wings' deformation u = Phi eta_i from the mass-normalised cantilever modes, scaled so the
     largest displacement is 8 % of the span, drawn in the body frame (the platform's small
     rotation is left out of the picture)."""
-    plt = _plt()
     g = np.radians(g_deg)
     freq, V, desc, keep = attitude_modes(model, g)
     xyz, tmap = _wing_geometry(wing_art)
@@ -337,5 +322,4 @@ def fig_system_mode_shapes(model: sc.SpacecraftModel, wing_art, g_deg: float, n_
         ax.set_axis_off()
         ax.view_init(elev=25, azim=-60)
     fig.suptitle(f"Mode shapes of the spacecraft for γ = {g_deg:g}° (fe set)")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)

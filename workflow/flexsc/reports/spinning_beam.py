@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..io.figures import plt, save_figure
+
 __all__ = ["speed_index", "modes_at", "table_3_2", "table_3_3", "table_3_4", "table_spin",
            "plot_mode_shapes", "plot_spin_curves"]
 
@@ -103,16 +105,10 @@ def table_spin(modal, omega_star, n_modes: int) -> pd.DataFrame:
     return df
 
 
-def _fig():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
 
 
 def plot_mode_shapes(modal, omega_star: float, n_modes: int, path, title: str) -> None:
     """Real and imaginary parts of v, w and phi along the span (Figs 3.2, 3.3)."""
-    plt = _fig()
     j = speed_index(modal, omega_star)
     dof_map = np.asarray(modal["dof_map"])
     x = np.asarray(modal["nodes_x"])
@@ -140,14 +136,12 @@ def plot_mode_shapes(modal, omega_star: float, n_modes: int, path, title: str) -
     np.atleast_1d(axes)[0].set_ylabel("normalised amplitude (v, w and φ each)")
     np.atleast_1d(axes)[-1].legend(fontsize=7, loc="best")
     fig.suptitle(title)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def plot_spin_curves(series, n_modes: int, path, title: str) -> None:
     """omega* against Omega* along MAC-tracked branches (Figs 3.4-3.7).  ``series`` is a list
     of (label, linestyle, modal artefact); unstable stretches are left blank."""
-    plt = _fig()
     fig, ax = plt.subplots(figsize=(6.4, 4.6), constrained_layout=True)
     for label, ls, modal in series:
         star = np.asarray(modal["spin/omega_star"])
@@ -187,5 +181,4 @@ def plot_spin_curves(series, n_modes: int, path, title: str) -> None:
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)

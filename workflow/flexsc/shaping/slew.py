@@ -26,8 +26,10 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.spatial.transform import Rotation
 
+from ..fe.errors import check_solve_ivp
 from ..shaping import shapers as sh
 from ..spacecraft import SpacecraftModel, rhs_factory
+from ..spacecraft.dynamics import BACKENDS, integrate_compiled
 
 __all__ = ["Maneuver", "target_quaternion", "maneuver_from_config", "bang_bang_chi", "design_profile",
            "rigid_rates", "rigid_torque_law", "chebyshev_table", "chebyshev_torque", "flexible_torque_table",
@@ -153,6 +155,7 @@ def chebyshev_torque(coef: np.ndarray, man: Maneuver):
             return np.zeros(3)
         k = min(int(t // man.dt), man.n_intervals - 1)
         return np.polynomial.chebyshev.chebval(2 * (t - k * man.dt) / man.dt - 1, coef[k])
+    tau.chebyshev = (np.asarray(coef, float), man.dt, man.duration)   # for the compiled backend
     return tau
 
 
@@ -166,8 +169,7 @@ def _integrate(f, x0, edges, t_out, rtol, atol, dense=False):
         sel = (t_out >= a) & (t_out < b)
         sol = solve_ivp(f, (a, b), x, method="DOP853", rtol=rtol, atol=atol, t_eval=np.r_[t_out[sel], b],
                         dense_output=dense)
-        if not sol.success:
-            raise RuntimeError(f"slew integration failed on [{a}, {b}] s: {sol.message}")
+        check_solve_ivp(sol, f"slew integration on [{a}, {b}] s (DOP853)", t_end=b, rtol=rtol, atol=atol)
         X[sel] = sol.y[:, :-1].T
         x = sol.y[:, -1]
         nfev += sol.nfev
@@ -178,13 +180,18 @@ def _integrate(f, x0, edges, t_out, rtol, atol, dense=False):
 
 
 def flexible_torque_table(model: SpacecraftModel, chi: np.ndarray, man: Maneuver, rtol: float,
-                          atol: float) -> np.ndarray:
+                          atol: float, backend: str = "reference") -> np.ndarray:
     """Chebyshev table of the open-loop torque under which the NOMINAL flexible model's
     platform follows the designed acceleration exactly: tau = (J - D D^T)(a - w'_0(x)) along
     the nominal motion, w'_0 the platform acceleration of the model's right-hand side at zero
     torque.  This is the inverse dynamics of Eq 2.132 along the trajectory for which the
     shaper's modal forcing -D^T a (Eq 5.15) is exact; on a perturbed plant it stays the same
-    function of time."""
+    function of time.  ``backend="fast"``: the compiled right-hand side and DOP853
+    (flexsc.spacecraft.fast; equal to the reference to rounding)."""
+    if backend not in BACKENDS:
+        raise ValueError(f"backend {backend!r}; allowed: {list(BACKENDS)}")
+    if backend == "fast":
+        return _flexible_torque_table_compiled(model, chi, man, rtol, atol)
     f0 = rhs_factory(model, man.gamma, order=1)
     a_tab, _ = _accel_table(chi, man)
 
@@ -201,25 +208,85 @@ def flexible_torque_table(model: SpacecraftModel, chi: np.ndarray, man: Maneuver
 
 
 def simulate_slew(model: SpacecraftModel, torque, man: Maneuver, settle: float, rtol: float, atol: float,
-                  output_step: float) -> dict:
+                  output_step: float, backend: str = "reference") -> dict:
     """Open-loop slew of ``model`` (first-order time-varying model, Eq 2.132) under the torque
-    function ``torque(t)``, then ``settle`` seconds of free motion."""
-    f = rhs_factory(model, man.gamma, order=1, torque=lambda t, x: torque(t))
+    function ``torque(t)``, then ``settle`` seconds of free motion.  ``backend="fast"``: a
+    Chebyshev torque (:func:`chebyshev_torque`) is integrated by the compiled DOP853 of
+    flexsc.spacecraft (equal to the reference to rounding), any other torque function by
+    solve_ivp with the compiled right-hand side."""
     N = model.N
     x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], np.zeros(3 + 2 * N)])
     t_end = man.duration + settle
     t_out = np.arange(0.0, t_end + 0.5 * output_step, output_step)
     t_out = t_out[t_out <= t_end + 1e-12]
     edges = np.r_[np.arange(man.n_intervals + 1) * man.dt, t_end]
-    X, _, nfev = _integrate(f, x0, edges, t_out, rtol, atol)
+    if backend not in BACKENDS:
+        raise ValueError(f"backend {backend!r}; allowed: {list(BACKENDS)}")
+    cheb = getattr(torque, "chebyshev", None)
+    if backend == "fast" and cheb is not None:
+        X, _, nfev = integrate_compiled(model, order=1, gamma0=man.gamma0, rate=man.wing_rate, x0=x0, edges=edges,
+                                        t_out=t_out, rtol=rtol, atol=atol, torque="chebyshev", table=cheb[0],
+                                        interval=cheb[1], torque_end=cheb[2])
+        torques = _chebyshev_values(cheb, t_out)
+    else:
+        f = rhs_factory(model, man.gamma, order=1, torque=lambda t, x: torque(t), backend=backend)
+        X, _, nfev = _integrate(f, x0, edges, t_out, rtol, atol)
+        torques = None
     q_first = X[:, :4] / np.linalg.norm(X[:, :4], axis=1, keepdims=True)
     q_last = np.column_stack([q_first[:, 1:], q_first[:, :1]])
     err = Rotation.from_quat(man.q_target).inv() * Rotation.from_quat(q_last)
     eta = X[:, 7:7 + N]
     return {"t": t_out, "q": q_first, "omega": X[:, 4:7], "eta": eta, "eta_dot": X[:, 7 + N:],
-            "tip": model.tip_displacement(eta, 0), "torque": np.array([torque(t) for t in t_out]),
+            "tip": model.tip_displacement(eta, 0),
+            "torque": np.array([torque(t) for t in t_out]) if torques is None else torques,
             "euler_deg": np.degrees(Rotation.from_quat(q_last).as_euler("xyz")),
             "attitude_error_deg": np.degrees(err.magnitude()), "nfev": nfev}
+
+
+def _chebyshev_values(cheb, t: np.ndarray) -> np.ndarray:
+    """:func:`chebyshev_torque` at an array of times (the same Clenshaw recurrence as numpy's
+    chebval, element by element: identical values)."""
+    coef, dt, duration = cheb
+    n, nc = coef.shape[0], coef.shape[1]
+    k = np.minimum((t // dt).astype(int), n - 1)
+    x = (2 * (t - k * dt) / dt - 1)[:, None]
+    c = coef[k]
+    if nc == 1:
+        out = c[:, 0] + 0 * x
+    elif nc == 2:
+        out = c[:, 0] + c[:, 1] * x
+    else:
+        x2 = 2 * x
+        c0, c1 = c[:, -2], c[:, -1]
+        for i in range(3, nc + 1):
+            c0, c1 = c[:, -i] - c1, c0 + c1 * x2
+        out = c0 + c1 * x
+    out[t >= duration] = 0.0
+    return out
+
+
+def _flexible_torque_table_compiled(model: SpacecraftModel, chi: np.ndarray, man: Maneuver, rtol: float,
+                                    atol: float) -> np.ndarray:
+    """flexible_torque_table(backend="fast"): the nominal motion under the prescribed platform
+    acceleration by the compiled integrator, sampled at the Chebyshev nodes of every interval
+    (the same dense-output interpolants the reference evaluates)."""
+    a_tab, _ = _accel_table(chi, man)
+    nodes = np.cos(np.pi * (np.arange(N_CHEB) + 0.5) / N_CHEB)
+    ts = np.array([(k + (nodes + 1) / 2) * man.dt for k in range(man.n_intervals)]).ravel()
+    order = np.argsort(ts, kind="stable")
+    x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], np.zeros(3 + 2 * model.N)])
+    edges = np.r_[np.arange(man.n_intervals + 1) * man.dt]
+    X, _, _ = integrate_compiled(model, order=1, gamma0=man.gamma0, rate=man.wing_rate, x0=x0, edges=edges,
+                                 t_out=ts[order], rtol=rtol, atol=atol, torque="prescribed", table=a_tab,
+                                 interval=man.dt)
+    from ..spacecraft.fast import prescribed_torques
+    vals = np.empty((ts.size, 3))
+    vals[order] = prescribed_torques(ts[order], X, np.ascontiguousarray(a_tab[:, None, :]), man.dt, 1.0,
+                                     man.gamma0, man.wing_rate, *model.fast_arrays())
+    # chebyshev_table's per-interval fits as one least-squares problem (same Vandermonde matrix)
+    V = vals.reshape(man.n_intervals, N_CHEB, 3).transpose(1, 0, 2).reshape(N_CHEB, -1)
+    coef = np.polynomial.chebyshev.chebfit(nodes, V, N_CHEB - 1)
+    return np.ascontiguousarray(coef.reshape(N_CHEB, man.n_intervals, 3).transpose(1, 0, 2))
 
 
 def plant(model: SpacecraftModel, freq_error: float, zeta: float) -> SpacecraftModel:

@@ -192,6 +192,27 @@ class SpacecraftModel:
         return (y[:9].reshape(3, 3), y[k[1]:k[2]].reshape(3, N), y[k[2]:k[3]].reshape(3, N), y[k[3]:],
                 yg[:9].reshape(3, 3), yg[k[1]:k[2]].reshape(3, N), yg[k[2]:k[3]].reshape(3, N), yg[k[3]:])
 
+    def fast_arrays(self) -> tuple:
+        """Arrays of the compiled right-hand side (flexsc.spacecraft.fast): the harmonics
+        F (9 + 6N + 3, 5) of J, D, B, h (row-major, the order of :meth:`fast_coefficients`),
+        G, K_W, f_c, g10, the squared frequencies and the damping 2 zeta omega, each a
+        contiguous float64 array."""
+        c = np.ascontiguousarray
+        return (c(self._F, dtype=float), c(self.G, dtype=float), c(self.K_W, dtype=float),
+                c(self.f_c, dtype=float), c(self.g10, dtype=float), c(self.omega ** 2, dtype=float),
+                c(2 * self.zeta * self.omega, dtype=float))
+
+    def harmonic_coefficients(self, g) -> dict:
+        """J (..., 3, 3), D, B (..., 3, N) and h (..., 3) at an array of angles from the fitted
+        harmonics (vectorised :meth:`fast_coefficients`, no derivatives)."""
+        g = np.asarray(g, float)
+        b = np.stack([np.ones_like(g), np.cos(g), np.sin(g), np.cos(2 * g), np.sin(2 * g)], axis=-1)
+        y = b @ self._F.T
+        k, N = self._cuts, self.N
+        sh = g.shape
+        return {"J": y[..., :9].reshape(sh + (3, 3)), "D": y[..., k[1]:k[2]].reshape(sh + (3, N)),
+                "B": y[..., k[2]:k[3]].reshape(sh + (3, N)), "h": y[..., k[3]:]}
+
     def coefficients(self, g: float, derivatives: bool = True) -> dict:
         """J, D, B, h, C (translational coupling), S (first moment) at gamma and their
         gamma-derivatives (``J_g`` ...): the first-order terms of Eq 2.133 are gamma' times

@@ -8,16 +8,55 @@ import pandas as pd
 from ..shaping import slew
 from ..io.artefacts import Q
 from ..io.config import ConfigError
-from ..spacecraft.model import SpacecraftModel
+from ..spacecraft.model import SpacecraftModel, book_model
 
-__all__ = ["check_config", "design", "torque_table", "simulate_perturbations", "residual_table",
+__all__ = ["check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
+           "design", "torque_table", "simulate_perturbations", "residual_table",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
 
 QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
 
 
 def check_config(cfg: dict, model) -> None:
+    """Every check of the ``shaping`` section against ``model`` (:func:`check_shaping_config`
+    and :func:`check_shaping`)."""
     check_shaping(cfg, model)
+    check_shaping_config(cfg)
+
+
+def check_shaping_section(cfg: dict, spacecraft_cfg: dict) -> None:
+    """Parse-time checks of the ``shaping`` section (common.smk): the model-free checks, and
+    the checks against the plant ``spacecraft.parameter_set``.  The ``book`` model is built
+    here from the config (``spacecraft.model.book_model``, as rule spacecraft_system_book
+    does; ~1 ms).  The ``fe`` model's frequencies come from the wing FE artefact, so for it
+    only ``design.n_modes`` against the 2 ``spacecraft.fe.n_modes`` coordinates is checked
+    here; rules shaping_design and shaping_tradeoff run :func:`check_shaping` on the FE
+    artefact (:func:`check_shaping_fe`)."""
+    check_shaping_config(cfg)
+    if spacecraft_cfg["parameter_set"] == "book":
+        check_shaping(cfg, book_model(spacecraft_cfg))
+        return
+    n, N = cfg["design"]["n_modes"], 2 * spacecraft_cfg["fe"]["n_modes"]
+    if n > N:
+        raise ConfigError(f"config key 'shaping.design.n_modes': {n} not allowed; allowed: 1..{N} (the fe model "
+                          f"has 2 spacecraft.fe.n_modes = {N} modal coordinates)")
+
+
+def check_shaping_fe(cfg: dict, model: SpacecraftModel) -> None:
+    """Job-time part of the checks for the ``fe`` parameter set (its frequencies exist only in
+    the FE artefact); the ``book`` set was checked at parse time (:func:`check_shaping_section`)."""
+    if model.name != "book":
+        check_shaping(cfg, model)
+
+
+def check_shaping_config(cfg: dict) -> None:
+    """Checks of the ``shaping`` section that need no model (parts of it may be missing)."""
+    shapers = cfg.get("shapers")
+    if shapers is not None:
+        missing = [s for s in ("unshaped", "zv", "zvd", "zvdd") if s not in shapers]
+        if missing:
+            raise ConfigError(f"config key 'shaping.shapers': {shapers} not allowed; allowed: all of "
+                              f"['unshaped', 'zv', 'zvd', 'zvdd'] (Figs 5.13-5.31 draw them; missing {missing})")
     rob = cfg.get("robustness")
     if rob is not None and (0.0 not in rob["freq_error_pct"] or 0.0 not in rob["damping"]):
         raise ConfigError("config key 'shaping.robustness': the nominal plant (freq_error_pct 0 and damping 0) "
@@ -181,3 +220,78 @@ def check_shaping(cfg: dict, model: SpacecraftModel) -> None:
         if T <= longest:
             raise ConfigError(f"config key '{key}': slew time {T} s is not longer than the longest shaped "
                               f"period {longest:.3f} s; allowed: > {longest:.3f} s")
+
+
+# ------------------------------------------------------------------ issue 12, item 4
+ROBUSTNESS_VARIANTS = ("book_setting", "three_modes", "all_modes_shaped", "tracking_torque", "three_modes_tracking")
+
+
+def restrict_modes(model: SpacecraftModel, n: int) -> SpacecraftModel:
+    """The spacecraft with only its first ``n`` modal coordinates (a one-part model, the book
+    set: the coordinates are its six attitude-coupled modes)."""
+    from dataclasses import replace
+
+    if len(model.parts) != 1:
+        raise ValueError(f"restrict_modes: defined for a one-part model (the book set), got {len(model.parts)} parts")
+    p = model.parts[0]
+    part = replace(p, C=p.C[:, :n], Dh=p.Dh[:, :n], E=p.E[:, :n], G=p.G[:n, :n], K_W=p.K_W[:n, :n],
+                   f_c=p.f_c[:n], g10=p.g10[:n], tip=p.tip[:, :n])
+    return replace(model, parts=[part], omega=model.omega[:n], mode_types=list(model.mode_types[:n]),
+                   labels=list(model.labels[:n]), zeta=model.zeta[:n])
+
+
+def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers, errors_pct, chi_by_shaper=None):
+    """Book 5.3 robustness (ZV vs ZVD vs ZVDD) with one cause of the unreproduced ordering removed:
+
+    - ``three_modes``: the plant restricted to the ``design.n_modes`` shaped modes (designs,
+      torques and perturbed plants of the restricted model): no unshaped modes;
+    - ``all_modes_shaped``: every mode of the model shaped (``design.n_modes`` = model.N);
+    - ``tracking_torque``: the designs of the book setting (``chi_by_shaper``), but on each
+      perturbed plant the torque is its own inverse dynamics along the designed acceleration,
+      so the platform follows the design exactly (the wings' reaction no longer changes it);
+    - ``three_modes_tracking``: both causes removed (restricted plant and tracking torque);
+    - ``book_setting``: the default workflow's setting (three of six modes shaped, the nominal
+      torque on every plant), recomputed.
+
+    Plant frequencies (1 + e) times the design's, no damping.  Returns residual rows (as
+    shaping_residuals.csv, with ``variant``)."""
+    if variant not in ROBUSTNESS_VARIANTS:
+        raise ValueError(f"robustness variant {variant!r}; allowed: {ROBUSTNESS_VARIANTS}")
+    c = cfg
+    m = model
+    if variant in ("three_modes", "three_modes_tracking"):
+        m = restrict_modes(model, cfg["design"]["n_modes"])
+    elif variant == "all_modes_shaped":
+        c = {**cfg, "design": {**cfg["design"], "n_modes": model.N}}
+    T, settle = c["maneuver"]["duration"], c["maneuver"]["settle"]
+    rows = []
+    for shaper in shapers:
+        if variant in ("tracking_torque", "book_setting") and chi_by_shaper is not None:
+            chi = np.asarray(chi_by_shaper[shaper])
+        else:
+            chi, _, _ = design(m, c, shaper)
+        tracking = variant in ("tracking_torque", "three_modes_tracking")
+        nominal = None if tracking else torque_table(m, c, chi)
+        for e in errors_pct:
+            table = torque_table(slew.plant(m, e / 100.0, 0.0), c, chi) if nominal is None else nominal
+            sims = simulate_perturbations(m, c, table, [(float(e), 0.0)])
+            for r in residual_rows(sims, shaper, T, T + settle):
+                rows.append({"variant": variant, **r})
+    return pd.DataFrame(rows)
+
+
+def robustness_ordering(df: pd.DataFrame, quantity: str = "eta1") -> pd.DataFrame:
+    """Per variant and frequency error: the shapers ranked by the peak residual of
+    ``quantity`` (most robust first) and whether the book's ZVDD < ZVD < ZV holds."""
+    rows = []
+    sel = df[(df.quantity == quantity) & (df.damping_ratio == 0.0)]
+    for (v, e), g in sel.groupby(["variant", "freq_error_pct"], sort=False):
+        peak = dict(zip(g.shaper, g.peak))
+        order = sorted(peak, key=peak.get)
+        holds = all(s in peak for s in ("zv", "zvd", "zvdd")) and peak["zvdd"] < peak["zvd"] < peak["zv"]
+        rows.append({"variant": v, "freq_error_pct": e, "quantity": quantity, "ranking": " < ".join(order),
+                     **{f"peak_{s}": peak.get(s, np.nan) for s in ("zv", "zvd", "zvdd")},
+                     "zv_gt_zvd": bool(peak.get("zvd", np.inf) < peak.get("zv", -np.inf)),
+                     "zvd_gt_zvdd": bool(peak.get("zvdd", np.inf) < peak.get("zvd", -np.inf)),
+                     "book_order_holds": bool(holds)})
+    return pd.DataFrame(rows)

@@ -10,15 +10,17 @@ from threadpoolctl import threadpool_limits
 
 from ..io.artefacts import Q
 from ..io.config import ConfigError
+from ..fe.errors import controlled_by
 from ..control.lqr import block_swap, complex_lqr, energy_weight
 from ..control.ppf import optimise_ppf_gains, ppf_closed_loop, ppf_maps
-from ..structures.smart_beam import build_smart_beam, modal_damping, reduced_model
+from ..structures.smart_beam import (DAMPING_MODELS, build_smart_beam, complex_modal_damping, modal_damping,
+                                      reduced_model, spinning_modal_damping)
 from ..control.lti_sim import envelope_reduction, impulse_load, random_load, simulate_lti
 from ..modal.spin_sweep import critical_spin_speed
 
 __all__ = ["model_cfg", "model_data", "ppf_speed", "lqr_data", "ppf_data", "ppf_simulations", "ppf_tables",
            "saturated_data", "saturated_simulations", "settling_time", "ppf_schedule_data", "ramp_simulations",
-           "smc_data", "smc_simulations", "SAT_CASES"]
+           "smc_data", "smc_simulations", "SAT_CASES", "check_smart_beam", "check_smart_beam_speeds"]
 
 MODEL_KEYS = ("beam", "n_elements", "patch", "patches", "voltage_limit")
 
@@ -39,8 +41,8 @@ def _model_block(rm) -> dict:
 
 
 def model_data(cfg: dict, modal_cfg: dict):
-    """Smart-beam FE matrices, coupling, critical speed and reduced models at modal_cfg['Omega']."""
-    check_smart_beam(cfg)
+    """Smart-beam FE matrices, coupling, critical speed and reduced models at modal_cfg['Omega'].
+    The config is checked at parse time (:func:`check_smart_beam`, :func:`check_smart_beam_speeds`)."""
     sb = build_smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         Om_c, Om_bare = critical_spin_speed(sb.mats), critical_spin_speed(sb.bare)
@@ -69,17 +71,16 @@ def model_data(cfg: dict, modal_cfg: dict):
 
 
 def ppf_speed(cfg: dict, Om_c: float) -> tuple[float, bool]:
-    """(spin speed of the 4.3.2 runs, True if the book's speed was replaced)."""
+    """(spin speed of the 4.3.2 runs, True if the book's speed was replaced).  That the
+    replacement lies below the critical speed is checked at parse time (:func:`check_smart_beam_speeds`)."""
     p = cfg["ppf"]
     if p["Omega_book"] < Om_c:
         return float(p["Omega_book"]), False
-    if p["Omega_if_divergent"] >= Om_c:
-        from ..io.config import ConfigError
-        raise ConfigError(f"config key 'smart_beam.ppf.Omega_if_divergent': {p['Omega_if_divergent']} rad/s is not "
-                          f"below the smart beam's critical speed {Om_c:.6g} rad/s; allowed: < {Om_c:.6g}")
     return float(p["Omega_if_divergent"]), True
 
 
+@controlled_by("smart_beam.lqr.q_energy", "smart_beam.lqr.r", "smart_beam.lqr.n_pairs", "smart_beam.lqr.Omega",
+               "smart_beam.lqr.actuators")
 def lqr_data(cfg: dict):
     """Complex-mode LQR of 4.2.1 at lqr.Omega: gains, P, closed-loop eigenvalues, residual."""
     c = cfg["lqr"]
@@ -107,15 +108,14 @@ def _ppf_setup(cfg: dict, n_pairs=None):
         D = modal_damping(sb.mats, p["zeta_structure"])
     Om, replaced = ppf_speed(cfg, Om_c)
     nf = p["n_filters"]
-    Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])
-    if len(p["pairs"]) != nf:
-        from ..io.config import ConfigError
-        raise ConfigError(f"config key 'smart_beam.ppf.pairs': {len(p['pairs'])} pairs for n_filters = {nf}")
-    rm = reduced_model(sb, Om, n_pairs or p["n_pairs"], D=D, actuators=acts, sensors=sens)
+    Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])   # len(pairs) == n_filters: checked at parse time
+    rm = damped_model(sb, Om, n_pairs or p["n_pairs"], p, D, acts, sens)
     w = rm.frequency[:nf]
     return sb, rm, Om, Om_c, replaced, Ta, Ts, w ** 2, 2 * p["zeta_c"] * w, D, acts, sens
 
 
+@controlled_by("smart_beam.ppf.log10_gain_bounds", "smart_beam.ppf.de.popsize", "smart_beam.ppf.de.maxiter",
+               "smart_beam.ppf.de.tol", "smart_beam.ppf.de.seed", "smart_beam.ppf.q_energy", "smart_beam.ppf.r_rel")
 def ppf_data(cfg: dict):
     """PPF compensator at the 4.3.2 speed and at Omega = 0, gains by differential evolution."""
     p = cfg["ppf"]
@@ -123,7 +123,7 @@ def ppf_data(cfg: dict):
     sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = _ppf_setup(cfg)
     r = p["r_rel"] / cfg["voltage_limit"] ** 2
     for label, Omega in (("design", Om), ("rest", 0.0)):
-        m = rm if label == "design" else reduced_model(sb, 0.0, p["n_pairs"], D=D, actuators=acts, sensors=sens)
+        m = rm if label == "design" else damped_model(sb, 0.0, p["n_pairs"], p, D, acts, sens)
         w = m.frequency[: p["n_filters"]]
         kc, cc = w ** 2, 2 * p["zeta_c"] * w
         Qw = p["q_energy"] * energy_weight(m, sb.mats)
@@ -132,7 +132,7 @@ def ppf_data(cfg: dict):
             res = optimise_ppf_gains(m, kc, cc, Ta, Ts, Qw, r, p["log10_gain_bounds"], seed=de["seed"],
                                      popsize=de["popsize"], maxiter=de["maxiter"], tol=de["tol"])
         # spillover check: the same compensator on a model with more retained pairs
-        big = reduced_model(sb, Omega, p["spillover_pairs"], D=D, actuators=acts, sensors=sens)
+        big = damped_model(sb, Omega, p["spillover_pairs"], p, D, acts, sens)
         A_big, _, _ = ppf_closed_loop(big, kc, cc, res["G"], Ta, Ts)
         out[label] = {"Omega": Q(Omega, "rad/s"), "Kc": Q(kc, "1/s^2", "compensator stiffness diag"),
                       "Cc": Q(cc, "1/s", "compensator damping diag"), "G": Q(res["G"], "1/s^2", "PPF gains"),
@@ -152,6 +152,7 @@ def ppf_data(cfg: dict):
     return out, attrs
 
 
+@controlled_by("smart_beam.sim.dt", "smart_beam.sim.t_end")
 def ppf_simulations(cfg: dict, G: np.ndarray):
     """Impulse and random tip loads (z) at the 4.3.2 speed, open and closed loop."""
     s = cfg["sim"]
@@ -219,6 +220,8 @@ SAT_CASES = {"case_1": (0, False, "Case I: low gain"), "case_2": (None, False, "
              "case_3": (None, True, "Case III: nested + gain scheduling")}
 
 
+@controlled_by("smart_beam.saturated.x0", "smart_beam.saturated.x0_scale", "smart_beam.voltage_limit",
+               "smart_beam.saturated.N", "smart_beam.saturated.eps_ratio", "smart_beam.saturated.alpha_max")
 def _sat_setup(cfg: dict):
     from ..control.saturated import nested_design
 
@@ -227,11 +230,7 @@ def _sat_setup(cfg: dict):
     rm = reduced_model(sb, c["Omega"], c["n_pairs"], actuators=c["actuators"])
     Q0 = energy_weight(rm, sb.mats)
     Q0 = Q0 / np.abs(Q0).max()
-    n = c["n_pairs"]
-    z = c["x0_scale"] * np.array([complex(*v) for v in c["x0"]])
-    if z.size != n:
-        from ..io.config import ConfigError
-        raise ConfigError(f"config key 'smart_beam.saturated.x0': {z.size} values for n_pairs = {n}")
+    z = c["x0_scale"] * np.array([complex(*v) for v in c["x0"]])   # n values: checked at parse time
     x0 = np.concatenate([z, z.conj()])
     levels = nested_design(rm.A, rm.B, Q0, cfg["voltage_limit"], x0, c["N"], c["eps_ratio"], c["alpha_max"])
     return rm, Q0, x0, levels
@@ -259,12 +258,22 @@ def _ellipsoid_inside(inner, outer) -> bool:
 
 
 def settling_time(t, y, fraction):
-    """Last time |y| (max over columns) exceeds fraction * its peak."""
+    """Last time |y| (max over columns) exceeds fraction * its peak.
+
+    NaN (a metric that does not exist, never a substitute number) if the response never settles
+    (still outside the band at the last sample: the end time is no settling time), is identically
+    zero (no peak to settle from) or is not finite; ``np.isfinite`` of the result is the
+    ``settled`` flag stored beside it."""
     a = np.abs(np.atleast_2d(np.asarray(y).T).T).max(axis=1)
+    if a.size == 0 or not np.all(np.isfinite(a)) or not a.max() > 0:
+        return float("nan")
     idx = np.where(a > fraction * a.max())[0]
-    return float(t[idx[-1]]) if idx.size else 0.0
+    if idx[-1] == a.size - 1:
+        return float("nan")
+    return float(t[idx[-1]])
 
 
+@controlled_by("smart_beam.saturated.rtol", "smart_beam.saturated.atol", "smart_beam.saturated.dt")
 def saturated_simulations(cfg: dict):
     from ..control.saturated import simulate_saturated
 
@@ -280,11 +289,15 @@ def saturated_simulations(cfg: dict):
                      "u": Q(r["u"], "V", "actuator voltages (after saturation)"),
                      "u_unsat": Q(r["u_unsat"], "V", "commanded voltages before saturation"),
                      "tip": Q(r["tip"], "m, m, rad", "tip v, w, theta_x"),
-                     "settling_time": Q(settling_time(r["t"], r["tip"][:, :2], c["settle_fraction"]), "s")}
+                     "settling_time": Q(settling_time(r["t"], r["tip"][:, :2], c["settle_fraction"]), "s",
+                                        "NaN if it never settles")}
+        out[case]["settled"] = Q(bool(np.isfinite(out[case]["settling_time"].value)), "1")
     return out
 
 
 # --- spin ramp with invariable and gain-scheduled PPF (4.3.2.3) --------------------------------
+@controlled_by("smart_beam.ramp.schedule_Omega", "smart_beam.ppf.log10_gain_bounds", "smart_beam.ppf.de.popsize",
+               "smart_beam.ppf.de.maxiter", "smart_beam.ppf.de.tol", "smart_beam.ppf.de.seed")
 def ppf_schedule_data(cfg: dict):
     """PPF designs (K_c, C_c and DE-optimised G) on the grid ramp.schedule_Omega."""
     p, rp = cfg["ppf"], cfg["ramp"]
@@ -294,14 +307,10 @@ def ppf_schedule_data(cfg: dict):
         Om_c = critical_spin_speed(sb.mats)
     Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])
     r = p["r_rel"] / cfg["voltage_limit"] ** 2
-    grid = np.asarray(rp["schedule_Omega"], dtype=float)
-    if grid.max() >= Om_c:
-        from ..io.config import ConfigError
-        raise ConfigError(f"config key 'smart_beam.ramp.schedule_Omega': {grid.max()} rad/s is past the critical "
-                          f"speed {Om_c:.6g} rad/s")
-    W, G, eig_max = [], [], []
+    grid = np.asarray(rp["schedule_Omega"], dtype=float)   # below the critical speed: checked at parse time
+    W, G, eig_max, at_bound = [], [], [], []
     for Om in grid:
-        m = reduced_model(sb, Om, p["n_pairs"], D=D, actuators=acts, sensors=sens)
+        m = damped_model(sb, Om, p["n_pairs"], p, D, acts, sens)
         w = m.frequency[: p["n_filters"]]
         de = p["de"]
         with threadpool_limits(limits=1, user_api="blas"):
@@ -311,8 +320,10 @@ def ppf_schedule_data(cfg: dict):
         W.append(w)
         G.append(res["G"])
         eig_max.append(res["max_real"])
+        at_bound.append(res["at_bound"])
     data = {"Omega": Q(grid, "rad/s"), "frequency": Q(np.array(W), "rad/s", "filter tuning omega_i(Omega)"),
-            "G": Q(np.array(G), "1", "optimised PPF gains"), "max_real_eig": Q(np.array(eig_max), "1/s")}
+            "G": Q(np.array(G), "1", "optimised PPF gains"), "max_real_eig": Q(np.array(eig_max), "1/s"),
+            "gain_at_bound": Q(np.array(at_bound), "1", "gain at its search bound (ppf.log10_gain_bounds)")}
     return data, {"critical_Omega_rad_s": Om_c, "max_real_eig": float(max(eig_max))}
 
 
@@ -346,13 +357,15 @@ def ramp_simulations(cfg: dict, schedule: dict):
     tip = [sb.tip[k] for k in ("v", "w", "theta_x")]
     out = {"t": Q(t, "s"), "Omega": Q(np.array([Om(x) for x in t]), "rad/s")}
     with threadpool_limits(limits=1, user_api="blas"):
+        damping = _ramp_damping(sb, rr, p, grid)   # None (rr.D) for the default damping model
         for name, law in (("open", None), ("invariable", fixed), ("variable", scheduled)):
             q, u = simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, ppf=law, rtol=rp["rtol"],
-                                 atol=rp["atol"] * rp["tip_w0"])
+                                 atol=rp["atol"] * rp["tip_w0"], damping=damping)
             y = q[:, tip]
             out[name] = {"tip": Q(y, "m, m, rad", "tip v, w, theta_x"),
                          "settling_time": Q(np.array([settling_time(t, y[:, k], rp["settle_fraction"])
-                                                      for k in range(3)]), "s", "y, z, torsion")}
+                                                      for k in range(3)]), "s", "y, z, torsion; NaN: never settles")}
+            out[name]["settled"] = Q(np.isfinite(out[name]["settling_time"].value), "1", "y, z, torsion")
             if u is not None:
                 out[name]["voltage"] = Q(u, "V")
     return out
@@ -368,6 +381,7 @@ def _smc_setup(cfg: dict):
     return rm, Q0, x0, d
 
 
+@controlled_by("smart_beam.smc.sliding_poles", "smart_beam.smc.lqr_q_energy", "smart_beam.smc.lqr_r")
 def smc_data(cfg: dict):
     """SMC design (regular form, sliding surface) and the linear closed loop inside the
     boundary layer; the LQR it is compared with (same model, energy weight)."""
@@ -391,6 +405,8 @@ def smc_data(cfg: dict):
     return data, attrs
 
 
+@controlled_by("smart_beam.saturated.rtol", "smart_beam.saturated.atol", "smart_beam.saturated.dt",
+               "smart_beam.smc.t_end")
 def smc_simulations(cfg: dict, K_lqr):
     from ..control.smc import simulate_feedback, smc_control
 
@@ -404,8 +420,10 @@ def smc_simulations(cfg: dict, K_lqr):
     for name, law in laws.items():
         X, U, tip = simulate_feedback(rm.A, rm.B, rm.Ctip, law, x0, t, rtol=c["rtol"], atol=c["atol"] * c["x0_scale"])
         out[name] = {"u": Q(U, "V"), "tip": Q(tip, "m, m, rad"),
-                     "settling_time": Q(settling_time(t, tip[:, :2], c["settle_fraction"]), "s"),
+                     "settling_time": Q(settling_time(t, tip[:, :2], c["settle_fraction"]), "s",
+                                        "NaN if it never settles"),
                      "control_energy": Q(float(np.sum(U**2) * c["dt"]), "V^2 s")}
+        out[name]["settled"] = Q(bool(np.isfinite(out[name]["settling_time"].value)), "1")
     return out
 
 
@@ -434,3 +452,301 @@ def check_smart_beam(cfg: dict) -> None:
     for role in ("actuator", "sensor"):
         if not any(p["role"] == role for p in cfg["patches"]):
             raise ConfigError(f"config key 'smart_beam.patches': at least one {role} patch is needed")
+    roles = {p["name"]: p["role"] for p in cfg["patches"]}
+
+    def named(key, name, role):
+        if roles.get(name) != role:
+            allowed = sorted(n for n, r in roles.items() if r == role)
+            raise ConfigError(f"config key '{key}': {name!r} is not {'an' if role == 'actuator' else 'a'} {role} "
+                              f"patch; allowed: one of {allowed}")
+
+    for sec in ("lqr", "saturated"):
+        acts = cfg[sec]["actuators"]
+        for j, a in enumerate(acts):
+            named(f"smart_beam.{sec}.actuators[{j}]", a, "actuator")
+        if len(set(acts)) != len(acts):
+            raise ConfigError(f"config key 'smart_beam.{sec}.actuators': {acts} names a patch twice")
+    p = cfg["ppf"]
+    if len(p["pairs"]) != p["n_filters"]:
+        raise ConfigError(f"config key 'smart_beam.ppf.pairs': {len(p['pairs'])} pairs not allowed; allowed: "
+                          f"n_filters = {p['n_filters']} pairs (one [actuator, sensor] per filter)")
+    for k, (a, s_) in enumerate(p["pairs"]):      # control.ppf.ppf_maps relies on this
+        named(f"smart_beam.ppf.pairs[{k}][0]", a, "actuator")
+        named(f"smart_beam.ppf.pairs[{k}][1]", s_, "sensor")
+    if p["n_pairs"] < p["n_filters"]:
+        raise ConfigError(f"config key 'smart_beam.ppf.n_pairs': {p['n_pairs']} not allowed; allowed: >= "
+                          f"n_filters = {p['n_filters']} (one retained mode per filter)")
+    sat = cfg["saturated"]
+    if len(sat["x0"]) != sat["n_pairs"]:
+        raise ConfigError(f"config key 'smart_beam.saturated.x0': {len(sat['x0'])} values not allowed; allowed: "
+                          f"n_pairs = {sat['n_pairs']} values [re, im]")
+    k1 = 2 * sat["n_pairs"] - len(sat["actuators"])     # sliding dynamics of the regular form (4.4)
+    poles = cfg["smc"]["sliding_poles"]
+    if len(poles) != k1:
+        raise ConfigError(f"config key 'smart_beam.smc.sliding_poles': {len(poles)} poles not allowed; allowed: "
+                          f"2 saturated.n_pairs - len(saturated.actuators) = {k1} poles")
+    grid = cfg["ramp"]["schedule_Omega"]
+    if any(b <= a for a, b in zip(grid, grid[1:])):
+        raise ConfigError(f"config key 'smart_beam.ramp.schedule_Omega': {grid} not allowed; allowed: strictly "
+                          "increasing (the scheduled gains are interpolated on it)")
+
+
+def check_smart_beam_speeds(cfg: dict) -> float:
+    """Parse-time checks of the ``smart_beam`` section against the first critical spin speed of
+    its FE model (built here: ~0.2 s on 50 elements; the same code and BLAS threads as the
+    jobs).  Run after :func:`check_smart_beam`.  Returns the critical speed (rad/s)."""
+    sb = build_smart_beam(cfg)
+    with threadpool_limits(limits=1, user_api="blas"):
+        Om_c = critical_spin_speed(sb.mats)
+    p = cfg["ppf"]
+    if p["Omega_book"] >= Om_c and p["Omega_if_divergent"] >= Om_c:
+        raise ConfigError(f"config key 'smart_beam.ppf.Omega_if_divergent': {p['Omega_if_divergent']} rad/s not "
+                          f"allowed (ppf.Omega_book {p['Omega_book']} is past the critical speed); allowed: < the "
+                          f"smart beam's critical speed {Om_c:.6g} rad/s")
+    top = max(cfg["ramp"]["schedule_Omega"])
+    if top >= Om_c:
+        raise ConfigError(f"config key 'smart_beam.ramp.schedule_Omega': {top} rad/s not allowed; allowed: all < "
+                          f"the smart beam's critical speed {Om_c:.6g} rad/s")
+    return Om_c
+
+
+# --- issue 12: damping model of the PPF cases (4.3.2) ------------------------------------------
+def damped_model(sb, Omega: float, n_pairs: int, p: dict, D_nonspinning, acts, sens):
+    """Reduced complex-mode model at Omega with the structural damping ``p['zeta_structure']``
+    entering as ``p['damping_model']`` (see structures.smart_beam.DAMPING_MODELS; default
+    ``nonspinning``, the matrix ``D_nonspinning`` = modal_damping(M, K0, zeta))."""
+    model = p.get("damping_model", "nonspinning")
+    if model == "nonspinning":
+        return reduced_model(sb, Omega, n_pairs, D=D_nonspinning, actuators=acts, sensors=sens)
+    if model in ("complex_reduced", "complex_rate"):
+        return complex_modal_damping(reduced_model(sb, Omega, n_pairs, actuators=acts, sensors=sens),
+                                     p["zeta_structure"], "ratio" if model == "complex_reduced" else "rate")
+    if model not in ("complex_full", "complex_rate_full"):
+        raise ValueError(f"damping model {model!r}: allowed {DAMPING_MODELS}")
+    D, _, _ = spinning_modal_damping(sb.mats, Omega, p["zeta_structure"], max(n_pairs, p["spillover_pairs"]),
+                                     rate=model == "complex_rate_full")
+    return reduced_model(sb, Omega, n_pairs, D=D, actuators=acts, sensors=sens)
+
+
+def _with_damping(cfg: dict, model: str, **ppf_over) -> dict:
+    return {**cfg, "ppf": {**cfg["ppf"], "damping_model": model, **ppf_over}}
+
+
+def _design_and_loop(cfg: dict):
+    """Design-speed PPF (same DE criterion as :func:`ppf_data`) and its closed loop."""
+    p = cfg["ppf"]
+    sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = _ppf_setup(cfg)
+    r = p["r_rel"] / cfg["voltage_limit"] ** 2
+    de = p["de"]
+    with threadpool_limits(limits=1, user_api="blas"):
+        res = optimise_ppf_gains(rm, Kc, Cc, Ta, Ts, p["q_energy"] * energy_weight(rm, sb.mats), r,
+                                 p["log10_gain_bounds"], seed=de["seed"], popsize=de["popsize"],
+                                 maxiter=de["maxiter"], tol=de["tol"])
+    A, Bf, Cu = ppf_closed_loop(rm, Kc, Cc, res["G"], Ta, Ts)
+    return rm, Om, res, A, Bf, Cu
+
+
+def _sim_pair(rm, A, Bf, Cu, f, dt):
+    nz = A.shape[0] - rm.A.shape[0]
+    Ct = np.hstack([rm.Ctip, np.zeros((3, nz))])
+    with threadpool_limits(limits=1, user_api="blas"):
+        Zo = simulate_lti(rm.A, rm.Bd, np.zeros(rm.A.shape[0], complex), f, dt)
+        Zc = simulate_lti(A, Bf, np.zeros(A.shape[0], complex), f, dt)
+    return (Zo @ rm.Ctip.T).real, (Zc @ Ct.T).real, (Zc @ Cu.T).real
+
+
+def _random_force(n, dt, amplitude, direction, seed, band_hz=None):
+    """Tip load history (n, 3): Gaussian, std ``amplitude`` held over dt, in y, z or both
+    (independent streams); band-limited by a 4th-order Butterworth low-pass at band_hz and
+    rescaled to the same standard deviation."""
+    from scipy.signal import butter, sosfilt
+
+    cols = {"y": [0], "z": [1], "yz": [0, 1]}[direction]
+    f = np.zeros((n, 3))
+    for j, c in enumerate(cols):
+        x = np.random.default_rng(seed + 1000 * j).standard_normal(n)
+        if band_hz is not None:
+            x = sosfilt(butter(4, band_hz, fs=1.0 / dt, output="sos"), x)
+            x = x / x.std()
+        f[:, c] = amplitude * x
+    return f
+
+
+def ppf_gap_studies(cfg: dict, book: dict):
+    """Issue 12, items 1-2 (4.3.2.1-4.3.2.2): the PPF impulse case under each damping model
+    (open and closed loop, gains re-optimised by the same criterion), and the random-load
+    reductions for each reading of the load (bandwidth, direction) and of the measure.
+
+    Returns (damping table, random table), long form with ``book`` and ``rel_error``."""
+    st, s = cfg["studies"], cfg["sim"]
+    dt = s["dt"]
+    n = int(round(s["t_end"] / dt))
+    t = np.arange(n + 1) * dt
+    f_imp = impulse_load(n, dt, s["impulse"]["amplitude"], s["impulse"]["duration"], 1)
+    bi = book["impulse"]
+    rows, designs = [], {}
+    models = list(dict.fromkeys(st["damping_models"] + st["random"]["damping_models"]))
+    for model in models:
+        rm, Om, res, A, Bf, Cu = _design_and_loop(_with_damping(cfg, model))
+        designs[model] = (rm, A, Bf, Cu, res)
+        if model not in st["damping_models"]:
+            continue
+
+        def add(quantity, value, loop="", direction="", bk=None, units=""):
+            rows.append({"damping_model": model, "loop": loop, "direction": direction, "quantity": quantity,
+                         "units": units, "value": float(value), "book": np.nan if bk is None else bk,
+                         "rel_error": np.nan if bk is None else (float(value) - bk) / bk})
+
+        zeta = -rm.lam[: rm.n].real / np.abs(rm.lam[: rm.n])
+        for k in range(rm.n):
+            add(f"zeta_mode_{k + 1}", zeta[k], "open", units="1")
+            add(f"decay_rate_mode_{k + 1}", -rm.lam[k].real, "open", units="1/s")
+        for k, g in enumerate(res["G"]):
+            add(f"G_{k + 1}", g, "closed", units="V/V")
+        add("max_real_eig", float(res["eig"].real.max()), "closed", units="1/s")
+        yo, yc, u = _sim_pair(rm, A, Bf, Cu, f_imp, dt)
+        for loop, y in (("open", yo), ("closed", yc)):
+            for k, d in enumerate(("y", "z")):
+                b = bi.get(loop, {}).get(d, {})
+                add("max_deflection_mm", 1e3 * np.abs(y[:, k]).max(), loop, d, b.get("max_deflection_mm"), "mm")
+                add("reduction_50s_pct", 100 * envelope_reduction(t, y[:, k], s["envelope_window"]), loop, d,
+                    b.get("reduction_50s_pct"), "%")
+        add("peak_voltage", np.abs(u).max(), "closed", units="V")
+    damping_df = pd.DataFrame(rows)
+
+    rs = st["random"]
+    bk = book.get("random_reduction_pct")
+    late = t >= rs["transient"]
+    scale = (1e3, 1e3, 180 / np.pi)
+    rows = []
+    for model in rs["damping_models"]:
+        rm, A, Bf, Cu, res = designs[model]
+        band = rs["band_limit_factor"] * rm.frequency[: cfg["ppf"]["n_filters"]].max() / (2 * np.pi)
+        for bw, fc in (("white", None), ("band_limited", band)):
+            for direction in rs["directions"]:
+                acc = {}
+                for seed in rs["seeds"]:
+                    f = _random_force(n, dt, s["random"]["amplitude"], direction, seed, fc)
+                    yo, yc, _ = _sim_pair(rm, A, Bf, Cu, f, dt)
+                    for k, qn in enumerate(("y", "z", "torsion")):
+                        for meas, fn in (("peak", lambda y: np.abs(y).max()),
+                                         ("rms", lambda y: np.sqrt(np.mean(y**2))),
+                                         ("peak_after_transient", lambda y: np.abs(y[late]).max()),
+                                         ("rms_after_transient", lambda y: np.sqrt(np.mean(y[late] ** 2)))):
+                            o, c = scale[k] * fn(yo[:, k]), scale[k] * fn(yc[:, k])
+                            acc.setdefault((meas, qn), []).append((o, c, 100 * (1 - c / o)))
+                for (meas, qn), v in acc.items():
+                    v = np.array(v)
+                    red = v[:, 2].mean()
+                    rows.append({"damping_model": model, "bandwidth": bw, "band_hz": np.nan if fc is None else fc,
+                                 "direction": direction, "measure": meas, "quantity": qn,
+                                 "units": "deg" if qn == "torsion" else "mm", "open": v[:, 0].mean(),
+                                 "closed": v[:, 1].mean(), "reduction_pct": red, "reduction_min_pct": v[:, 2].min(),
+                                 "reduction_max_pct": v[:, 2].max(), "n_seeds": len(v),
+                                 "book": np.nan if bk is None else bk,
+                                 "rel_error": np.nan if bk is None else (red - bk) / bk})
+    return damping_df, pd.DataFrame(rows)
+
+
+_FULL_EQUIVALENT = {"complex_reduced": "complex_full", "complex_rate": "complex_rate_full"}
+
+
+def _ramp_damping(sb, rr, p: dict, grid):
+    """damping(Omega) for the spin ramp in the real basis: None for ``nonspinning`` (the fixed
+    rr.D); otherwise the full-model equivalent D(Omega) of the complex-mode damping on the
+    schedule grid, projected (Phi0^T D Phi0) and interpolated linearly in Omega."""
+    model = _FULL_EQUIVALENT.get(p.get("damping_model", "nonspinning"), p.get("damping_model", "nonspinning"))
+    if model == "nonspinning":
+        return None
+    Ds = np.array([rr.Phi0.T @ spinning_modal_damping(sb.mats, Om, p["zeta_structure"], p["spillover_pairs"],
+                                                      rate=model == "complex_rate_full")[0] @ rr.Phi0
+                   for Om in grid])
+
+    def damping(Om):
+        j = int(np.clip(np.searchsorted(grid, Om) - 1, 0, len(grid) - 2))
+        a = float(np.clip((Om - grid[j]) / (grid[j + 1] - grid[j]), 0.0, 1.0))
+        return (1 - a) * Ds[j] + a * Ds[j + 1]
+    return damping
+
+
+def ramp_gap_study(cfg: dict, schedule: dict):
+    """Issue 12, item 3 (4.3.2.3, Fig 4.7): invariable vs scheduled PPF on spin ramps 0 -> Omega_end
+    for several ramp durations, compensator damping ratios and damping models; settling times
+    (``ramp.settle_fraction`` of the peak) of y, z and torsion.  Also checks of the scheduled
+    design: the filter frequencies against the real-basis model's own frequencies on the grid
+    (tracking) and the linear interpolation against the exact frequencies at the grid midpoints.
+    ``schedule`` is the default design (ppf_schedule.h5), reused for the default case.
+    The runs use the exponential-midpoint integrator (simulate_ramp method="magnus")."""
+    from ..structures.spin_ramp import project, ramp, simulate_ramp, static_tip_shape
+
+    p, rp, st = cfg["ppf"], cfg["ramp"], cfg["studies"]["ramp"]
+    sb = build_smart_beam(cfg)
+    grid = np.asarray(rp["schedule_Omega"], dtype=float)
+    with threadpool_limits(limits=1, user_api="blas"):
+        D0 = modal_damping(sb.mats, p["zeta_structure"])
+        rr = project(sb.mats, rp["n_basis"], D0)
+    Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])
+    ia, isn = sb.rows("actuator", acts), sb.rows("sensor", sens)
+    Ba = rr.Phi0.T @ sb.chi[ia].T @ Ta
+    Cs = Ts @ (sb.chi[isn] / sb.gamma[isn, None]) @ rr.Phi0
+    t = np.arange(int(round(rp["t_end"] / rp["dt_out"])) + 1) * rp["dt_out"]
+    q0 = static_tip_shape(sb.mats, sb.tip["w"], rp["tip_w0"])
+    tip = [sb.tip[k] for k in ("v", "w", "theta_x")]
+    rows = []
+
+    def add(model, zc, tr, ctrl, qty, val, units):
+        rows.append({"damping_model": model, "zeta_c": zc, "t_ramp_s": tr, "controller": ctrl, "quantity": qty,
+                     "value": float(val), "units": units})
+
+    default = (p.get("damping_model", "nonspinning"), p["zeta_c"])
+    for model in st["damping_models"]:
+        pm = {**p, "damping_model": model}
+        with threadpool_limits(limits=1, user_api="blas"):
+            damping = _ramp_damping(sb, rr, pm, grid)
+        # tracking: the real-basis model's frequencies at the grid speeds vs the filter tuning
+        mid = 0.5 * (grid[1:] + grid[:-1])
+        w_mid = np.array([damped_model(sb, Om, p["n_pairs"], pm, D0, acts, sens).frequency[: p["n_filters"]]
+                          for Om in mid])
+        for zc in st["zeta_c"]:
+            if (model, zc) == default:
+                W, G = np.asarray(schedule["frequency"]), np.asarray(schedule["G"])
+            else:
+                sd, _ = ppf_schedule_data({**cfg, "ppf": {**pm, "zeta_c": zc}})
+                W, G = sd["frequency"].value, sd["G"].value
+            w_int = np.array([[np.interp(Om, grid, W[:, j]) for j in range(W.shape[1])] for Om in mid])
+            add(model, zc, np.nan, "variable", "interp_freq_error_max_pct", 100 * np.abs(w_int / w_mid - 1).max(), "%")
+            for j in range(G.shape[1]):
+                add(model, zc, np.nan, "variable", f"G_{j + 1}_ratio_end_to_rest", G[-1, j] / G[0, j], "1")
+
+            def fixed(Om, W=W, G=G, zc=zc):
+                return W[0] ** 2, 2 * zc * W[0], G[0]
+
+            def scheduled(Om, W=W, G=G, zc=zc):
+                w = np.array([np.interp(Om, grid, W[:, j]) for j in range(W.shape[1])])
+                g = np.array([np.interp(Om, grid, G[:, j]) for j in range(G.shape[1])])
+                return w**2, 2 * zc * w, g
+
+            for tr in st["t_ramp"]:
+                Om, dOm = ramp(rp["Omega_end"], tr)
+                laws = (("open", None), ("invariable", fixed), ("variable", scheduled))
+                ts = {}
+                for name, law in laws:
+                    if name == "open" and zc != st["zeta_c"][0]:
+                        continue
+                    with threadpool_limits(limits=1, user_api="blas"):
+                        q, u = simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, ppf=law, damping=damping,
+                                             method="magnus", substeps=st["substeps"])
+                    y = q[:, tip]
+                    for k, qn in enumerate(("y", "z", "torsion")):
+                        ts[name, qn] = settling_time(t, y[:, k], rp["settle_fraction"])
+                        add(model, zc, tr, name, f"settling_{qn}_s", ts[name, qn], "s")
+                    if u is not None:
+                        add(model, zc, tr, name, "peak_voltage", np.abs(u).max(), "V")
+                for qn in ("y", "z", "torsion"):
+                    v, i = ts["variable", qn], ts["invariable", qn]
+                    add(model, zc, tr, "variable", f"settling_{qn}_variable_minus_invariable_s", v - i, "s")
+                    # 1: the scheduled PPF settles first (or is the only one to settle within
+                    # ramp.t_end), 0: the invariable one does, NaN: neither settles
+                    first = np.nan if np.isnan(v) and np.isnan(i) else float(np.isnan(i) or (not np.isnan(v) and v < i))
+                    add(model, zc, tr, "variable", f"variable_settles_first_{qn}", first, "1")
+    return pd.DataFrame(rows)

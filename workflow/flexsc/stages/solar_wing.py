@@ -17,14 +17,13 @@ from ..fe.plate import rigid_body_vectors
 from ..modal.spin_sweep import spin_sweep
 
 __all__ = ["calibration_data", "geometry_from_calibration", "mesh_data", "wing_from_mesh_artefact",
-           "modal_data", "table_3_8", "spin_table", "tracked", "spin_grid", "plot_mode_shapes",
-           "plot_spin"]
+           "modal_data", "table_3_8", "spin_table", "tracked", "spin_grid"]
 
 
 def calibration_data(cfg: dict, log=None):
     """Verify the pinned geometry (``refit: false``) or re-fit it (``refit: true``); raise
-    :class:`flexsc.wing_calibration.CalibrationError` when a tolerance is missed."""
-    check_solar_wing(cfg)
+    :class:`flexsc.wing_calibration.CalibrationError` when a tolerance is missed.  The config
+    is checked at parse time (:func:`check_solar_wing`)."""
     cal = cfg["calibration"]
     status, message, nfev = "pinned", "configured geometry verified, no re-fit", 0
     if cal["refit"]:
@@ -202,73 +201,6 @@ def spin_table(modal, book: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def plot_mode_shapes(modal, mesh_art, n: int, path, title: str) -> None:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    xyz = np.asarray(mesh_art["nodes/xyz"])
-    dmap = np.asarray(mesh_art["dof_map"])
-    Phi = np.asarray(modal["cantilever/Phi"])
-    f = np.asarray(modal["cantilever/frequency_hz"])
-    desc = modal["cantilever/description"]
-    plates, beams = np.asarray(mesh_art["plates"]), np.asarray(mesh_art["beams"])
-    fig = plt.figure(figsize=(13, 7))
-    span = np.ptp(xyz, axis=0).max()
-    for i in range(n):
-        u = np.zeros(dmap.shape)
-        u[dmap >= 0] = Phi[dmap[dmap >= 0], i]
-        d = u[:, :3] * (0.15 * span / np.abs(u[:, :3]).max())
-        p = xyz + d
-        ax = fig.add_subplot(2, 3, i + 1, projection="3d")
-        for e in plates:
-            q = p[np.append(e, e[0])]
-            ax.plot(q[:, 0], q[:, 1], q[:, 2], color="tab:blue", lw=0.4)
-        for e in beams:
-            q = p[e]
-            ax.plot(q[:, 0], q[:, 1], q[:, 2], color="tab:red", lw=1.5)
-        ax.set_title(f"#{i + 1}: {f[i]:.3f} Hz\n{desc[i]}", fontsize=9)
-        ax.set_xlabel("x_s [m]")
-        ax.set_ylabel("y_s [m]")
-        ax.set_zlim(-0.3 * span, 0.3 * span)
-        ax.view_init(elev=25, azim=-60)
-    fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
-
-
-def plot_spin(modal, kind: str, arg, path, title: str, n_modes: int, book: dict | None = None) -> None:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    star = np.asarray(modal["spin/omega_star"])
-    ft = np.asarray(modal["modes/tracked_frequency_hz"])
-    ws = np.asarray(modal["modes/omega_star_frequency"])
-    desc = modal["cantilever/description"]
-    fig, ax = plt.subplots(figsize=(6, 4.2))
-    if kind == "frequency":
-        i = int(arg) - 1
-        ax.plot(star, ft[:, i], "o-", ms=3, label=f"mode {i + 1} ({desc[i]})")
-        for a in (book or {}).get("spin_anchors", []):
-            if int(a["mode"]) == i + 1:
-                ax.plot(a["omega_star"], a["frequency_hz"], "kx", ms=8)
-        ax.set_ylabel("frequency [Hz]")
-    else:
-        for i in range(min(n_modes, ft.shape[1])):
-            if desc[i].split(" ", 1)[-1] == arg:
-                ax.plot(star, ws[:, i], "o-", ms=3, label=f"{desc[i]} ({ft[0, i]:.3f} Hz)")
-        ax.set_ylabel("ω* = ω_i / ω_i,0")
-    ax.set_xlabel("Ω* = Ω / ω_1,0")
-    ax.set_title(title)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
-
-
 def check_solar_wing(cfg: dict) -> None:
     """Semantic checks of the ``solar_wing`` config a schema cannot express."""
     g = cfg["geometry"]
@@ -302,3 +234,100 @@ def check_solar_wing(cfg: dict) -> None:
     if 3 * msh["n_span"] < 6 or msh["n_width_inner"] + 2 * msh["n_width_outer"] < 2:
         raise ConfigError("config key 'solar_wing.mesh': too coarse to resolve the six calibration modes "
                           "(need 3 n_span >= 6 and >= 2 elements across the width)")
+    cal = cfg["calibration"]
+    if cal["refit"]:                      # the re-fit needs bounds around each free parameter
+        for k in cal["free"]:
+            b = cal["bounds"].get(k)
+            if b is None:
+                raise ConfigError(f"config key 'solar_wing.calibration.bounds.{k}': required key is missing "
+                                  f"(solar_wing.calibration.free names {k!r})")
+            if not b[0] < b[1]:
+                raise ConfigError(f"config key 'solar_wing.calibration.bounds.{k}': {b} not allowed; allowed: "
+                                  "[lower, upper] with lower < upper")
+
+
+# ------------------------------------------------------------------ issue 12, item 5
+def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
+    """Table 3.8 modes 7-10 (book 3.2.2.1): can the calibrated layout (yoke + three equal
+    panels, ``calibration.free`` parameters) reach all ten modes with the book's mode types?
+
+    With the ten book modes as type-matched targets (each matched to the model's mode of the
+    same type and rank, :func:`flexsc.structures.wing_calibration.evaluate`):
+
+    - ``pinned_6``: the pinned geometry (fitted to the first six);
+    - ``linearised_<trust>``: the residuals' sensitivities d r / d ln p at the pinned geometry and
+      the linear programme min max |r_7..10| with r_1..6 and the mass properties within
+      ``calibration.tolerance_frequency`` (|d ln p| <= trust, inside the bounds); the row
+      ``predicted`` is the linear model, ``actual`` the FE evaluation of that geometry;
+    - ``refit_10``: a least-squares re-fit to all ten modes and the mass properties on the
+      coarse mesh ``study['mesh']`` (``study['max_evaluations']`` steps), evaluated on the
+      default mesh.
+
+    Returns (long table, sensitivity table, attrs)."""
+    import copy
+
+    c = copy.deepcopy(cfg)
+    c["calibration"]["targets"]["modes"] = [{"description": m["description"], "frequency_hz": m["frequency_hz"]}
+                                            for m in book_modes]
+    free = list(c["calibration"]["free"])
+    g0 = dict(c["geometry"])
+    tol = c["calibration"]["tolerance_frequency"]
+    tg = c["calibration"]["targets"]
+    book = {f"mode_{k + 1}": m["frequency_hz"] for k, m in enumerate(book_modes)}
+    book.update(mass=tg["mass_kg"], **{f"I_{a}{a}": v for a, v in zip("xyz", tg["hinge_inertia_kg_m2"])})
+    bdesc = {f"mode_{k + 1}": m["description"] for k, m in enumerate(book_modes)}
+    rows = []
+
+    def add(fit, kind, residuals, ev=None):
+        for k, r in residuals.items():
+            i = int(k.split("_")[1]) - 1 if k.startswith("mode_") else None
+            value = (ev.matched_hz[i] if (ev is not None and i is not None) else book[k] * (1 + r))
+            if ev is not None and i is None:
+                value = ev.mass_kg if k == "mass" else float(ev.inertia["xyz".index(k[2])])
+            rows.append({"fit": fit, "kind": kind, "target": k, "units": "Hz" if i is not None else
+                         ("kg" if k == "mass" else "kg m^2"), "value": float(value), "book": float(book[k]),
+                         "rel_error": float(r), "book_description": bdesc.get(k, ""),
+                         "model_description": (ev.description[i] if (ev is not None and i is not None
+                                                                    and i < len(ev.description)) else "")})
+
+    ev0 = wc.evaluate(c, g0, study["n_modes"])
+    add("pinned_6", "actual", ev0.residuals, ev0)
+    names, r0, S = wc.sensitivities(c, g0, free, study["step"], study["n_modes"])
+    sens = pd.DataFrame([{"target": n, "parameter": p, "d_residual_d_ln_p": float(S[i, j])}
+                         for i, n in enumerate(names) for j, p in enumerate(free)])
+    keep = [i for i, n in enumerate(names) if not n.startswith("mode_") or int(n.split("_")[1]) <= 6]
+    fit = [i for i, n in enumerate(names) if n.startswith("mode_") and int(n.split("_")[1]) > 6]
+    bd = c["calibration"]["bounds"]
+    attrs = {}
+    for trust in study["trust"]:
+        lo = np.array([max(np.log(bd[k][0] / g0[k]), -trust) for k in free])
+        hi = np.array([min(np.log(bd[k][1] / g0[k]), trust) for k in free])
+        t, dz, msg = wc.linearised_tradeoff(r0, S, keep, fit, tol, lo, hi)
+        attrs[f"linearised_{trust:g}_max_residual_7_10"] = t
+        if log:
+            log.info("trust %g: linearised min max |r_7..10| = %.4f (%s)", trust, t, msg)
+        if not np.isfinite(t):
+            continue
+        add(f"linearised_{trust:g}", "predicted", dict(zip(names, r0 + S @ dz)))
+        g = {**g0, **{k: g0[k] * float(np.exp(d)) for k, d in zip(free, dz)}}
+        try:
+            ev = wc.evaluate(c, g, study["n_modes"])
+            add(f"linearised_{trust:g}", "actual", ev.residuals, ev)
+        except ValueError as e:            # an infeasible layout
+            if log:
+                log.info("trust %g: geometry infeasible: %s", trust, e)
+    cc = copy.deepcopy(c)
+    cc["mesh"].update(study["mesh"])
+    cc["calibration"]["max_evaluations"] = study["max_evaluations"]
+    g10, _, opt = wc.calibrate(cc)
+    ev10 = wc.evaluate(c, g10, study["n_modes"])
+    add("refit_10", "actual", ev10.residuals, ev10)
+    attrs.update(refit_10_nfev=int(opt.nfev), refit_10_status=int(opt.status), refit_10_message=str(opt.message))
+    for k in free:
+        attrs[f"refit_10_{k}"] = float(g10[k])
+    df = pd.DataFrame(rows)
+    for fitname, grp in df[df.kind == "actual"].groupby("fit", sort=False):
+        m = grp[grp.target.str.startswith("mode_")]
+        attrs[f"{fitname}_max_abs_residual_1_6"] = float(m.rel_error.iloc[:6].abs().max())
+        attrs[f"{fitname}_max_abs_residual_7_10"] = float(m.rel_error.iloc[6:].abs().max())
+    return df, sens, attrs

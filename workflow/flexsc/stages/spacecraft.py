@@ -3,6 +3,7 @@ grid of its simulations, and the model <-> HDF5 artefact mapping."""
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 
 from ..io.artefacts import Q
 from ..io.config import ConfigError
@@ -12,14 +13,24 @@ from ..spacecraft.model import Part, SpacecraftModel
 
 
 # ------------------------------------------------------------------ config checks
-def check_spacecraft(cfg: dict) -> None:
+def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
     """Semantic checks of (a subtree of) the ``spacecraft`` config section: every check runs
-    on the keys present; raises ConfigError naming the dotted key and the allowed range."""
+    on the keys present; raises ConfigError naming the dotted key and the allowed range.
+    Run once at parse time (common.smk) on the whole section; ``solar_wing`` (the
+    ``solar_wing`` section) adds the check of ``fe.n_modes`` against the wing's modes."""
     def fail(key, msg):
         raise ConfigError(f"config key 'spacecraft.{key}': {msg}")
 
     if "parameter_set" in cfg and cfg["parameter_set"] not in ("book", "fe"):
         fail("parameter_set", f"{cfg['parameter_set']!r} not allowed; allowed: one of ['book', 'fe']")
+    if "fe" in cfg:
+        if cfg.get("parameter_set") == "fe" and not cfg["fe"]["enabled"]:
+            fail("parameter_set", "'fe' not allowed with spacecraft.fe.enabled: false; allowed: 'book', or enable "
+                 "the fe set")
+        n_wing = (solar_wing or {}).get("modal", {}).get("n_modes")
+        if cfg["fe"]["enabled"] and n_wing is not None and cfg["fe"]["n_modes"] > n_wing:
+            fail("fe.n_modes", f"{cfg['fe']['n_modes']} not allowed; allowed: 1..{n_wing} (the cantilever modes "
+                 "of the wing artefact, solar_wing.modal.n_modes)")
     if "platform_inertia" in cfg:
         Jp = np.asarray(cfg["platform_inertia"], float)
         if Jp.shape != (3,) or np.any(Jp <= 0):
@@ -151,3 +162,85 @@ def model_from_artefact(art) -> SpacecraftModel:
                            omega=np.asarray(art["modal/omega"], float),
                            mode_types=list(art["modal/mode_types"]), labels=list(art["modal/labels"]),
                            zeta=np.asarray(art["modal/zeta"], float), name=str(art.attrs.get("parameter_set", "")))
+
+
+# ------------------------------------------------------------------ issue 12, item 6
+def consistent_inertia_gap(cfg: dict) -> float:
+    """J_yy(0) - J_zz(0) [kg m^2] that the 3.3.1 data imply (r_os along x: the wings'
+    parallel-axis and first-moment terms add equally to yy and zz):
+    (Jp_yy - Jp_zz) + 2 (Jh_yy - Jh_zz) = 892.6 kg m^2 for the printed data (Eq 3.4: 1492.7)."""
+    Jp, Jh = np.asarray(cfg["platform_inertia"], float), np.asarray(cfg["wing"]["hinge_inertia"], float)
+    return float((Jp[1] - Jp[2]) + 2 * (Jh[1] - Jh[2]))
+
+
+def _with_J0(model: SpacecraftModel, J0_target: np.ndarray) -> SpacecraftModel:
+    """The same model with its constant inertia part shifted so that J(gamma = 0) = J0_target."""
+    from dataclasses import replace
+
+    J0 = model.coefficients(0.0, derivatives=False)["J"]
+    return replace(model, J_fixed=model.J_fixed + (np.asarray(J0_target, float) - J0))
+
+
+def _attitude_mode_table(models: dict, angles_deg, n_modes: int) -> pd.DataFrame:
+    """The n lowest elastic modes that move the platform, per model and wing angle (the rows of
+    reports.spacecraft.table_3_9, which the stages layer may not import)."""
+    from ..spacecraft.linearisation import classify, linear_modes
+
+    rows = []
+    for name, model in models.items():
+        for gdeg in angles_deg:
+            f, V, _ = linear_modes(model, np.radians(gdeg))
+            keep = np.linalg.norm(V[:3], axis=0) / np.linalg.norm(V, axis=0) > 1e-9
+            desc = classify(model, V)
+            for m, k in enumerate(np.flatnonzero(keep)[:n_modes]):
+                rows.append({"variant": name, "gamma_deg": float(gdeg), "mode": m + 1, "value_hz": float(f[k]),
+                             "description": desc[k], "n_decoupled_skipped": int((~keep[:k]).sum())})
+    return pd.DataFrame(rows)
+
+
+def table_3_9_variants(models: dict, cfg: dict, angles_deg, n_modes: int, book_fem=None):
+    """Table 3.9 for the parameter sets and the choices of Eq 3.4's constant part (book 3.3.3):
+
+    - ``book``: Eq 3.4/3.5 and Table 3.8 as printed; ``book_Jzz_consistent`` / ``book_Jyy_consistent``:
+      J_zz(0) raised (J_yy(0) lowered) until J_yy(0) - J_zz(0) equals the value the platform and
+      wing data imply (:func:`consistent_inertia_gap`);
+    - ``fe``: the FE wings with the 3.3.1 platform (its J(0) follows from the data);
+      ``fe_J_eq34``: the fe wings with J(0) forced to Eq 3.4 as printed.
+
+    ``book_fem`` (the book's FEM column, mode -> angle -> Hz) fills ``book``/``rel_error``;
+    the project's copy of the book holds Table 3.9 out, so by default they are NaN."""
+    gap = consistent_inertia_gap(cfg)
+    variants = {}
+    if "book" in models:
+        b = models["book"]
+        J0 = b.coefficients(0.0, derivatives=False)["J"]
+        Jz = J0.copy()
+        Jz[2, 2] = J0[1, 1] - gap
+        Jy = J0.copy()
+        Jy[1, 1] = J0[2, 2] + gap
+        variants.update(book=b, book_Jzz_consistent=_with_J0(b, Jz), book_Jyy_consistent=_with_J0(b, Jy))
+    if "fe" in models:
+        variants["fe"] = models["fe"]
+        if "book" in models:
+            variants["fe_J_eq34"] = _with_J0(models["fe"], models["book"].coefficients(0.0, derivatives=False)["J"])
+    df = _attitude_mode_table(variants, angles_deg, n_modes)
+    base = {"book": "book", "book_Jzz_consistent": "book", "book_Jyy_consistent": "book", "fe": "fe",
+            "fe_J_eq34": "fe"}
+    # change against the unmodified set's mode of the same type (same dominant cantilever
+    # coordinate, first occurrence), not of the same rank: the variants reorder the modes
+    ref = {}
+    for n, g, d, v in zip(df.variant, df.gamma_deg, df.description, df.value_hz):
+        ref.setdefault((n, g, d), v)
+    df["base_set"] = df["variant"].map(base)
+    df["change_vs_base_pct"] = [100 * (v / ref[(base[n], g, d)] - 1) if (base[n], g, d) in ref else np.nan
+                                for n, g, d, v in zip(df.variant, df.gamma_deg, df.description, df.value_hz)]
+    J0s = {n: m.coefficients(0.0, derivatives=False)["J"] for n, m in variants.items()}
+    for a, k in (("xx", 0), ("yy", 1), ("zz", 2)):
+        df[f"J0_{a}"] = df["variant"].map(lambda n: float(J0s[n][k, k]))
+    bk = []
+    for g, m in zip(df.gamma_deg, df["mode"]):
+        v = (book_fem or {}).get(int(m), {}).get(f"{g:g}") if book_fem else None
+        bk.append(np.nan if v is None else float(v))
+    df["book"] = bk
+    df["rel_error"] = (df["value_hz"] - df["book"]) / df["book"]
+    return df

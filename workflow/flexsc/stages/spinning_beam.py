@@ -16,7 +16,7 @@ from ..modal.complex_modes import complex_modes
 from ..io.config import beam_properties
 from ..modal.spin_sweep import critical_spin_speed, lowest_frequency, spin_sweep
 
-__all__ = ["case_mesh", "mesh_data", "spin_grid", "modal_data"]
+__all__ = ["case_mesh", "mesh_data", "spin_grid", "modal_data", "check_spinning_beam"]
 
 _SECTION_UNITS = {"EI_y": "N m^2", "EI_z": "N m^2", "m": "kg/m", "GJ": "N m^2", "EGamma": "N m^4",
                   "I_s": "kg m", "e_y": "m", "e_z": "m", "EA": "N"}
@@ -101,3 +101,25 @@ def modal_data(mesh_art, case_cfg: dict, solver_cfg: dict, extra_points) -> tupl
              "gyroscopic": effects["gyroscopic"], "softening": effects["softening"],
              "n_pairs": n, "warping": bool(case_cfg["warping"]), "root_warping": case_cfg["root_warping"]}
     return data, attrs
+
+
+_POSITIVE = ("EI_y", "EI_z", "GJ", "I_s", "m", "L", "EA")
+
+
+def check_spinning_beam(config: dict) -> None:
+    """Parse-time checks of the spinning-beam sections (``beams``, ``modal_cases``,
+    ``beam_reports``) that neither the schema nor :func:`flexsc.io.config.check_references`
+    (run by ``validate_config``: cases name existing beams, warping needs EGamma, I_s about
+    the shear centre) makes: the book's printed values (``values: printed``) bypass the
+    schema's ranges, and Figs 3.2 and 3.3 draw the first two ``mode_shapes`` speeds."""
+    from ..io.config import ConfigError
+
+    for name, beam in config.get("beams", {}).items():
+        for prop, v in beam.get("printed", {}).items():
+            if (prop in _POSITIVE and not v > 0) or (prop == "EGamma" and not v >= 0):
+                raise ConfigError(f"config key 'beams.{name}.printed.{prop}': {v!r} not allowed; allowed: "
+                                  f"{'>= 0' if prop == 'EGamma' else '> 0'} (as beams.{name}.{prop})")
+    shapes = config.get("beam_reports", {}).get("mode_shapes")
+    if shapes is not None and len(shapes["omega_star"]) < 2:
+        raise ConfigError(f"config key 'beam_reports.mode_shapes.omega_star': {shapes['omega_star']} not allowed; "
+                          "allowed: at least 2 values (Figs 3.2 and 3.3 draw the first two)")

@@ -45,7 +45,21 @@ from ..fe.beam import (NDOF, BeamMatrices, BeamSection, add_bending, add_inertia
 from ..modal.complex_modes import complex_modes, first_order_matrices
 
 __all__ = ["Patch", "SmartBeam", "ReducedModel", "build_smart_beam",
-           "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs"]
+           "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs",
+           "DAMPING_MODELS", "complex_modal_damping", "spinning_modal_damping", "damping_ratios"]
+
+#: how the structural damping ratio enters (config ``smart_beam.ppf.damping_model``):
+#: ``nonspinning``: modal damping of the non-spinning modes, D = M Phi diag(2 zeta omega) Phi^T M
+#: (the damping coefficients keep their Omega = 0 values, so the ratios change with the spin);
+#: ``complex_reduced``: ratio zeta on every retained complex mode at the operating speed, set on
+#: the eigenvalues of the undamped reduced complex-mode model (Eq 2.62-2.64 with damped lam_r);
+#: ``complex_full``: its full-model equivalent, a real symmetric D = M Phi diag(c) Phi^T M whose
+#: coefficients c make the FE model's complex modes at the operating speed have the ratio zeta;
+#: ``complex_rate``: the book's 0.005 read as a decay rate, Re(lam_r) = -0.005 1/s on every
+#: retained complex mode of the reduced model (the same envelope decay exp(-0.005 t) for all);
+#: ``complex_rate_full``: its full-model equivalent (D = M Phi diag(c) Phi^T M as for
+#: ``complex_full``, target ratios 0.005 / omega_r; close to mass-proportional D = 0.01 M).
+DAMPING_MODELS = ("nonspinning", "complex_reduced", "complex_full", "complex_rate", "complex_rate_full")
 
 _GAUSS = np.polynomial.legendre.leggauss(5)
 
@@ -249,3 +263,82 @@ def _reduced_model(sb: SmartBeam, Omega: float, n_pairs: int, zeta: float = 0.0,
     return ReducedModel(Omega=float(Omega), lam=lam, A=np.diag(lam), B=B, Bd=Bd, C=Cs, Ctip=Ctip, Phi=Phi,
                         Psi=Psi, biorth_error=err, actuators=names_a,
                         sensors=[sb.patches[i].name for i in isn])
+
+
+def damping_ratios(lam) -> np.ndarray:
+    """Modal damping ratios -Re(lam) / |lam| of complex eigenvalues."""
+    lam = np.asarray(lam)
+    return -lam.real / np.abs(lam)
+
+
+def complex_modal_damping(rm: ReducedModel, zeta: float, kind: str = "ratio") -> ReducedModel:
+    """Reduced complex-mode model with the damping ratio ``zeta`` on every retained mode.
+
+    ``rm`` is the undamped model (lam_r = i omega_r, Omega-dependent omega_r); the modal
+    equations x_r' = lam_r x_r + Psi_r^T P (Eq 2.62-2.64) get
+    lam_r = omega_r (-zeta + i sqrt(1 - zeta^2)) (and the conjugates), i.e. the ratio zeta
+    of the complex mode at the operating speed, the eigenvectors (B, C) unchanged.
+    ``kind="rate"``: lam_r = -zeta + i omega_r, ``zeta`` a decay rate [1/s] instead."""
+    from dataclasses import replace
+
+    if not 0.0 <= zeta < 1.0:
+        raise ValueError(f"damping ratio {zeta} outside [0, 1)")
+    n = rm.n
+    w = np.abs(rm.lam[:n])
+    if kind == "rate":
+        lam1 = -zeta + 1j * rm.lam[:n].imag
+    elif kind == "ratio":
+        lam1 = w * (-zeta + 1j * np.sign(rm.lam[:n].imag) * np.sqrt(1.0 - zeta**2))
+    else:
+        raise ValueError(f"kind {kind!r}: allowed 'ratio' or 'rate'")
+    lam = np.concatenate([lam1, lam1.conj()])
+    return replace(rm, lam=lam, A=np.diag(lam))
+
+
+def spinning_modal_damping(mats: BeamMatrices, Omega: float, zeta: float, n_match: int, n_iter: int = 6,
+                           rtol: float = 1e-4, rate: bool = False):
+    """Full-model equivalent of :func:`complex_modal_damping`: a real symmetric damping
+    matrix D = M Phi diag(c) Phi^T M (Phi the mass-normalised non-spinning modes) with which
+    the first ``n_match`` complex modes of M q'' + (D + Omega G1) q' + (K0 - Omega^2 K_Omega) q = 0
+    have the damping ratio ``zeta`` (the other modes keep c_k = 2 zeta omega_k).
+
+    For an undamped gyroscopic mode (lam = i w, right vector u) the first-order sensitivity
+    gives zeta_r = u^H D u / Im(u^H (2 lam M + Omega G1) u) = sum_k c_k |Phi_k^T M u|^2 / den_r,
+    a linear system for c_1..n_match; it is solved and re-solved with the targets corrected by
+    the exact ratios of the damped model until they are met to ``rtol``.
+    ``rate=True``: ``zeta`` is a decay rate sigma [1/s]; the targets are the ratios
+    sigma / omega_r and the other modes keep c_k = 2 sigma (mass-proportional).
+    Returns (D dense, c, achieved ratios of the first n_match modes)."""
+    from scipy.optimize import nnls
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        M, K = mats.M.toarray(), mats.K0.toarray()
+        w2, Phi = la.eigh(K, M)
+        w = np.sqrt(np.maximum(w2, 0.0))
+        MP = M @ Phi
+        Mu, Cg, Ku = mats.at_spin(Omega, None)
+        sigma = -0.5 * w[0]
+        cm = complex_modes(Mu, Cg, Ku, n_match, sigma=sigma, tol=1e-10)
+        U = cm.displacement()
+        lam0 = cm.lam[:n_match]
+        den = np.array([np.imag(U[:, r].conj() @ ((2 * lam0[r] * Mu + Cg) @ U[:, r])) for r in range(n_match)])
+        W = np.abs(MP.T @ U).T ** 2                         # (n_match, N): |Phi_k^T M u_r|^2
+        c = 2 * zeta * (np.ones_like(w) if rate else w)
+        goal = zeta / np.abs(lam0) if rate else zeta * np.ones(n_match)
+        target = goal.copy()
+        achieved = None
+        for _ in range(n_iter):
+            rhs = target * den - W[:, n_match:] @ c[n_match:]
+            sol, _res = nnls(W[:, :n_match], rhs)
+            c = np.concatenate([sol, c[n_match:]])
+            D = (MP * c) @ MP.T
+            Md, Cd, Kd = mats.at_spin(Omega, sp.csc_matrix(D))
+            lam = complex_modes(Md, Cd, Kd, n_match, sigma=sigma, tol=1e-10).lam[:n_match]
+            achieved = damping_ratios(lam)
+            if np.abs(achieved / goal - 1).max() <= rtol:
+                break
+            target = target * goal / achieved
+        else:
+            raise RuntimeError(f"spinning_modal_damping: ratios {achieved} at Omega = {Omega} rad/s miss "
+                               f"the targets {goal} by more than rtol = {rtol} after {n_iter} iterations")
+    return D, c, achieved

@@ -67,19 +67,28 @@ def static_tip_shape(mats, tip_dof, value):
     return q * (value / q[tip_dof])
 
 
-def simulate_ramp(rr: RealReduced, Om, dOm, q0, t_eval, Ba=None, Cs=None, ppf=None, rtol=1e-8, atol=1e-12):
+def simulate_ramp(rr: RealReduced, Om, dOm, q0, t_eval, Ba=None, Cs=None, ppf=None, rtol=1e-8, atol=1e-12,
+                  damping=None, method: str = "RK45", substeps: int = 2):
     """Structure in the real basis (+ PPF filters).  ``ppf(Omega)`` -> (Kc, Cc, G) diagonals;
-    Ba = Phi0^T chi_a^T (n_r, na), Cs = Ts gamma^-1 chi_s Phi0 (n_f, n_r)."""
+    Ba = Phi0^T chi_a^T (n_r, na), Cs = Ts gamma^-1 chi_s Phi0 (n_f, n_r).
+    ``damping(Omega)`` -> (n_r, n_r) replaces the fixed rr.D (a spin-dependent damping matrix,
+    e.g. complex-mode damping ratios at each speed).  ``method="magnus"``: the linear
+    time-varying system y' = A(t) y by the exponential midpoint rule with ``substeps`` steps
+    per output interval (fast for studies; checked against RK45 in the tests)."""
     n = rr.n
     eta0 = np.linalg.lstsq(rr.Phi0, q0, rcond=None)[0]
     nf = 0 if ppf is None else len(ppf(0.0)[0])
     y0 = np.concatenate([eta0, np.zeros(n), np.zeros(2 * nf)])
     Minv = rr.Minv
+    Dof = (lambda Omega: rr.D) if damping is None else damping
+
+    if method == "magnus":
+        return _magnus_ramp(rr, Om, dOm, y0, t_eval, Ba, Cs, ppf, nf, Dof, substeps)
 
     def rhs(t, y):
         Omega, dOmega = Om(t), dOm(t)
         eta, deta = y[:n], y[n:2 * n]
-        f = -(rr.D + Omega * rr.G) @ deta - (rr.K0 - Omega**2 * rr.KO + 0.5 * dOmega * rr.G) @ eta
+        f = -(Dof(Omega) + Omega * rr.G) @ deta - (rr.K0 - Omega**2 * rr.KO + 0.5 * dOmega * rr.G) @ eta
         out = np.empty_like(y)
         out[:n] = deta
         if nf:
@@ -95,6 +104,44 @@ def simulate_ramp(rr: RealReduced, Om, dOm, q0, t_eval, Ba=None, Cs=None, ppf=No
     if not sol.success:
         raise RuntimeError(f"spin-ramp integration failed: {sol.message}")
     Y = sol.y.T
+    q = Y[:, :n] @ rr.Phi0.T
+    u = None
+    if nf:
+        u = np.array([ppf(Om(t))[2] * Y[k, 2 * n:2 * n + nf] for k, t in enumerate(t_eval)])
+    return q, u
+
+
+def _magnus_ramp(rr, Om, dOm, y0, t_eval, Ba, Cs, ppf, nf, Dof, substeps):
+    import scipy.linalg as la
+
+    n = rr.n
+    Minv = rr.Minv
+    N = y0.size
+
+    def A(t):
+        Omega, dOmega = Om(t), dOm(t)
+        M = np.zeros((N, N))
+        M[:n, n:2 * n] = np.eye(n)
+        M[n:2 * n, :n] = -Minv @ (rr.K0 - Omega**2 * rr.KO + 0.5 * dOmega * rr.G)
+        M[n:2 * n, n:2 * n] = -Minv @ (Dof(Omega) + Omega * rr.G)
+        if nf:
+            Kc, Cc, G = ppf(Omega)
+            M[n:2 * n, 2 * n:2 * n + nf] = Minv @ (Ba * G)
+            M[2 * n:2 * n + nf, 2 * n + nf:] = np.eye(nf)
+            M[2 * n + nf:, :n] = Kc[:, None] * Cs
+            M[2 * n + nf:, 2 * n:2 * n + nf] = -np.diag(Kc)
+            M[2 * n + nf:, 2 * n + nf:] = -np.diag(Cc)
+        return M
+
+    Y = np.empty((len(t_eval), N))
+    Y[0] = y = y0
+    for k in range(1, len(t_eval)):
+        h = (t_eval[k] - t_eval[k - 1]) / substeps
+        for j in range(substeps):
+            y = la.expm(h * A(t_eval[k - 1] + (j + 0.5) * h)) @ y
+        Y[k] = y
+    if not np.all(np.isfinite(Y)):
+        raise RuntimeError("spin-ramp integration (magnus) produced non-finite states")
     q = Y[:, :n] @ rr.Phi0.T
     u = None
     if nf:

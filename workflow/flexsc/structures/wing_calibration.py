@@ -23,7 +23,8 @@ from scipy.optimize import least_squares
 
 from ..structures import solar_wing as sw
 
-__all__ = ["CalibrationError", "Evaluation", "evaluate", "verify", "calibrate"]
+__all__ = ["CalibrationError", "Evaluation", "evaluate", "verify", "calibrate", "sensitivities",
+           "linearised_tradeoff"]
 
 
 class CalibrationError(RuntimeError):
@@ -127,3 +128,44 @@ def calibrate(cfg: dict, x0: dict | None = None):
                         xtol=1e-6, ftol=1e-8, gtol=1e-8, max_nfev=int(cal["max_evaluations"]), verbose=0)
     g = geom(opt.x)
     return g, evaluate(cfg, g), opt
+
+
+def sensitivities(cfg: dict, geometry: dict, free, step: float = 1e-3, n_modes: int = 16):
+    """(names, r0, S): the residuals of :func:`evaluate` at ``geometry`` and their forward
+    difference derivatives S[i, j] = d r_i / d ln p_j for the parameters ``free`` (relative
+    step ``step``).  A residual that jumps (a type-matched mode changes rank) shows as a large
+    entry; the caller sees r0 and can judge."""
+    ev0 = evaluate(cfg, geometry, n_modes)
+    names = list(ev0.residuals)
+    r0 = np.array([ev0.residuals[k] for k in names])
+    S = np.zeros((r0.size, len(free)))
+    for j, key in enumerate(free):
+        g = dict(geometry)
+        g[key] = geometry[key] * np.exp(step)
+        ev = evaluate(cfg, g, n_modes)
+        S[:, j] = (np.array([ev.residuals[k] for k in names]) - r0) / step
+    return names, r0, S
+
+
+def linearised_tradeoff(r0, S, keep, fit, tol: float, dz_lo, dz_hi):
+    """Linear programme on the linearised residuals r0 + S dz (dz = change of ln p within
+    [dz_lo, dz_hi]): the smallest t with |r_i| <= t for the residuals ``fit`` while every
+    residual in ``keep`` stays within ``tol``.  Returns (t, dz, status message); t > tol means
+    that no geometry in that neighbourhood meets all the targets at once (to first order)."""
+    from scipy.optimize import linprog
+
+    n = S.shape[1]
+    c = np.zeros(n + 1)
+    c[-1] = 1.0
+    A, b = [], []
+    for i in fit:                      # +-(r0 + S dz) <= t
+        A.append(np.append(S[i], -1.0)); b.append(-r0[i])
+        A.append(np.append(-S[i], -1.0)); b.append(r0[i])
+    for i in keep:                     # +-(r0 + S dz) <= tol
+        A.append(np.append(S[i], 0.0)); b.append(tol - r0[i])
+        A.append(np.append(-S[i], 0.0)); b.append(tol + r0[i])
+    bounds = [(lo, hi) for lo, hi in zip(dz_lo, dz_hi)] + [(0, None)]
+    res = linprog(c, A_ub=np.array(A), b_ub=np.array(b), bounds=bounds, method="highs")
+    if res.status != 0:
+        return np.nan, np.full(n, np.nan), res.message
+    return float(res.x[-1]), res.x[:n], res.message

@@ -1,0 +1,66 @@
+"""Modal PPF coupling control (flexsc.control.coupling_ppf, book Eq 6.59-6.67)."""
+import math
+
+import numpy as np
+import pytest
+
+from flexsc.control import coupling_ppf as cp
+from test_piezo_plate import synthetic_plant
+
+
+@pytest.fixture(scope="module")
+def plant():
+    return synthetic_plant()
+
+
+@pytest.mark.parametrize("kappa, stable", [(0.5, True), (0.95, True), (1.05, False), (1.5, False)])
+def test_condition_6_62_agrees_with_the_eigenvalues(plant, kappa, stable):
+    """Collocated gauge/patches: the static condition 6.62 (with the gain G Omega_c^2 1) holds
+    exactly when every closed-loop eigenvalue of 6.61 (hub clamped) and of 6.65 (hub free, the
+    attitude law linearised in the boundary layer) has a negative real part."""
+    # exactly collocated sensor: B_s proportional to B_a
+    ppf = cp.design_ppf(plant, xi_c=0.4, kappa=kappa, B_s=plant.B_a[:, 0] * 30.0)
+    margin = cp.stability_margin_662(plant, ppf)
+    clamped = cp.clamped_closed_loop(plant, ppf).real.max()
+    coupled = cp.coupled_closed_loop(plant, ppf, lam=0.2, k=0.1, phi=0.002, J_nom=plant.J_total).real.max()
+    assert (margin > 0) == stable
+    assert (clamped < 0) == stable
+    assert (coupled < 0) == stable
+    assert margin == pytest.approx(1 - kappa, abs=1e-9)
+
+
+def test_gain_rule_with_the_root_gauge(plant):
+    """With the real (nearly collocated) root gauge the rule keeps its meaning: kappa 0.5 stable."""
+    ppf = cp.design_ppf(plant, xi_c=0.4, kappa=0.5)
+    assert ppf.G.shape == (1, 4) and np.all(ppf.G > 0)
+    assert cp.stability_margin_662(plant, ppf) > 0
+    assert cp.clamped_closed_loop(plant, ppf).real.max() < 0
+
+
+def test_law_is_the_attitude_smc_code(plant):
+    """6.67 = 6.53 on one axis: tau = -lam J cos(theta/2) omega - k sat(s/Phi), s = omega + 2 lam sin(theta/2)."""
+    lam, k, phi, J = 0.2, 0.1, 0.002, plant.J_total
+    law = cp.smc_law_single_axis(lam, k, phi, J)
+    for th, om in [(math.radians(60), 0.0), (0.01, -0.02), (-0.3, 0.05)]:
+        s = om + 2 * lam * math.sin(th / 2)
+        tau = -lam * J * math.cos(th / 2) * om - k * max(-1, min(1, s / phi))
+        t2, s2 = law(th, om)
+        assert s2 == pytest.approx(s, rel=1e-12, abs=1e-15)
+        assert t2 == pytest.approx(tau, rel=1e-10, abs=1e-14)
+
+
+def test_voltages_never_exceed_the_limits(plant):
+    ppf = cp.design_ppf(plant, xi_c=0.4, kappa=0.9)
+    law = cp.smc_law_single_axis(1.0, 1.0, 0.001, plant.J_total)
+    run = cp.simulate_coupled(plant, law, ppf, math.radians(10), 6.0, v_limits=(-20.0, 30.0), max_step=0.05)
+    assert run["V"].min() >= -20.0 and run["V"].max() <= 30.0
+    assert run["V"].min() == pytest.approx(-20.0) or run["V"].max() == pytest.approx(30.0)   # it saturates
+
+
+def test_ppf_damps_the_plate_and_keeps_the_slew(plant):
+    law = cp.smc_law_single_axis(1.0, 1.0, 0.001, plant.J_total)
+    off = cp.simulate_coupled(plant, law, None, math.radians(10), 15.0, max_step=0.05)
+    on = cp.simulate_coupled(plant, law, cp.design_ppf(plant, 0.4, 0.5), math.radians(10), 15.0, max_step=0.05)
+    late = off["t"] > 10
+    assert np.abs(on["tip"][late]).max() < 0.5 * np.abs(off["tip"][late]).max()
+    assert abs(on["theta"][-1]) < math.radians(0.1) and abs(off["theta"][-1]) < math.radians(0.1)

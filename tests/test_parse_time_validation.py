@@ -1,0 +1,110 @@
+"""Every subsystem's config is checked when the Snakefile is parsed: `snakemake -n` with one
+bad value refuses before any job, naming the dotted key and the allowed range, and writes
+nothing (issue 8).  One subprocess dry run per case (~3.5 s of CPU each)."""
+import copy
+import re
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+
+def _patches_with(default_config, index, **change):
+    patches = copy.deepcopy(default_config["smart_beam"]["patches"])
+    patches[index].update(change)
+    return patches
+
+
+# (config overlay, words the message must contain); a list in an overlay replaces the default's
+CASES = {
+    # schema
+    "beam_negative_EI": ({"beams": {"example_2": {"EI_y": -1.0}}}, ["beams.example_2.EI_y", "-1.0", "> 0"]),
+    "wing_thickness_zero": ({"solar_wing": {"geometry": {"panel_thickness": 0.0}}},
+                            ["solar_wing.geometry.panel_thickness", "> 0"]),
+    "spacecraft_negative_wing_mass": ({"spacecraft": {"wing": {"mass": -118.6}}},
+                                      ["spacecraft.wing.mass", "-118.6", "> 0"]),
+    # semantic checks of the stage modules (the other checks are wired the same way, see
+    # test_common_smk_runs_each_check_once; their messages are tested in-process elsewhere)
+    "smart_beam_overlapping_patch": (lambda d: {"smart_beam": {"patches": _patches_with(d, 3, x_start=1.02)}},
+                                     ["smart_beam.patches[3].x_start", "overlaps", "smart_beam.patches[2]"]),
+    # needs the FE beam's critical spin speed (built at parse time)
+    "smart_beam_speed_past_critical": ({"smart_beam": {"ppf": {"Omega_if_divergent": 3.9}}},
+                                       ["smart_beam.ppf.Omega_if_divergent", "3.9", "allowed: <", "critical"]),
+    # needs the book-set spacecraft model's frequencies (built at parse time)
+    "shaping_slew_shorter_than_period": ({"shaping": {"maneuver": {"duration": 2.0}}},
+                                         ["shaping.maneuver.duration", "2.0", "longest shaped period", "allowed: >"]),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_dry_run_refuses_a_bad_value_before_any_job(root, default_config, tmp_path, case):
+    overlay, words = CASES[case]
+    if callable(overlay):
+        overlay = overlay(default_config)
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text(yaml.safe_dump(overlay))
+    work = tmp_path / "work"
+    work.mkdir()
+    run = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(work),
+                          "--configfile", str(cfg), "-n"], capture_output=True, text=True, timeout=180)
+    out = run.stdout + run.stderr
+    assert run.returncode != 0, out[-2000:]
+    for w in words:
+        assert w in out, f"{w!r} not in:\n{out[-2000:]}"
+    assert "config key" in out and "Building DAG" not in out, out[-2000:]
+    # nothing written: no results, logs or benchmarks (Snakemake's own .snakemake/ aside)
+    assert [p.name for p in work.iterdir() if p.name != ".snakemake"] == []
+
+
+CHAINS = ("spinning_beam", "solar_wing", "spacecraft", "smart_beam", "shaping")
+
+
+def _scripts(root):
+    """The scripts of the rules of the five chapter 3-5 rules files."""
+    names = set()
+    for chain in CHAINS:
+        names |= set(re.findall(r'"\.\./scripts/(\w+\.py)"', (root / "workflow" / "rules" / f"{chain}.smk").read_text()))
+    return [root / "workflow" / "scripts" / n for n in sorted(names)]
+
+
+def test_no_rule_script_repeats_a_parse_time_check(root):
+    """The semantic checks run once, at parse time (common.smk); a rule keeps only a check
+    that needs an artefact (shaping on the fe parameter set)."""
+    scripts = _scripts(root)
+    assert len(scripts) > 30
+    for path in scripts:
+        src = path.read_text()
+        calls = set(re.findall(r"\b(check_\w+)\(", src))
+        assert calls <= {"check_shaping_fe"}, f"{path.name} calls {calls}"
+
+
+def test_every_rule_script_is_standalone(root):
+    """main(snakemake) and the command-line entry (flexsc.io.debug) in every rule script."""
+    for path in _scripts(root):
+        src = path.read_text()
+        assert "\ndef main(snakemake):\n" in src, path.name
+        assert 'if __name__ == "__main__":' in src and "snakemake_from_cli(__file__)" in src, path.name
+        assert src.split('"""', 2)[2].lstrip().startswith("import _checkout"), path.name
+
+
+def test_common_smk_runs_each_check_once(root):
+    text = (root / "workflow" / "rules" / "common.smk").read_text()
+    for check in ("check_spinning_beam(", "check_solar_wing(", "check_spacecraft(", "check_smart_beam(",
+                  "check_smart_beam_speeds(", "check_shaping_section("):
+        assert len(re.findall(r"^" + re.escape(check), text, re.M)) == 1, check
+
+
+def test_rules_files_share_names_only_through_common(root):
+    """A name a subsystem's rules file defines (WING_BOOK, SC_RATES, ...) is used by no other
+    rules file: shared values live in common.smk."""
+    rules = root / "workflow" / "rules"
+    texts = {p.stem: p.read_text() for p in rules.glob("*.smk") if p.stem != "common"}
+    owner = {}
+    for chain in CHAINS:
+        for name in re.findall(r"^([A-Z_][A-Z0-9_]*)\s*=", texts[chain], re.M):
+            owner[name] = chain
+    for stem, text in texts.items():
+        used = {n for n, o in owner.items() if o != stem and re.search(r"\b" + n + r"\b", text)}
+        assert not used, f"{stem}.smk uses {used} of another rules file"
+    assert not re.search(r"^\s*def ", "".join(texts[c] for c in CHAINS), re.M), "helpers belong in common.smk"

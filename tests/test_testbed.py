@@ -1,0 +1,165 @@
+"""The testbed twin (flexsc.testbed): instrument round trips, saturations, exactness of the ZOH
+plant step, agreement with the ideal simulation, seeded noise."""
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from flexsc.control import coupling_ppf as cp
+from flexsc.testbed import instruments as ins
+from flexsc.testbed import twin as tw
+from test_piezo_plate import synthetic_plant
+
+DEG = math.pi / 180
+
+
+@pytest.fixture(scope="module")
+def plant():
+    return synthetic_plant()
+
+
+def noisy():
+    return tw.Instruments(fog=ins.FOG(scale_factor_error=1e-3, bias_dps=0.01, noise_dps=0.05),
+                          strain=ins.StrainChain(gauge_factor_error=0.01, noise_V=2e-3),
+                          wheel=ins.Wheel(time_constant=0.05, delay_steps=5))
+
+
+def test_gyro_scale_factor_round_trip():
+    fog = ins.FOG()
+    assert fog.volts(1 * DEG) == pytest.approx(46.9e-3)
+    for w in (-0.05, 0.0, 0.07):
+        assert fog.rate(fog.volts(w)) == pytest.approx(w, abs=1e-15)
+    bad = ins.FOG(scale_factor_error=1e-3)
+    assert bad.rate(bad.volts(0.07)) == pytest.approx(0.07 * 1.001, rel=1e-12)
+    adc = ins.ADC(bits=16, full_scale_V=10.0)
+    assert abs(fog.rate(adc(fog.volts(0.05))) - 0.05) <= 0.5 * adc.lsb / fog.sf + 1e-15
+
+
+def test_strain_gauge_factor_round_trip():
+    ch = ins.StrainChain(gauge_factor=2.15, excitation_V=5.0, amplifier_gain=1000.0)
+    assert ch.volts(1e-6) == pytest.approx(5.0 * 2.15 / 4 * 1e-6 * 1000)
+    for e in (-4e-6, 0.0, 6e-6):
+        assert ch.strain(ch.volts(e)) == pytest.approx(e, abs=1e-18)
+    bad = ins.StrainChain(gauge_factor_error=0.01)
+    assert bad.strain(bad.volts(5e-6)) == pytest.approx(5e-6 * 1.01, rel=1e-12)
+
+
+def test_lowpass_unit_gain_and_lag():
+    lp = ins.LowPass(order=2, cutoff_hz=5.0)
+    f = lp.make(500.0)
+    y = [f.step(1.0) for _ in range(2000)]
+    assert y[-1] == pytest.approx(1.0, abs=1e-9)
+    assert lp.phase_lag_deg(5.0, 500.0) == pytest.approx(90.0, abs=2.0)     # Butterworth: 90 deg at cut-off (order 2)
+
+
+def bang(t):
+    return 0.08 if 0.5 <= t < 1.5 else (-0.08 if 1.5 <= t < 2.5 else 0.0)
+
+
+def test_zoh_step_is_exact_for_a_held_torque(plant):
+    """Instruments off, drag on: the twin under a torque that switches on sample instants equals a
+    tight continuous integration (the ZOH step is the exact solution of the linear part)."""
+    setup = tw.TwinSetup(dt=2e-3, t_end=4.0, drag_viscous=0.03, record_every=1)
+    run = tw.run_twin(plant, tw.OpenLoopTorque(bang), tw.Instruments().ideal(), setup)
+    A, B = plant.state_space(drag=0.03)
+    X = []
+    x = np.zeros(A.shape[0])
+    edges = [0.0, 0.5, 1.5, 2.5, 4.0]
+    for a, b in zip(edges[:-1], edges[1:]):
+        u = bang(0.5 * (a + b))
+        te = run["t"][(run["t"] >= a) & (run["t"] < b)]
+        sol = solve_ivp(lambda t, y: A @ y + B[:, 0] * u, (a, b), x, t_eval=np.r_[te, b], method="DOP853",
+                        rtol=1e-12, atol=1e-14)
+        assert sol.success
+        X.append(sol.y[:, :-1].T)
+        x = sol.y[:, -1]
+    X = np.vstack(X + [x[None]])
+    np.testing.assert_allclose(run["theta"], X[:, 0], atol=1e-11)
+    np.testing.assert_allclose(run["eta"], X[:, 1:plant.n + 1], atol=1e-11)
+    np.testing.assert_allclose(run["omega"], X[:, plant.n + 1], atol=1e-11)
+
+
+def test_twin_without_instruments_reproduces_the_ideal_closed_loop(plant):
+    """SMC + PPF: the sampled controller (ZOH plant, exact discrete PPF) converges to the continuous
+    ideal simulation as dt -> 0 (first order in dt)."""
+    law = cp.smc_law_single_axis(0.2, 0.1, 0.05, plant.J_total)
+    ppf = cp.design_ppf(plant, 0.4, 0.5)
+    ideal = cp.simulate_coupled(plant, law, ppf, math.radians(60), 8.0, output_step=0.01, max_step=0.02)
+    errs = []
+    for dt in (2e-3, 1e-3):
+        setup = tw.TwinSetup(dt=dt, t_end=8.0, theta0=math.radians(60), record_every=int(round(0.01 / dt)))
+        run = tw.run_twin(plant, tw.SmcPpfController(law, ppf, dt), tw.Instruments().ideal(), setup)
+        n = min(run["t"].size, ideal["t"].size)
+        np.testing.assert_allclose(run["t"][:n], ideal["t"][:n], atol=1e-9)
+        errs.append(max(np.abs(run["theta"][:n] - ideal["theta"][:n]).max() / math.radians(60),
+                        np.abs(run["tip"][:n] - ideal["tip"][:n]).max() / np.abs(ideal["tip"]).max()))
+    assert errs[1] < 5e-3
+    assert errs[1] < 0.7 * errs[0]          # converging with dt
+
+
+def test_saturations_never_exceeded(plant):
+    """A huge attitude gain and PPF gain: the wheel torque stays within +-0.1 N m, the momentum
+    within 4 N m s (up to one sample of torque), the patch voltage within [-500, 1500] V."""
+    law = cp.smc_law_single_axis(2.0, 50.0, 0.001, plant.J_total)
+    ppf = cp.design_ppf(plant, 0.4, 0.9)
+    ppf = cp.PPF(ppf.omega_c, ppf.xi_c, ppf.G * 1e3, ppf.B_s, ppf.kappa)
+    setup = tw.TwinSetup(dt=2e-3, t_end=6.0, theta0=math.radians(60), record_every=1)
+    inst = noisy()
+    run = tw.run_twin(plant, tw.SmcPpfController(law, ppf, setup.dt), inst, setup)
+    assert np.abs(run["tau_wheel"]).max() <= 0.1 + 1e-12
+    assert np.abs(run["tau_cmd"]).max() > 0.1               # the command did ask for more
+    assert run["V"].min() >= -500 and run["V"].max() <= 1500
+    assert max(-run["V"].min() / 500, run["V"].max() / 1500) == pytest.approx(1.0, abs=1e-3)   # it saturates
+    sym = tw.Instruments(amplifier=ins.Amplifier(v_limits=(-1000.0, 1000.0)))       # the Table 6.3 option
+    run1 = tw.run_twin(plant, tw.SmcPpfController(law, ppf, setup.dt), sym, setup)
+    assert np.abs(run1["V"]).max() <= 1000
+    # momentum limit with a long push
+    wheel = ins.Wheel(h_max=0.05, time_constant=0.0)
+    run2 = tw.run_twin(plant, tw.OpenLoopTorque(lambda t: 0.1), tw.Instruments(wheel=wheel),
+                       tw.TwinSetup(dt=2e-3, t_end=2.0, record_every=1))
+    assert np.abs(run2["h_wheel"]).max() <= 0.05 + 0.1 * 2e-3 + 1e-12
+    assert run2["tau_wheel"][-1] == 0.0
+
+
+def test_same_seed_same_run_other_seed_other_run(plant):
+    law = cp.smc_law_single_axis(0.2, 0.1, 0.05, plant.J_total)
+    ppf = cp.design_ppf(plant, 0.4, 0.5)
+
+    def go(seed):
+        setup = tw.TwinSetup(dt=2e-3, t_end=2.0, theta0=math.radians(60), seed=seed)
+        return tw.run_twin(plant, tw.SmcPpfController(law, ppf, setup.dt), noisy(), setup)
+
+    a, b, c = go(7), go(7), go(8)
+    for k in ("rate_raw", "strain_raw", "theta", "V", "tau_cmd"):
+        np.testing.assert_array_equal(a[k], b[k])
+    assert np.abs(a["rate_raw"] - c["rate_raw"]).max() > 0
+    assert np.abs(a["theta"] - c["theta"]).max() > 0
+
+
+def test_config_checks_name_the_key():
+    import copy
+
+    import yaml
+
+    from flexsc.io.config import ConfigError
+    from flexsc.stages import coupling as stc
+    from flexsc.stages import testbed as stt
+    from pathlib import Path
+    cfg = yaml.safe_load(open(Path(__file__).resolve().parents[1] / "config" / "config.yaml"))
+    stc.check_coupling(cfg["coupling"])
+    stt.check_testbed(cfg["testbed"])
+    for section, check, path, value, key in [
+            ("coupling", stc.check_coupling, ("ppf", "kappa"), 1.2, "coupling.ppf.kappa"),
+            ("coupling", stc.check_coupling, ("voltage_limits",), [100.0, 1500.0], "coupling.voltage_limits"),
+            ("testbed", stt.check_testbed, ("instruments", "lpf_rate", "cutoff_hz"), 600.0,
+             "testbed.instruments.lpf_rate.cutoff_hz"),
+            ("testbed", stt.check_testbed, ("bang_bang", "level"), 0.2, "testbed.bang_bang.level"),
+            ("testbed", stt.check_testbed, ("bang_bang", "t_switch"), 15.0, "testbed.bang_bang.t_switch")]:
+        c = copy.deepcopy(cfg[section])
+        node = c
+        for k in path[:-1]:
+            node = node[k]
+        node[path[-1]] = value
+        with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
+            check(c)

@@ -1,0 +1,207 @@
+"""Coupling control of the hub-plate: modal PPF on the piezo patches plus the attitude law
+(book 6.4.2, Eq 6.58-6.67).
+
+Plant (Eq 6.58, 6.63 single axis about y, theta the attitude error, omega = theta'):
+
+    J theta'' + D^T eta'' = tau
+    D theta'' + eta'' + 2 xi Omega eta' + Omega^2 eta = B_a V
+    eps'' + 2 xi_c Omega_c eps' + Omega_c^2 eps = Omega_c^2 B_s^T eta       (6.59)
+    V = sat(G Omega_c^2 eps)                                                (6.60)
+
+One compensator per retained mode (Omega_c = Omega, n_c = n, L2861), all fed the same
+collocated sensor signal y = B_s^T eta (the root strain gauge: B_s = the gauge's modal strain
+row), each driving the patch channel(s) through the gain row G (n_ch x n_c).  The printed
+Eq 6.60 is V = G Lambda^2 eps; with Omega_c = Omega this is the same.
+
+Stability (6.62).  Eliminating eps statically, the closed-loop stiffness K_q of Eq 6.66 is
+positive definite after the symmetrising scaling diag(I, diag(G)) (possible when every
+G_j > 0 and the sensor is collocated, B_s proportional to B_a) iff its Schur complement
+
+    S = Omega^2 - B_a G Omega_c^2 1 B_s^T > 0,
+
+which is Eq 6.62 with the gain taken as G Omega_c^2 1 (the printed Omega^2 - B_a G B_s has
+inconsistent dimensions, guide erratum 9).  ``stability_margin_662`` returns the smallest
+eigenvalue of the symmetric part of Omega^-1 S Omega^-1 (> 0: the condition holds); the
+closed-loop eigenvalues of Eq 6.61 (hub clamped) and of 6.65 (hub free, linearised attitude
+law) are computed by :func:`clamped_closed_loop` and :func:`coupled_closed_loop`.
+
+Gain rule (invented, documented): G_j = kappa / (n_c Omega_cj^2 b), b = B_s^T Omega^-2 B_a
+(one channel).  Then G Omega_c^2 1 = kappa / b and, for a collocated pair, S > 0 iff
+kappa < 1: ``kappa`` is the fraction of the 6.62 stability limit used, shared equally by the
+compensators.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+__all__ = ["PPF", "design_ppf", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
+           "second_order_matrices", "simulate_coupled", "smc_law_single_axis", "slew_mrp"]
+
+
+@dataclass(frozen=True)
+class PPF:
+    omega_c: np.ndarray          # (n_c,) rad/s
+    xi_c: float
+    G: np.ndarray                # (n_ch, n_c) V per unit sensor signal
+    B_s: np.ndarray              # (n,) sensor row: y = B_s . eta
+    kappa: float = float("nan")  # fraction of the 6.62 limit (design rule)
+
+    @property
+    def n_c(self) -> int:
+        return self.omega_c.size
+
+    def voltage(self, eps: np.ndarray) -> np.ndarray:
+        """Unsaturated command V = G Omega_c^2 eps (Eq 6.60), eps (..., n_c)."""
+        return np.asarray(eps) @ (self.G * self.omega_c**2).T
+
+
+def design_ppf(plant, xi_c: float, kappa: float, n_c: int | None = None, B_s=None) -> PPF:
+    """PPF of Eq 6.59-6.60 with Omega_c = Omega (the first n_c modes), damping xi_c, sensor
+    row B_s (default: the plant's root-strain gauge), gains by the kappa rule above."""
+    n_c = plant.n if n_c is None else int(n_c)
+    if plant.B_a.shape[1] != 1:
+        raise ValueError("the gain rule is written for one patch channel")
+    B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
+    b = float(B_s @ (plant.B_a[:, 0] / plant.omega**2))
+    if b == 0:
+        raise ValueError("sensor and actuator are orthogonal on the retained modes (B_s^T Omega^-2 B_a = 0)")
+    wc = plant.omega[:n_c].copy()
+    G = (kappa / (n_c * wc**2 * b))[None, :]
+    return PPF(omega_c=wc, xi_c=float(xi_c), G=G, B_s=B_s, kappa=float(kappa))
+
+
+def stability_margin_662(plant, ppf: PPF) -> float:
+    """Smallest eigenvalue of sym(Omega^-1 (Omega^2 - B_a G Omega_c^2 1 B_s^T) Omega^-1) (Eq 6.62)."""
+    g = plant.B_a @ (ppf.G * ppf.omega_c**2).sum(axis=1)            # (n,)
+    S = np.diag(plant.omega**2) - np.outer(g, ppf.B_s)
+    Si = np.diag(1 / plant.omega)
+    T = Si @ S @ Si
+    return float(np.linalg.eigvalsh(0.5 * (T + T.T)).min())
+
+
+def second_order_matrices(plant, ppf: PPF | None, k_theta: float = 0.0, c_theta: float = 0.0):
+    """(M, C, K) of Eq 6.65 on q = [theta; eta; eps] with a linear attitude law
+    tau = -k_theta theta - c_theta theta' (and viscous hub drag folded into c_theta)."""
+    n = plant.n
+    nc = 0 if ppf is None else ppf.n_c
+    N = 1 + n + nc
+    M = np.eye(N)
+    M[0, 0] = plant.J_total
+    M[0, 1:1 + n] = plant.D
+    M[1:1 + n, 0] = plant.D
+    C = np.zeros((N, N))
+    K = np.zeros((N, N))
+    C[0, 0], K[0, 0] = c_theta, k_theta
+    C[1:1 + n, 1:1 + n] = np.diag(2 * plant.zeta * plant.omega)
+    K[1:1 + n, 1:1 + n] = np.diag(plant.omega**2)
+    if ppf is not None:
+        e = slice(1 + n, N)
+        C[e, e] = np.diag(2 * ppf.xi_c * ppf.omega_c)
+        K[e, e] = np.diag(ppf.omega_c**2)
+        K[1:1 + n, e] = -plant.B_a @ (ppf.G * ppf.omega_c**2)
+        K[e, 1:1 + n] = -np.outer(ppf.omega_c**2, ppf.B_s)
+    return M, C, K
+
+
+def _first_order(M, C, K):
+    N = M.shape[0]
+    Mi = np.linalg.inv(M)
+    return np.block([[np.zeros((N, N)), np.eye(N)], [-Mi @ K, -Mi @ C]])
+
+
+def clamped_closed_loop(plant, ppf: PPF) -> np.ndarray:
+    """Eigenvalues of Eq 6.61: the modes and compensators with the hub held (omega' = 0)."""
+    M, C, K = second_order_matrices(plant, ppf)
+    keep = np.arange(1, M.shape[0])
+    return np.linalg.eigvals(_first_order(M[np.ix_(keep, keep)], C[np.ix_(keep, keep)], K[np.ix_(keep, keep)]))
+
+
+def coupled_closed_loop(plant, ppf: PPF | None, lam: float, k: float, phi: float, J_nom: float) -> np.ndarray:
+    """Eigenvalues of Eq 6.65 with the attitude law 6.67 linearised about the target inside the
+    boundary layer (single axis: s = omega + 2 lam sin(theta/2), tau = -lam J_nom cos(theta/2) omega
+    - k s / Phi), i.e. tau = -(k lam / Phi) theta - (lam J_nom + k / Phi) omega."""
+    M, C, K = second_order_matrices(plant, ppf, k_theta=k * lam / phi, c_theta=lam * J_nom + k / phi)
+    return np.linalg.eigvals(_first_order(M, C, K))
+
+
+def slew_mrp(theta):
+    """Single-axis MRP of the attitude error, sigma = tan(theta / 4)."""
+    return np.tan(np.asarray(theta) / 4.0)
+
+
+def smc_law_single_axis(lam: float, k: float, phi: float, J_nom: float, error: str = "difference",
+                        torque_limit: float | None = None) -> Callable:
+    """The attitude law 6.67 (= 6.53) for one axis, from :mod:`flexsc.control.attitude_smc`
+    (the same code as the 6.3 simulations), on the single-axis MRP sigma = tan(theta/4) of the
+    attitude error theta (target 0): (theta, omega) -> (tau, s)."""
+    from .attitude_smc import SmcGains, smc_torque
+    gains = SmcGains(lam=float(lam), k=float(k), phi=float(phi), error=error, torque_limit=torque_limit)
+
+    def law(theta, omega):
+        tau, s, _ = smc_torque(math.tan(theta / 4.0), float(omega), float(J_nom), gains)
+        return tau, s
+
+    return law
+
+
+def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end: float,
+                     v_limits=(-500.0, 1500.0), torque_limit: float | None = None, drag: float = 0.0,
+                     rtol: float = 1e-8, atol: float = 1e-10, output_step: float = 0.01,
+                     max_step: float = 0.01) -> dict:
+    """The coupled slew of Eq 6.63 (single axis, error coordinates: theta0 -> 0), the attitude
+    law ``law(theta, omega) -> (tau, s)`` and, if given, the PPF with saturated voltages.
+    Continuous time (the 'ideal' simulation); raises if the integrator fails."""
+    n = plant.n
+    nc = 0 if ppf is None else ppf.n_c
+    Mi = np.linalg.inv(plant.mass_matrix())
+    Om2 = plant.omega**2
+    c2 = 2 * plant.zeta * plant.omega
+    lo, hi = v_limits
+
+    def inputs(x):
+        th, om = x[0], x[1 + n + nc]
+        tau, s = law(th, om)
+        if torque_limit is not None:
+            tau = float(np.clip(tau, -torque_limit, torque_limit))
+        if ppf is not None:
+            V = np.clip(ppf.voltage(x[1 + n:1 + n + nc]), lo, hi)
+        else:
+            V = np.zeros(plant.B_a.shape[1])
+        return tau, s, V
+
+    def f(t, x):
+        N = 1 + n + nc
+        q, qd = x[:N], x[N:]
+        eta, etad = q[1:1 + n], qd[1:1 + n]
+        tau, _, V = inputs(x)
+        rhs = np.empty(1 + n)
+        rhs[0] = tau - drag * qd[0]
+        rhs[1:] = plant.B_a @ V - c2 * etad - Om2 * eta
+        acc = Mi @ rhs
+        out = np.empty_like(x)
+        out[:N] = qd
+        out[N:N + 1 + n] = acc
+        if nc:
+            eps, epsd = q[1 + n:], qd[1 + n:]
+            out[N + 1 + n:] = -2 * ppf.xi_c * ppf.omega_c * epsd - ppf.omega_c**2 * (eps - ppf.B_s @ eta)
+        return out
+
+    N = 1 + n + nc
+    x0 = np.zeros(2 * N)
+    x0[0] = theta0
+    t_out = np.arange(0.0, t_end + 0.5 * output_step, output_step)
+    sol = solve_ivp(f, (0.0, t_end), x0, method="DOP853", t_eval=t_out, rtol=rtol, atol=atol, max_step=max_step)
+    if not sol.success:
+        raise RuntimeError(f"coupled slew integration failed: {sol.message}")
+    X = sol.y.T
+    ins = [inputs(x) for x in X]
+    eta = X[:, 1:1 + n]
+    return {"t": sol.t, "theta": X[:, 0], "omega": X[:, N], "eta": eta, "eta_dot": X[:, N + 1:N + 1 + n],
+            "eps": X[:, 1 + n:N], "tau": np.array([i[0] for i in ins]), "s": np.array([i[1] for i in ins]),
+            "V": np.array([i[2] for i in ins]), "tip": eta @ plant.tip, "root_strain": eta @ plant.root_strain,
+            "sigma": slew_mrp(X[:, 0]), "nfev": sol.nfev}

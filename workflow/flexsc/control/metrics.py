@@ -1,0 +1,102 @@
+"""Time-response metrics of the attitude, coupling and testbed cases (book 6.2-6.4, 7.3-7.4).
+
+One function per metric, used for every case, so a number in ``attitude_metrics.csv``,
+``coupling_metrics.csv`` or ``testbed_metrics.csv`` means the same thing everywhere.  Each takes
+sampled histories (``t`` increasing, seconds) and returns a float; a metric that does not exist
+for the response (it never settles, never enters the layer, the window is empty) is NaN, never
+a substitute number such as the end time.
+"""
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+import numpy as np
+
+__all__ = ["settling_time", "boundary_layer_entry", "final_value", "peak_abs", "amplitude_in_window",
+           "amplitude_at", "rate_jitter", "reached_time", "metric_rows"]
+
+
+def _arrays(t, y):
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    if t.ndim != 1 or y.shape[0] != t.size:
+        raise ValueError(f"histories do not match: t {t.shape}, y {y.shape}")
+    return t, y
+
+
+def settling_time(t, err, tol: float) -> float:
+    """First time after which |err| <= tol for the rest of the record (``err`` (nt,) or (nt, k):
+    the largest component counts).  NaN if the last sample is outside the band."""
+    t, e = _arrays(t, err)
+    mag = np.abs(e) if e.ndim == 1 else np.abs(e).max(axis=1)
+    outside = np.flatnonzero(mag > tol)
+    if outside.size == 0:
+        return float(t[0])
+    if outside[-1] == t.size - 1:
+        return math.nan
+    return float(t[outside[-1] + 1])
+
+
+def boundary_layer_entry(t, s, phi: float) -> float:
+    """First time at which every component of the sliding vector is inside the boundary layer,
+    max_i |s_i| <= phi (Eq 6.51).  NaN if it never enters."""
+    t, s = _arrays(t, s)
+    mag = np.abs(s) if s.ndim == 1 else np.abs(s).max(axis=1)
+    inside = np.flatnonzero(mag <= phi)
+    return float(t[inside[0]]) if inside.size else math.nan
+
+
+def final_value(t, y) -> float:
+    """The last sample of y (the end of the record)."""
+    _, y = _arrays(t, y)
+    return float(y[-1])
+
+
+def peak_abs(y) -> float:
+    """max |y| over the record (all components)."""
+    y = np.asarray(y, float)
+    return float(np.abs(y).max()) if y.size else math.nan
+
+
+def amplitude_in_window(t, y, t0: float, t1: float) -> float:
+    """Half peak-to-peak of y on [t0, t1]; NaN if the window holds fewer than two samples."""
+    t, y = _arrays(t, y)
+    m = (t >= t0) & (t <= t1)
+    if m.sum() < 2:
+        return math.nan
+    return float(0.5 * (y[m].max() - y[m].min()))
+
+
+def amplitude_at(t, y, t_c: float, period: float) -> float:
+    """Vibration amplitude at time t_c: half peak-to-peak over one period centred at t_c."""
+    return amplitude_in_window(t, y, t_c - 0.5 * period, t_c + 0.5 * period)
+
+
+def rate_jitter(t, y, t0: float, t1: float, trend_window: float) -> float:
+    """Half peak-to-peak on [t0, t1] of y minus its slow trend (centred moving average over
+    ``trend_window`` seconds): the oscillation of a measured rate about its drift."""
+    t, y = _arrays(t, y)
+    dt = float(np.median(np.diff(t)))
+    n = max(int(round(trend_window / dt)), 1)
+    if n % 2 == 0:
+        n += 1
+    pad = n // 2
+    yp = np.pad(y, pad, mode="edge")
+    trend = np.convolve(yp, np.ones(n) / n, mode="valid")
+    return amplitude_in_window(t, y - trend, t0, t1)
+
+
+def reached_time(t, angle, target: float, frac: float = 0.01, start: float = 0.0) -> float:
+    """First time after which the angle stays within frac * |target - start| of the target
+    (the slew 'reached' time); NaN if it is outside the band at the end."""
+    t, a = _arrays(t, angle)
+    return settling_time(t, a - target, frac * abs(target - start))
+
+
+def metric_rows(case: str, values: Mapping[str, tuple[float, str]], book: Mapping[str, float] | None = None
+                ) -> list[dict]:
+    """Long-form rows ``case, metric, value, unit, book`` (book NaN where the book prints none)."""
+    book = book or {}
+    return [{"case": case, "metric": k, "value": float(v), "unit": u, "book": float(book.get(k, math.nan))}
+            for k, (v, u) in values.items()]

@@ -1,0 +1,330 @@
+"""Provenance of every artefact: config, inputs, code and environment (issue 11).
+
+What an artefact records (HDF5 root attributes, PNG text chunks, the JSON sidecar of a CSV):
+
+* ``config_sha256`` / ``config_json``: the config subtree the rule used (canonical JSON);
+* ``inputs_json``: the artefacts it was made from, each ``{"path", "sha256", "content_sha256",
+  "config_sha256"}`` (``sha256`` of the file bytes; for an HDF5 artefact of this package also its
+  ``content_sha256`` (a hash of its datasets, independent of HDF5 layout and of provenance
+  attributes) and its own ``config_sha256``), so the chain from the first mesh to the last table
+  can be followed;
+* ``code_sha256`` when the rule passes it (:func:`code_hash` of the modules it imports);
+* versions of Python, numpy, scipy, python-control, slycot, pandas, matplotlib, h5py,
+  Snakemake, threadpoolctl and the BLAS libraries in use (threadpoolctl, without thread counts);
+* ``git_commit`` of the checkout whose ``flexsc`` ran (found from this file's directory, which
+  ``workflow/scripts/_checkout.py`` puts first on ``sys.path``), ``git_dirty`` (modified *or*
+  untracked files, ignored ones excepted), and ``flexsc_version`` from that checkout's
+  ``pyproject.toml`` (not from the installed distribution).
+
+No time stamps, host names or thread counts: the same config, inputs and code give the same
+attributes.
+
+Code hashes (:func:`module_closure`, :func:`code_hash`, :func:`script_code_hash`): the ``flexsc``
+modules a rule script imports, transitively, are found by parsing ``import`` statements (nothing is
+imported), and the hash covers their sources; ``params: code=script_code_hash(script)`` in a rule
+then re-runs exactly the rules whose code changed (Snakemake re-runs on changed params).
+"""
+from __future__ import annotations
+
+import ast
+import functools
+import hashlib
+import json
+import os
+import subprocess
+import sys
+from importlib import metadata
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+__all__ = ["environment", "git_state", "checkout_version", "file_sha256", "input_record", "inputs_record",
+           "provenance_record", "h5_content_sha256", "module_closure", "code_hash", "script_modules",
+           "script_code_hash",
+           "PACKAGE_DIR"]
+
+PACKAGE_DIR = Path(__file__).resolve().parents[1]          # .../workflow/flexsc of the checkout that runs
+_DISTS = {"numpy": "numpy", "scipy": "scipy", "control": "control", "slycot": "slycot", "pandas": "pandas",
+          "matplotlib": "matplotlib", "h5py": "h5py", "snakemake": "snakemake", "threadpoolctl": "threadpoolctl"}
+
+
+def _version(dist: str) -> str:
+    try:
+        return metadata.version(dist)
+    except metadata.PackageNotFoundError:
+        return "not-installed"
+
+
+def _blas() -> list[dict[str, str]]:
+    try:
+        import numpy  # noqa: F401  (load the BLAS numpy and scipy use, so threadpoolctl sees it)
+        import scipy.linalg  # noqa: F401
+        from threadpoolctl import threadpool_info
+        libs = threadpool_info()
+    except Exception as err:                               # pragma: no cover - provenance never fails a run
+        return [{"error": repr(err)}]
+    keep = ("user_api", "internal_api", "prefix", "version", "threading_layer", "architecture")
+    out = [{k: str(lib.get(k)) for k in keep} | {"file": os.path.basename(str(lib.get("filepath", "")))}
+           for lib in libs]
+    return sorted(out, key=lambda d: json.dumps(d, sort_keys=True))
+
+
+@functools.lru_cache(maxsize=1)
+def environment() -> dict[str, str]:
+    """Interpreter, library and BLAS versions (cached per process)."""
+    env = {"python_version": sys.version.split()[0], "python_implementation": sys.implementation.name}
+    env.update({f"{key}_version": _version(dist) for key, dist in _DISTS.items()})
+    env["blas_json"] = json.dumps(_blas(), sort_keys=True, separators=(",", ":"))
+    return env
+
+
+def _git(args: Sequence[str], cwd: Path) -> str:
+    return subprocess.run(["git", *args], cwd=cwd, capture_output=True, text=True, timeout=10,
+                          check=True).stdout
+
+
+@functools.lru_cache(maxsize=8)
+def git_state(directory: str | os.PathLike | None = None) -> dict[str, Any]:
+    """``{"git_commit": sha or "unknown", "git_dirty": bool, "git_status_sha256": ...}`` of the
+    checkout containing ``directory`` (default: this package's directory).  Dirty counts modified,
+    staged and untracked files (``git status --porcelain``; files the checkout ignores, such as
+    ``results/``, do not count).  ``git_status_sha256`` hashes the porcelain status plus the diff
+    against HEAD, so two dirty states can be told apart."""
+    here = Path(directory or PACKAGE_DIR).resolve()
+    try:
+        commit = _git(["rev-parse", "HEAD"], here).strip()
+        status = _git(["status", "--porcelain", "--untracked-files=all"], here)
+        diff = _git(["diff", "HEAD"], here) if status else ""
+    except (OSError, subprocess.SubprocessError):
+        return {"git_commit": "unknown", "git_dirty": True, "git_status_sha256": ""}
+    dirty = bool(status.strip())
+    digest = hashlib.sha256((status + "\0" + diff).encode()).hexdigest() if dirty else ""
+    return {"git_commit": commit, "git_dirty": dirty, "git_status_sha256": digest}
+
+
+@functools.lru_cache(maxsize=8)
+def checkout_version(package_dir: str | os.PathLike | None = None) -> str:
+    """``project.version`` of the checkout's pyproject.toml (two levels above the package), or the
+    installed distribution's version when the package does not sit in a checkout."""
+    pkg = Path(package_dir or PACKAGE_DIR)
+    pyproject = pkg.parents[1] / "pyproject.toml"
+    if pyproject.is_file():
+        try:
+            import tomllib
+            with open(pyproject, "rb") as f:
+                return str(tomllib.load(f)["project"]["version"])
+        except Exception:                                   # pragma: no cover
+            pass
+    return _version("flexsc")
+
+
+def file_sha256(path: str | os.PathLike) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def h5_content_sha256(group) -> str:
+    """SHA-256 of the datasets of an open h5py file/group: for each dataset in name order its path,
+    dtype, shape, bytes and attributes, and each group's attributes (sparse matrices are groups);
+    the root's attributes (provenance) are left out.  Independent of chunking, compression and
+    HDF5 library layout, so equal contents give equal hashes."""
+    import h5py
+    import numpy as np
+
+    h = hashlib.sha256()
+
+    def attrs_text(obj) -> str:
+        return json.dumps({k: _plain(obj.attrs[k]) for k in sorted(obj.attrs)}, sort_keys=True, default=str)
+
+    def visit(name, obj):
+        h.update(name.encode() + b"\0")
+        if isinstance(obj, h5py.Dataset):
+            value = obj[()]
+            arr = np.asarray(value)
+            if arr.dtype.kind == "O":
+                payload = json.dumps([v.decode() if isinstance(v, bytes) else str(v) for v in arr.ravel()]).encode()
+            else:
+                payload = np.ascontiguousarray(arr).tobytes()
+            h.update(f"{arr.dtype.str}|{arr.shape}|".encode() + payload)
+        h.update(attrs_text(obj).encode() + b"\0")
+
+    items: list[tuple[str, Any]] = []
+    group.visititems(lambda name, obj: items.append((name, obj)))
+    for name, obj in sorted(items, key=lambda item: item[0]):
+        visit(name, obj)
+    return h.hexdigest()
+
+
+def _plain(value: Any) -> Any:
+    import numpy as np
+    if isinstance(value, bytes):
+        return value.decode(errors="replace")
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def input_record(path: str | os.PathLike) -> dict[str, str]:
+    """What identifies one input artefact: its path, the sha256 of its bytes and, for an HDF5
+    artefact written by :func:`flexsc.io.artefacts.write_h5`, its ``content_sha256`` and
+    ``config_sha256`` attributes."""
+    p = Path(path)
+    if p.is_dir():                               # a directory input: the hash of its files' hashes
+        files = sorted(f for f in p.rglob("*") if f.is_file())
+        listing = "".join(f"{f.relative_to(p).as_posix()}\0{file_sha256(f)}\n" for f in files)
+        return {"path": str(path), "sha256": hashlib.sha256(listing.encode()).hexdigest(), "kind": "directory"}
+    rec = {"path": str(path), "sha256": file_sha256(p)}
+    if p.suffix in (".h5", ".hdf5"):
+        try:
+            import h5py
+            with h5py.File(p, "r") as f:
+                for key in ("content_sha256", "config_sha256", "code_sha256"):
+                    if key in f.attrs:
+                        rec[key] = str(_plain(f.attrs[key]))
+        except OSError:
+            pass
+    side = p.with_name(p.name + ".provenance.json")      # a table written by write_table
+    if side.is_file():
+        try:
+            meta = json.loads(side.read_text())
+            rec.update({k: str(meta[k]) for k in ("config_sha256", "code_sha256") if k in meta})
+            rec["sidecar_matches"] = str(meta.get("sha256") == rec["sha256"])
+        except (OSError, ValueError):
+            pass
+    return rec
+
+
+def inputs_record(inputs: Iterable[str | os.PathLike] | Mapping[str, str | os.PathLike] | None) -> list[dict]:
+    """Records of ``inputs`` (paths, or a mapping name -> path), sorted by name or path."""
+    if not inputs:
+        return []
+    if isinstance(inputs, (str, os.PathLike)):
+        inputs = [inputs]
+    if isinstance(inputs, Mapping):
+        return [{"name": str(k), **input_record(v)} for k, v in sorted(inputs.items())]
+    return sorted((input_record(p) for p in inputs), key=lambda r: r["path"])
+
+
+def provenance_record(config: Any = None, *, inputs=None, code: str | None = None) -> dict[str, Any]:
+    """All provenance fields, as attribute values (str or bool).  ``config`` None: no config fields."""
+    from .config import canonical_json, config_hash
+
+    rec: dict[str, Any] = {}
+    if config is not None:
+        rec["config_sha256"] = config_hash(config)
+        rec["config_json"] = canonical_json(config)
+    rec["inputs_json"] = json.dumps(inputs_record(inputs), sort_keys=True, separators=(",", ":"))
+    if code is not None:
+        rec["code_sha256"] = str(code)
+    rec["flexsc_version"] = checkout_version()
+    rec.update(environment())
+    rec.update(git_state())
+    return rec
+
+
+# --- code hashes ---------------------------------------------------------------------------------
+def _module_file(name: str, package_dir: Path) -> Path | None:
+    """Source file of dotted ``name`` (``flexsc...``) under ``package_dir`` (the flexsc directory)."""
+    parts = name.split(".")
+    if parts[0] != package_dir.name:
+        return None
+    base = package_dir.joinpath(*parts[1:])
+    if (base / "__init__.py").is_file():
+        return base / "__init__.py"
+    if base.with_suffix(".py").is_file():
+        return base.with_suffix(".py")
+    return None
+
+
+@functools.lru_cache(maxsize=4096)
+def _parse_imports(path: str, mtime_ns: int, size: int, module: str, is_pkg: bool) -> tuple[str, ...]:
+    """Absolute dotted names imported by the source at ``path`` (module ``module``)."""
+    tree = ast.parse(Path(path).read_bytes(), filename=path)
+    pkg = module if is_pkg else module.rpartition(".")[0]
+    names: list[str] = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.extend(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.split(".") if pkg else []
+                base = base[: len(base) - (node.level - 1)] if node.level > 1 else base
+                mod = ".".join(base + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            names.append(mod)
+            names.extend(f"{mod}.{a.name}" for a in node.names if a.name != "*")
+    return tuple(n for n in names if n)
+
+
+def module_closure(roots: Iterable[str], package_dir: str | os.PathLike | None = None) -> list[str]:
+    """Dotted names of the package modules that importing ``roots`` (dotted names) executes,
+    transitively: every imported module of the package and the ``__init__`` of every package
+    on its path.  Found by parsing the sources (nothing is imported).  Sorted."""
+    pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
+    top = pkg_dir.name
+    seen: set[str] = set()
+    stack = [r for r in roots]
+    while stack:
+        name = stack.pop()
+        if name in seen or name.split(".")[0] != top:
+            continue
+        f = _module_file(name, pkg_dir)
+        if f is None:                              # ``from pkg.mod import function``: not a module
+            continue
+        seen.add(name)
+        parts = name.split(".")
+        stack.extend(".".join(parts[:i]) for i in range(1, len(parts)))      # parent packages
+        st = f.stat()
+        stack.extend(_parse_imports(str(f), st.st_mtime_ns, st.st_size, name, f.name == "__init__.py"))
+    return sorted(seen)
+
+
+@functools.lru_cache(maxsize=4096)
+def _source_sha256(path: str, mtime_ns: int, size: int) -> str:
+    """sha256 of a source file, cached by (path, mtime, size): one read per module and process."""
+    return file_sha256(path)
+
+
+def code_hash(modules: Iterable[str], package_dir: str | os.PathLike | None = None,
+              extra_files: Iterable[str | os.PathLike] = (), exclude: Iterable[str] = ()) -> str:
+    """SHA-256 over the sources of :func:`module_closure` ``(modules)`` (each as its dotted name and
+    the sha256 of its bytes, in name order) and of ``extra_files`` (e.g. the rule script itself,
+    by file name).  Stable across machines and checkouts: paths do not enter, only names and bytes.
+    ``exclude``: dotted names (and their submodules) left out of the hash, e.g. ``["flexsc.io.debug"]``
+    for code that cannot change a result."""
+    pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
+    skip = tuple(exclude)
+    h = hashlib.sha256()
+    for name in module_closure(modules, pkg_dir):
+        if any(name == x or name.startswith(x + ".") for x in skip):
+            continue
+        f = _module_file(name, pkg_dir)
+        st = f.stat()
+        h.update(f"{name}\0{_source_sha256(str(f), st.st_mtime_ns, st.st_size)}\n".encode())
+    for f in sorted(Path(p) for p in extra_files):
+        h.update(f"file:{f.name}\0{file_sha256(f)}\n".encode())
+    return h.hexdigest()
+
+
+def script_modules(script: str | os.PathLike, package_dir: str | os.PathLike | None = None) -> list[str]:
+    """Dotted names of the package modules a script imports directly (parsed, not imported)."""
+    pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
+    p = Path(script)
+    st = p.stat()
+    names = _parse_imports(str(p), st.st_mtime_ns, st.st_size, "__main__", False)
+    return sorted({n for n in names if n.split(".")[0] == pkg_dir.name})
+
+
+def script_code_hash(script: str | os.PathLike, package_dir: str | os.PathLike | None = None,
+                     include_script: bool = False, exclude: Iterable[str] = ()) -> str:
+    """:func:`code_hash` of the package modules a rule script imports (transitively).  The script
+    itself is left out by default (Snakemake already re-runs a rule whose script changed); with
+    ``include_script`` it is hashed too.  For a rule: ``params: code=script_code_hash(path)``."""
+    return code_hash(script_modules(script, package_dir), package_dir,
+                     extra_files=[script] if include_script else (), exclude=exclude)
+

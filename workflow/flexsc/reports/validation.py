@@ -1,0 +1,190 @@
+"""The validation report: every published number of the book that the workflow computes, beside
+the computed value, from the workflow's own tables.
+
+The spec (``workflow/reference/validation.yaml``) says, per book number or per group of numbers,
+where the computed value is (a table, a pandas query selecting rows, a column), where the book
+value is (a column of the same table, which the table took from ``workflow/reference/
+book_values_*.yaml``, or a path into one of those files), the tolerance, and, where the book is
+wrong or not reproduced, the status and the evidence.  Nothing here computes physics: it reads the
+tables the other rules wrote, so it can never disagree with them.
+
+Statuses: ``ok`` (within tolerance), ``erratum`` (the book is wrong; ``evidence`` names the doc
+section that proves it), ``deviation`` (not reproduced; ``evidence`` says why), ``held_out`` (the
+number is published but withheld from the text the project has: computed, not compared),
+``missing`` (not computed yet).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+import pandas as pd
+
+from ..io.figures import plt, save_figure
+
+__all__ = ["COLUMNS", "STATUSES", "book_value", "validation_table", "status_summary", "write_index"]
+
+COLUMNS = ["section", "item", "quantity", "unit", "book", "computed", "rel_error", "tolerance", "status",
+           "evidence"]
+STATUSES = ("ok", "erratum", "deviation", "held_out", "missing")
+
+
+def book_value(books: Mapping[str, Any], ref: str) -> float:
+    """A number in the book-value files by its path ``file_stem:key.key[index]...``."""
+    stem, _, path = ref.partition(":")
+    node: Any = books[stem]
+    for part in path.replace("]", "").replace("[", ".").split("."):
+        if part == "":
+            continue
+        node = node[int(part)] if isinstance(node, list) else node[part]
+    return float(node)
+
+
+def _rel_error(computed: float, book: float) -> float:
+    if not (np.isfinite(computed) and np.isfinite(book)):
+        return math.nan
+    if book == 0.0:
+        return abs(computed)
+    return (computed - book) / abs(book)
+
+
+def _status(computed, book, rel, tol, override):
+    if override:
+        return override
+    if not np.isfinite(computed):
+        return "missing"
+    if not np.isfinite(book):
+        return "held_out"
+    return "ok" if abs(rel) <= tol else "deviation"
+
+
+def _fmt(label: str, row: Mapping[str, Any]) -> str:
+    return label.format(**{k: (v if not isinstance(v, float) or not v.is_integer() else int(v))
+                           for k, v in row.items()})
+
+
+def _select(table: pd.DataFrame, where: str | None) -> pd.DataFrame:
+    return table.query(where, engine="python") if where else table
+
+
+def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame],
+                     books: Mapping[str, Any]) -> pd.DataFrame:
+    """One row per book number (columns :data:`COLUMNS`).
+
+    ``spec['entries']`` is a list of entries; each has ``section``, ``quantity``, ``unit`` and either
+    ``table`` + ``computed`` (a column; ``where`` a query; ``label`` formatted from the row) with
+    ``book`` (a column of the same table) or ``book_ref`` (a path into the book-value files), or no
+    table at all (``status: missing``, ``book`` or ``book_ref``).  ``overrides`` (list of
+    ``where``/``status``/``evidence``) mark errata and explained deviations; ``evidence`` of the
+    entry explains a deviation found by the tolerance.  ``tolerance`` falls back to
+    ``spec['tolerance']``.
+    """
+    default_tol = float(spec.get("tolerance", 0.01))
+    rows = []
+    for e in spec["entries"]:
+        tol = float(e.get("tolerance", default_tol))
+        base = {"section": str(e["section"]), "quantity": e["quantity"], "unit": e.get("unit", "1"),
+                "tolerance": tol}
+        if "table" not in e:                       # published, not computed (yet)
+            book = book_value(books, e["book_ref"]) if "book_ref" in e else float(e.get("book", math.nan))
+            rows.append({**base, "item": e["item"], "book": book, "computed": math.nan, "rel_error": math.nan,
+                         "status": e.get("status", "missing"), "evidence": e.get("evidence", "")})
+            continue
+        if e["table"] not in tables:
+            raise KeyError(f"validation entry {e.get('item', e['section'])!r}: table {e['table']!r} is not an input")
+        sel = _select(tables[e["table"]], e.get("where"))
+        if sel.empty:
+            raise ValueError(f"validation entry {e.get('item', e['section'])!r}: no row of {e['table']} "
+                             f"matches {e.get('where')!r}")
+        if "book_ref" in e and len(sel) != 1:
+            raise ValueError(f"validation entry {e['item']!r}: {len(sel)} rows match; a book_ref needs exactly one")
+        scale = float(e.get("scale", 1.0))
+        for _, r in sel.iterrows():
+            computed = scale * float(r[e["computed"]]) if pd.notna(r[e["computed"]]) else math.nan
+            if "book_ref" in e:
+                book = book_value(books, e["book_ref"])
+            elif "book" in e:
+                book = float(r[e["book"]]) if pd.notna(r[e["book"]]) else math.nan
+            else:
+                book = math.nan
+            rel = _rel_error(computed, book)
+            override, evidence = None, e.get("evidence", "")
+            for o in e.get("overrides", []):
+                if not _select(pd.DataFrame([r]), o["where"]).empty:
+                    override, evidence = o["status"], o["evidence"]
+                    break
+            status = _status(computed, book, rel, tol, override)
+            if status == "deviation" and not evidence:
+                evidence = "not explained yet"
+            rows.append({**base, "item": _fmt(e.get("label", e.get("item", "")), r), "book": book,
+                         "computed": computed, "rel_error": rel, "status": status,
+                         "evidence": evidence if status != "ok" else ""})
+    df = pd.DataFrame(rows, columns=COLUMNS)
+    bad = set(df.status) - set(STATUSES)
+    if bad:
+        raise ValueError(f"unknown validation status {sorted(bad)}; allowed: {STATUSES}")
+    return df
+
+
+def _chapter(section: str) -> str:
+    return section.split(".")[0]
+
+
+def status_summary(df: pd.DataFrame) -> pd.DataFrame:
+    """Share of each status per chapter (rows: chapters; columns: counts and percentages)."""
+    df = df.assign(chapter=df.section.map(_chapter))
+    counts = df.groupby(["chapter", "status"]).size().unstack(fill_value=0).reindex(columns=STATUSES,
+                                                                                      fill_value=0)
+    counts["total"] = counts.sum(axis=1)
+    return counts
+
+
+def write_index(df: pd.DataFrame, md_path, fig_path) -> None:
+    """``index.md``: the status shares per chapter, a book-vs-computed figure and the rows by chapter."""
+    summ = status_summary(df)
+    fig, ax = plt.subplots(figsize=(6.4, 5.4))
+    comp = df[np.isfinite(df.book) & np.isfinite(df.computed) & (df.book != 0) & (df.computed != 0)]
+    for ch, g in comp.groupby(comp.section.map(_chapter)):
+        ax.loglog(np.abs(g.book), np.abs(g.computed), "o", ms=4, alpha=0.7, label=f"chapter {ch} ({len(g)})")
+    if not comp.empty:
+        lo = min(np.abs(comp.book).min(), np.abs(comp.computed).min()) * 0.5
+        hi = max(np.abs(comp.book).max(), np.abs(comp.computed).max()) * 2
+        ax.plot([lo, hi], [lo, hi], "k-", lw=0.6)
+    ax.set_xlabel("|book value|")
+    ax.set_ylabel("|computed value|")
+    ax.set_title("Book against computed (every compared number)")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save_figure(fig, fig_path, dpi=110)
+    lines = ["# Validation against the book", "",
+             "Generated by the workflow (`results/validation/validation.csv`); every number the book "
+             "publishes that the workflow computes, with the computed value, the relative error, the "
+             "tolerance and a status: `ok` within tolerance, `erratum` (the book is wrong; evidence "
+             "linked), `deviation` (not reproduced; evidence says why), `held_out` (published but "
+             "withheld from the project's copy of the text: computed, not compared), `missing` (not "
+             "computed yet).", "", "## Status per chapter", "",
+             "| chapter | " + " | ".join(STATUSES) + " | total |",
+             "|---|" + "---|" * (len(STATUSES) + 1)]
+    for ch, r in summ.iterrows():
+        cells = [f"{int(r[s])} ({100 * r[s] / r['total']:.0f} %)" for s in STATUSES]
+        lines.append(f"| {ch} | " + " | ".join(cells) + f" | {int(r['total'])} |")
+    lines += ["", f"![book vs computed]({Path(fig_path).name})", ""]
+    for ch, g in df.groupby(df.section.map(_chapter), sort=False):
+        lines += [f"## Chapter {ch}", "", "| section | item | quantity | unit | book | computed | rel. error | "
+                  "tol. | status | evidence |", "|---|---|---|---|---|---|---|---|---|---|"]
+        for _, r in g.iterrows():
+            rel = f"{100 * r.rel_error:+.2f} %" if np.isfinite(r.rel_error) else ""
+            lines.append(f"| {r.section} | {r['item']} | {r.quantity} | {r.unit} | {_num(r.book)} | "
+                         f"{_num(r.computed)} | {rel} | {100 * r.tolerance:g} % | {r.status} | {r.evidence} |")
+        lines.append("")
+    Path(md_path).parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(md_path).with_suffix(".md.tmp")
+    tmp.write_text("\n".join(lines) + "\n")
+    tmp.replace(md_path)
+
+
+def _num(v) -> str:
+    return "" if not np.isfinite(v) else f"{v:.6g}"

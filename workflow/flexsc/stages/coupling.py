@@ -1,0 +1,223 @@
+"""The coupling-control stage (book 6.4): config ``coupling`` -> the hub-plate with MFC patches,
+the PPF design with its stability check (Eq 6.62) and closed-loop eigenvalues (6.61, 6.65),
+the slews of 6.4.3 / 6.4.4 and their metrics.  The metric helpers are shared with the testbed
+stage (one function per metric, :mod:`flexsc.control.metrics`)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..control import coupling_ppf as cp
+from ..control import metrics as mt
+from ..io.artefacts import Q
+from ..io.config import ConfigError
+from ..structures import piezo_plate as pp
+
+__all__ = ["check_coupling", "check_mfc_and_sites", "plate_modes_from_artefact", "mfc_from_config",
+           "sites_from_config", "build_plant", "plant_data", "plant_from_data", "ppf_from_data", "design_ppf",
+           "ppf_data", "run_case", "sim_data", "slew_metrics", "case_metrics", "METRICS"]
+
+NDOF = 6
+THICKNESS_KEYS = ("plate_thickness", "plate/thickness", "spec/thickness", "mesh/thickness", "thickness")
+METRICS = {  # metric -> unit (every case gets every metric; NaN where it does not exist)
+    "voltage_min_V": "V", "voltage_max_V": "V", "max_tip_displacement_mm": "mm",
+    "tip_amplitude_at_10s_mm": "mm", "tip_amplitude_at_15s_mm": "mm", "attitude_reached_s": "s",
+    "boundary_layer_entry_s": "s", "rate_jitter_after_dps": "deg/s", "final_attitude_deg": "deg",
+    "root_strain_amplitude_during_microstrain": "1e-6", "root_strain_amplitude_after_microstrain": "1e-6",
+    "peak_wheel_torque_Nm": "N m",
+}
+
+
+def _err(key, value, allowed):
+    raise ConfigError(f"config key '{key}': {value!r}; allowed: {allowed}")
+
+
+def check_mfc_and_sites(cfg: dict, prefix: str) -> None:
+    m = cfg["mfc"]
+    for k in ("length", "width", "thickness", "E", "rho", "d33", "pitch"):
+        if not m[k] > 0:
+            _err(f"{prefix}.mfc.{k}", m[k], "> 0")
+    if not 0 <= m["nu"] < 0.5:
+        _err(f"{prefix}.mfc.nu", m["nu"], "[0, 0.5)")
+    if not cfg["sites"]:
+        _err(f"{prefix}.sites", cfg["sites"], "at least one patch")
+    for i, s in enumerate(cfg["sites"]):
+        if s["x0"] < 0:
+            _err(f"{prefix}.sites[{i}].x0", s["x0"], ">= 0 (m from the clamped root)")
+        if s.get("face", 1) not in (1, -1):
+            _err(f"{prefix}.sites[{i}].face", s.get("face"), "+1 (+z face) or -1 (-z face)")
+        if s.get("channel", 0) != 0:
+            _err(f"{prefix}.sites[{i}].channel", s.get("channel"), "0 (one voltage channel: the PPF gain rule)")
+
+
+def check_coupling(cfg: dict) -> None:
+    """Parse-time checks a schema cannot make, naming the dotted key, the value and the range."""
+    check_mfc_and_sites(cfg["patches"], "coupling.patches")
+    lo, hi = cfg["voltage_limits"]
+    if not lo < 0 < hi:
+        _err("coupling.voltage_limits", cfg["voltage_limits"], "[lo, hi] with lo < 0 < hi (V)")
+    k = cfg["ppf"]["kappa"]
+    if not 0 < k < 1:
+        _err("coupling.ppf.kappa", k, "(0, 1): the fraction of the 6.62 stability limit (>= 1 is unstable)")
+    if not 0 < cfg["ppf"]["xi_c"] < 1:
+        _err("coupling.ppf.xi_c", cfg["ppf"]["xi_c"], "(0, 1)")
+    if cfg["patches"]["n_basis"] < cfg["n_modes"]:
+        _err("coupling.patches.n_basis", cfg["patches"]["n_basis"], f">= coupling.n_modes = {cfg['n_modes']}")
+    for name, c in cfg["cases"].items():
+        for key in ("lam", "k", "phi", "t_end"):
+            if not c[key] > 0:
+                _err(f"coupling.cases.{name}.{key}", c[key], "> 0")
+        for w in ("during", "after"):
+            a, b = c[w]
+            if not 0 <= a < b <= c["t_end"]:
+                _err(f"coupling.cases.{name}.{w}", c[w], f"[t0, t1] with 0 <= t0 < t1 <= t_end = {c['t_end']}")
+
+
+# ------------------------------------------------------------------ plant
+def plate_modes_from_artefact(art, n_basis: int, zeta: float,
+                              thickness: float | None = None) -> pp.PlateModes:
+    """The bare plate's kept bending modes on the FE grid from results/system/hub_plate.h5:
+    ``mesh/xyz`` (n_nodes, 3), ``modes/Phi`` (full 6-DOF nodal layout (u, v, w, tx, ty, tz), or
+    free DOFs with ``mesh/dof_map``) whose first columns are the kept modes of ``omega``; the
+    tangential field is u_t = -w (module docstring of flexsc.structures.hub_plate)."""
+    xyz = np.asarray(art["mesh/xyz"], float)
+    Phi = np.asarray(art["modes/Phi"], float)
+    nn = xyz.shape[0]
+    if Phi.shape[0] != NDOF * nn:
+        if "mesh/dof_map" not in art:
+            raise ValueError(f"hub_plate artefact: modes/Phi has {Phi.shape[0]} rows, neither 6 x {nn} nodes "
+                             f"nor free DOFs with mesh/dof_map")
+        dm = np.asarray(art["mesh/dof_map"], int)
+        full = np.zeros((NDOF * nn, Phi.shape[1]))
+        full[(dm >= 0).ravel()] = Phi[dm[dm >= 0]]
+        Phi = full
+    omega = np.atleast_1d(np.asarray(art["omega"], float))
+    n = min(n_basis, omega.size)
+    if Phi.shape[1] != omega.size:
+        raise ValueError(f"hub_plate artefact: modes/Phi has {Phi.shape[1]} columns for {omega.size} kept modes")
+    w = -Phi[2::NDOF, :n]
+    g = lambda k: np.atleast_1d(np.asarray(art[k], float))[:n]  # noqa: E731
+    keys = [k for k in THICKNESS_KEYS if k in art]
+    if thickness is None and not keys:
+        raise ValueError(f"hub_plate artefact: no plate thickness (looked for {THICKNESS_KEYS}) and none given")
+    h = float(thickness) if thickness is not None else float(np.asarray(art[keys[0]], float))
+    return pp.plate_modes_from_fe(xyz[:, :2], w, omega[:n], g("D"), g("tip"), g("root_strain"), h,
+                                  float(np.asarray(art["r0"], float)), float(np.asarray(art["J_total"], float)), zeta)
+
+
+def mfc_from_config(m: dict) -> pp.MFC:
+    return pp.MFC(**{k: float(m[k]) for k in ("length", "width", "thickness", "E", "nu", "rho", "d33", "d31", "pitch")})
+
+
+def sites_from_config(sites) -> list[pp.PatchSite]:
+    return [pp.PatchSite(x0=float(s["x0"]), y_c=float(s["y_c"]), face=int(s.get("face", 1)),
+                         channel=int(s.get("channel", 0))) for s in sites]
+
+
+def build_plant(cfg: dict, pm: pp.PlateModes) -> pp.PiezoHubPlate:
+    return pp.add_patches(pm, mfc_from_config(cfg["patches"]["mfc"]), sites_from_config(cfg["patches"]["sites"]),
+                          cfg["n_modes"]).with_damping(cfg["zeta"])
+
+
+def plant_data(plant: pp.PiezoHubPlate) -> dict:
+    return {"J_total": Q(plant.J_total, "kg m^2", "hub + yoke + plate + patches, about the hub axis"),
+            "omega": Q(plant.omega, "rad/s", "clamped-root plate frequencies with the patches"),
+            "omega_bare": Q(plant.omega_bare, "rad/s", "the same without the patches"),
+            "D": Q(plant.D, "kg^0.5 m", "rigid-elastic coupling (Eq 6.58)"),
+            "tip": Q(plant.tip, "m", "tangential tip displacement per unit modal coordinate"),
+            "root_strain": Q(plant.root_strain, "1", "root gauge strain per unit modal coordinate (B_s)"),
+            "B_a": Q(plant.B_a, "kg^0.5 m s^-2 V^-1", "modal force per volt, one channel (Eq 6.58)"),
+            "zeta": Q(plant.zeta, "1", "modal damping ratio"),
+            "patch_mass": Q(plant.patch_mass, "kg", "all MFC patches")}
+
+
+def plant_from_data(d) -> pp.PiezoHubPlate:
+    g = lambda k: np.asarray(d[k], float)  # noqa: E731
+    return pp.PiezoHubPlate(J_total=float(g("J_total")), omega=g("omega"), D=g("D"), tip=g("tip"),
+                            root_strain=g("root_strain"), B_a=np.atleast_2d(g("B_a").T).T, zeta=float(g("zeta")),
+                            patch_mass=float(g("patch_mass")), omega_bare=g("omega_bare"))
+
+
+def design_ppf(plant, ppf_cfg: dict) -> cp.PPF:
+    return cp.design_ppf(plant, xi_c=ppf_cfg["xi_c"], kappa=ppf_cfg["kappa"])
+
+
+def ppf_from_data(d) -> cp.PPF:
+    g = lambda k: np.asarray(d[k], float)  # noqa: E731
+    return cp.PPF(omega_c=g("omega_c"), xi_c=float(g("xi_c")), G=np.atleast_2d(g("G")), B_s=g("B_s"),
+                  kappa=float(g("kappa")))
+
+
+def ppf_data(plant, ppf: cp.PPF, cases: dict) -> dict:
+    margin = cp.stability_margin_662(plant, ppf)
+    ev_c = cp.clamped_closed_loop(plant, ppf)
+    if margin <= 0 or ev_c.real.max() >= 0:
+        raise RuntimeError(f"PPF design unstable: 6.62 margin {margin:.3g}, max Re(eig 6.61) {ev_c.real.max():.3g}; "
+                           f"lower 'ppf.kappa' = {ppf.kappa}")
+    d = {"omega_c": Q(ppf.omega_c, "rad/s", "compensator frequencies (Omega_c = Omega)"),
+         "xi_c": Q(ppf.xi_c, "1"), "kappa": Q(ppf.kappa, "1", "fraction of the 6.62 stability limit"),
+         "G": Q(ppf.G, "V", "PPF gain per unit sensor strain (Eq 6.60)"),
+         "B_s": Q(ppf.B_s, "1", "sensor row: root strain per unit modal coordinate"),
+         "margin_6_62": Q(margin, "1", "min eig sym(Omega^-1 (Omega^2 - B_a G Omega_c^2 1 B_s^T) Omega^-1)"),
+         "eig_6_61": Q(np.column_stack([ev_c.real, ev_c.imag]), "1/s", "closed-loop eigenvalues, hub clamped (re, im)")}
+    for name, c in cases.items():
+        ev = cp.coupled_closed_loop(plant, ppf if c["ppf"] else None, c["lam"], c["k"], c["phi"], plant.J_total)
+        d[f"eig_6_65_{name}"] = Q(np.column_stack([ev.real, ev.imag]), "1/s",
+                                  "closed-loop eigenvalues of 6.65, SMC linearised in the boundary layer")
+    return d
+
+
+def run_case(cfg: dict, plant, ppf, case: str) -> dict:
+    c = cfg["cases"][case]
+    s = cfg["solver"]
+    law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
+    return cp.simulate_coupled(plant, law, ppf if c["ppf"] else None, math.radians(c["theta0_deg"]), c["t_end"],
+                               v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
+                               rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"])
+
+
+def sim_data(sim: dict, theta0: float) -> dict:
+    return {"t": Q(sim["t"], "s"), "theta": Q(sim["theta"], "rad", "attitude error (target 0)"),
+            "angle": Q(theta0 - sim["theta"], "rad", "slewed angle theta0 - theta"),
+            "omega": Q(sim["omega"], "rad/s", "hub rate"), "sigma": Q(sim["sigma"], "1", "MRP tan(theta/4)"),
+            "s": Q(sim["s"], "rad/s", "sliding variable"), "tau": Q(sim["tau"], "N m", "hub torque"),
+            "V": Q(sim["V"], "V", "patch voltage"), "eta": Q(sim["eta"], "kg^0.5 m", "modal coordinates"),
+            "eps": Q(sim["eps"], "1", "PPF compensator states"),
+            "tip": Q(sim["tip"], "m", "tangential tip displacement"),
+            "root_strain": Q(sim["root_strain"], "1", "root gauge strain")}
+
+
+# ------------------------------------------------------------------ metrics (shared with the testbed)
+def slew_metrics(t, *, angle, target, s, phi, tip, V, strain, rate, torque, during, after, period,
+                 trend_window, reached_frac=0.01, has_ppf=True) -> dict:
+    """{metric: (value, unit)} of one run; SI inputs (rad, m, V, rad/s, N m); NaN where absent."""
+    nan = math.nan
+    tip_mm = np.asarray(tip) * 1e3
+    ue = np.asarray(strain) * 1e6
+    v = {
+        "voltage_min_V": float(np.min(V)) if has_ppf else nan,
+        "voltage_max_V": float(np.max(V)) if has_ppf else nan,
+        "max_tip_displacement_mm": mt.peak_abs(tip_mm),
+        "tip_amplitude_at_10s_mm": mt.amplitude_at(t, tip_mm, 10.0, period),
+        "tip_amplitude_at_15s_mm": mt.amplitude_at(t, tip_mm, 15.0, period),
+        "attitude_reached_s": mt.reached_time(t, np.degrees(angle), np.degrees(target), reached_frac),
+        "boundary_layer_entry_s": mt.boundary_layer_entry(t, s, phi) if s is not None else nan,
+        "rate_jitter_after_dps": mt.rate_jitter(t, np.degrees(rate), after[0], after[1], trend_window),
+        "final_attitude_deg": mt.final_value(t, np.degrees(angle)),
+        "root_strain_amplitude_during_microstrain": mt.amplitude_in_window(t, ue, during[0], during[1]),
+        "root_strain_amplitude_after_microstrain": mt.amplitude_in_window(t, ue, after[0], after[1]),
+        "peak_wheel_torque_Nm": mt.peak_abs(torque),
+    }
+    return {k: (v[k], METRICS[k]) for k in METRICS}
+
+
+def case_metrics(cfg: dict, case: str, sim: dict, plant, book: dict) -> list[dict]:
+    c = cfg["cases"][case]
+    th0 = math.radians(c["theta0_deg"])
+    vals = slew_metrics(sim["t"], angle=th0 - sim["theta"], target=th0, s=sim["s"], phi=c["phi"], tip=sim["tip"],
+                        V=sim["V"], strain=sim["root_strain"], rate=sim["omega"], torque=sim["tau"],
+                        during=c["during"], after=c["after"], period=2 * math.pi / plant.omega[0],
+                        trend_window=cfg["metrics"]["trend_window"], reached_frac=cfg["metrics"]["reached_frac"],
+                        has_ppf=bool(c["ppf"]))
+    return mt.metric_rows(case, vals, book.get(case, {}))

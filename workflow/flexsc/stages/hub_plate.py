@@ -1,0 +1,137 @@
+"""Hub-plate stage: ``hub_plate`` config -> mesh, modal model, r0 calibration and the
+results/system/hub_plate.h5 artefact (numerics in :mod:`flexsc.structures.hub_plate`)."""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from ..io.artefacts import Q
+from ..io.config import ConfigError
+from ..structures import hub_plate as hpm
+
+PLATE_KEYS = ("length", "width", "thickness", "E", "nu", "rho")
+
+
+def check_hub_plate(cfg: dict) -> None:
+    """Semantic checks of the ``hub_plate`` section; raises ConfigError naming the dotted key,
+    the value and the allowed range."""
+    def fail(key, msg):
+        raise ConfigError(f"config key 'hub_plate.{key}': {msg}")
+
+    for k in ("hub_inertia", "target_total_inertia"):
+        if k in cfg and not cfg[k] > 0:
+            fail(k, f"{cfg[k]!r} not allowed; allowed: > 0 (kg m^2)")
+    if "yoke_inertia" in cfg and not cfg["yoke_inertia"] >= 0:
+        fail("yoke_inertia", f"{cfg['yoke_inertia']!r} not allowed; allowed: >= 0 (kg m^2)")
+    if "hub_inertia" in cfg and "target_total_inertia" in cfg and \
+            cfg["hub_inertia"] + cfg.get("yoke_inertia", 0.0) >= cfg["target_total_inertia"]:
+        fail("target_total_inertia", f"{cfg['target_total_inertia']} not allowed; allowed: > hub_inertia + "
+             f"yoke_inertia = {cfg['hub_inertia'] + cfg.get('yoke_inertia', 0.0)} (the plate adds inertia)")
+    if "plate" in cfg:
+        p = cfg["plate"]
+        for k in ("length", "width", "thickness", "E", "rho"):
+            if k in p and not p[k] > 0:
+                fail(f"plate.{k}", f"{p[k]!r} not allowed; allowed: > 0")
+        if "nu" in p and not (0 <= p["nu"] < 0.5):
+            fail("plate.nu", f"{p['nu']!r} not allowed; allowed: 0 <= nu < 0.5")
+    if "mesh" in cfg:
+        m = cfg["mesh"]
+        if "n_length" in m and not (isinstance(m["n_length"], int) and 2 <= m["n_length"] <= 200):
+            fail("mesh.n_length", f"{m['n_length']!r} not allowed; allowed: integer 2..200")
+        if "n_width" in m and not (isinstance(m["n_width"], int) and 2 <= m["n_width"] <= 40 and m["n_width"] % 2 == 0):
+            fail("mesh.n_width", f"{m['n_width']!r} not allowed; allowed: even integer 2..40")
+    if "n_modes" in cfg and not (1 <= cfg["n_modes"] <= 8):
+        fail("n_modes", f"{cfg['n_modes']!r} not allowed; allowed: 1..8")
+    if "n_modes" in cfg and "n_eig" in cfg and cfg["n_eig"] < 2 * cfg["n_modes"]:
+        fail("n_eig", f"{cfg['n_eig']!r} not allowed; allowed: >= 2 n_modes = {2 * cfg['n_modes']} "
+             "(torsion modes interleave with the bending modes)")
+    if "damping_ratio" in cfg and not (0 <= cfg["damping_ratio"] < 1):
+        fail("damping_ratio", f"{cfg['damping_ratio']!r} not allowed; allowed: 0 <= zeta < 1")
+    if "r0_bracket" in cfg:
+        lo, hi = cfg["r0_bracket"]
+        if not (0 <= lo < hi):
+            fail("r0_bracket", f"{cfg['r0_bracket']!r} not allowed; allowed: 0 <= lo < hi (m)")
+    if "gauge_x" in cfg and "plate" in cfg and not (0 <= cfg["gauge_x"] < cfg["plate"]["length"]):
+        fail("gauge_x", f"{cfg['gauge_x']!r} not allowed; allowed: 0 <= x < plate.length (m)")
+
+
+def plate_spec(cfg: dict) -> hpm.PlateSpec:
+    return hpm.PlateSpec(**{k: float(cfg["plate"][k]) for k in PLATE_KEYS})
+
+
+def build(cfg: dict, mesh: dict | None = None, E_factor: float = 1.0):
+    """The HubPlate and details of a ``hub_plate`` config (mesh overridable; E_factor scales
+    the plate's Young's modulus, for the rigid-limit test)."""
+    spec = plate_spec(cfg)
+    if E_factor != 1.0:
+        spec = hpm.PlateSpec(spec.length, spec.width, spec.thickness, spec.E * E_factor, spec.nu, spec.rho)
+    m = mesh or cfg["mesh"]
+    return hpm.build_hub_plate(spec, int(m["n_length"]), int(m["n_width"]), J_hub=float(cfg["hub_inertia"]),
+                               J_yoke=float(cfg["yoke_inertia"]), J_target=float(cfg["target_total_inertia"]),
+                               r0_bracket=tuple(float(v) for v in cfg["r0_bracket"]),
+                               n_modes=int(cfg["n_modes"]), n_eig=int(cfg["n_eig"]),
+                               zeta=float(cfg["damping_ratio"]), x_gauge=float(cfg["gauge_x"]),
+                               drill=float(cfg["drilling_factor"]), residual_tol=float(cfg["eig_residual_tol"]),
+                               calib_tol=float(cfg["calibration_tol"]))
+
+
+def mesh_to_h5(mesh: hpm.PlateMesh, K, M) -> dict:
+    return {"mesh": {"xyz": Q(mesh.xyz, "m", "node coordinates (plate frame: x radial from the root, y vertical)"),
+                     "plates": Q(mesh.plates, "1", "plate elements (node ids i, j, k, l)"),
+                     "grid": Q(mesh.grid, "1", "node ids on the (n_x+1, n_y+1) grid"),
+                     "dof_map": Q(mesh.dof_map, "1", "free DOF index per node and DOF (u,v,w,rx,ry,rz), -1 clamped")},
+            "matrices": {"K": Q(sp.csr_matrix(K), "N/m | N | N m", "unconstrained stiffness (all nodes)"),
+                         "M": Q(sp.csr_matrix(M), "kg | kg m | kg m^2", "unconstrained consistent mass")}}
+
+
+def model_to_h5(hp: hpm.HubPlate, d: dict) -> dict:
+    keep = d["keep"]
+    mesh = d["mesh"]
+    out = {"J_total": Q(hp.J_total, "kg m^2", "hub + yoke + plate inertia about the hub axis y"),
+           "J_hub": Q(hp.J_hub, "kg m^2", "hub alone (7.2, L2970)"),
+           "J_yoke": Q(d["J_yoke"], "kg m^2", "yoke (config)"),
+           "J_plate": Q(d["J_plate"], "kg m^2", "plate about the hub axis, R^T M R"),
+           "residual_inertia": Q(hp.residual_inertia, "kg m^2", "J_total - D^T D"),
+           "omega": Q(hp.omega, "rad/s", "cantilever frequencies of the kept bending modes"),
+           "frequency_hz": Q(hp.omega / (2 * np.pi), "Hz", "the same in Hz"),
+           "D": Q(hp.D, "kg^0.5 m", "coupling D_i = int rho (r0 + x) phi_i dA"),
+           "tip": Q(hp.tip, "m / (kg^0.5 m)", "tangential tip displacement (mid-width) per unit eta"),
+           "root_strain": Q(hp.root_strain, "1 / (kg^0.5 m)", "root-gauge surface strain per unit eta"),
+           "zeta": Q(hp.zeta, "1", "modal damping ratio"),
+           "r0": Q(d["r0"], "m", "plate-root offset from the hub axis (calibrated)"),
+           "plate_mass": Q(mesh.spec.mass, "kg", "plate mass"),
+           "gauge_x": Q(float(d.get("gauge_x", np.nan)), "m", "root-gauge position from the root"),
+           "modes": {"Phi": Q(d["Phi_all"][:, keep], "1", "kept mass-normalised modes, all nodal DOFs"),
+                     "Phi_all": Q(d["Phi_all"], "1", "all computed modes"),
+                     "omega_all": Q(d["omega_all"], "rad/s", "all computed frequencies"),
+                     "family": Q(d["families"], "1", "0 bending, 1 torsion, 2 in-plane"),
+                     "fractions": Q(d["fractions"], "1", "kinetic-energy fractions per family"),
+                     "residual": Q(d["residuals"], "1", "relative eigen-residuals"),
+                     "D_all": Q(d["D_all"], "kg^0.5 m", "coupling of every computed mode"),
+                     "kept": Q(keep, "1", "indices of the kept modes")},
+           "calibration": {"iterations": Q(d["calibration"]["iterations"], "1", "brentq iterations"),
+                           "residual": Q(d["calibration"]["residual"], "kg m^2", "J_total - target")},
+           "R": Q(d["R"], "m | 1", "rigid rotation vector about the hub axis (all nodal DOFs)")}
+    out.update(mesh_to_h5(mesh, d["K"], d["M"]))
+    return out
+
+
+def parameter_rows(hp: hpm.HubPlate, r0: float, plate_mass: float, book: dict) -> list[dict]:
+    """Rows ``quantity, value, unit, book`` of results/tables/hub_plate_parameters.csv."""
+    rows = [("J_hub", hp.J_hub, "kg m^2"), ("J_total", hp.J_total, "kg m^2"), ("plate_mass", plate_mass, "kg"),
+            ("r0", r0, "m"), ("residual_inertia", hp.residual_inertia, "kg m^2")]
+    rows += [(f"f{i + 1}", f, "Hz") for i, f in enumerate(hp.omega / (2 * np.pi))]
+    rows += [(f"D{i + 1}", v, "kg^0.5 m") for i, v in enumerate(hp.D)]
+    rows += [(f"tip{i + 1}", v, "m/(kg^0.5 m)") for i, v in enumerate(hp.tip)]
+    rows += [(f"root_strain{i + 1}", v, "1/(kg^0.5 m)") for i, v in enumerate(hp.root_strain)]
+    return [{"quantity": q, "value": float(v), "unit": u, "book": float(book.get(q, np.nan))} for q, v, u in rows]
+
+
+def calibration_rows(cfg: dict, d: dict, J_total: float) -> list[dict]:
+    return [{"quantity": "r0", "value": d["r0"], "unit": "m", "target": np.nan,
+             "note": f"brentq on {list(cfg['r0_bracket'])} m"},
+            {"quantity": "J_hub", "value": float(cfg["hub_inertia"]), "unit": "kg m^2", "target": np.nan, "note": "fixed"},
+            {"quantity": "J_yoke", "value": float(cfg["yoke_inertia"]), "unit": "kg m^2", "target": np.nan, "note": "fixed"},
+            {"quantity": "J_plate", "value": d["J_plate"], "unit": "kg m^2", "target": np.nan, "note": "R^T M R"},
+            {"quantity": "J_total", "value": J_total, "unit": "kg m^2",
+             "target": float(cfg["target_total_inertia"]), "note": f"residual {d['calibration']['residual']:.2e}"}]

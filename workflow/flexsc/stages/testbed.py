@@ -1,0 +1,171 @@
+"""The testbed stage (book chapter 7): config ``testbed`` -> instrument models, the twin runs of
+7.3 (bang-bang vs VA-shaped torque) and 7.4 (SMC and SMC + PPF slews, the lambda study), the
+ideal simulation of 7.4.3, and their metrics (the same metric functions as the coupling stage)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..control import coupling_ppf as cp
+from ..control import metrics as mt
+from ..io.artefacts import Q
+from ..io.config import ConfigError
+from ..testbed import instruments as ins
+from ..testbed import maneuvers as mv
+from ..testbed import twin as tw
+from . import coupling as stc
+
+__all__ = ["check_testbed", "instruments_from_config", "setup_for", "shaped_torque", "torque_profile", "run_case",
+           "run_data", "case_metrics"]
+
+KINDS = ("bang_bang", "shaped", "smc")
+
+
+def _err(key, value, allowed):
+    raise ConfigError(f"config key '{key}': {value!r}; allowed: {allowed}")
+
+
+def check_testbed(cfg: dict) -> None:
+    """Parse-time checks a schema cannot make (dotted key, value, allowed range)."""
+    fs = cfg["sample_rate_hz"]
+    for f in ("lpf_rate", "lpf_strain"):
+        fc = cfg["instruments"][f]["cutoff_hz"]
+        if not 0 < fc < fs / 2:
+            _err(f"testbed.instruments.{f}.cutoff_hz", fc, f"(0, sample_rate_hz / 2 = {fs / 2})")
+    lo, hi = cfg["instruments"]["amplifier"]["v_limits"]
+    if not lo < 0 < hi:
+        _err("testbed.instruments.amplifier.v_limits", [lo, hi], "[lo, hi] with lo < 0 < hi (V)")
+    if not 0 < cfg["ppf"]["kappa"] < 1:
+        _err("testbed.ppf.kappa", cfg["ppf"]["kappa"], "(0, 1): fraction of the 6.62 stability limit")
+    bb = cfg["bang_bang"]
+    if not bb["t0"] < bb["t_switch"] < bb["t_end"]:
+        _err("testbed.bang_bang", bb, "t0 < t_switch < t_end")
+    if abs((bb["t_switch"] - bb["t0"]) - (bb["t_end"] - bb["t_switch"])) > 1e-9:
+        _err("testbed.bang_bang.t_switch", bb["t_switch"], "the midpoint of [t0, t_end] (rest to rest)")
+    if abs(bb["level"]) > cfg["instruments"]["wheel"]["torque_limit"]:
+        lim = cfg["instruments"]["wheel"]["torque_limit"]
+        _err("testbed.bang_bang.level", bb["level"], f"|level| <= the wheel's {lim} N m")
+    for name, c in cfg["cases"].items():
+        if c["kind"] not in KINDS:
+            _err(f"testbed.cases.{name}.kind", c["kind"], KINDS)
+        for w in ("during", "after"):
+            a, b = c[w]
+            if not 0 <= a < b <= c["t_end"]:
+                _err(f"testbed.cases.{name}.{w}", c[w], f"[t0, t1] with 0 <= t0 < t1 <= t_end = {c['t_end']}")
+        if c["kind"] == "smc":
+            for key in ("lam", "k", "phi"):
+                if not c[key] > 0:
+                    _err(f"testbed.cases.{name}.{key}", c[key], "> 0")
+        if c["kind"] == "shaped" and cfg["shaped"]["t0"] + cfg["shaped"]["duration"] > c["t_end"]:
+            _err("testbed.shaped.duration", cfg["shaped"]["duration"], f"<= t_end - t0 of case {name}")
+
+
+def instruments_from_config(c: dict) -> tw.Instruments:
+    i = c["instruments"]
+    return tw.Instruments(fog=ins.FOG(**i["fog"]), strain=ins.StrainChain(**i["strain"]), adc=ins.ADC(**i["adc"]),
+                          lpf_rate=ins.LowPass(**i["lpf_rate"]), lpf_strain=ins.LowPass(**i["lpf_strain"]),
+                          wheel=ins.Wheel(**i["wheel"]),
+                          amplifier=ins.Amplifier(**{**i["amplifier"], "v_limits": tuple(i["amplifier"]["v_limits"])}))
+
+
+def setup_for(cfg: dict, case: str) -> tw.TwinSetup:
+    c = cfg["cases"][case]
+    dt = 1.0 / cfg["sample_rate_hz"]
+    return tw.TwinSetup(dt=dt, t_end=float(c["t_end"]),
+                        theta0=math.radians(c.get("theta0_deg", 0.0)) if c["kind"] == "smc" else 0.0,
+                        drag_viscous=cfg["drag"]["viscous"], drag_quadratic=cfg["drag"]["quadratic"],
+                        seed=int(cfg["seed"]) + int(c.get("seed_offset", 0)),
+                        record_every=max(int(round(cfg["record_step"] * cfg["sample_rate_hz"])), 1))
+
+
+def slew_angle(cfg: dict, plant) -> float:
+    b = cfg["bang_bang"]
+    return mv.bang_bang_angle(plant.J_total, b["t0"], b["t_switch"], b["t_end"], b["level"])
+
+
+def shaped_torque(cfg: dict, plant) -> mv.VATorque:
+    s = cfg["shaped"]
+    return mv.design_va_torque(plant, slew_angle(cfg, plant), s["t0"], s["duration"], s["n_intervals"], s["n_modes"],
+                               order=s["order"], tau_max=cfg["instruments"]["wheel"]["torque_limit"],
+                               formulation=s["formulation"], tol=s["tol"], maxiter=s["maxiter"],
+                               max_residual=s["max_residual"])
+
+
+def torque_profile(cfg: dict, plant, kind: str):
+    if kind == "bang_bang":
+        b = cfg["bang_bang"]
+        return mv.bang_bang(b["t0"], b["t_switch"], b["t_end"], b["level"])
+    return shaped_torque(cfg, plant)
+
+
+def run_case(cfg: dict, plant, case: str) -> dict:
+    """One case: the twin (instruments on) or, for ``ideal: true``, the continuous ideal simulation."""
+    c = cfg["cases"][case]
+    plant = plant.with_damping(cfg["zeta"])
+    setup = setup_for(cfg, case)
+    if c["kind"] != "smc":
+        ctl = tw.OpenLoopTorque(torque_profile(cfg, plant, c["kind"]))
+        ppf = None
+    else:
+        law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
+        ppf = (cp.design_ppf(plant, cfg["ppf"]["xi_c"], cfg["ppf"]["kappa"], n_c=cfg["ppf"]["n_c"])
+               if c["ppf"] else None)
+        if c.get("ideal", False):
+            s = cfg["ideal_solver"]
+            sim = cp.simulate_coupled(plant, law, ppf, setup.theta0, setup.t_end,
+                                      v_limits=tuple(cfg["instruments"]["amplifier"]["v_limits"]),
+                                      drag=setup.drag_viscous, rtol=s["rtol"], atol=s["atol"],
+                                      output_step=cfg["record_step"], max_step=s["max_step"])
+            return {"t": sim["t"], "theta": sim["theta"], "omega": sim["omega"], "theta_meas": sim["theta"],
+                    "rate_raw": sim["omega"], "rate_filt": sim["omega"], "strain": sim["root_strain"],
+                    "strain_raw": sim["root_strain"], "strain_filt": sim["root_strain"], "tau_cmd": sim["tau"],
+                    "tau_wheel": sim["tau"], "h_wheel": np.nan * sim["t"], "s": sim["s"], "V": sim["V"],
+                    "eta": sim["eta"], "tip": sim["tip"], "ideal": True, "wall_s": np.nan}
+        ctl = tw.SmcPpfController(law, ppf, setup.dt)
+    run = tw.run_twin(plant, ctl, instruments_from_config(cfg), setup)
+    run["ideal"] = False
+    if c["kind"] == "shaped":
+        run["shaped_levels"] = ctl.torque.levels
+    return run
+
+
+def run_data(run: dict, case_cfg: dict) -> dict:
+    th0 = math.radians(case_cfg.get("theta0_deg", 0.0)) if case_cfg["kind"] == "smc" else 0.0
+    sign = -1.0 if case_cfg["kind"] == "smc" else 1.0
+    d = {"t": Q(run["t"], "s"),
+         "theta": Q(run["theta"], "rad", "hub angle (attitude error for the SMC cases)"),
+         "angle": Q(sign * (run["theta"] - th0), "rad", "slewed angle (true)"),
+         "angle_meas": Q(sign * (run["theta_meas"] - th0), "rad", "slewed angle measured (gyro integral)"),
+         "omega": Q(run["omega"], "rad/s", "true hub rate"),
+         "rate_raw": Q(run["rate_raw"], "rad/s", "FOG rate before the low-pass filter"),
+         "rate_filt": Q(run["rate_filt"], "rad/s", "FOG rate after the low-pass filter"),
+         "strain": Q(run["strain"], "1", "true root strain"),
+         "strain_raw": Q(run["strain_raw"], "1", "measured root strain before filtering"),
+         "strain_filt": Q(run["strain_filt"], "1", "measured root strain after filtering"),
+         "tau_cmd": Q(run["tau_cmd"], "N m", "commanded hub torque"),
+         "tau_wheel": Q(run["tau_wheel"], "N m", "actual wheel torque on the hub"),
+         "h_wheel": Q(run["h_wheel"], "N m s", "wheel momentum"),
+         "s": Q(run["s"], "rad/s", "sliding variable (NaN for open loop)"),
+         "V": Q(run["V"], "V", "patch voltage"), "eta": Q(run["eta"], "kg^0.5 m", "modal coordinates"),
+         "tip": Q(run["tip"], "m", "tangential tip displacement")}
+    if "shaped_levels" in run:
+        d["shaped_levels"] = Q(run["shaped_levels"], "N m", "VA-shaped torque per interval")
+    return d
+
+
+def case_metrics(cfg: dict, case: str, run: dict, plant, book: dict) -> list[dict]:
+    """Metrics of the recorded (measured) signals: filtered FOG rate, gyro-integrated angle,
+    filtered strain, actual wheel torque; the ideal case uses the true signals."""
+    c = cfg["cases"][case]
+    if c["kind"] == "smc":
+        th0 = math.radians(c["theta0_deg"])
+        angle, target, phi, s = th0 - run["theta_meas"], th0, c["phi"], run["s"]
+    else:
+        angle, target, phi, s = run["theta_meas"], slew_angle(cfg, plant), None, None
+    vals = stc.slew_metrics(run["t"], angle=angle, target=target, s=s, phi=phi, tip=run["tip"], V=run["V"],
+                            strain=run["strain_filt"], rate=run["rate_filt"], torque=run["tau_wheel"],
+                            during=c["during"], after=c["after"], period=2 * math.pi / plant.omega[0],
+                            trend_window=cfg["trend_window"], reached_frac=cfg["reached_frac"],
+                            has_ppf=bool(c.get("ppf", False)))
+    return mt.metric_rows(case, vals, book.get(case, {}))

@@ -1,0 +1,102 @@
+"""Open-loop maneuvers of the testbed experiment 7.3: the bang-bang torque and a
+variable-amplitude (VA) shaped torque for the same slew (book 7.3.1, Fig 7.4).
+
+Bang-bang (L3016): +tau_b on [t0, t_s), -tau_b on [t_s, t_e), zero elsewhere.
+
+Shaped torque [invented design; the book gives none]: the chapter 5 VA shaper
+(:func:`flexsc.shaping.shapers.solve_va_shaper`, Eq 5.16-5.31: piecewise-constant acceleration
+profile chi a0 over n intervals, zero residual vibration of the designed modes, zero final rate,
+the attitude end state, minimum of the smoothness function 5.30) on the hub-plate.  For the free
+hub-plate driven by a hub torque tau, the flexible modes that a torque staircase excites are the
+*free-hub* modes (eigenvalues of K q = nu^2 M q with M = [[J, D^T], [D, I]]), not the clamped
+plate's; their residual vibration vanishes iff R(s_j) = sum_k f_k exp(-s_j t_k) = 0 for the torque
+increments f_k (the same condition whatever the modal input gain).  So the design uses the
+free-hub frequencies nu_j and the modal damping, and the torque is tau = J_total chi a0 (the rigid
+"mean" angle (J theta + D^T eta)/J follows tau/J exactly, and eta = 0 after the slew, so the
+final angle is the rigid one).
+
+The chapter 5 solver is three-axis (quaternion end state).  An axis with a0_i = 0 gives a zero
+rate-constraint row that its normalisation divides by zero (NaN), so the single-axis slew is
+posed as the same rotation about the eigen-axis e = (1, 1, 1)/sqrt 3 of a body with equal axes
+(a0 = |a0| e, every axis the same coupling row): by symmetry the three chi rows coincide (checked)
+and their common value is the hub profile.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg as la
+
+from ..shaping import shapers as sh
+
+__all__ = ["bang_bang", "free_hub_modes", "VATorque", "design_va_torque", "bang_bang_angle"]
+
+
+def bang_bang(t0: float, t_switch: float, t_end: float, level: float):
+    """tau(t) of the 7.3 bang-bang torque."""
+    def tau(t):
+        if t0 <= t < t_switch:
+            return level
+        if t_switch <= t < t_end:
+            return -level
+        return 0.0
+    return tau
+
+
+def bang_bang_angle(J: float, t0: float, t_switch: float, t_end: float, level: float) -> float:
+    """Rigid rest-to-rest angle of a symmetric bang-bang (rad)."""
+    if abs((t_switch - t0) - (t_end - t_switch)) > 1e-12:
+        raise ValueError("bang-bang halves differ: not rest to rest")
+    return level / J * (t_switch - t0) ** 2
+
+
+def free_hub_modes(plant):
+    """Frequencies (rad/s) of the free hub-plate's flexible modes (rigid mode dropped)."""
+    M = plant.mass_matrix()
+    K = np.diag(np.r_[0.0, plant.omega**2])
+    lam = la.eigh(K, M, eigvals_only=True)
+    return np.sqrt(np.clip(lam[1:], 0, None))
+
+
+@dataclass(frozen=True)
+class VATorque:
+    t0: float
+    duration: float
+    levels: np.ndarray           # (n_intervals,) N m
+    nu: np.ndarray               # designed free-hub frequencies, rad/s
+    result: object               # the chapter 5 VAResult
+
+    @property
+    def dt(self) -> float:
+        return self.duration / self.levels.size
+
+    def __call__(self, t: float) -> float:
+        k = int(np.floor((t - self.t0) / self.dt + 1e-9))
+        return float(self.levels[k]) if 0 <= k < self.levels.size else 0.0
+
+
+def design_va_torque(plant, angle: float, t0: float, duration: float, n_intervals: int, n_modes: int,
+                     order: int = 1, tau_max: float = 0.1, formulation: str = "exact", tol: float = 1e-12,
+                     maxiter: int = 300, max_residual: float = 1e-8) -> VATorque:
+    """VA-shaped rest-to-rest torque for a slew of ``angle`` rad in ``duration`` s from ``t0``;
+    raises ValueError if the optimiser misses its tolerances or the torque exceeds tau_max."""
+    nu = free_hub_modes(plant)[:n_modes]
+    e = np.ones(3) / np.sqrt(3.0)
+    q = np.r_[e * np.sin(angle / 2), np.cos(angle / 2)]             # scalar last
+    a0 = sh.eigenaxis_bang_bang(q, duration)
+    coupling = np.ones((3, n_modes))
+    prob = sh.VAProblem(duration=duration, n_intervals=n_intervals, a0=a0, q_target=q,
+                        coupling=lambda t: coupling, omegas=nu, zetas=np.full(n_modes, float(plant.zeta)),
+                        order=order, formulation=formulation)
+    res = sh.solve_va_shaper(prob, tol=tol, maxiter=maxiter)
+    spread = float(np.abs(res.chi - res.chi.mean(axis=0)).max())
+    worst = max(res.residuals[k] for k in ("vibration", "final_rate", "attitude"))
+    if not res.success or worst > max_residual or spread > 1e-6:
+        raise ValueError(f"VA torque design failed (success {res.success}, {res.message!r}, residuals "
+                         f"{res.residuals}, axis spread {spread:.2e}); change n_intervals / duration / n_modes")
+    levels = plant.J_total * res.chi.mean(axis=0) * np.linalg.norm(a0)
+    if np.abs(levels).max() > tau_max * (1 + 1e-9):
+        raise ValueError(f"VA torque peak {np.abs(levels).max():.4f} N m exceeds the wheel's {tau_max} N m; "
+                         f"lengthen the duration or use more intervals")
+    return VATorque(t0=t0, duration=duration, levels=levels, nu=nu, result=res)

@@ -1,0 +1,220 @@
+"""Discrete-time hardware-in-the-loop twin of the air-bearing testbed (book 7.2-7.4).
+
+Plant: the single-axis hub-plate with MFC patches (:class:`flexsc.structures.piezo_plate.PiezoHubPlate`,
+J_total = 10.00 kg m^2), a viscous air-drag torque -c_v omega on the hub (in the linear part)
+and an optional quadratic drag -c_q omega |omega| (at the sample instants), driven by the
+reaction wheel's torque tau_w and the patch voltage V:
+
+    J theta'' + D^T eta'' = tau_w - c_v theta' + tau_q
+    D theta'' + eta'' + 2 zeta Omega eta' + Omega^2 eta = B_a V
+    tau_w' = (u - tau_w) / T_w          (wheel torque lag; tau_w = u when T_w = 0 or the wheel is ideal)
+    h_w' = -tau_w                       (wheel momentum, |h_w| <= h_max)
+
+The linear part is advanced exactly between samples for inputs held constant over the sample
+(zero-order hold): one matrix exponential of the augmented system per run
+(scipy.linalg.expm([[A, B], [0, 0]] dt)).  The nonlinear parts (saturations, the momentum
+limit, quadratic drag, the controller: sliding mode 6.53 and PPF 6.59-6.60) act at the sample
+instants.  Signal chain per sample k (t_k = k dt):
+
+  true state -> FOG volts -> A/D -> rate (nominal SF) -> LPF -> omega_f;  theta_m = theta_0 + sum omega_raw dt
+             -> gauge/bridge/MP30 volts -> A/D -> strain (nominal GF) -> LPF -> eps_f
+  controller(theta_m, omega_f, eps_f) -> torque command -> delay -> saturation / momentum limit -> wheel lag
+                                     -> PPF voltage command -> D/A -> amplifier (clip [-500, 1500] V) -> patches
+
+Noise: numpy default_rng(seed), one standard-normal draw per sensor and sample.
+"""
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass, field, replace
+from typing import Callable
+
+import numpy as np
+import scipy.linalg as la
+
+from .instruments import ADC, FOG, Amplifier, LowPass, StrainChain, Wheel
+
+__all__ = ["Instruments", "TwinSetup", "OpenLoopTorque", "SmcPpfController", "zoh_matrices", "run_twin",
+           "discrete_ppf"]
+
+
+@dataclass(frozen=True)
+class Instruments:
+    fog: FOG = field(default_factory=FOG)
+    strain: StrainChain = field(default_factory=StrainChain)
+    adc: ADC = field(default_factory=ADC)
+    lpf_rate: LowPass = field(default_factory=LowPass)
+    lpf_strain: LowPass = field(default_factory=LowPass)
+    wheel: Wheel = field(default_factory=Wheel)
+    amplifier: Amplifier = field(default_factory=Amplifier)
+
+    def ideal(self) -> "Instruments":
+        """Every instrument switched off (the patch voltage limits still hold)."""
+        return Instruments(fog=replace(self.fog, enabled=False), strain=replace(self.strain, enabled=False),
+                           adc=replace(self.adc, enabled=False), lpf_rate=replace(self.lpf_rate, enabled=False),
+                           lpf_strain=replace(self.lpf_strain, enabled=False),
+                           wheel=replace(self.wheel, enabled=False, time_constant=0.0, delay_steps=0),
+                           amplifier=replace(self.amplifier, enabled=False))
+
+
+@dataclass(frozen=True)
+class TwinSetup:
+    dt: float = 1e-3                     # s, controller sample time
+    t_end: float = 60.0                  # s
+    theta0: float = 0.0                  # rad, initial hub angle (error coordinate for the SMC runs)
+    drag_viscous: float = 0.0            # N m s/rad
+    drag_quadratic: float = 0.0          # N m s^2/rad^2
+    seed: int = 0
+    record_every: int = 10               # store every k-th sample
+
+
+class OpenLoopTorque:
+    """Feed-forward torque profile tau(t) (bang-bang, shaped), no patch voltage."""
+
+    def __init__(self, torque: Callable[[float], float], n_channels: int = 1):
+        self.torque = torque
+        self.nch = n_channels
+
+    def reset(self):
+        return self
+
+    def step(self, t, theta_m, omega_f, eps_f):
+        return float(self.torque(t)), np.zeros(self.nch), np.nan
+
+
+def discrete_ppf(omega_c: np.ndarray, xi_c: float, dt: float):
+    """(Ad, Bd) of the compensators 6.59 on e = [eps; eps'] with input y held over dt (ZOH)."""
+    nc = omega_c.size
+    A = np.block([[np.zeros((nc, nc)), np.eye(nc)], [-np.diag(omega_c**2), -np.diag(2 * xi_c * omega_c)]])
+    B = np.r_[np.zeros(nc), omega_c**2][:, None]
+    E = la.expm(np.block([[A, B], [np.zeros((1, 2 * nc + 1))]]) * dt)
+    return E[:2 * nc, :2 * nc], E[:2 * nc, 2 * nc]
+
+
+class SmcPpfController:
+    """The sliding-mode law (``law(theta_err, omega) -> (tau, s)``, the same code as the ideal
+    simulations) on the measured attitude and filtered rate, plus, if ``ppf`` is given, the
+    PPF compensators (Eq 6.59, discretised exactly for a held input) fed by the filtered strain."""
+
+    def __init__(self, law, ppf=None, dt: float = 1e-3, theta_target: float = 0.0, n_channels: int = 1):
+        self.law, self.ppf, self.dt, self.target, self.nch = law, ppf, dt, theta_target, n_channels
+        if ppf is not None:
+            self.Ad, self.Bd = discrete_ppf(ppf.omega_c, ppf.xi_c, dt)
+            self.Cv = ppf.G * ppf.omega_c**2                 # (n_ch, n_c)
+        self.reset()
+
+    def reset(self):
+        self.e = np.zeros(0 if self.ppf is None else 2 * self.ppf.n_c)
+        return self
+
+    def step(self, t, theta_m, omega_f, eps_f):
+        tau, s = self.law(theta_m - self.target, omega_f)
+        if self.ppf is None:
+            return tau, np.zeros(self.nch), s
+        nc = self.ppf.n_c
+        V = self.Cv @ self.e[:nc]
+        self.e = self.Ad @ self.e + self.Bd * eps_f
+        return tau, V, s
+
+
+def zoh_matrices(plant, dt: float, drag_viscous: float = 0.0, wheel_lag: float = 0.0):
+    """(Phi, Gamma) of the augmented linear plant z = [theta; eta; theta'; eta'; tau_w; h_w] with
+    inputs u = [torque command; V (n_ch); extra hub torque], exact for inputs held over dt."""
+    A, B = plant.state_space(drag=drag_viscous)       # inputs [tau; V]
+    nx, nv = A.shape[0], B.shape[1] - 1
+    nz, nu = nx + 2, 2 + nv
+    Ac = np.zeros((nz, nz))
+    Bc = np.zeros((nz, nu))
+    Ac[:nx, :nx] = A
+    Bc[:nx, 1:1 + nv] = B[:, 1:]
+    Bc[:nx, 1 + nv] = B[:, 0]                          # extra hub torque (quadratic drag)
+    if wheel_lag > 0:
+        Ac[:nx, nx] = B[:, 0]                          # hub torque = wheel torque state
+        Ac[nx, nx] = -1.0 / wheel_lag
+        Bc[nx, 0] = 1.0 / wheel_lag
+        Ac[nx + 1, nx] = -1.0
+    else:
+        Bc[:nx, 0] = B[:, 0]                           # hub torque = command
+        Bc[nx + 1, 0] = -1.0
+    E = la.expm(np.block([[Ac, Bc], [np.zeros((nu, nz + nu))]]) * dt)
+    return E[:nz, :nz], E[:nz, nz:]
+
+
+def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
+    """One run of the twin; histories sampled every ``setup.record_every`` samples (SI, rad)."""
+    t0_wall = time.perf_counter()
+    dt = setup.dt
+    n = plant.n
+    nch = plant.B_a.shape[1]
+    nt = int(round(setup.t_end / dt)) + 1
+    wh, amp, adc = inst.wheel, inst.amplifier, inst.adc
+    lag = wh.time_constant if wh.enabled else 0.0
+    Phi, Gam = zoh_matrices(plant, dt, setup.drag_viscous, lag)
+    nx = 2 * (n + 1)
+    fs = 1.0 / dt
+    f_rate = inst.lpf_rate.make(fs)
+    f_strain = inst.lpf_strain.make(fs)
+    rng = np.random.default_rng(setup.seed)
+    noise = rng.standard_normal((nt, 2))
+    delay = deque([0.0] * wh.delay_steps) if wh.enabled else None
+    controller.reset()
+
+    z = np.zeros(nx + 2)
+    z[0] = setup.theta0
+    theta_m = setup.theta0
+    rs, tip = plant.root_strain, plant.tip
+    keep = np.arange(0, nt, setup.record_every)
+    nk = keep.size
+    rec = {k: np.empty(nk) for k in ("theta", "omega", "theta_meas", "rate_raw", "rate_filt", "strain",
+                                      "strain_raw", "strain_filt", "tau_cmd", "tau_wheel", "h_wheel", "s", "tip")}
+    rec["V"] = np.empty((nk, nch))
+    rec["eta"] = np.empty((nk, n))
+    j = 0
+    u = np.zeros(2 + nch)
+    for k in range(nt):
+        t = k * dt
+        th, om = z[0], z[n + 1]
+        eta = z[1:n + 1]
+        eps = float(rs @ eta)
+        # --- sensors
+        if inst.fog.enabled:
+            w_raw = inst.fog.rate(adc(inst.fog.volts(om, noise[k, 0])))
+        else:
+            w_raw = om
+        if inst.strain.enabled:
+            e_raw = inst.strain.strain(adc(inst.strain.volts(eps, noise[k, 1])))
+        else:
+            e_raw = eps
+        w_f = f_rate.step(w_raw) if f_rate is not None else w_raw
+        e_f = f_strain.step(e_raw) if f_strain is not None else e_raw
+        th_m = theta_m if inst.fog.enabled else th
+        # --- controller
+        tau_c, V_c, s = controller.step(t, th_m, w_f, e_f)
+        # --- actuators
+        if delay is not None and wh.delay_steps:
+            delay.append(tau_c)
+            tau_d = delay.popleft()
+        else:
+            tau_d = tau_c
+        tau_u = wh.limit(tau_d, z[nx + 1])
+        V = np.array([amp(v) for v in np.atleast_1d(V_c)])
+        tau_q = -setup.drag_quadratic * om * abs(om)
+        if j < nk and keep[j] == k:
+            rec["theta"][j], rec["omega"][j], rec["theta_meas"][j] = th, om, th_m
+            rec["rate_raw"][j], rec["rate_filt"][j] = w_raw, w_f
+            rec["strain"][j], rec["strain_raw"][j], rec["strain_filt"][j] = eps, e_raw, e_f
+            rec["tau_cmd"][j] = tau_c
+            rec["tau_wheel"][j] = z[nx] if lag > 0 else tau_u
+            rec["h_wheel"][j], rec["s"][j] = z[nx + 1], s
+            rec["V"][j], rec["eta"][j], rec["tip"][j] = V, eta, tip @ eta
+            j += 1
+        u[0] = tau_u
+        u[1:1 + nch] = V
+        u[1 + nch] = tau_q
+        z = Phi @ z + Gam @ u
+        if inst.fog.enabled:
+            theta_m += w_raw * dt
+    rec["t"] = keep * dt
+    rec["wall_s"] = time.perf_counter() - t0_wall
+    return rec

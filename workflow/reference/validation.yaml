@@ -1,0 +1,270 @@
+# The validation report's reference: for every number the book publishes that the workflow
+# computes, where the computed value is (a table of results/tables, a pandas query selecting its
+# rows, a column), where the book value is (a column of that table, which the table took from
+# book_values_*.yaml, or `book_ref: <file stem>:<key path>` into those files), the tolerance
+# (relative, |computed - book| / |book|), and, where the book is wrong or not reproduced, the
+# status with its evidence.  Numbers printed in the text but not computed yet are entries without
+# a table (status missing).  Read by rule validation_report (flexsc.reports.validation).
+tolerance: 0.01
+
+entries:
+  # ---------------------------------------------------------------- chapter 3.2.1: spinning beams
+  - section: "3.2.1 Table 3.2"
+    table: table_3_2
+    where: "book == book"
+    label: "symmetric beam, Omega* = {omega_star}, mode {mode}"
+    quantity: "omega*"
+    unit: "1"
+    computed: value
+    book: book
+    tolerance: 1.0e-3
+    overrides:
+      - where: "omega_star == 3.5 and mode == 1"
+        status: erratum
+        evidence: "book prints 0; |3.516 - Omega*| = 0.016 exactly (docs/spinning_beam.md, Deviations 7)"
+  - section: "3.2.1 Table 3.3"
+    table: table_3_3
+    where: "book == book"
+    label: "{example}, mode {mode}, warping {warping}"
+    quantity: "f"
+    unit: "Hz"
+    computed: value_hz
+    book: book
+    tolerance: 1.0e-3
+  - section: "3.2.1 Table 3.4"
+    table: table_3_4
+    where: "book == book"
+    label: "Example III (m = 0.1134 kg/m, erratum of Table 3.1), Omega* = {omega_star}, mode {mode}"
+    quantity: "f"
+    unit: "Hz"
+    computed: value_hz
+    book: book
+    tolerance: 5.0e-3
+  - section: "3.2.1 Table 3.5"
+    table: table_3_5
+    where: "stable == True"
+    label: "Example I, Omega* = {omega_star}, mode {mode}"
+    quantity: "omega*"
+    unit: "1"
+    computed: value
+  - section: "3.2.1 Table 3.6"
+    table: table_3_6
+    where: "stable == True"
+    label: "Example II, Omega* = {omega_star}, mode {mode}"
+    quantity: "omega*"
+    unit: "1"
+    computed: value
+  # ---------------------------------------------------------------- chapter 3.2.2: solar wing
+  - section: "3.2.2 Table 3.8"
+    table: table_3_8
+    label: "cantilever mode {mode} ({book_description})"
+    quantity: "f"
+    unit: "Hz"
+    computed: value_hz
+    book: book_hz
+    tolerance: 0.025
+    evidence: "modes 7-10 are not calibrated (docs/solar_wing.md, Deviations 3)"
+  - section: "3.2.2.2"
+    table: wing_spin_sweep
+    where: "book_hz == book_hz and omega_star > 0"
+    label: "first frequency at Omega* = {omega_star}"
+    quantity: "f1"
+    unit: "Hz"
+    computed: value_hz
+    book: book_hz
+    tolerance: 0.01
+  # ---------------------------------------------------------------- chapter 3.3: spacecraft
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_xx' and gamma_deg == 0"
+    label: "J_xx at gamma = 0 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.0.xx"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_yy' and gamma_deg == 0"
+    label: "J_yy at gamma = 0 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.0.yy"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_zz' and gamma_deg == 0"
+    label: "J_zz at gamma = 0 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.0.zz"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_xx' and gamma_deg == 45"
+    label: "J_xx at gamma = 45 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.45.xx"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_yy' and gamma_deg == 45"
+    label: "J_yy at gamma = 45 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.45.yy"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_zz' and gamma_deg == 45"
+    label: "J_zz at gamma = 45 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.45.zz"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_yz' and gamma_deg == 45"
+    label: "J_yz at gamma = 45 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.45.yz"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_xx' and gamma_deg == 90"
+    label: "J_xx at gamma = 90 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.90.xx"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_yy' and gamma_deg == 90"
+    label: "J_yy at gamma = 90 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.90.yy"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.4"
+    table: spacecraft_parameters
+    where: "quantity == 'J_zz' and gamma_deg == 90"
+    label: "J_zz at gamma = 90 deg, fe set (FE wing)"
+    quantity: "J"
+    unit: "kg m^2"
+    computed: fe_set
+    book_ref: "book_values_spacecraft:eq_3_4.90.zz"
+    tolerance: 0.01
+    evidence: >-
+      Eq 3.4's constant part contradicts the platform and wing data: J_yy(0) - J_zz(0) must be
+      892.6 kg m^2 with r_os along x, the print has 1492.7 (docs/spacecraft.md, Deviations 1-2)
+  - section: "3.3.1 Eq 3.5"
+    table: spacecraft_parameters
+    where: "book_set > 0 and quantity.str.startswith('|D')"
+    label: "{quantity} at gamma = 0, fe set (FE wing)"
+    quantity: "|D|"
+    unit: "kg^0.5 m"
+    computed: fe_set
+    book: book_set
+    tolerance: 0.05
+    evidence: "couplings depend on mode shapes the calibration does not constrain (docs/spacecraft.md, Deviations 2)"
+  - section: "3.3.2 Table 3.9"
+    table: table_3_9
+    where: "parameter_set == 'book'"
+    label: "book set, gamma = {gamma_deg} deg, system mode {mode}"
+    quantity: "f"
+    unit: "Hz"
+    computed: value_hz
+  - section: "3.3.4"
+    table: first_vs_zero_order
+    where: "book == book"
+    label: "yaw deviation first- vs zero-order model at {wing_rate_dps} deg/s"
+    quantity: "max Euler deviation"
+    unit: "deg"
+    computed: max_euler_deviation_deg
+    book: book
+    tolerance: 0.5     # the book says "of the order of magnitude of 2 deg"
+  # ---------------------------------------------------------------- chapter 4: smart beam
+  - section: "4.3.2 PPF gains"
+    table: ppf_gains
+    label: "{quantity} of filter {mode}, {speed} (Omega = {Omega} rad/s)"
+    quantity: "PPF parameter"
+    unit: "1"
+    computed: value
+    book: book
+    tolerance: 0.05
+    evidence: >-
+      the book's G depends on its unprinted sensor/amplifier scaling and patch layout, and the design
+      speed 1.2 pi rad/s is past this model's critical speed (runs at 3.4 rad/s) (docs/smart_beam.md,
+      Deviations 1, 3)
+  - section: "4.3.2.1"
+    table: ppf_impulse
+    where: "loop == 'open'"
+    label: "open loop, peak tip deflection {direction}"
+    quantity: "max deflection"
+    unit: "mm"
+    computed: max_deflection_mm
+    book: book_max_deflection_mm
+    tolerance: 0.05
+    evidence: "impulse normalisation and damping model not printed (docs/smart_beam.md, Deviations 5)"
+  - section: "4.3.2.1"
+    table: ppf_impulse
+    label: "{loop} loop, fall of the tip envelope in 50 s, {direction}"
+    quantity: "reduction"
+    unit: "%"
+    computed: reduction_50s_pct
+    book: book_reduction_50s_pct
+    tolerance: 0.05
+    evidence: "damping 0.005 on the non-spinning modes gives ~1.1 % on mode 1 at speed (docs/smart_beam.md, Deviations 5)"
+  - section: "4.3.2.2"
+    table: ppf_random
+    label: "random load, reduction of the peak tip {quantity}"
+    quantity: "reduction"
+    unit: "%"
+    computed: reduction_pct
+    book: book_reduction_pct
+    tolerance: 0.1
+    evidence: "white load excites modes the five filters do not control (docs/smart_beam.md, Deviations 6)"
+  - section: "4.3.2"
+    item: "frequencies at Omega = 1.2 pi rad/s (0.32, 1.78, 1.78, 3.04, 7.32 Hz)"
+    quantity: "f1"
+    unit: "Hz"
+    book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[0]"
+    status: erratum
+    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"

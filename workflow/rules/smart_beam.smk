@@ -1,0 +1,435 @@
+# Spinning smart beam and its vibration control (book 2.3.2, 4.2-4.4): FE model, coupling and
+# reduced complex-mode models -> controller designs (LQR, saturated, SMC, PPF, PPF schedule)
+# -> simulations -> tables and Figs 4.2-4.7.  Every rule passes the model keys SB_MODEL
+# (common.smk).
+
+SB = config["smart_beam"]
+
+TARGETS["smart_beam"] = [
+    "results/modal/smart_beam.h5",
+    "results/control/lqr.h5",
+    "results/tables/ppf_impulse.csv",
+    "results/tables/ppf_random.csv",
+    "results/tables/ppf_gains.csv",
+    "results/figures/fig_4_5.png",
+    "results/figures/fig_4_6.png",
+    "results/control/saturated.h5",
+    "results/tables/saturated_cases.csv",
+    "results/figures/fig_4_2.png",
+    "results/figures/fig_4_3.png",
+    "results/figures/fig_4_4.png",
+    "results/tables/spin_ramp_settling.csv",
+    "results/figures/fig_4_7.png",
+    "results/control/smc.h5",
+    "results/tables/smc_vs_lqr.csv",
+    "results/figures/fig_smc_vs_lqr.png",
+]
+
+
+rule smart_beam_model:
+    output:
+        "results/modal/smart_beam.h5",
+    params:
+        model=SB_MODEL,
+        modal=SB["modal"],
+    log:
+        "logs/modal/smart_beam.log",
+    benchmark:
+        "benchmarks/modal/smart_beam.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    conda:
+        ENV
+    script:
+        "../scripts/smart_beam_model.py"
+
+
+# --- controller designs (4.2.1 LQR, 4.2.2 saturated, 4.4 SMC, 4.3.1 PPF and its schedule)
+rule control_lqr:
+    input:
+        model="results/modal/smart_beam.h5",
+    output:
+        "results/control/lqr.h5",
+    params:
+        model=SB_MODEL,
+        lqr=SB["lqr"],
+    log:
+        "logs/control/lqr.log",
+    benchmark:
+        "benchmarks/control/lqr.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/control_lqr.py"
+
+
+rule control_saturated:
+    input:
+        model="results/modal/smart_beam.h5",
+    output:
+        "results/control/saturated.h5",
+    params:
+        model=SB_MODEL,
+        saturated=SB["saturated"],
+    log:
+        "logs/control/saturated.log",
+    benchmark:
+        "benchmarks/control/saturated.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/control_saturated.py"
+
+
+rule control_smc:
+    input:
+        model="results/modal/smart_beam.h5",
+    output:
+        "results/control/smc.h5",
+    params:
+        model=SB_MODEL,
+        saturated=SB["saturated"],
+        smc=SB["smc"],
+    log:
+        "logs/control/smc.log",
+    benchmark:
+        "benchmarks/control/smc.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/control_smc.py"
+
+
+rule control_ppf:
+    input:
+        model="results/modal/smart_beam.h5",
+    output:
+        "results/control/ppf.h5",
+    params:
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+    log:
+        "logs/control/ppf.log",
+    benchmark:
+        "benchmarks/control/ppf.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    conda:
+        ENV
+    script:
+        "../scripts/control_ppf.py"
+
+
+rule control_ppf_schedule:
+    input:
+        model="results/modal/smart_beam.h5",
+    output:
+        "results/control/ppf_schedule.h5",
+    params:
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+        ramp=SB["ramp"],
+    log:
+        "logs/control/ppf_schedule.log",
+    benchmark:
+        "benchmarks/control/ppf_schedule.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    conda:
+        ENV
+    script:
+        "../scripts/control_ppf_schedule.py"
+
+
+# --- simulations (4.2.3.2 Cases I-III, 4.4 SMC vs LQR, 4.3.2 PPF loads, 4.3.2.3 spin ramp)
+rule simulate_saturated:
+    input:
+        design="results/control/saturated.h5",
+    output:
+        case_1="results/sim/saturated_case_1.h5",
+        case_2="results/sim/saturated_case_2.h5",
+        case_3="results/sim/saturated_case_3.h5",
+    params:
+        model=SB_MODEL,
+        saturated=SB["saturated"],
+    log:
+        "logs/sim/saturated.log",
+    benchmark:
+        "benchmarks/sim/saturated.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    conda:
+        ENV
+    script:
+        "../scripts/simulate_saturated.py"
+
+
+rule simulate_smc:
+    input:
+        design="results/control/smc.h5",
+    output:
+        "results/sim/smc_vs_lqr.h5",
+    params:
+        model=SB_MODEL,
+        saturated=SB["saturated"],
+        smc=SB["smc"],
+    log:
+        "logs/sim/smc_vs_lqr.log",
+    benchmark:
+        "benchmarks/sim/smc_vs_lqr.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    conda:
+        ENV
+    script:
+        "../scripts/simulate_smc.py"
+
+
+rule simulate_ppf:
+    input:
+        ppf="results/control/ppf.h5",
+    output:
+        impulse="results/sim/ppf_impulse.h5",
+        random="results/sim/ppf_random.h5",
+    params:
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+        sim=SB["sim"],
+    log:
+        "logs/sim/ppf.log",
+    benchmark:
+        "benchmarks/sim/ppf.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    conda:
+        ENV
+    script:
+        "../scripts/simulate_ppf.py"
+
+
+rule simulate_spin_ramp:
+    input:
+        schedule="results/control/ppf_schedule.h5",
+    output:
+        "results/sim/spin_ramp.h5",
+    params:
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+        ramp=SB["ramp"],
+    log:
+        "logs/sim/spin_ramp.log",
+    benchmark:
+        "benchmarks/sim/spin_ramp.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    conda:
+        ENV
+    script:
+        "../scripts/simulate_spin_ramp.py"
+
+
+# --- tables and figures
+rule saturated_report:
+    input:
+        case_1="results/sim/saturated_case_1.h5",
+        case_2="results/sim/saturated_case_2.h5",
+        case_3="results/sim/saturated_case_3.h5",
+    output:
+        table="results/tables/saturated_cases.csv",
+        fig_4_2="results/figures/fig_4_2.png",
+        fig_4_3="results/figures/fig_4_3.png",
+        fig_4_4="results/figures/fig_4_4.png",
+    params:
+        actuators=SB["saturated"]["actuators"],
+        voltage_limit=SB["voltage_limit"],
+    log:
+        "logs/tables/saturated_report.log",
+    benchmark:
+        "benchmarks/tables/saturated_report.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/saturated_report.py"
+
+
+rule smc_report:
+    input:
+        "results/sim/smc_vs_lqr.h5",
+    output:
+        table="results/tables/smc_vs_lqr.csv",
+        fig="results/figures/fig_smc_vs_lqr.png",
+    params:
+        voltage_limit=SB["voltage_limit"],
+    log:
+        "logs/tables/smc_report.log",
+    benchmark:
+        "benchmarks/tables/smc_report.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/smc_report.py"
+
+
+rule ppf_report:
+    input:
+        book=reference("book_values_smart_beam.yaml"),
+        ppf="results/control/ppf.h5",
+        impulse="results/sim/ppf_impulse.h5",
+        random="results/sim/ppf_random.h5",
+    output:
+        impulse="results/tables/ppf_impulse.csv",
+        random="results/tables/ppf_random.csv",
+        gains="results/tables/ppf_gains.csv",
+        fig_4_5="results/figures/fig_4_5.png",
+        fig_4_6="results/figures/fig_4_6.png",
+    params:
+        window=SB["sim"]["envelope_window"],
+    log:
+        "logs/tables/ppf_report.log",
+    benchmark:
+        "benchmarks/tables/ppf_report.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/ppf_report.py"
+
+
+rule spin_ramp_report:
+    input:
+        "results/sim/spin_ramp.h5",
+    output:
+        table="results/tables/spin_ramp_settling.csv",
+        fig_4_7="results/figures/fig_4_7.png",
+    params:
+        settle_fraction=SB["ramp"]["settle_fraction"],
+    log:
+        "logs/tables/spin_ramp_report.log",
+    benchmark:
+        "benchmarks/tables/spin_ramp_report.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spin_ramp_report.py"
+
+
+# --- issue 12: evidence for the open gaps of 4.3.2 (new tables only; the defaults are untouched)
+# (their own TARGETS entry: `rule all` builds them; the chapter-4 stage list above stays as it was)
+TARGETS["gaps_smart_beam"] = [
+    "results/tables/ppf_damping_models.csv",
+    "results/tables/ppf_random_readings.csv",
+    "results/tables/spin_ramp_study.csv",
+] if SB["studies"]["enabled"] else []
+
+
+rule ppf_gap_studies:
+    input:
+        book=reference("book_values_smart_beam.yaml"),
+        model="results/modal/smart_beam.h5",
+    output:
+        damping="results/tables/ppf_damping_models.csv",
+        random="results/tables/ppf_random_readings.csv",
+    params:
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+        sim=SB["sim"],
+        studies={k: SB["studies"][k] for k in ("damping_models", "random")},
+    log:
+        "logs/tables/ppf_gap_studies.log",
+    benchmark:
+        "benchmarks/tables/ppf_gap_studies.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    conda:
+        ENV
+    script:
+        "../scripts/ppf_gap_studies.py"
+
+
+rule spin_ramp_study_part:
+    input:
+        schedule="results/control/ppf_schedule.h5",
+    output:
+        "results/studies/spin_ramp_{damping_model}.csv",
+    wildcard_constraints:
+        damping_model="|".join(SB["studies"]["ramp"]["damping_models"]),
+    params:
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+        ramp=SB["ramp"],
+        study=lambda wc: {**SB["studies"]["ramp"], "damping_models": [wc.damping_model]},
+    log:
+        "logs/studies/spin_ramp_{damping_model}.log",
+    benchmark:
+        "benchmarks/studies/spin_ramp_{damping_model}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    conda:
+        ENV
+    script:
+        "../scripts/spin_ramp_study_part.py"
+
+
+rule spin_ramp_study:
+    input:
+        expand("results/studies/spin_ramp_{damping_model}.csv",
+               damping_model=SB["studies"]["ramp"]["damping_models"]),
+    output:
+        "results/tables/spin_ramp_study.csv",
+    log:
+        "logs/tables/spin_ramp_study.log",
+    benchmark:
+        "benchmarks/tables/spin_ramp_study.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spin_ramp_study.py"

@@ -1,0 +1,359 @@
+# Spacecraft with rotating wings (book 2.4, 3.3): system models of the parameter sets ->
+# zero-input responses and the momentum-drift study -> Table 3.9, the parameter comparison,
+# Figs 3.16-3.28 and the first- vs zero-order table.
+# Parameter sets: book (Eq 3.4/3.5, Table 3.8) always; fe (from the wing FE artefact of
+# solar_wing.smk) when spacecraft.fe.enabled.  Each system artefact: the model's blocks and
+# J, D, B, h, C, S and their gamma-derivatives (first-order terms, Eq 2.133) on the gamma grid.
+# The simulations run on the set spacecraft.parameter_set (SC_SYSTEM, common.smk).
+# Scripts: spacecraft_system.py for both sets, spacecraft_report.py (its `kind`) for the
+# tables and figures.
+
+SC = config["spacecraft"]
+SC_SETS = ["book"] + (["fe"] if SC["fe"]["enabled"] else [])
+SC_MODEL_KEYS = ["platform_inertia", "wing", "damping_ratio", "gamma_grid_deg"]
+SC_RATES = [f"{r:g}" for r in SC["simulation"]["wing_rates_dps"]]
+SC_BOOK_VALUES = reference("book_values_spacecraft.yaml")
+SC_FIGS = {}   # rate -> its four figures (Figs 3.21-3.24 for the first rate, 3.25-3.28 the second)
+for _i, _rate in enumerate(SC_RATES[:2]):
+    SC_FIGS[_rate] = [f"results/figures/fig_3_{21 + 4 * _i + _k}.png" for _k in range(4)]
+
+TARGETS["spacecraft"] = (
+    [f"results/system/spacecraft_{s}.h5" for s in SC_SETS]
+    + ["results/tables/table_3_9.csv", "results/tables/first_vs_zero_order.csv",
+       "results/tables/momentum_drift.csv"]
+    + (["results/tables/spacecraft_parameters.csv"] if "fe" in SC_SETS else [])
+    + ["results/figures/fig_3_17.png", "results/figures/fig_3_18.png", "results/figures/fig_3_20.png"]
+    + [f for figs in SC_FIGS.values() for f in figs]
+    + [f"results/sim/zero_input_{r}.h5" for r in SC_RATES]
+)
+
+
+rule spacecraft_system_book:
+    output:
+        "results/system/spacecraft_book.h5",
+    params:
+        parameter_set="book",
+        cfg={k: SC[k] for k in SC_MODEL_KEYS + ["book"]},
+    log:
+        "logs/system/spacecraft_book.log",
+    benchmark:
+        "benchmarks/system/spacecraft_book.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_system.py"
+
+
+rule spacecraft_system_fe:
+    input:
+        wing="results/modal/solar_wing.h5",
+    output:
+        "results/system/spacecraft_fe.h5",
+    params:
+        parameter_set="fe",
+        cfg={k: SC[k] for k in SC_MODEL_KEYS + ["fe"]},
+    log:
+        "logs/system/spacecraft_fe.log",
+    benchmark:
+        "benchmarks/system/spacecraft_fe.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_system.py"
+
+
+# Zero-input responses of the first- and zero-order models (book 3.3.4), and the
+# momentum-drift study over solver tolerances
+rule spacecraft_zero_input:
+    input:
+        system=SC_SYSTEM,
+    output:
+        "results/sim/zero_input_{rate}.h5",
+    wildcard_constraints:
+        rate="[0-9.]+",
+    params:
+        rate_dps=lambda w: float(w.rate),
+        simulation={k: v for k, v in SC["simulation"].items() if k not in ("wing_rates_dps", "momentum_rtols")},
+    log:
+        "logs/sim/zero_input_{rate}.log",
+    benchmark:
+        "benchmarks/sim/zero_input_{rate}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_zero_input.py"
+
+
+rule spacecraft_momentum_drift:
+    input:
+        system=SC_SYSTEM,
+    output:
+        "results/tables/momentum_drift.csv",
+    params:
+        simulation={k: v for k, v in SC["simulation"].items() if k not in ("rtol", "atol")},
+    log:
+        "logs/tables/momentum_drift.log",
+    benchmark:
+        "benchmarks/tables/momentum_drift.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=60,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_momentum_drift.py"
+
+
+rule spacecraft_table_3_9:
+    input:
+        **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
+    output:
+        "results/tables/table_3_9.csv",
+    params:
+        kind="table_3_9",
+        sets=SC_SETS,
+        angles_deg=SC["frequency_angles_deg"],
+        n_modes=SC["n_system_modes"],
+    log:
+        "logs/tables/table_3_9.log",
+    benchmark:
+        "benchmarks/tables/table_3_9.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_report.py"
+
+
+rule spacecraft_parameters:
+    input:
+        book="results/system/spacecraft_book.h5",
+        fe="results/system/spacecraft_fe.h5",
+    output:
+        "results/tables/spacecraft_parameters.csv",
+    params:
+        kind="parameters",
+        angles_deg=SC["frequency_angles_deg"],
+    log:
+        "logs/tables/spacecraft_parameters.log",
+    benchmark:
+        "benchmarks/tables/spacecraft_parameters.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_report.py"
+
+
+# Figs 3.16 (schematic) and 3.19 (system mode shapes) draw the FE wing: fe set only
+if "fe" in SC_SETS:
+
+    rule fig_3_16:
+        input:
+            system="results/system/spacecraft_fe.h5",
+            wing="results/modal/solar_wing.h5",
+        output:
+            "results/figures/fig_3_16.png",
+        params:
+            kind="fig_3_16",
+            angles_deg=SC["frequency_angles_deg"],
+        log:
+            "logs/figures/fig_3_16.log",
+        benchmark:
+            "benchmarks/figures/fig_3_16.tsv"
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=5,
+        conda:
+            ENV
+        script:
+            "../scripts/spacecraft_report.py"
+
+    rule fig_3_19:
+        input:
+            system="results/system/spacecraft_fe.h5",
+            wing="results/modal/solar_wing.h5",
+        output:
+            "results/figures/fig_3_19.png",
+        params:
+            kind="fig_3_19",
+            gamma_deg=0.0,
+            n_modes=SC["n_system_modes"],
+        log:
+            "logs/figures/fig_3_19.log",
+        benchmark:
+            "benchmarks/figures/fig_3_19.tsv"
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=5,
+        conda:
+            ENV
+        script:
+            "../scripts/spacecraft_report.py"
+
+    TARGETS["spacecraft_fe_figures"] = ["results/figures/fig_3_16.png", "results/figures/fig_3_19.png"]
+
+
+rule fig_3_17:
+    input:
+        **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
+    output:
+        "results/figures/fig_3_17.png",
+    params:
+        kind="fig_3_17",
+        sets=SC_SETS,
+    log:
+        "logs/figures/fig_3_17.log",
+    benchmark:
+        "benchmarks/figures/fig_3_17.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_report.py"
+
+
+rule fig_3_18:
+    input:
+        system=SC_SYSTEM,
+    output:
+        "results/figures/fig_3_18.png",
+    params:
+        kind="fig_3_18",
+    log:
+        "logs/figures/fig_3_18.log",
+    benchmark:
+        "benchmarks/figures/fig_3_18.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_report.py"
+
+
+rule fig_3_20:
+    input:
+        system=SC_SYSTEM,
+    output:
+        "results/figures/fig_3_20.png",
+    params:
+        kind="fig_3_20",
+        angles_deg=SC["frequency_angles_deg"],
+        bode=SC["bode"],
+    log:
+        "logs/figures/fig_3_20.log",
+    benchmark:
+        "benchmarks/figures/fig_3_20.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_report.py"
+
+
+for _rate, _figs in SC_FIGS.items():
+
+    rule:
+        name:
+            f"spacecraft_sim_figures_{_rate.replace('.', 'p')}"
+        input:
+            sim=f"results/sim/zero_input_{_rate}.h5",
+        output:
+            _figs,
+        params:
+            kind="sim_figures",
+            rate_dps=float(_rate),
+        log:
+            f"logs/figures/zero_input_{_rate}.log",
+        benchmark:
+            f"benchmarks/figures/zero_input_{_rate}.tsv"
+        threads: 1
+        resources:
+            mem_mb=1000,
+            runtime=5,
+        conda:
+            ENV
+        script:
+            "../scripts/spacecraft_report.py"
+
+
+rule spacecraft_first_vs_zero_order:
+    input:
+        book=SC_BOOK_VALUES,
+        sims=[f"results/sim/zero_input_{r}.h5" for r in SC_RATES],
+    output:
+        "results/tables/first_vs_zero_order.csv",
+    params:
+        kind="first_vs_zero",
+        rates=[float(r) for r in SC_RATES],
+    log:
+        "logs/tables/first_vs_zero_order.log",
+    benchmark:
+        "benchmarks/tables/first_vs_zero_order.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/spacecraft_report.py"
+
+
+# --- issue 12, item 6: Table 3.9 for the parameter sets and the choices of Eq 3.4's constant part
+TARGETS["gaps_spacecraft"] = ["results/tables/table_3_9_fem.csv"]
+
+
+rule table_3_9_variants:
+    input:
+        **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
+        book_values=SC_BOOK_VALUES,
+    output:
+        "results/tables/table_3_9_fem.csv",
+    params:
+        sets=SC_SETS,
+        model={k: SC[k] for k in ("platform_inertia", "wing")},
+        angles_deg=SC["frequency_angles_deg"],
+        n_modes=SC["n_system_modes"],
+    log:
+        "logs/tables/table_3_9_fem.log",
+    benchmark:
+        "benchmarks/tables/table_3_9_fem.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    conda:
+        ENV
+    script:
+        "../scripts/table_3_9_variants.py"

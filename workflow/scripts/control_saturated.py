@@ -1,0 +1,24 @@
+"""Rule control_saturated: low-gain and nested-ellipsoid designs (book 4.2.2)
+-> results/control/saturated.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import saturated_data
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        cfg = {**snakemake.params.model, "saturated": snakemake.params.saturated}
+        data, attrs = saturated_data(cfg)
+        if attrs["max_real_eig"] >= 0 or attrs["max_riccati_residual"] > 1e-8:
+            raise RuntimeError(f"saturated design failed its checks: {attrs}")
+        write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
+        log.info("%s", attrs)
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -1,0 +1,25 @@
+"""Rule control_smc: complex-mode sliding-mode design and the LQR it is compared with
+(book 4.4) -> results/control/smc.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.io.artefacts import write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import smc_data
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        cfg = {**p.model, "saturated": p.saturated, "smc": p.smc}
+        data, attrs = smc_data(cfg)
+        if attrs["max_real_eig"] >= 0 or attrs["lqr_riccati_residual"] > 1e-8:
+            raise RuntimeError(f"SMC/LQR design failed its checks: {attrs}")
+        write_h5(snakemake.output[0], data, config=cfg, attrs=attrs)
+        log.info("%s", attrs)
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

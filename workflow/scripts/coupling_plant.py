@@ -1,0 +1,29 @@
+"""Rule coupling_plant: the hub-plate with the MFC patches and the PPF design (book 6.4.2-6.4.3,
+Eq 6.58-6.62, 6.65) -> results/coupling/plant.h5."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+
+from flexsc.io.artefacts import load, write_h5
+from flexsc.io.rule_io import rule_log
+from flexsc.stages import coupling as stage
+
+
+def main(smk):
+    with rule_log(smk) as log:
+        cfg = dict(smk.params.cfg)
+        pm = stage.plate_modes_from_artefact(load(smk.input.system), cfg["patches"]["n_basis"], cfg["zeta"],
+                                            thickness=smk.params.plate_thickness)
+        plant = stage.build_plant(cfg, pm)
+        ppf = stage.design_ppf(plant, cfg["ppf"])
+        data = {"plant": stage.plant_data(plant), "ppf": stage.ppf_data(plant, ppf, cfg["cases"])}
+        log.info("patched frequencies %s Hz (bare %s), B_a %s, G %s, 6.62 margin %.4f",
+                 plant.omega / 6.283185307179586, plant.omega_bare / 6.283185307179586, plant.B_a.ravel(),
+                 ppf.G.ravel(), data["ppf"]["margin_6_62"].value)
+        write_h5(smk.output[0], data, config=cfg, inputs=[smk.input.system])
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -1,0 +1,45 @@
+"""Rule modal_hub_plate: cantilever modes of the clamped plate, r0 calibrated to the total
+inertia, the hub-plate model (J_total, D, tip, root strain) -> results/system/hub_plate.h5 and
+the calibration report results/tables/hub_plate_calibration.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import numpy as np
+import pandas as pd
+
+from flexsc.io.artefacts import load, write_h5, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages import hub_plate as stage
+from flexsc.structures import hub_plate as hpm
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        cfg = dict(snakemake.params.cfg)
+        art = load(snakemake.input.mesh)
+        spec = stage.plate_spec(cfg)
+        mesh = hpm.mesh_from_arrays(spec, art["mesh/xyz"], art["mesh/plates"], art["mesh/grid"], art["mesh/dof_map"])
+        K, M = art["matrices/K"].tocsc(), art["matrices/M"].tocsc()
+        hp, d = hpm.hub_plate_model(mesh, K, M, J_hub=float(cfg["hub_inertia"]), J_yoke=float(cfg["yoke_inertia"]),
+                                    J_target=float(cfg["target_total_inertia"]),
+                                    r0_bracket=tuple(float(v) for v in cfg["r0_bracket"]),
+                                    n_modes=int(cfg["n_modes"]), n_eig=int(cfg["n_eig"]),
+                                    zeta=float(cfg["damping_ratio"]), x_gauge=float(cfg["gauge_x"]),
+                                    residual_tol=float(cfg["eig_residual_tol"]),
+                                    calib_tol=float(cfg["calibration_tol"]))
+        log.info("r0 = %.6f m (brentq %d iterations, residual %.2e kg m^2); J_plate %.5f, J_total %.6f kg m^2",
+                 d["r0"], d["calibration"]["iterations"], d["calibration"]["residual"], d["J_plate"], hp.J_total)
+        log.info("families of the %d lowest modes: %s", len(d["families"]), d["families"].tolist())
+        log.info("kept bending modes %s: f = %s Hz, D = %s", d["keep"].tolist(),
+                 np.round(hp.omega / 2 / np.pi, 5).tolist(), np.round(hp.D, 5).tolist())
+        log.info("max eigen-residual %.2e; residual inertia J - D^T D = %.5f kg m^2", d["residuals"].max(),
+                 hp.residual_inertia)
+        write_h5(snakemake.output.system, stage.model_to_h5(hp, d), config=cfg, inputs=list(snakemake.input))
+        write_table(snakemake.output.calibration, pd.DataFrame(stage.calibration_rows(cfg, d, hp.J_total)),
+                    config=cfg, inputs=list(snakemake.input))
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

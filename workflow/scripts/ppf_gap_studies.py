@@ -1,0 +1,31 @@
+"""Rule ppf_gap_studies (issue 12, items 1-2): the PPF impulse case under every damping model
+(book 4.3.2.1) and the random-load readings (4.3.2.2) -> results/tables/ppf_damping_models.csv,
+results/tables/ppf_random_readings.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import yaml
+
+from flexsc.io.artefacts import write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import ppf_gap_studies
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        cfg = {**p.model, "ppf": p.ppf, "sim": p.sim, "studies": p.studies}
+        book = yaml.safe_load(open(snakemake.input.book))
+        damping, random = ppf_gap_studies(cfg, {"impulse": book["impulse"],
+                                                "random_reduction_pct": book["random_reduction_pct"]})
+        write_table(snakemake.output.damping, damping)
+        write_table(snakemake.output.random, random)
+        sel = damping[damping.quantity.isin(["reduction_50s_pct", "zeta_mode_1", "max_real_eig"])]
+        log.info("\n%s", sel.to_string())
+        log.info("\n%s", random[random.measure == "peak"].to_string())
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

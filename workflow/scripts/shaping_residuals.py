@@ -1,0 +1,25 @@
+"""Rule shaping_residuals: residual vibration after the slew, every shaper and perturbation."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+
+from flexsc.stages import shaping as st
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        cfg = snakemake.params.cfg
+        arts = {s: load(p) for s, p in zip(cfg["shapers"], snakemake.input)}
+        T = cfg["maneuver"]["duration"]
+        df = st.residual_table(arts, T, T + cfg["maneuver"]["settle"])
+        df["variant"] = "book_setting"     # issue 12: see shaping_robustness_variants.csv for the others
+        write_table(snakemake.output[0], df)
+        log.info("%d rows", len(df))
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -1,0 +1,29 @@
+"""Rule shaping_robustness_variant (issue 12, item 4): ZV/ZVD/ZVDD residuals on perturbed plants
+with one cause of the unreproduced robustness ordering removed (book 5.3)
+-> results/shaping/robustness_<variant>.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import numpy as np
+
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages import shaping as st
+from flexsc.stages.spacecraft import model_from_artefact
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        model = model_from_artefact(load(snakemake.input.system))
+        chi = {s: np.asarray(load(f)["chi"]) for s, f in zip(p.study["shapers"], snakemake.input.designs)}
+        df = st.robustness_variant(model, p.cfg, snakemake.wildcards.variant, p.study["shapers"],
+                                   p.study["freq_error_pct"], chi_by_shaper=chi)
+        write_table(snakemake.output[0], df)
+        log.info("\n%s", df[df.quantity == "eta1"].to_string())
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

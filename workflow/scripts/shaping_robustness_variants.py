@@ -1,0 +1,33 @@
+"""Rule shaping_robustness_variants (issue 12, item 4): the variants' residuals beside the book
+setting's (from shaping_residuals.csv) and the ZV/ZVD/ZVDD ordering per variant and frequency
+error -> results/tables/shaping_robustness_variants.csv, results/tables/shaping_robustness_ordering.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+import pandas as pd
+
+from flexsc.io.artefacts import write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages import shaping as st
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        s = snakemake.params.study
+        base = pd.read_csv(snakemake.input.residuals)
+        base = base[base.shaper.isin(s["shapers"]) & base.freq_error_pct.isin(s["freq_error_pct"] + [0.0])
+                    & (base.damping_ratio == 0.0)].copy()
+        base["variant"] = "book_setting"
+        parts = [base[["variant"] + [c for c in base.columns if c != "variant"]]]
+        parts += [pd.read_csv(f) for f in snakemake.input.variants]
+        df = pd.concat(parts, ignore_index=True)
+        write_table(snakemake.output.table, df)
+        order = pd.concat([st.robustness_ordering(df, q) for q in ("eta1", "attitude_error_deg")], ignore_index=True)
+        write_table(snakemake.output.ordering, order)
+        log.info("\n%s", order.to_string())
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)

@@ -1,0 +1,25 @@
+"""Rule spin_ramp_study_part (issue 12, item 3): invariable vs scheduled PPF on spin ramps for one
+damping model, over ramp durations and filter damping ratios (book 4.3.2.3, Fig 4.7)
+-> results/studies/spin_ramp_<damping_model>.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages.smart_beam import ramp_gap_study
+
+
+def main(snakemake):
+    with rule_log(snakemake) as log:
+        p = snakemake.params
+        cfg = {**p.model, "ppf": p.ppf, "ramp": p.ramp, "studies": {"ramp": p.study}}
+        art = load(snakemake.input.schedule)
+        df = ramp_gap_study(cfg, {k: art[k] for k in ("Omega", "frequency", "G")})
+        write_table(snakemake.output[0], df)
+        log.info("\n%s", df[df.quantity.str.startswith("settling_z")].to_string())
+
+
+if __name__ == "__main__":
+    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
+        from flexsc.io.debug import snakemake_from_cli
+
+        snakemake = snakemake_from_cli(__file__)
+    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)
