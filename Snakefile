@@ -46,7 +46,22 @@ for _chain in ["hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbe
         include: f"workflow/rules/{_chain}.smk"
 
 
+# the validation report reads the tables of every subsystem registered above
+include: "workflow/rules/validation.smk"
+
+
 rule all:
     default_target: True
     input:
         [target for stage in TARGETS.values() for target in stage],
+
+
+# Every rule depends on the code it runs: the sha256 of the flexsc modules its script imports
+# (transitively) is a param, so Snakemake re-runs exactly the rules whose code changed (params
+# are a rerun trigger), and each artefact records it as `code_sha256` (see flexsc.io.provenance).
+from flexsc.io.provenance import script_code_hash  # noqa: E402
+
+for _rule in workflow.rules:
+    if _rule.script is not None and "code" not in _rule.params.keys():
+        _script = Path(workflow.basedir) / "workflow" / "rules" / str(_rule.script)
+        _rule.set_params(code=script_code_hash(_script.resolve()))

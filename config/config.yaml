@@ -238,6 +238,7 @@ spacecraft:
     method: DOP853           # scipy.integrate.solve_ivp method
     rtol: 1.0e-10            # 1, relative tolerance
     atol: 1.0e-12            # state units, absolute tolerance
+    backend: fast            # fast: compiled RHS + DOP853 (flexsc.spacecraft.fast); reference: scipy solve_ivp
     momentum_rtols: [1.0e-7, 1.0e-9, 1.0e-11]   # 1, tolerances of the momentum-drift study
     initial:
       tip_deflection: 0.1    # m, quasi-static deflection of the panel's free end (point A)
@@ -329,6 +330,9 @@ smart_beam:
     n_pairs: 5             # retained complex mode pairs of the design/simulation model
     spillover_pairs: 8     # pairs of the model used for the spillover check
     zeta_structure: 0.005  # structural modal damping ratio
+    damping_model: complex_rate   # how zeta_structure enters: decay rate 0.005 1/s on every spinning mode
+                           # (issue 12, item 1: results/tables/ppf_damping_models.csv); nonspinning: the
+                           # previous default (modal damping of the non-spinning modes)
     zeta_c: 0.5            # compensator damping ratio (book: C_c = omega_i)
     q_energy: 1.0          # state weight on 2 x mechanical energy [1/J]
     r_rel: 1.0e-2          # voltage weight r = r_rel / voltage_limit^2 [1/V^2]
@@ -403,7 +407,7 @@ shaping:
   tradeoff:
     durations: [10.0, 20.0, 30.0, 40.0]   # s, slew times of the trade-off study
     shaper: zv
-  solver: {rtol: 1.0e-8, atol: 1.0e-10, output_step: 0.05}   # solve_ivp (DOP853); s
+  solver: {rtol: 1.0e-8, atol: 1.0e-10, output_step: 0.05, backend: fast}   # DOP853; s; backend fast: compiled plant + integrator (flexsc.spacecraft.fast), reference: solve_ivp
 
 # Issue 12, item 4: ZV vs ZVD vs ZVDD robustness with one cause of the unreproduced ordering
 # removed per variant (stages.shaping.robustness_variant); own section so that the shaping
@@ -453,7 +457,7 @@ attitude_smc:
     torque_limit: null         # N m per axis (null: unlimited)
     adaptive: {enabled: false, gamma_k: 1000.0, k_max: 100.0}   # invented, see hub_plate.adaptive
     duration: 120.0            # s
-    backend: reference         # reference | fast (compiled plant of flexsc.spacecraft.fast)
+    backend: fast              # reference | fast (compiled plant of flexsc.spacecraft.fast)
     solver: {method: DOP853, rtol: 1.0e-6, atol: 1.0e-9, max_step: 0.1, output_step: 0.05}
 
 # --- hub-plate system (issue 9 part 1; book 6.2.2.1 / 6.3.2.1, testbed 7.2 L2970) ---

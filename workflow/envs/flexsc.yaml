@@ -14,3 +14,5 @@ dependencies:
   - pyyaml>=6,<7
   - jsonschema>=4,<5
   - threadpoolctl>=3,<4
+  - numba>=0.60,<1
+  - pygments>=2

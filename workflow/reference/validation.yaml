@@ -268,3 +268,151 @@ entries:
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[0]"
     status: erratum
     evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+  # ---------------------------------------------------------------- chapter 6.3: sliding mode on MRPs
+  - section: "6.3.2.2 Table 6.2"
+    table: table_6_2
+    where: "convention.str.startswith('3-2-1') and quantity in ['target_quaternion', 'target_mrp']"
+    label: "{quantity} {component} of Euler (60, 45, 30) deg, 3-2-1"
+    quantity: "attitude parameter"
+    unit: "1"
+    computed: value
+    book: book
+    tolerance: 0.005
+    overrides:
+      - where: "(quantity == 'target_quaternion' and component in ['q3', 'q4']) or quantity == 'target_mrp'"
+        status: erratum
+        evidence: >-
+          the printed quaternion takes (q1, q2) from the 3-2-1 and (q3, q4) from the 1-2-3 formula
+          (norm 1.0009), and the printed MRP is q_v / (1 + q4) of it (docs/attitude.md, Table 6.2; table_6_2.csv
+          lists both conventions)
+  - section: "6.3.2.1"
+    table: attitude_metrics
+    where: "case == 'smc_hub_plate' and metric == 'boundary_layer_entry_s'"
+    label: "hub-plate 60 deg slew: entry into the boundary layer"
+    quantity: "time"
+    unit: "s"
+    computed: value
+    book: book
+    tolerance: 0.02     # "about 19.8 s"
+  - section: "6.3.2.1"
+    table: attitude_metrics
+    where: "case == 'smc_hub_plate' and metric == 'settling_time_s'"
+    label: "hub-plate 60 deg slew: rate near zero and hub at the target"
+    quantity: "time"
+    unit: "s"
+    computed: value
+    book: book
+    tolerance: 0.15     # "about 40 s"
+  - section: "6.3.2.1"
+    table: attitude_metrics
+    where: "case == 'smc_hub_plate' and metric == 'initial_tip_amplitude_mm'"
+    label: "hub-plate 60 deg slew: plate-tip vibration amplitude at the beginning (half peak-to-peak, first 10 s)"
+    quantity: "amplitude"
+    unit: "mm"
+    computed: value
+    book: book
+    tolerance: 0.1
+    evidence: >-
+      half peak-to-peak over the first 10 s; twice it (the peak-to-peak) is within 1 % of the book's 4.2 mm,
+      so the book probably quotes the peak-to-peak excursion (docs/attitude.md, Sliding mode on MRPs)
+  - section: "6.3.2.2"
+    table: attitude_metrics
+    where: "case == 'smc_spacecraft' and metric == 'settling_time_s'"
+    label: "spacecraft 3-axis slew: rate near zero, MRP and Euler angles at the target"
+    quantity: "time"
+    unit: "s"
+    computed: value
+    book: book
+    tolerance: 0.15     # "about 100 s"
+  # ---------------------------------------------------------------- chapter 6.4: coupling control
+  - section: "6.4.3"
+    table: coupling_metrics
+    where: "case == 'slew_10deg_ppf' and metric in ['voltage_min_V', 'voltage_max_V']"
+    label: "10 deg slew with PPF: piezo voltage range ({metric})"
+    quantity: "voltage"
+    unit: "V"
+    computed: value
+    book: book
+  - section: "6.4.3"
+    table: coupling_metrics
+    where: "case in ['slew_10deg', 'slew_10deg_ppf'] and metric == 'tip_amplitude_at_10s_mm'"
+    label: "10 deg slew, {case}: plate-tip vibration amplitude (half peak-to-peak over one period at 10 s)"
+    quantity: "amplitude"
+    unit: "mm"
+    computed: value
+    book: book
+  - section: "6.4.3"
+    table: coupling_metrics
+    where: "case == 'slew_10deg_ppf' and metric == 'tip_amplitude_at_15s_mm'"
+    label: "10 deg slew with PPF: vibration amplitude 15 s after the start"
+    quantity: "amplitude"
+    unit: "mm"
+    computed: value
+    book: book
+  - section: "6.4.3"
+    table: coupling_metrics
+    where: "case == 'slew_10deg_ppf' and metric == 'attitude_reached_s'"
+    label: "10 deg slew with PPF: time at which the attitude reaches the target (1 % band)"
+    quantity: "time"
+    unit: "s"
+    computed: value
+    book: book
+  - section: "6.4.4"
+    table: coupling_metrics
+    where: "case in ['slew_60deg', 'slew_60deg_ppf'] and metric == 'tip_amplitude_at_10s_mm'"
+    label: "60 deg slew, {case}: plate-tip vibration amplitude at t = 10 s"
+    quantity: "amplitude"
+    unit: "mm"
+    computed: value
+    book: book
+    tolerance: 0.05
+    evidence: >-
+      without PPF the amplitude depends only on the hub-plate (Table 6.1 lost; plate and root offset
+      reconstructed from chapter 7, docs/attitude.md Hub-plate); with PPF it matches
+  # ---------------------------------------------------------------- chapter 7: testbed twin
+  - section: "7.3"
+    table: testbed_metrics
+    where: "case in ['bang_bang', 'shaped'] and metric == 'rate_jitter_after_dps'"
+    label: "{case} torque: jitter of the measured rate after the maneuver"
+    quantity: "rate jitter"
+    unit: "deg/s"
+    computed: value
+    book: book
+  - section: "7.3"
+    table: testbed_metrics
+    where: "case == 'bang_bang' and metric == 'final_attitude_deg'"
+    label: "hub attitude after the maneuver (bang-bang; the shaped run ends within 0.2 deg of it)"
+    quantity: "angle"
+    unit: "deg"
+    computed: value
+    book: book
+  - section: "7.3"
+    table: testbed_metrics
+    where: "case in ['bang_bang', 'shaped'] and metric == 'root_strain_amplitude_after_microstrain'"
+    label: "{case} torque: root-strain vibration amplitude after the maneuver"
+    quantity: "strain amplitude"
+    unit: "1e-6"
+    computed: value
+    book: book
+  - section: "7.4"
+    table: testbed_metrics
+    where: "case == 'smc_ppf' and metric == 'attitude_reached_s'"
+    label: "60 deg coupling-control slew on the twin: steady 60 deg reached"
+    quantity: "time"
+    unit: "s"
+    computed: value
+    book: book
+    tolerance: 0.1      # "nearly 40 s"
+  # ---------------------------------------------------------------- printed, not computed (yet)
+  - section: "3.3.2.1"
+    item: "change of J_yy from gamma = 0 to 90 deg (Eq 3.4)"
+    quantity: "relative change"
+    unit: "%"
+    book_ref: "book_values_spacecraft:inertia_change_percent.yy"
+    evidence: "follows from Eq 3.4 as printed (107.3 / 7187.7); not tabulated by a rule"
+  - section: "3.3.2.1"
+    item: "change of J_zz from gamma = 0 to 90 deg (Eq 3.4)"
+    quantity: "relative change"
+    unit: "%"
+    book_ref: "book_values_spacecraft:inertia_change_percent.zz"
+    evidence: "follows from Eq 3.4 as printed (107.3 / 5695); not tabulated by a rule"

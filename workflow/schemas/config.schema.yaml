@@ -527,6 +527,7 @@ properties:
           rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
           atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}
           output_step: {type: number, exclusiveMinimum: 0, maximum: 10}
+          backend: {enum: [reference, fast], default: fast, description: "reference (solve_ivp) | fast (compiled)"}
   # --- solar wing (issue 4) ---
   solar_wing:
     type: object
@@ -780,6 +781,7 @@ properties:
           method: {type: string, enum: [RK45, DOP853, Radau, BDF, LSODA]}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-4, description: "1, (0, 1e-4]"}
           atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, description: "(0, 1e-3]"}
+          backend: {enum: [reference, fast], default: fast, description: "reference (solve_ivp) | fast (compiled, DOP853 only)"}
           momentum_rtols:
             type: array
             minItems: 1

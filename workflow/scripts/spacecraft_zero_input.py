@@ -23,7 +23,8 @@ def main(snakemake):
             runs[name] = sc.simulate(model, rate=np.radians(rate), duration=sim["duration"], order=order,
                                      eta0=eta0, q0=ini["attitude_quaternion"], w0=ini["angular_velocity"],
                                      gamma0=np.radians(sim["gamma0_deg"]), output_step=sim["output_step"],
-                                     method=sim["method"], rtol=sim["rtol"], atol=sim["atol"])
+                                     method=sim["method"], rtol=sim["rtol"], atol=sim["atol"],
+                                     backend=sim.get("backend", "reference"))
             H = runs[name].H_inertial
             log.info("%s at %g deg/s: %d evaluations, %.2f s, momentum drift %.3g N m s", name, rate,
                      runs[name].nfev, runs[name].seconds, np.linalg.norm(H - H[0], axis=1).max())

@@ -27,6 +27,8 @@ then re-runs exactly the rules whose code changed (Snakemake re-runs on changed 
 from __future__ import annotations
 
 import ast
+import contextlib
+import contextvars
 import functools
 import hashlib
 import json
@@ -39,7 +41,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 __all__ = ["environment", "git_state", "checkout_version", "file_sha256", "input_record", "inputs_record",
            "provenance_record", "h5_content_sha256", "module_closure", "code_hash", "script_modules",
-           "script_code_hash",
+           "script_code_hash", "job_context", "current_job",
            "PACKAGE_DIR"]
 
 PACKAGE_DIR = Path(__file__).resolve().parents[1]          # .../workflow/flexsc of the checkout that runs
@@ -209,11 +211,45 @@ def inputs_record(inputs: Iterable[str | os.PathLike] | Mapping[str, str | os.Pa
     return sorted((input_record(p) for p in inputs), key=lambda r: r["path"])
 
 
+# --- the job a rule script runs: its defaults for every writer ------------------------------------
+_JOB: contextvars.ContextVar = contextvars.ContextVar("flexsc_job", default=None)
+
+
+@contextlib.contextmanager
+def job_context(*, rule: str, inputs=None, code: str | None = None, params: Mapping[str, Any] | None = None):
+    """Inside a rule job (entered by :func:`flexsc.io.rule_io.rule_log`), every writer that is not
+    told otherwise records the job's rule, its input files, its code hash and, for writers given no
+    config (CSV tables, figures), the rule's params as the config it depended on."""
+    token = _JOB.set({"rule": rule, "inputs": list(inputs or []), "code": code,
+                      "params": dict(params) if params is not None else None})
+    try:
+        yield
+    finally:
+        _JOB.reset(token)
+
+
+def current_job() -> dict | None:
+    """The job context of :func:`job_context`, or None outside a rule job."""
+    return _JOB.get()
+
+
 def provenance_record(config: Any = None, *, inputs=None, code: str | None = None) -> dict[str, Any]:
-    """All provenance fields, as attribute values (str or bool).  ``config`` None: no config fields."""
+    """All provenance fields, as attribute values (str or bool).  ``config`` None: no config fields
+    (inside a rule job: the rule's params).  ``inputs``/``code`` None: those of the rule job."""
     from .config import canonical_json, config_hash
 
+    job = current_job()
     rec: dict[str, Any] = {}
+    if job is not None:
+        rec["rule"] = job["rule"]
+        inputs = job["inputs"] if inputs is None else inputs
+        code = job["code"] if code is None else code
+        if config is None and job["params"] is not None:
+            try:
+                canonical_json(job["params"])
+                config = job["params"]
+            except (TypeError, ValueError):
+                config = None
     if config is not None:
         rec["config_sha256"] = config_hash(config)
         rec["config_json"] = canonical_json(config)

@@ -8,13 +8,16 @@ import time
 
 from threadpoolctl import threadpool_limits
 
+from .provenance import job_context
+
 __all__ = ["rule_log"]
 
 
 @contextlib.contextmanager
 def rule_log(smk):
     """Send the script's logging, stdout and stderr to ``smk.log[0]``, limit BLAS to the
-    rule's threads, and time the run."""
+    rule's threads, time the run, and set the job's provenance (rule, input files, code hash,
+    params) as the default of every artefact, table and figure the job writes."""
     path = smk.log[0] if len(smk.log) else None
     stream = open(path, "w") if path else sys.stderr
     handler = logging.StreamHandler(stream)
@@ -26,8 +29,11 @@ def rule_log(smk):
     t0 = time.perf_counter()
     try:
         # one BLAS thread per Snakemake thread: the matrices are small and jobs run in parallel
+        params = {k: v for k, v in smk.params.items() if k != "code"} if hasattr(smk.params, "items") else None
+        code = smk.params.get("code") if hasattr(smk.params, "get") else None
         with contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream), \
-                threadpool_limits(limits=max(int(getattr(smk, "threads", 1)), 1), user_api="blas"):
+                threadpool_limits(limits=max(int(getattr(smk, "threads", 1)), 1), user_api="blas"), \
+                job_context(rule=str(smk.rule), inputs=[str(f) for f in smk.input], code=code, params=params):
             log.info("start: outputs %s", list(smk.output))
             yield log
             log.info("done in %.3f s", time.perf_counter() - t0)

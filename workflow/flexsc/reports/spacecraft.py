@@ -237,7 +237,8 @@ def momentum_drift_table(model: sc.SpacecraftModel, rates_dps, rtols, sim: dict,
                 r = sc.simulate(model, rate=np.radians(rate), duration=sim["duration"], order=order, eta0=eta0,
                                 q0=ini["attitude_quaternion"], w0=ini["angular_velocity"],
                                 gamma0=np.radians(sim["gamma0_deg"]), output_step=sim["output_step"],
-                                method=sim["method"], rtol=rtol, atol=rtol * 1e-2)
+                                method=sim["method"], rtol=rtol, atol=rtol * 1e-2,
+                                backend=sim.get("backend", "reference"))
                 H = r.H_inertial
                 drift = float(np.linalg.norm(H - H[0], axis=1).max())
                 rows.append({"wing_rate_dps": rate, "model": name, "rtol": rtol, "drift_N_m_s": drift,

@@ -92,8 +92,12 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
             rows.append({**base, "item": e["item"], "book": book, "computed": math.nan, "rel_error": math.nan,
                          "status": e.get("status", "missing"), "evidence": e.get("evidence", "")})
             continue
-        if e["table"] not in tables:
-            raise KeyError(f"validation entry {e.get('item', e['section'])!r}: table {e['table']!r} is not an input")
+        if e["table"] not in tables:               # its subsystem is not built in this config
+            book = book_value(books, e["book_ref"]) if "book_ref" in e else math.nan
+            rows.append({**base, "item": e.get("item", e.get("label", "")), "book": book, "computed": math.nan,
+                         "rel_error": math.nan, "status": "missing",
+                         "evidence": f"results/tables/{e['table']}.csv is not built in this config"})
+            continue
         sel = _select(tables[e["table"]], e.get("where"))
         if sel.empty:
             raise ValueError(f"validation entry {e.get('item', e['section'])!r}: no row of {e['table']} "
@@ -141,8 +145,9 @@ def status_summary(df: pd.DataFrame) -> pd.DataFrame:
     return counts
 
 
-def write_index(df: pd.DataFrame, md_path, fig_path) -> None:
-    """``index.md``: the status shares per chapter, a book-vs-computed figure and the rows by chapter."""
+def write_index(df: pd.DataFrame, md_path, fig_path, html_path=None) -> None:
+    """``index.md`` (and ``index.html``): the status shares per chapter, a book-vs-computed figure and
+    the rows by chapter."""
     summ = status_summary(df)
     fig, ax = plt.subplots(figsize=(6.4, 5.4))
     comp = df[np.isfinite(df.book) & np.isfinite(df.computed) & (df.book != 0) & (df.computed != 0)]
@@ -180,10 +185,51 @@ def write_index(df: pd.DataFrame, md_path, fig_path) -> None:
             lines.append(f"| {r.section} | {r['item']} | {r.quantity} | {r.unit} | {_num(r.book)} | "
                          f"{_num(r.computed)} | {rel} | {100 * r.tolerance:g} % | {r.status} | {r.evidence} |")
         lines.append("")
-    Path(md_path).parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(md_path).with_suffix(".md.tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    tmp.replace(md_path)
+    _write_text(md_path, "\n".join(lines) + "\n")
+    if html_path is not None:
+        _write_text(html_path, _html(df, summ, Path(fig_path).name))
+
+
+def _write_text(path, text: str) -> None:
+    from ..io.artefacts import atomic_output
+
+    with atomic_output(path) as tmp:
+        Path(tmp).write_text(text)
+
+
+def _html(df: pd.DataFrame, summ: pd.DataFrame, fig_name: str) -> str:
+    """The same report as a self-contained HTML page (for Snakemake's report)."""
+    import html
+
+    esc = html.escape
+    colour = {"ok": "#d8f0d8", "erratum": "#dde6f7", "deviation": "#f7dede", "held_out": "#eeeeee",
+              "missing": "#f7efd2"}
+    out = ["<!doctype html><html><head><meta charset='utf-8'><title>Validation against the book</title>",
+           "<style>body{font-family:sans-serif;margin:1.5em} table{border-collapse:collapse;font-size:12px}"
+           " td,th{border:1px solid #ccc;padding:2px 6px} th{background:#f4f4f4}</style></head><body>",
+           "<h1>Validation against the book</h1>",
+           "<p>Every number the book publishes that the workflow computes (results/validation/validation.csv). "
+           "Status: ok (within tolerance), erratum (the book is wrong; evidence), deviation (not reproduced; "
+           "evidence), held_out (withheld from the project's copy of the text: computed, not compared), "
+           "missing (not computed).</p>", "<h2>Status per chapter</h2><table><tr><th>chapter</th>"
+           + "".join(f"<th>{s}</th>" for s in STATUSES) + "<th>total</th></tr>"]
+    for ch, r in summ.iterrows():
+        out.append(f"<tr><td>{esc(str(ch))}</td>" + "".join(
+            f"<td>{int(r[s])} ({100 * r[s] / r['total']:.0f} %)</td>" for s in STATUSES) + f"<td>{int(r['total'])}</td></tr>")
+    out.append(f"</table><p>Book against computed: {esc(fig_name)} (same folder).</p>")
+    for ch, g in df.groupby(df.section.map(_chapter), sort=False):
+        out.append(f"<h2>Chapter {esc(str(ch))}</h2><table><tr><th>section</th><th>item</th><th>quantity</th>"
+                   "<th>unit</th><th>book</th><th>computed</th><th>rel. error</th><th>tol.</th><th>status</th>"
+                   "<th>evidence</th></tr>")
+        for _, r in g.iterrows():
+            rel = f"{100 * r.rel_error:+.2f} %" if np.isfinite(r.rel_error) else ""
+            out.append(f"<tr style='background:{colour.get(r.status, '#fff')}'><td>{esc(r.section)}</td>"
+                       f"<td>{esc(str(r['item']))}</td><td>{esc(str(r.quantity))}</td><td>{esc(str(r.unit))}</td>"
+                       f"<td>{_num(r.book)}</td><td>{_num(r.computed)}</td><td>{rel}</td>"
+                       f"<td>{100 * r.tolerance:g} %</td><td>{r.status}</td><td>{esc(str(r.evidence))}</td></tr>")
+        out.append("</table>")
+    out.append("</body></html>")
+    return "\n".join(out) + "\n"
 
 
 def _num(v) -> str:

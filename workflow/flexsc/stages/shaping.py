@@ -112,7 +112,8 @@ def torque_table(model, cfg: dict, chi, duration: float | None = None) -> np.nda
     man = slew.maneuver_from_config(_with_duration(cfg, duration))
     if cfg["torque"] == "rigid":
         return slew.chebyshev_table(slew.rigid_torque_law(model, chi, man), man)
-    return slew.flexible_torque_table(model, chi, man, cfg["solver"]["rtol"], cfg["solver"]["atol"])
+    return slew.flexible_torque_table(model, chi, man, cfg["solver"]["rtol"], cfg["solver"]["atol"],
+                                      backend=cfg["solver"].get("backend", "reference"))
 
 
 def case_key(freq_error_pct: float, damping: float) -> str:
@@ -129,7 +130,8 @@ def simulate_perturbations(model, cfg: dict, table, cases, duration: float | Non
     out = {}
     for e, z in cases:
         out[(e, z)] = slew.simulate_slew(slew.plant(model, e / 100.0, z), tau, man, c["maneuver"]["settle"],
-                                         s["rtol"], s["atol"], s["output_step"])
+                                         s["rtol"], s["atol"], s["output_step"],
+                                         backend=s.get("backend", "reference"))
     return out
 
 

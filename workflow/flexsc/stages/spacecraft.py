@@ -81,6 +81,9 @@ def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
         if sim["output_step"] > sim["duration"]:
             fail("simulation.output_step", f"{sim['output_step']} not allowed; allowed: <= simulation.duration "
                  f"{sim['duration']}")
+        if sim.get("backend", "reference") == "fast" and sim["method"] != "DOP853":
+            fail("simulation.method", f"{sim['method']!r} not allowed with simulation.backend 'fast'; allowed: "
+                 "DOP853 (the compiled integrator), or backend 'reference'")
         q = np.asarray(sim["initial"]["attitude_quaternion"], float)
         if abs(np.linalg.norm(q) - 1.0) > 1e-6:
             fail("simulation.initial.attitude_quaternion", f"{q.tolist()} not allowed; allowed: unit norm")

@@ -1,0 +1,43 @@
+# Stage: the validation report (issue 13, part 1): every number the book publishes that the workflow
+# computes, from the tables the other rules wrote, against workflow/reference/validation.yaml
+# (where each number is, its tolerance, errata and explained deviations).  Include it last: it reads
+# the tables every other rules file registered in TARGETS.
+import yaml
+
+VALIDATION_SPEC = reference("validation.yaml")
+VALIDATION_BOOKS = sorted(str(p) for p in (Path(workflow.basedir) / "workflow" / "reference").glob("book_values*.yaml"))
+_BUILT = {t for stage in TARGETS.values() for t in stage}
+VALIDATION_TABLES = sorted(
+    {e["table"] for e in yaml.safe_load(open(VALIDATION_SPEC))["entries"] if "table" in e}
+    & {Path(t).stem for t in _BUILT if t.startswith("results/tables/") and t.endswith(".csv")}
+)
+
+
+rule validation_report:
+    input:
+        spec=VALIDATION_SPEC,
+        books=VALIDATION_BOOKS,
+        tables=[f"results/tables/{t}.csv" for t in VALIDATION_TABLES],
+    output:
+        csv="results/validation/validation.csv",
+        md="results/validation/index.md",
+        html="results/validation/index.html",
+        figure="results/validation/book_vs_computed.png",
+    params:
+        tables=VALIDATION_TABLES,
+    log:
+        "logs/validation/validation_report.log",
+    benchmark:
+        "benchmarks/validation/validation_report.tsv"
+    resources:
+        mem_mb=400,
+        runtime=2,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/validation_report.py"
+
+
+TARGETS["validation"] = ["results/validation/validation.csv", "results/validation/index.md",
+                         "results/validation/index.html", "results/validation/book_vs_computed.png"]
