@@ -25,6 +25,11 @@ check_yaml_syntax(DEFAULT_CONFIG)
 configfile: DEFAULT_CONFIG
 
 
+# Snakemake's HTML report (`snakemake --report report.html`): this page is its landing content;
+# the figures and tables are flagged in the rules files (report_file, common.smk).
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 
 

@@ -6,7 +6,7 @@
 # ---------------------------------------------------------------------------
 # Beams of book 3.2.1 (Table 3.1, and the symmetric beam of Table 3.2 from
 # Banerjee & Su 2004).  Corrected values are the defaults; `printed:` holds what the
-# book prints, used instead when `values: printed` (see README, deviations).
+# book prints, used instead when `values: printed` (see docs/errata.md and docs/spinning_beam.md, Deviations).
 #   EI_y   N m^2  bending stiffness for w (deflection along z)
 #   EI_z   N m^2  bending stiffness for v (deflection along y)
 #   GJ     N m^2  Saint-Venant torsional stiffness (null: torsion not modelled)
@@ -36,7 +36,7 @@ beams:
   example_1:
     description: "Table 3.1 Example I: semicircular open thin-walled section"
     EI_y: 6380.0
-    EI_z: 2.702e+4          # printed 2702: erratum, see README
+    EI_z: 2.702e+4          # printed 2702: erratum, see docs/errata.md
     GJ: 43.46
     EGamma: 0.10473
     I_s: 0.501e-3
@@ -69,7 +69,7 @@ beams:
     GJ: 0.022
     EGamma: 0.057
     I_s: 6.739e-5
-    m: 0.1134              # printed 0.133: erratum, see README
+    m: 0.1134              # printed 0.133: erratum, see docs/errata.md
     L: 5.91
     e_y: 0.0218
     e_z: 0.0

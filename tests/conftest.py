@@ -10,7 +10,7 @@ sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc.fe.beam import BeamSection  # noqa: E402,F401
 
-# Table 3.1 of the book, corrected values (see README, deviations)
+# Table 3.1 of the book, corrected values (see docs/errata.md and docs/spinning_beam.md, Deviations)
 EXAMPLES = {
     "example_1": (BeamSection(EI_y=6380.0, EI_z=2.702e4, GJ=43.46, EGamma=0.10473, I_s=0.501e-3,
                               m=0.835, e_y=0.0155), 0.82),

@@ -69,3 +69,24 @@ def test_impulse_closed_loop_reduces_and_respects_voltage(cfg):
     red = imp.set_index(["loop", "direction"])["reduction_50s_pct"]
     assert red["closed", "z"] > red["open", "z"] + 10
     assert np.abs(raw["impulse"]["voltage"]).max() <= cfg["voltage_limit"]
+
+
+def test_ppf_cost_is_the_lyapunov_trace_of_scipy(rng=None):
+    """ppf_cost's inlined Bartels-Stewart solve equals scipy's solve_continuous_lyapunov (the
+    speed-up must not change the design: bit for bit here, on a complex closed loop)."""
+    import scipy.linalg as sla
+
+    from flexsc.control.ppf import ppf_cost
+
+    r = np.random.default_rng(3)
+    n = 8
+    A = r.standard_normal((n, n)) + 1j * r.standard_normal((n, n)) - 6.0 * np.eye(n)
+    M = r.standard_normal((n, n))
+    Q = M @ M.T
+    Cu = r.standard_normal((2, n))
+    J, mre = ppf_cost(A, Q, Cu, 0.3)
+    W = Q + 0.3 * (Cu.conj().T @ Cu)
+    P = sla.solve_continuous_lyapunov(A.conj().T, -W)
+    assert J == float(np.real(np.trace(P)) / n)
+    assert mre == float(np.linalg.eigvals(A).real.max()) < 0
+    assert ppf_cost(A + 7.0 * np.eye(n), Q, Cu, 0.3)[0] == np.inf      # unstable: infinite cost

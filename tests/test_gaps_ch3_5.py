@@ -65,9 +65,10 @@ def test_spinning_damping_at_rest_is_the_nonspinning_one(sb):
     assert np.abs(D - D0).max() < 1e-6 * np.abs(D0).max()
 
 
-def test_default_damping_model_is_bit_identical(cfg, sb):
-    p = cfg["ppf"]
-    assert "damping_model" not in p
+def test_nonspinning_damping_model_is_the_previous_model_bit_for_bit(cfg, sb):
+    """damping_model: nonspinning (the default before issue 12; complex_rate is the default now)
+    is exactly the reduced model with the non-spinning modal damping matrix."""
+    p = {k: v for k, v in cfg["ppf"].items() if k != "damping_model"}
     D = modal_damping(sb.mats, p["zeta_structure"])
     a = stage.damped_model(sb, 3.4, 5, p, D, None, None)
     b = reduced_model(sb, 3.4, 5, D=D)
@@ -77,6 +78,8 @@ def test_default_damping_model_is_bit_identical(cfg, sb):
     with pytest.raises(ValueError, match="allowed"):
         stage.damped_model(sb, 3.4, 5, {**p, "damping_model": "bogus"}, D, None, None)
     assert DAMPING_MODELS[0] == "nonspinning"
+    n = stage.damped_model(sb, 3.4, 5, {**p, "damping_model": "nonspinning"}, D, None, None)
+    np.testing.assert_array_equal(n.lam, b.lam)
 
 
 def test_random_force_std_band_and_direction():

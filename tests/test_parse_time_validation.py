@@ -34,6 +34,31 @@ CASES = {
     # needs the book-set spacecraft model's frequencies (built at parse time)
     "shaping_slew_shorter_than_period": ({"shaping": {"maneuver": {"duration": 2.0}}},
                                          ["shaping.maneuver.duration", "2.0", "longest shaped period", "allowed: >"]),
+    # issue 11: values the schema alone let through before
+    "integer_given_as_float": ({"beams": {"example_1": {"n_elements": 12.0}}},
+                               ["beams.example_1.n_elements", "12.0", "integer"]),
+    "beam_mass_nan": ({"beams": {"example_1": {"m": float("nan")}}}, ["beams.example_1.m", "nan", "finite"]),
+    "solver_tol_nan": ({"modal_solver": {"tol": float("nan")}}, ["modal_solver.tol", "nan", "finite"]),
+    "panel_modulus_inf": ({"solar_wing": {"materials": {"panel": {"E": float("inf")}}}},
+                          ["solar_wing.materials.panel.E", "inf", "finite"]),
+    "voltage_limit_zero": ({"smart_beam": {"voltage_limit": 0}}, ["smart_beam.voltage_limit", "0", "> 0"]),
+    "odd_wing_mesh": ({"solar_wing": {"mesh": {"n_width_inner": 7}}}, ["solar_wing.mesh.n_width_inner", "even"]),
+    "lqr_actuator_is_a_sensor": ({"smart_beam": {"lqr": {"actuators": ["a_root_z", "s_root_y"]}}},
+                                 ["smart_beam.lqr.actuators[1]", "s_root_y", "not an actuator"]),
+    "ppf_pairs_below_filters": ({"smart_beam": {"ppf": {"n_pairs": 3}}}, ["smart_beam.ppf.n_pairs", "3", ">= n_filters"]),
+    "bode_band_inverted": ({"spacecraft": {"bode": {"f_min_hz": 20.0, "f_max_hz": 10.0}}},
+                           ["spacecraft.bode.f_max_hz", "10.0", "> bode.f_min_hz"]),
+    "sweep_bounds_inverted": ({"shaping": {"sweep": {"freq_error_pct": {"min": 10.0, "max": -10.0, "n": 3}}}},
+                              ["shaping.sweep.freq_error_pct.max", "-10.0", ">= min"]),
+    # chapters 6-7: one bad value per section
+    "hub_plate_thickness_zero": ({"hub_plate": {"plate": {"thickness": 0.0}}}, ["hub_plate.plate.thickness", "> 0"]),
+    "hinf_level_not_above_optimum": ({"attitude_hinf": {"level_factor": 0.5}}, ["attitude_hinf.level_factor", "0.5", "> 1"]),
+    "smc_boundary_layer_zero": ({"attitude_smc": {"hub_plate": {"phi": 0.0}}}, ["attitude_smc.hub_plate.phi", "> 0"]),
+    "smc_torque_limit_negative": ({"attitude_smc": {"hub_plate": {"torque_limit": -0.1}}},
+                                  ["attitude_smc.hub_plate.torque_limit", "-0.1", "> 0"]),
+    "coupling_voltage_limits_inverted": ({"coupling": {"voltage_limits": [500.0, -500.0]}},
+                                         ["coupling.voltage_limits", "lo < 0 < hi"]),
+    "testbed_sample_rate_zero": ({"testbed": {"sample_rate_hz": 0.0}}, ["testbed.sample_rate_hz", ">= 10"]),
 }
 
 
@@ -84,7 +109,7 @@ def test_every_rule_script_is_standalone(root):
     for path in _scripts(root):
         src = path.read_text()
         assert "\ndef main(snakemake):\n" in src, path.name
-        assert 'if __name__ == "__main__":' in src and "snakemake_from_cli(__file__)" in src, path.name
+        assert 'if __name__ == "__main__":' in src and "run_rule_script(main, globals(), __file__)" in src, path.name
         assert src.split('"""', 2)[2].lstrip().startswith("import _checkout"), path.name
 
 

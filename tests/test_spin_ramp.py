@@ -45,3 +45,19 @@ def test_euler_term_matters(sb):
         b, _ = simulate_ramp(rr, Om, lambda s: 0.0, q0, t)
     k = sb.tip["v"]
     assert np.abs(a[:, k] - b[:, k]).max() > 1e-3 * np.abs(a[:, k]).max()
+
+
+def test_interp_rows_equals_numpy_interp_bit_for_bit():
+    """The schedule interpolation of the spin-ramp right-hand side (one call for all columns)
+    equals np.interp column by column, at and between the grid points and beyond both ends."""
+    import numpy as np
+
+    from flexsc.stages.smart_beam import interp_rows
+
+    r = np.random.default_rng(5)
+    xp = np.sort(r.uniform(0.0, 3.2, 7))
+    fp = r.standard_normal((7, 5))
+    xs = np.concatenate([xp, r.uniform(-0.5, 3.7, 2000)])
+    for x in xs:
+        ref = np.array([np.interp(x, xp, fp[:, j]) for j in range(fp.shape[1])])
+        assert np.array_equal(interp_rows(x, xp, fp), ref), x

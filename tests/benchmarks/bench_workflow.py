@@ -62,7 +62,7 @@ def benchmark_table(workdir: Path) -> pd.DataFrame:
         d = pd.read_csv(f, sep="\t").iloc[-1]
         rows.append({"job": str(f.relative_to(workdir / "benchmarks"))[:-4], "s": float(d["s"]),
                      "cpu_time": float(d.get("cpu_time", float("nan"))), "max_rss": float(d["max_rss"])})
-    return pd.DataFrame(rows).sort_values("s", ascending=False, ignore_index=True)
+    return pd.DataFrame(rows).sort_values("cpu_time", ascending=False, ignore_index=True)
 
 
 def main() -> None:
@@ -94,7 +94,7 @@ def main() -> None:
     print(f"jobs (benchmark files): sum of s {bt.s.sum():7.1f} s, sum of cpu_time {bt.cpu_time.sum():7.1f} s, "
           f"max max_rss {bt.max_rss.max():.0f} MB")
     print(f"no-op rerun   wall {noop:7.2f} s")
-    print(f"slowest {args.top} jobs:")
+    print(f"slowest {args.top} jobs by CPU time (s: wall, under the machine's load):")
     with pd.option_context("display.width", 120):
         print(bt.head(args.top).to_string(float_format=lambda v: f"{v:8.2f}"))
     if args.keep or args.dir:

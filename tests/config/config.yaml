@@ -1,5 +1,7 @@
 # Reduced config for the integration test: same cases, coarse meshes and sweeps.
-# Passed with --configfile, it is merged over config/config.yaml.
+# Passed with --configfile, it is merged over config/config.yaml.  Every stage and every issue-12
+# study stays enabled (142 jobs; about 2 min on 2 quiet cores: 233 s of CPU, most of it the ~1.5 s
+# start-up of each job).  Chapters 6-7 keep every case the issues list (the metrics tables check them).
 shaping:
   maneuver: {duration: 8.0, settle: 3.0}
   design: {n_intervals: 20}
@@ -7,6 +9,9 @@ shaping:
   sweep: {freq_error_pct: {min: -10.0, max: 10.0, n: 2}, damping: {min: 0.0, max: 0.0, n: 1}, chunks: 1}
   tradeoff: {durations: [6.0]}
   solver: {rtol: 1.0e-7, atol: 1.0e-9, output_step: 0.1}
+shaping_study:                       # issue 12: two of the four variants, one frequency error
+  variants: [three_modes, tracking_torque]
+  freq_error_pct: [10.0]
 beams:
   symmetric: {n_elements: 12}
   example_1: {n_elements: 12}
@@ -29,6 +34,10 @@ smart_beam:
   saturated: {t_end: 20.0, dt: 0.02}
   ramp: {t_end: 10.0, t_ramp: 10.0, dt_out: 0.05, n_basis: 8, schedule_Omega: [0.0, 3.1415927]}
   smc: {t_end: 10.0}
+  studies:                           # issue 12: two damping models, two seeds, one direction, one ramp
+    damping_models: [nonspinning, complex_rate]
+    random: {seeds: [7, 8], directions: [z, yz]}
+    ramp: {zeta_c: [0.5], t_ramp: [10.0]}
 spacecraft:
   gamma_grid_deg: {start: 0.0, stop: 180.0, step: 15.0}
   bode: {f_min_hz: 0.05, f_max_hz: 10.0, n_points: 200}
@@ -36,3 +45,20 @@ spacecraft:
 solar_wing:
   mesh: {n_span: 6, n_width_inner: 6, n_width_outer: 1, n_arm: 8}
   modal: {n_modes: 8, spin: {omega_star_max: 0.5, n_points: 3, extra_points: [0.1]}}
+# --- issue-12 studies, reduced (every study still built: fewer cases, shorter runs) ---
+solar_wing_study:
+  trust: [0.3]                       # one linearised trade-off instead of three
+  max_evaluations: 4                 # the 10-mode re-fit stops early (its status is recorded, not enforced)
+# --- chapters 6-7, reduced ---
+hub_plate:
+  mesh: {n_length: 20, n_width: 4}
+  convergence_meshes: [[10, 4], [20, 4]]
+attitude_smc:
+  spacecraft: {solver: {method: DOP853, rtol: 1.0e-6, atol: 1.0e-9, max_step: 0.2, output_step: 0.1}}
+attitude_hinf:
+  hub_plate: {duration: 45.0, output_step: 0.1}
+  spacecraft: {duration: 60.0, output_step: 0.2, frozen_grid_step_deg: 15.0}
+coupling:
+  solver: {rtol: 1.0e-7, atol: 1.0e-9, max_step: 0.05, output_step: 0.02}
+testbed:
+  record_step: 0.02

@@ -1,6 +1,6 @@
 # Published numbers of the book (Wang & Li 2021) that the workflow's tables compare
 # against.  These are reference data for the `book` and `rel_error` columns only; no
-# output is ever taken from here.  Values as printed; see README "deviations".
+# output is ever taken from here.  Values as printed; see docs/errata.md and docs/spinning_beam.md "Deviations".
 
 table_3_2:   # omega_i* of the symmetric spinning beam; (omega_star, mode in ascending order, value)
   # The book's third column is the 22.034 + Omega* branch, i.e. mode 4 in ascending order

@@ -36,7 +36,7 @@ rule hinf_design_hub_plate:
         "benchmarks/control/hinf_hub_plate.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -58,7 +58,7 @@ rule hinf_design_spacecraft:
         "benchmarks/control/hinf_spacecraft.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -81,7 +81,7 @@ rule hinf_design_spacecraft_tv:
         "benchmarks/control/hinf_spacecraft_tv.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -105,7 +105,7 @@ rule hinf_sim_hub_plate:
         "benchmarks/sim/hinf_hub_plate.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -129,7 +129,7 @@ rule hinf_sim_spacecraft:
         "benchmarks/sim/hinf_spacecraft.tsv"
     resources:
         mem_mb=500,
-        runtime=10,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -154,7 +154,7 @@ rule hinf_sim_spacecraft_tv:
         "benchmarks/sim/hinf_spacecraft_tv.tsv"
     resources:
         mem_mb=500,
-        runtime=10,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -169,8 +169,9 @@ rule hinf_figures:
         sc_tv="results/sim/hinf_spacecraft_tv.h5",
         design_tv="results/control/hinf_spacecraft_tv.h5",
     output:
-        [f"results/figures/{f}.png" for f in HINF_FIGURES],
+        [report_file(f"results/figures/{f}.png") for f in HINF_FIGURES],
     params:
+        caption=report_caption([f"results/figures/{f}.png" for f in HINF_FIGURES]),
         captions=HINF_FIGURES,
     log:
         "logs/figures/hinf_figures.log",
@@ -178,7 +179,7 @@ rule hinf_figures:
         "benchmarks/figures/hinf_figures.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV

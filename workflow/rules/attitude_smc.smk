@@ -22,7 +22,7 @@ rule smc_hub_plate:
         "benchmarks/sim/smc_hub_plate.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -37,8 +37,9 @@ rule smc_spacecraft:
     output:
         sim="results/sim/smc_spacecraft.h5",
         metrics="results/attitude/metrics/smc_spacecraft.csv",
-        table="results/tables/table_6_2.csv",
+        table=report_file("results/tables/table_6_2.csv"),
     params:
+        caption=report_caption("results/tables/table_6_2.csv"),
         kind="spacecraft",
         cfg={**SMC_COMMON, "spacecraft": SMC["spacecraft"]},
     log:
@@ -46,8 +47,8 @@ rule smc_spacecraft:
     benchmark:
         "benchmarks/sim/smc_spacecraft.tsv"
     resources:
-        mem_mb=800,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -59,8 +60,9 @@ rule smc_hub_plate_figures:
     input:
         sim="results/sim/smc_hub_plate.h5",
     output:
-        [f"results/figures/fig_6_{n}.png" for n in range(8, 14)],
+        [report_file(f"results/figures/fig_6_{n}.png") for n in range(8, 14)],
     params:
+        caption=report_caption([f"results/figures/fig_6_{n}.png" for n in range(8, 14)]),
         kind="hub_plate",
         theta_target_deg=SMC["hub_plate"]["theta_target_deg"],
         phi=SMC["hub_plate"]["phi"],
@@ -70,7 +72,7 @@ rule smc_hub_plate_figures:
         "benchmarks/figures/smc_hub_plate_figures.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -82,8 +84,9 @@ rule smc_spacecraft_figures:
     input:
         sim="results/sim/smc_spacecraft.h5",
     output:
-        [f"results/figures/fig_6_{n}.png" for n in range(14, 21)],
+        [report_file(f"results/figures/fig_6_{n}.png") for n in range(14, 21)],
     params:
+        caption=report_caption([f"results/figures/fig_6_{n}.png" for n in range(14, 21)]),
         kind="spacecraft",
         euler_target_deg=SMC["spacecraft"]["euler_target_deg"],
         phi=SMC["spacecraft"]["phi"],
@@ -93,7 +96,7 @@ rule smc_spacecraft_figures:
         "benchmarks/figures/smc_spacecraft_figures.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -105,15 +108,16 @@ rule attitude_metrics:
     input:
         [f"results/attitude/metrics/{case}.csv" for case in SMC["metrics_cases"]],
     output:
-        "results/tables/attitude_metrics.csv",
+        report_file("results/tables/attitude_metrics.csv"),
     params:
+        caption=report_caption("results/tables/attitude_metrics.csv"),
         cases=SMC["metrics_cases"],
     log:
         "logs/tables/attitude_metrics.log",
     benchmark:
         "benchmarks/tables/attitude_metrics.tsv"
     resources:
-        mem_mb=200,
+        mem_mb=500,
         runtime=2,
     threads: 1
     conda:

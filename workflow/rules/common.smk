@@ -94,3 +94,43 @@ def table_points(case, tables, figures):
 
 # Final targets of each subsystem: every rules file registers its own, `rule all` builds them all.
 TARGETS = {}
+
+
+# --- Snakemake's HTML report (`snakemake --report report.html`): every book figure and table is
+# an output flagged with report_file(path) (caption, category "Chapter N", subcategory: the
+# section for a figure, "Tables" for a table) and its rule has the param
+# caption=report_caption(<its report outputs>), which workflow/report/caption.rst renders.  The
+# captions, chapters and sections are in workflow/report/captions.yaml (keyed by file name).
+import yaml as _yaml
+
+REPORT_CATALOGUE = _yaml.safe_load((Path(workflow.basedir) / "workflow" / "report" / "captions.yaml").read_text())
+REPORT_CAPTION = "../report/caption.rst"  # relative to workflow/rules, the directory of every rules file
+
+
+def _report_entry(path):
+    name = Path(str(path)).name
+    if name not in REPORT_CATALOGUE:
+        raise ValueError(f"{path}: no entry {name!r} in workflow/report/captions.yaml "
+                         "(every figure and table of the report needs a caption there)")
+    return REPORT_CATALOGUE[name]
+
+
+def report_file(path):
+    """``path`` flagged for the report: caption template, category, subcategory, labels."""
+    entry = _report_entry(path)
+    chapter = str(entry["chapter"])
+    category = chapter if chapter == "Validation" else f"Chapter {chapter}"
+    table = str(path).endswith(".csv") and chapter != "Validation"
+    return report(path, caption=REPORT_CAPTION, category=category,
+                  subcategory="Tables" if table else entry["section"],
+                  labels={"result": entry["label"], "section": entry["section"], "file": Path(str(path)).name})
+
+
+def report_caption(*paths):
+    """The caption param for report outputs ``paths`` (strings or lists of them):
+    the caption of its one output, or an RST list naming each output with its caption."""
+    flat = [str(p) for item in paths for p in ([item] if isinstance(item, (str, Path)) else item)]
+    entries = [(Path(p).name, _report_entry(p)) for p in flat]
+    if len(entries) == 1:
+        return entries[0][1]["caption"]
+    return "\n".join(f"- ``{name}``: {e['caption']}" for name, e in entries)

@@ -21,7 +21,7 @@ rule coupling_plant:
         "benchmarks/coupling/plant.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -47,7 +47,7 @@ rule coupling_sim:
         "benchmarks/coupling/sim_{coupling_case}.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -59,29 +59,31 @@ rule coupling_table:
     input:
         [f"results/coupling/metrics/{c}.csv" for c in COUPLING_CASES],
     output:
-        "results/tables/coupling_metrics.csv",
+        report_file("results/tables/coupling_metrics.csv"),
     params:
+        caption=report_caption("results/tables/coupling_metrics.csv"),
         cases=COUPLING_CASES,
     log:
         "logs/tables/coupling_metrics.log",
     benchmark:
         "benchmarks/tables/coupling_metrics.tsv"
     resources:
-        mem_mb=300,
+        mem_mb=500,
         runtime=2,
     threads: 1
     conda:
         ENV
     script:
-        "../scripts/coupling_table.py"
+        "../scripts/metrics_table.py"
 
 
 rule coupling_figures:
     input:
         **{c: f"results/coupling/sim/{c}.h5" for c in ("slew_10deg", "slew_10deg_ppf", "slew_60deg", "slew_60deg_ppf")},
     output:
-        [f"results/figures/fig_6_{n}.png" for n in range(22, 33)],
+        [report_file(f"results/figures/fig_6_{n}.png") for n in range(22, 33)],
     params:
+        caption=report_caption([f"results/figures/fig_6_{n}.png" for n in range(22, 33)]),
         cfg={c: COUPLING["cases"][c] for c in ("slew_10deg", "slew_10deg_ppf", "slew_60deg", "slew_60deg_ppf")},
     log:
         "logs/figures/coupling_figures.log",
@@ -89,12 +91,12 @@ rule coupling_figures:
         "benchmarks/figures/coupling_figures.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
     script:
-        "../scripts/coupling_figures.py"
+        "../scripts/case_figures.py"
 
 
 TARGETS["coupling"] = ["results/tables/coupling_metrics.csv"] + [f"results/figures/fig_6_{n}.png" for n in range(22, 33)]

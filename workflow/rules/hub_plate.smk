@@ -19,7 +19,7 @@ rule mesh_hub_plate:
     benchmark:
         "benchmarks/mesh/hub_plate.tsv"
     resources:
-        mem_mb=300,
+        mem_mb=500,
         runtime=2,
     threads: 1
     conda:
@@ -33,8 +33,9 @@ rule modal_hub_plate:
         mesh="results/mesh/hub_plate.h5",
     output:
         system="results/system/hub_plate.h5",
-        calibration="results/tables/hub_plate_calibration.csv",
+        calibration=report_file("results/tables/hub_plate_calibration.csv"),
     params:
+        caption=report_caption("results/tables/hub_plate_calibration.csv"),
         cfg={k: HP[k] for k in HP_MODAL_KEYS},
     log:
         "logs/system/hub_plate.log",
@@ -55,9 +56,10 @@ rule hub_plate_parameters:
         system="results/system/hub_plate.h5",
         book=reference("book_values_hub_plate.yaml"),
     output:
-        table="results/tables/hub_plate_parameters.csv",
-        convergence="results/tables/hub_plate_convergence.csv",
+        table=report_file("results/tables/hub_plate_parameters.csv"),
+        convergence=report_file("results/tables/hub_plate_convergence.csv"),
     params:
+        caption=report_caption("results/tables/hub_plate_parameters.csv", "results/tables/hub_plate_convergence.csv"),
         cfg={k: HP[k] for k in HP_MODAL_KEYS + ["convergence_meshes"]},
     log:
         "logs/tables/hub_plate_parameters.log",

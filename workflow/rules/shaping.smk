@@ -54,8 +54,8 @@ rule shaping_design:
         "benchmarks/shaping/{shaper}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=500,
+        runtime=3,
     conda:
         ENV
     script:
@@ -78,8 +78,8 @@ rule shaping_simulate:
         "benchmarks/sim/slew_{shaper}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -102,8 +102,8 @@ rule shaping_sweep_chunk:
         "benchmarks/shaping/sweep_chunk_{chunk}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -114,9 +114,10 @@ rule shaping_tradeoff:
     input:
         system=SC_SYSTEM,
     output:
-        table="results/tables/shaping_tradeoff.csv",
-        figure="results/figures/shaping_tradeoff.png",
+        table=report_file("results/tables/shaping_tradeoff.csv"),
+        figure=report_file("results/figures/shaping_tradeoff.png"),
     params:
+        caption=report_caption("results/tables/shaping_tradeoff.csv", "results/figures/shaping_tradeoff.png"),
         cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "tradeoff", "solver")},
     log:
         "logs/shaping/tradeoff.log",
@@ -124,8 +125,8 @@ rule shaping_tradeoff:
         "benchmarks/shaping/tradeoff.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=500,
+        runtime=3,
     conda:
         ENV
     script:
@@ -136,8 +137,9 @@ rule shaping_residuals:
     input:
         SLEWS,
     output:
-        "results/tables/shaping_residuals.csv",
+        report_file("results/tables/shaping_residuals.csv"),
     params:
+        caption=report_caption("results/tables/shaping_residuals.csv"),
         cfg={k: SHAPING[k] for k in ("maneuver", "shapers")},
     log:
         "logs/tables/shaping_residuals.log",
@@ -145,8 +147,8 @@ rule shaping_residuals:
         "benchmarks/tables/shaping_residuals.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -157,9 +159,10 @@ rule shaping_sweep:
     input:
         expand("results/shaping/sweep/chunk_{chunk}.h5", chunk=range(SHAPING["sweep"]["chunks"])),
     output:
-        table="results/tables/shaping_sweep.csv",
-        figure="results/figures/shaping_sensitivity.png",
+        table=report_file("results/tables/shaping_sweep.csv"),
+        figure=report_file("results/figures/shaping_sensitivity.png"),
     params:
+        caption=report_caption("results/tables/shaping_sweep.csv", "results/figures/shaping_sensitivity.png"),
         cfg={k: SHAPING[k] for k in ("sweep",)},
     log:
         "logs/tables/shaping_sweep.log",
@@ -167,8 +170,8 @@ rule shaping_sweep:
         "benchmarks/tables/shaping_sweep.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -183,8 +186,9 @@ for _fig, (_q, _c, _series, _title) in SHAPING_FIGURES.items():
         input:
             SLEWS,
         output:
-            f"results/figures/{_fig}.png",
+            report_file(f"results/figures/{_fig}.png"),
         params:
+            caption=report_caption(f"results/figures/{_fig}.png"),
             spec={"quantity": _q, "components": _c if _q != "schematic" else None,
                   "order": _c if _q == "schematic" else None,
                   "series": [list(s) for s in _series], "title": _title},
@@ -196,8 +200,8 @@ for _fig, (_q, _c, _series, _title) in SHAPING_FIGURES.items():
             f"benchmarks/figures/{_fig}.tsv"
         threads: 1
         resources:
-            mem_mb=1000,
-            runtime=5,
+            mem_mb=500,
+            runtime=2,
         conda:
             ENV
         script:
@@ -227,8 +231,8 @@ rule shaping_robustness_variant:
         "benchmarks/shaping/robustness_{variant}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -240,9 +244,10 @@ rule shaping_robustness_variants:
         residuals="results/tables/shaping_residuals.csv",
         variants=expand("results/shaping/robustness_{variant}.csv", variant=SHAPING_STUDY["variants"]),
     output:
-        table="results/tables/shaping_robustness_variants.csv",
-        ordering="results/tables/shaping_robustness_ordering.csv",
+        table=report_file("results/tables/shaping_robustness_variants.csv"),
+        ordering=report_file("results/tables/shaping_robustness_ordering.csv"),
     params:
+        caption=report_caption("results/tables/shaping_robustness_variants.csv", "results/tables/shaping_robustness_ordering.csv"),
         study=SHAPING_STUDY,
     log:
         "logs/tables/shaping_robustness_variants.log",
@@ -250,8 +255,8 @@ rule shaping_robustness_variants:
         "benchmarks/tables/shaping_robustness_variants.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:

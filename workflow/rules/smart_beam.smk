@@ -38,8 +38,8 @@ rule smart_beam_model:
         "benchmarks/modal/smart_beam.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -61,8 +61,8 @@ rule control_lqr:
         "benchmarks/control/lqr.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -83,8 +83,8 @@ rule control_saturated:
         "benchmarks/control/saturated.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -106,8 +106,8 @@ rule control_smc:
         "benchmarks/control/smc.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -128,8 +128,8 @@ rule control_ppf:
         "benchmarks/control/ppf.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -151,8 +151,8 @@ rule control_ppf_schedule:
         "benchmarks/control/ppf_schedule.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -176,8 +176,8 @@ rule simulate_saturated:
         "benchmarks/sim/saturated.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -199,8 +199,8 @@ rule simulate_smc:
         "benchmarks/sim/smc_vs_lqr.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -223,8 +223,8 @@ rule simulate_ppf:
         "benchmarks/sim/ppf.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -246,8 +246,8 @@ rule simulate_spin_ramp:
         "benchmarks/sim/spin_ramp.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=500,
+        runtime=7,
     conda:
         ENV
     script:
@@ -261,11 +261,13 @@ rule saturated_report:
         case_2="results/sim/saturated_case_2.h5",
         case_3="results/sim/saturated_case_3.h5",
     output:
-        table="results/tables/saturated_cases.csv",
-        fig_4_2="results/figures/fig_4_2.png",
-        fig_4_3="results/figures/fig_4_3.png",
-        fig_4_4="results/figures/fig_4_4.png",
+        table=report_file("results/tables/saturated_cases.csv"),
+        fig_4_2=report_file("results/figures/fig_4_2.png"),
+        fig_4_3=report_file("results/figures/fig_4_3.png"),
+        fig_4_4=report_file("results/figures/fig_4_4.png"),
     params:
+        caption=report_caption("results/tables/saturated_cases.csv", "results/figures/fig_4_2.png", "results/figures/fig_4_3.png",
+                               "results/figures/fig_4_4.png"),
         actuators=SB["saturated"]["actuators"],
         voltage_limit=SB["voltage_limit"],
     log:
@@ -274,8 +276,8 @@ rule saturated_report:
         "benchmarks/tables/saturated_report.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -286,9 +288,10 @@ rule smc_report:
     input:
         "results/sim/smc_vs_lqr.h5",
     output:
-        table="results/tables/smc_vs_lqr.csv",
-        fig="results/figures/fig_smc_vs_lqr.png",
+        table=report_file("results/tables/smc_vs_lqr.csv"),
+        fig=report_file("results/figures/fig_smc_vs_lqr.png"),
     params:
+        caption=report_caption("results/tables/smc_vs_lqr.csv", "results/figures/fig_smc_vs_lqr.png"),
         voltage_limit=SB["voltage_limit"],
     log:
         "logs/tables/smc_report.log",
@@ -296,8 +299,8 @@ rule smc_report:
         "benchmarks/tables/smc_report.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -311,12 +314,14 @@ rule ppf_report:
         impulse="results/sim/ppf_impulse.h5",
         random="results/sim/ppf_random.h5",
     output:
-        impulse="results/tables/ppf_impulse.csv",
-        random="results/tables/ppf_random.csv",
-        gains="results/tables/ppf_gains.csv",
-        fig_4_5="results/figures/fig_4_5.png",
-        fig_4_6="results/figures/fig_4_6.png",
+        impulse=report_file("results/tables/ppf_impulse.csv"),
+        random=report_file("results/tables/ppf_random.csv"),
+        gains=report_file("results/tables/ppf_gains.csv"),
+        fig_4_5=report_file("results/figures/fig_4_5.png"),
+        fig_4_6=report_file("results/figures/fig_4_6.png"),
     params:
+        caption=report_caption("results/tables/ppf_impulse.csv", "results/tables/ppf_random.csv", "results/tables/ppf_gains.csv",
+                               "results/figures/fig_4_5.png", "results/figures/fig_4_6.png"),
         window=SB["sim"]["envelope_window"],
     log:
         "logs/tables/ppf_report.log",
@@ -324,8 +329,8 @@ rule ppf_report:
         "benchmarks/tables/ppf_report.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -336,9 +341,10 @@ rule spin_ramp_report:
     input:
         "results/sim/spin_ramp.h5",
     output:
-        table="results/tables/spin_ramp_settling.csv",
-        fig_4_7="results/figures/fig_4_7.png",
+        table=report_file("results/tables/spin_ramp_settling.csv"),
+        fig_4_7=report_file("results/figures/fig_4_7.png"),
     params:
+        caption=report_caption("results/tables/spin_ramp_settling.csv", "results/figures/fig_4_7.png"),
         settle_fraction=SB["ramp"]["settle_fraction"],
     log:
         "logs/tables/spin_ramp_report.log",
@@ -346,8 +352,8 @@ rule spin_ramp_report:
         "benchmarks/tables/spin_ramp_report.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -368,9 +374,10 @@ rule ppf_gap_studies:
         book=reference("book_values_smart_beam.yaml"),
         model="results/modal/smart_beam.h5",
     output:
-        damping="results/tables/ppf_damping_models.csv",
-        random="results/tables/ppf_random_readings.csv",
+        damping=report_file("results/tables/ppf_damping_models.csv"),
+        random=report_file("results/tables/ppf_random_readings.csv"),
     params:
+        caption=report_caption("results/tables/ppf_damping_models.csv", "results/tables/ppf_random_readings.csv"),
         model=SB_MODEL,
         ppf=SB["ppf"],
         sim=SB["sim"],
@@ -381,8 +388,8 @@ rule ppf_gap_studies:
         "benchmarks/tables/ppf_gap_studies.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -407,8 +414,8 @@ rule spin_ramp_study_part:
         "benchmarks/studies/spin_ramp_{damping_model}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=500,
+        runtime=4,
     conda:
         ENV
     script:
@@ -420,15 +427,17 @@ rule spin_ramp_study:
         expand("results/studies/spin_ramp_{damping_model}.csv",
                damping_model=SB["studies"]["ramp"]["damping_models"]),
     output:
-        "results/tables/spin_ramp_study.csv",
+        report_file("results/tables/spin_ramp_study.csv"),
+    params:
+        caption=report_caption("results/tables/spin_ramp_study.csv"),
     log:
         "logs/tables/spin_ramp_study.log",
     benchmark:
         "benchmarks/tables/spin_ramp_study.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:

@@ -27,8 +27,9 @@ rule wing_calibration:
         book=WING_BOOK,
     output:
         h5="results/calibration/solar_wing.h5",
-        table="results/tables/table_3_8.csv",
+        table=report_file("results/tables/table_3_8.csv"),
     params:
+        caption=report_caption("results/tables/table_3_8.csv"),
         wing=WING,
     log:
         "logs/calibration/solar_wing.log",
@@ -36,8 +37,8 @@ rule wing_calibration:
         "benchmarks/calibration/solar_wing.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=60,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -57,8 +58,8 @@ rule mesh_solar_wing:
         "benchmarks/mesh/solar_wing.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -71,8 +72,9 @@ rule modal_solar_wing:
         book=WING_BOOK,
     output:
         h5="results/modal/solar_wing.h5",
-        table="results/tables/wing_spin_sweep.csv",
+        table=report_file("results/tables/wing_spin_sweep.csv"),
     params:
+        caption=report_caption("results/tables/wing_spin_sweep.csv"),
         wing=WING,
         solver=config["modal_solver"],
     log:
@@ -81,8 +83,8 @@ rule modal_solar_wing:
         "benchmarks/modal/solar_wing.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=20,
+        mem_mb=600,
+        runtime=2,
     conda:
         ENV
     script:
@@ -99,8 +101,9 @@ for _wfig, (_wkind, _warg, _wtitle) in WING_FIGURES.items():
             mesh="results/mesh/solar_wing.h5",
             book=WING_BOOK,
         output:
-            f"results/figures/{_wfig}.png",
+            report_file(f"results/figures/{_wfig}.png"),
         params:
+            caption=report_caption(f"results/figures/{_wfig}.png"),
             kind=_wkind,
             arg=_warg,
             title=_wtitle,
@@ -111,8 +114,8 @@ for _wfig, (_wkind, _warg, _wtitle) in WING_FIGURES.items():
             f"benchmarks/figures/{_wfig}.tsv"
         threads: 1
         resources:
-            mem_mb=1000,
-            runtime=5,
+            mem_mb=500,
+            runtime=2,
         conda:
             ENV
         script:
@@ -129,9 +132,10 @@ rule wing_calibration_study:
         book=WING_BOOK,
         calibration="results/calibration/solar_wing.h5",
     output:
-        table="results/tables/table_3_8_extended.csv",
-        sensitivity="results/tables/wing_mode_sensitivity.csv",
+        table=report_file("results/tables/table_3_8_extended.csv"),
+        sensitivity=report_file("results/tables/wing_mode_sensitivity.csv"),
     params:
+        caption=report_caption("results/tables/table_3_8_extended.csv", "results/tables/wing_mode_sensitivity.csv"),
         wing=WING,
         study=config["solar_wing_study"],
     log:
@@ -140,8 +144,8 @@ rule wing_calibration_study:
         "benchmarks/calibration/solar_wing_study.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=30,
+        mem_mb=500,
+        runtime=3,
     conda:
         ENV
     script:

@@ -40,8 +40,8 @@ rule spacecraft_system_book:
         "benchmarks/system/spacecraft_book.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -62,8 +62,8 @@ rule spacecraft_system_fe:
         "benchmarks/system/spacecraft_fe.tsv"
     threads: 1
     resources:
-        mem_mb=2000,
-        runtime=10,
+        mem_mb=600,
+        runtime=2,
     conda:
         ENV
     script:
@@ -88,8 +88,8 @@ rule spacecraft_zero_input:
         "benchmarks/sim/zero_input_{rate}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=30,
+        mem_mb=600,
+        runtime=3,
     conda:
         ENV
     script:
@@ -100,8 +100,9 @@ rule spacecraft_momentum_drift:
     input:
         system=SC_SYSTEM,
     output:
-        "results/tables/momentum_drift.csv",
+        report_file("results/tables/momentum_drift.csv"),
     params:
+        caption=report_caption("results/tables/momentum_drift.csv"),
         simulation={k: v for k, v in SC["simulation"].items() if k not in ("rtol", "atol")},
     log:
         "logs/tables/momentum_drift.log",
@@ -109,8 +110,8 @@ rule spacecraft_momentum_drift:
         "benchmarks/tables/momentum_drift.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=60,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -121,8 +122,9 @@ rule spacecraft_table_3_9:
     input:
         **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
     output:
-        "results/tables/table_3_9.csv",
+        report_file("results/tables/table_3_9.csv"),
     params:
+        caption=report_caption("results/tables/table_3_9.csv"),
         kind="table_3_9",
         sets=SC_SETS,
         angles_deg=SC["frequency_angles_deg"],
@@ -133,8 +135,8 @@ rule spacecraft_table_3_9:
         "benchmarks/tables/table_3_9.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -146,8 +148,9 @@ rule spacecraft_parameters:
         book="results/system/spacecraft_book.h5",
         fe="results/system/spacecraft_fe.h5",
     output:
-        "results/tables/spacecraft_parameters.csv",
+        report_file("results/tables/spacecraft_parameters.csv"),
     params:
+        caption=report_caption("results/tables/spacecraft_parameters.csv"),
         kind="parameters",
         angles_deg=SC["frequency_angles_deg"],
     log:
@@ -156,8 +159,8 @@ rule spacecraft_parameters:
         "benchmarks/tables/spacecraft_parameters.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -172,8 +175,9 @@ if "fe" in SC_SETS:
             system="results/system/spacecraft_fe.h5",
             wing="results/modal/solar_wing.h5",
         output:
-            "results/figures/fig_3_16.png",
+            report_file("results/figures/fig_3_16.png"),
         params:
+            caption=report_caption("results/figures/fig_3_16.png"),
             kind="fig_3_16",
             angles_deg=SC["frequency_angles_deg"],
         log:
@@ -194,8 +198,9 @@ if "fe" in SC_SETS:
             system="results/system/spacecraft_fe.h5",
             wing="results/modal/solar_wing.h5",
         output:
-            "results/figures/fig_3_19.png",
+            report_file("results/figures/fig_3_19.png"),
         params:
+            caption=report_caption("results/figures/fig_3_19.png"),
             kind="fig_3_19",
             gamma_deg=0.0,
             n_modes=SC["n_system_modes"],
@@ -219,8 +224,9 @@ rule fig_3_17:
     input:
         **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
     output:
-        "results/figures/fig_3_17.png",
+        report_file("results/figures/fig_3_17.png"),
     params:
+        caption=report_caption("results/figures/fig_3_17.png"),
         kind="fig_3_17",
         sets=SC_SETS,
     log:
@@ -229,8 +235,8 @@ rule fig_3_17:
         "benchmarks/figures/fig_3_17.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -241,8 +247,9 @@ rule fig_3_18:
     input:
         system=SC_SYSTEM,
     output:
-        "results/figures/fig_3_18.png",
+        report_file("results/figures/fig_3_18.png"),
     params:
+        caption=report_caption("results/figures/fig_3_18.png"),
         kind="fig_3_18",
     log:
         "logs/figures/fig_3_18.log",
@@ -250,8 +257,8 @@ rule fig_3_18:
         "benchmarks/figures/fig_3_18.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -262,8 +269,9 @@ rule fig_3_20:
     input:
         system=SC_SYSTEM,
     output:
-        "results/figures/fig_3_20.png",
+        report_file("results/figures/fig_3_20.png"),
     params:
+        caption=report_caption("results/figures/fig_3_20.png"),
         kind="fig_3_20",
         angles_deg=SC["frequency_angles_deg"],
         bode=SC["bode"],
@@ -273,8 +281,8 @@ rule fig_3_20:
         "benchmarks/figures/fig_3_20.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -289,8 +297,9 @@ for _rate, _figs in SC_FIGS.items():
         input:
             sim=f"results/sim/zero_input_{_rate}.h5",
         output:
-            _figs,
+            [report_file(f) for f in _figs],
         params:
+            caption=report_caption(_figs),
             kind="sim_figures",
             rate_dps=float(_rate),
         log:
@@ -299,8 +308,8 @@ for _rate, _figs in SC_FIGS.items():
             f"benchmarks/figures/zero_input_{_rate}.tsv"
         threads: 1
         resources:
-            mem_mb=1000,
-            runtime=5,
+            mem_mb=500,
+            runtime=2,
         conda:
             ENV
         script:
@@ -312,8 +321,9 @@ rule spacecraft_first_vs_zero_order:
         book=SC_BOOK_VALUES,
         sims=[f"results/sim/zero_input_{r}.h5" for r in SC_RATES],
     output:
-        "results/tables/first_vs_zero_order.csv",
+        report_file("results/tables/first_vs_zero_order.csv"),
     params:
+        caption=report_caption("results/tables/first_vs_zero_order.csv"),
         kind="first_vs_zero",
         rates=[float(r) for r in SC_RATES],
     log:
@@ -322,8 +332,8 @@ rule spacecraft_first_vs_zero_order:
         "benchmarks/tables/first_vs_zero_order.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -339,8 +349,9 @@ rule table_3_9_variants:
         **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
         book_values=SC_BOOK_VALUES,
     output:
-        "results/tables/table_3_9_fem.csv",
+        report_file("results/tables/table_3_9_fem.csv"),
     params:
+        caption=report_caption("results/tables/table_3_9_fem.csv"),
         sets=SC_SETS,
         model={k: SC[k] for k in ("platform_inertia", "wing")},
         angles_deg=SC["frequency_angles_deg"],
@@ -351,8 +362,8 @@ rule table_3_9_variants:
         "benchmarks/tables/table_3_9_fem.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:

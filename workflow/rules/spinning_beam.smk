@@ -43,8 +43,8 @@ rule mesh_beam:
         "benchmarks/mesh/beam_{case}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -66,8 +66,8 @@ rule modal_sweep:
         "benchmarks/modal/beam_{case}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -83,8 +83,9 @@ for _table, (_cases, _spec) in BEAM_TABLES.items():
             book=BOOK_VALUES,
             **{c: modal(c) for c in _cases},
         output:
-            f"results/tables/{_table}.csv",
+            report_file(f"results/tables/{_table}.csv"),
         params:
+            caption=report_caption(f"results/tables/{_table}.csv"),
             table=_table,
             spec=config["beam_reports"][_spec],
         log:
@@ -94,7 +95,7 @@ for _table, (_cases, _spec) in BEAM_TABLES.items():
         threads: 1
         resources:
             mem_mb=500,
-            runtime=5,
+            runtime=2,
         conda:
             ENV
         script:
@@ -105,8 +106,9 @@ rule errata_table_3_1:
     input:
         book=BOOK_VALUES,
     output:
-        "results/tables/errata_table_3_1.csv",
+        report_file("results/tables/errata_table_3_1.csv"),
     params:
+        caption=report_caption("results/tables/errata_table_3_1.csv"),
         beams={k: config["beams"][k] for k in ("example_1", "example_2", "example_3")},
     log:
         "logs/tables/errata_table_3_1.log",
@@ -114,8 +116,8 @@ rule errata_table_3_1:
         "benchmarks/tables/errata_table_3_1.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=500,
+        runtime=2,
     conda:
         ENV
     script:
@@ -131,8 +133,9 @@ for _fig, (_kind, _series, _title, _k) in BEAM_FIGURES.items():
         input:
             [modal(c) for c, _, _ in _series],
         output:
-            f"results/figures/{_fig}.png",
+            report_file(f"results/figures/{_fig}.png"),
         params:
+            caption=report_caption(f"results/figures/{_fig}.png"),
             kind=_kind,
             series=[[label, ls] for _, label, ls in _series],
             title=_title.format(s=_shapes["omega_star"][_k]) if _k is not None else _title,
@@ -144,8 +147,8 @@ for _fig, (_kind, _series, _title, _k) in BEAM_FIGURES.items():
             f"benchmarks/figures/{_fig}.tsv"
         threads: 1
         resources:
-            mem_mb=1000,
-            runtime=5,
+            mem_mb=500,
+            runtime=2,
         conda:
             ENV
         script:

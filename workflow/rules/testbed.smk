@@ -26,7 +26,7 @@ rule testbed_sim:
         "benchmarks/testbed/sim_{testbed_case}.tsv"
     resources:
         mem_mb=500,
-        runtime=5,
+        runtime=2,
     threads: 1
     conda:
         ENV
@@ -38,29 +38,31 @@ rule testbed_table:
     input:
         [f"results/testbed/metrics/{c}.csv" for c in TESTBED_CASES],
     output:
-        "results/tables/testbed_metrics.csv",
+        report_file("results/tables/testbed_metrics.csv"),
     params:
+        caption=report_caption("results/tables/testbed_metrics.csv"),
         cases=TESTBED_CASES,
     log:
         "logs/tables/testbed_metrics.log",
     benchmark:
         "benchmarks/tables/testbed_metrics.tsv"
     resources:
-        mem_mb=300,
+        mem_mb=500,
         runtime=2,
     threads: 1
     conda:
         ENV
     script:
-        "../scripts/testbed_table.py"
+        "../scripts/metrics_table.py"
 
 
 rule testbed_figures:
     input:
         **{c: f"results/testbed/sim/{c}.h5" for c in TESTBED_FIG_CASES},
     output:
-        ["results/figures/fig_7_1.png"] + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)],
+        [report_file(f) for f in ["results/figures/fig_7_1.png"] + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)]],
     params:
+        caption=report_caption(["results/figures/fig_7_1.png"] + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)]),
         cfg={"cases": {c: TESTBED["cases"][c] for c in TESTBED_FIG_CASES},
              "instruments": TESTBED["instruments"], "sample_rate_hz": TESTBED["sample_rate_hz"]},
     log:
@@ -68,13 +70,13 @@ rule testbed_figures:
     benchmark:
         "benchmarks/figures/testbed_figures.tsv"
     resources:
-        mem_mb=800,
-        runtime=5,
+        mem_mb=500,
+        runtime=2,
     threads: 1
     conda:
         ENV
     script:
-        "../scripts/testbed_figures.py"
+        "../scripts/case_figures.py"
 
 
 TARGETS["testbed"] = (["results/tables/testbed_metrics.csv", "results/figures/fig_7_1.png"]

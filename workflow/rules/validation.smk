@@ -19,18 +19,20 @@ rule validation_report:
         books=VALIDATION_BOOKS,
         tables=[f"results/tables/{t}.csv" for t in VALIDATION_TABLES],
     output:
-        csv="results/validation/validation.csv",
+        csv=report_file("results/validation/validation.csv"),
         md="results/validation/index.md",
-        html="results/validation/index.html",
-        figure="results/validation/book_vs_computed.png",
+        html=report_file("results/validation/index.html"),
+        figure=report_file("results/validation/book_vs_computed.png"),
     params:
+        caption=report_caption("results/validation/index.html", "results/validation/validation.csv",
+                               "results/validation/book_vs_computed.png"),
         tables=VALIDATION_TABLES,
     log:
         "logs/validation/validation_report.log",
     benchmark:
         "benchmarks/validation/validation_report.tsv"
     resources:
-        mem_mb=400,
+        mem_mb=500,
         runtime=2,
     threads: 1
     conda:

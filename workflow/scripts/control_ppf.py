@@ -15,8 +15,6 @@ def main(snakemake):
 
 
 if __name__ == "__main__":
-    if "snakemake" not in globals():   # run from the command line (--help, --target): see flexsc.io.debug
-        from flexsc.io.debug import snakemake_from_cli
+    from flexsc.io.debug import run_rule_script
 
-        snakemake = snakemake_from_cli(__file__)
-    main(snakemake)  # noqa: F821  (under Snakemake's `script:` a global set by its preamble)
+    run_rule_script(main, globals(), __file__)   # under Snakemake or from the command line (--target, --help)

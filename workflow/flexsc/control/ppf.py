@@ -21,6 +21,8 @@ mechanical energy (see control_lqr.energy_weight), R = r I.
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import scipy.linalg as la
 from scipy.optimize import differential_evolution
@@ -64,13 +66,29 @@ def ppf_closed_loop(model, Kc, Cc, G, Ta, Ts):
 
 
 def ppf_cost(A_cl, Q, Cu, r: float, margin: float = 0.0):
-    """(J = trace(P)/dim, max Re eig).  J = inf when unstable."""
+    """(J = trace(P)/dim, max Re eig).  J = inf when unstable.
+
+    P solves A_cl^H P + P A_cl + W = 0 (W = Q + r Cu^H Cu) by the Bartels-Stewart steps of
+    scipy.linalg.solve_continuous_lyapunov (Schur form of A_cl^H, LAPACK trsyl), the same calls
+    in the same order, so bit for bit the same P, without that wrapper's input checks and batch
+    dispatch (the DE cost is evaluated ~10^4 times per design)."""
     ev = np.linalg.eigvals(A_cl)
     mre = float(ev.real.max())
     if mre >= -margin:
         return np.inf, mre
     W = Q + r * (Cu.conj().T @ Cu)
-    P = la.solve_continuous_lyapunov(A_cl.conj().T, -W)
+    a = np.asarray(A_cl).conj().T
+    R, U = la.schur(a, output="real", check_finite=False)
+    f = U.conj().T.dot((-W).dot(U))
+    trsyl = la.get_lapack_funcs("trsyl", (R, f))
+    y, scale, info = trsyl(R, R, f, tranb="C" if np.iscomplexobj(R) or np.iscomplexobj(f) else "T")
+    if info < 0:
+        raise NumericalFailure(f"PPF cost: LAPACK trsyl argument {-info} illegal", {})
+    if info == 1:   # as solve_continuous_lyapunov: solved with perturbed coefficients
+        warnings.warn("PPF cost: A_cl has an eigenvalue pair whose sum is (nearly) zero; the Lyapunov "
+                      "solution was obtained with perturbed coefficients", RuntimeWarning, stacklevel=2)
+    y *= scale
+    P = U.dot(y).dot(U.conj().T)
     return float(np.real(np.trace(P)) / P.shape[0]), mre
 
 
@@ -92,8 +110,17 @@ def optimise_ppf_gains(model, Kc, Cc, Ta, Ts, Q, r, bounds_log10, seed, popsize=
     Qz[: model.A.shape[0], : model.A.shape[0]] = Q
     args = {"bounds_log10": list(bounds_log10), "popsize": popsize, "maxiter": maxiter, "tol": tol, "seed": seed}
 
+    # ppf_closed_loop's matrices with only the G-dependent blocks refilled per evaluation (the
+    # same products, so the same values as assembling them anew)
+    n2 = model.A.shape[0]
+    A0, _, Cu0 = ppf_closed_loop(model, Kc, Cc, np.ones(nf), Ta, Ts)
+    BTa = model.B @ Ta
+
     def f(logg):
-        A, _, Cu = ppf_closed_loop(model, Kc, Cc, 10.0 ** logg, Ta, Ts)
+        G = 10.0 ** logg
+        A, Cu = A0.copy(), Cu0.copy()
+        A[:n2, n2:n2 + nf] = BTa @ np.diag(G)
+        Cu[:, n2:n2 + nf] = Ta @ np.diag(G)
         J, mre = ppf_cost(A, Qz, Cu, r, margin)
         return J if np.isfinite(J) else 1e30 * (1.0 + max(mre, 0.0))
 

@@ -148,7 +148,7 @@ def check_references(config: dict) -> None:
 
 def beam_properties(beam: dict) -> dict:
     """The section properties to use: the corrected defaults, or the book's printed values
-    when ``values: printed`` (Table 3.1 errata, see README)."""
+    when ``values: printed`` (Table 3.1 errata, see docs/errata.md)."""
     props = {k: v for k, v in beam.items() if k not in ("printed", "values", "description")}
     if beam.get("values", "corrected") == "printed":
         props.update(beam.get("printed", {}))

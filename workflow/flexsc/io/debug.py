@@ -122,6 +122,14 @@ def snakemake_from_cli(script: str, argv=None):
     return smk
 
 
+def run_rule_script(main, namespace: dict, script: str) -> None:
+    """The entry of every rule script: ``main(snakemake)`` with Snakemake's ``snakemake`` object
+    when run by Snakemake's ``script:`` (a global of the script), else with the job built from
+    the command line (``--target``, ``--help``: :func:`snakemake_from_cli`)."""
+    smk = namespace.get("snakemake")
+    main(smk if smk is not None else snakemake_from_cli(script))
+
+
 def main(argv=None) -> None:
     """``python -m flexsc.io.debug TARGET``: run the script of the job that makes TARGET."""
     import runpy

@@ -29,7 +29,7 @@ def rule_log(smk):
     t0 = time.perf_counter()
     try:
         # one BLAS thread per Snakemake thread: the matrices are small and jobs run in parallel
-        params = {k: v for k, v in smk.params.items() if k != "code"} if hasattr(smk.params, "items") else None
+        params = {k: v for k, v in smk.params.items() if k not in ("code", "caption")} if hasattr(smk.params, "items") else None
         code = smk.params.get("code") if hasattr(smk.params, "get") else None
         with contextlib.redirect_stdout(stream), contextlib.redirect_stderr(stream), \
                 threadpool_limits(limits=max(int(getattr(smk, "threads", 1)), 1), user_api="blas"), \

@@ -166,7 +166,6 @@ def sim_to_h5(model: sc.SpacecraftModel, runs: dict, rate_dps: float, eta0: np.n
             "tip": Q(r.tip, "m", "point A (wing 1 tip) displacement, wing axes x_s, y_s, z_s"),
             "H_inertial": Q(r.H_inertial, "N m s", "angular momentum about o, inertial axes"),
             "nfev": Q(r.nfev, "1", "right-hand side evaluations"),
-            "cpu_seconds": Q(r.seconds, "s", "integration wall time"),
         }
     return out
 
@@ -245,7 +244,7 @@ def momentum_drift_table(model: sc.SpacecraftModel, rates_dps, rtols, sim: dict,
                              "drift_final_N_m_s": float(np.linalg.norm(H[-1] - H[0])),
                              "H0_N_m_s": float(np.linalg.norm(H[0])),
                              "relative_drift": drift / max(float(np.linalg.norm(H[0])), 1e-300),
-                             "nfev": r.nfev, "seconds": r.seconds})
+                             "nfev": r.nfev})
     return pd.DataFrame(rows)
 
 

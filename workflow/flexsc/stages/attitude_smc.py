@@ -143,7 +143,6 @@ def hub_plate_h5(plant, run, cfg: dict) -> dict:
                       "omega": Q(plant.omega, "rad/s", "cantilever frequencies kept"),
                       "D": Q(plant.D, "kg^0.5 m", "coupling"), "zeta": Q(plant.zeta, "1", "modal damping")},
             "solver": {"nfev": Q(run.nfev, "1", "right-hand-side evaluations"),
-                       "seconds": Q(run.seconds, "s", "integration wall time"),
                        "method": Q(run.method, "1", "solve_ivp method")}}
 
 
@@ -161,7 +160,6 @@ def spacecraft_h5(J_nom, q0, q_d, run, cfg: dict) -> dict:
             "q_target": Q(q_d, "1", "target quaternion, scalar first"),
             "sigma_target": Q(mrp.quat_to_mrp(q_d), "1", "target MRP"),
             "solver": {"nfev": Q(run.nfev, "1", "right-hand-side evaluations"),
-                       "seconds": Q(run.seconds, "s", "integration wall time"),
                        "method": Q(run.method, "1", "solve_ivp method")}}
 
 

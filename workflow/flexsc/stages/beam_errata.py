@@ -2,7 +2,7 @@
 project uses and with the alternative (the printed value or the other reading).
 
 Each erratum is a pair of section variants of one beam; both are run through the same FE
-model and compared with the book's Table 3.3 or 3.4, so the README's claims rest on
+model and compared with the book's Table 3.3 or 3.4, so the claims of docs/errata.md rest on
 numbers the workflow rebuilds.
 """
 from __future__ import annotations

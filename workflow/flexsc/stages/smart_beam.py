@@ -4,6 +4,8 @@ Thin scripts call these functions; each returns (datasets, attrs) for write_h5 o
 """
 from __future__ import annotations
 
+from bisect import bisect_left, bisect_right
+
 import numpy as np
 import pandas as pd
 from threadpoolctl import threadpool_limits
@@ -341,14 +343,14 @@ def ramp_simulations(cfg: dict, schedule: dict):
     Ba = rr.Phi0.T @ sb.chi[ia].T @ Ta
     Cs = Ts @ (sb.chi[isn] / sb.gamma[isn, None]) @ rr.Phi0
     grid, W, G = (np.asarray(schedule[k]) for k in ("Omega", "frequency", "G"))
+    knots = grid.tolist()
     zc = p["zeta_c"]
 
     def fixed(Om):
         return W[0] ** 2, 2 * zc * W[0], G[0]
 
     def scheduled(Om):
-        w = np.array([np.interp(Om, grid, W[:, j]) for j in range(W.shape[1])])
-        g = np.array([np.interp(Om, grid, G[:, j]) for j in range(G.shape[1])])
+        w, g = interp_rows(Om, knots, W), interp_rows(Om, knots, G)
         return w**2, 2 * zc * w, g
 
     Om, dOm = ramp(rp["Omega_end"], rp["t_ramp"])
@@ -648,6 +650,20 @@ def ppf_gap_studies(cfg: dict, book: dict):
     return damping_df, pd.DataFrame(rows)
 
 
+def interp_rows(x: float, xp, fp) -> np.ndarray:
+    """``[np.interp(x, xp, fp[:, j]) for j]`` for a scalar ``x`` in one call, with numpy's own
+    formula (fp[j] + slope (x - xp[j]), ends held): equal to it bit for bit, about 20 x cheaper
+    inside a right-hand side."""
+    x = float(x)
+    if x <= xp[0]:
+        return np.array(fp[0], dtype=float)
+    if x >= xp[-1]:
+        return np.array(fp[-1], dtype=float)
+    j = bisect_right(xp, x) - 1
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    return slope * (x - xp[j]) + fp[j]
+
+
 _FULL_EQUIVALENT = {"complex_reduced": "complex_full", "complex_rate": "complex_rate_full"}
 
 
@@ -662,9 +678,13 @@ def _ramp_damping(sb, rr, p: dict, grid):
                                                       rate=model == "complex_rate_full")[0] @ rr.Phi0
                    for Om in grid])
 
+    knots = [float(x) for x in grid]
+
     def damping(Om):
-        j = int(np.clip(np.searchsorted(grid, Om) - 1, 0, len(grid) - 2))
-        a = float(np.clip((Om - grid[j]) / (grid[j + 1] - grid[j]), 0.0, 1.0))
+        # = clip(searchsorted(grid, Om) - 1, 0, n - 2) and clip(a, 0, 1), on Python floats (the
+        # right-hand side calls this at every evaluation)
+        j = min(max(bisect_left(knots, Om) - 1, 0), len(knots) - 2)
+        a = min(max((Om - knots[j]) / (knots[j + 1] - knots[j]), 0.0), 1.0)
         return (1 - a) * Ds[j] + a * Ds[j + 1]
     return damping
 
@@ -682,6 +702,7 @@ def ramp_gap_study(cfg: dict, schedule: dict):
     p, rp, st = cfg["ppf"], cfg["ramp"], cfg["studies"]["ramp"]
     sb = build_smart_beam(cfg)
     grid = np.asarray(rp["schedule_Omega"], dtype=float)
+    knots = grid.tolist()
     with threadpool_limits(limits=1, user_api="blas"):
         D0 = modal_damping(sb.mats, p["zeta_structure"])
         rr = project(sb.mats, rp["n_basis"], D0)
@@ -722,8 +743,7 @@ def ramp_gap_study(cfg: dict, schedule: dict):
                 return W[0] ** 2, 2 * zc * W[0], G[0]
 
             def scheduled(Om, W=W, G=G, zc=zc):
-                w = np.array([np.interp(Om, grid, W[:, j]) for j in range(W.shape[1])])
-                g = np.array([np.interp(Om, grid, G[:, j]) for j in range(G.shape[1])])
+                w, g = interp_rows(Om, knots, W), interp_rows(Om, knots, G)
                 return w**2, 2 * zc * w, g
 
             for tr in st["t_ramp"]:

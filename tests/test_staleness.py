@@ -1,0 +1,134 @@
+"""Staleness (issue 11, "Done when"): in a scratch copy of the checkout, a few cheap targets are
+built; then an edit of a ``flexsc`` module makes ``snakemake -n`` plan exactly the built rules whose
+script imports that module (transitively), and an edit of a module no built rule imports plans
+nothing.  The expected rule set is found by *importing* each rule's script in a fresh interpreter
+(sys.modules), independently of the AST parser behind ``flexsc.io.provenance.script_code_hash``."""
+import contextlib
+import json
+import re
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.integration
+
+TARGETS = ["results/mesh/beam_symmetric.h5", "results/modal/beam_symmetric.h5", "results/tables/table_3_2.csv",
+           "results/mesh/hub_plate.h5", "results/system/hub_plate.h5"]
+BUILT_RULES = {"mesh_beam", "modal_sweep", "table_3_2", "mesh_hub_plate", "modal_hub_plate"}
+UPSTREAM = {"modal_sweep": {"mesh_beam"}, "table_3_2": {"modal_sweep"}, "modal_hub_plate": {"mesh_hub_plate"}}
+
+IMPORTED = textwrap.dedent("""
+    import importlib.util, json, sys
+    script = sys.argv[1]
+    sys.path.insert(0, str(__import__("pathlib").Path(script).parent))
+    spec = importlib.util.spec_from_file_location("rule_script", script)
+    spec.loader.exec_module(importlib.util.module_from_spec(spec))      # top level only: no main()
+    print(json.dumps(sorted(m for m in sys.modules if m.split(".")[0] == "flexsc")))
+""")
+
+
+def _run(cmd, cwd, timeout=300):
+    run = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    return run.stdout + run.stderr
+
+
+def _snakemake(checkout, *args):
+    # args first: --configfile and --quiet take several values and would swallow the targets
+    return _run([sys.executable, "-m", "snakemake", *args, "-s", str(checkout / "Snakefile"), "--directory",
+                 str(checkout), "--configfile", str(checkout / "tests" / "config" / "config.yaml")], checkout)
+
+
+def _planned(text):
+    if "Nothing to be done" in text:
+        return {}
+    stats = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", stats, re.M)}
+
+
+def _rule_scripts(checkout):
+    """The scripts of the built rules (table_3_2 is one of the beam_table rules made in a loop)."""
+    names = {"mesh_beam": "mesh_beam", "modal_sweep": "modal_sweep", "table_3_2": "beam_table",
+             "mesh_hub_plate": "mesh_hub_plate", "modal_hub_plate": "modal_hub_plate"}
+    rules = "".join(p.read_text() for p in (checkout / "workflow" / "rules").glob("*.smk"))
+    for script in names.values():
+        assert f'"../scripts/{script}.py"' in rules, script
+    return {rule: checkout / "workflow" / "scripts" / f"{script}.py" for rule, script in names.items()}
+
+
+def _imports(script, checkout):
+    out = _run([sys.executable, "-c", IMPORTED, str(script)], checkout / "workflow", timeout=120)
+    return set(json.loads(out.strip().splitlines()[-1]))
+
+
+@pytest.fixture(scope="module")
+def checkout(root, tmp_path_factory):
+    """A scratch copy of the tracked and untracked (not ignored) files, the targets built in it."""
+    dst = tmp_path_factory.mktemp("staleness") / "checkout"
+    files = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=root, capture_output=True,
+                           text=True, check=True).stdout.split("\n")
+    for rel in filter(None, files):
+        src = root / rel
+        if src.is_file():
+            (dst / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dst / rel)
+    _snakemake(dst, "--cores", "2", *TARGETS)
+    assert _planned(_snakemake(dst, *TARGETS, "-n", "--quiet", "rules")) == {}
+    return dst
+
+
+@contextlib.contextmanager
+def _appended(path, text):
+    """``text`` appended to ``path`` for the block, then the original restored."""
+    original = path.read_text()
+    path.write_text(original + text)
+    try:
+        yield
+    finally:
+        path.write_text(original)
+
+
+def _reasons(text):
+    """rule -> its `reason:` line, from a dry run's job blocks."""
+    return {m.group(1): m.group(2) for m in re.finditer(r"^(?:local)?rule (\w+):\n(?:    .*\n)*?    reason: (.*)$",
+                                                        text, re.M)}
+
+
+@pytest.mark.parametrize("module", ["flexsc.modal.spin_sweep", "flexsc.reports.spinning_beam",
+                                    "flexsc.structures.hub_plate"])
+def test_module_edit_plans_exactly_its_importers(checkout, module):
+    """The rules planned are the importers of the edited module and what consumes their outputs;
+    each importer is planned for its changed code param, each consumer only for its updated input."""
+    scripts = _rule_scripts(checkout)
+    importers = {r for r in BUILT_RULES if module in _imports(scripts[r], checkout)}
+    assert importers and importers != BUILT_RULES          # the test can tell the two apart
+    downstream = set(importers)
+    while True:
+        more = {r for r, ups in UPSTREAM.items() if ups & downstream} - downstream
+        if not more:
+            break
+        downstream |= more
+    path = checkout / "workflow" / Path(*module.split(".")).with_suffix(".py")
+    with _appended(path, "\n_STALENESS_TEST_EDIT = 1\n"):
+        out = _snakemake(checkout, *TARGETS, "-n")
+    jobs, reasons = _planned(out), _reasons(out)
+    assert set(jobs) == downstream and all(n == 1 for n in jobs.values()), (jobs, importers)
+    assert reasons.keys() == jobs.keys()
+    for rule, reason in reasons.items():
+        if UPSTREAM.get(rule, set()) & downstream:
+            assert reason.startswith("Input files updated by another job"), (rule, reason)
+        else:
+            assert rule in importers and reason.startswith("Params have changed"), (rule, reason)
+    assert _planned(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}    # edit undone: up to date
+
+
+def test_unrelated_module_edit_plans_nothing(checkout):
+    module = "flexsc.testbed.twin"
+    scripts = _rule_scripts(checkout)
+    assert not any(module in _imports(scripts[r], checkout) for r in BUILT_RULES)
+    with _appended(checkout / "workflow" / "flexsc" / "testbed" / "twin.py", "\n_STALENESS_TEST_EDIT = 1\n"):
+        assert _planned(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}
