@@ -60,3 +60,18 @@ def expect_config_error(cfg, schema, path, value, words, root_key=None):
         validate_config(bad, schema)
     for w in words:
         assert w in str(err.value)
+
+
+@pytest.fixture(scope="session")
+def reduced_build(root, tmp_path_factory):
+    """The whole workflow on the reduced config (tests/config/config.yaml) in a temp directory,
+    built once per test session (tests/test_workflow.py, tests/test_report.py)."""
+    import subprocess
+    import sys
+
+    work = tmp_path_factory.mktemp("workflow")
+    cmd = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(work),
+           "--configfile", str(root / "tests" / "config" / "config.yaml"), "--cores", "2"]
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    return work

@@ -144,9 +144,10 @@ def test_report_of_a_built_subset(tmp_path):
 
 
 @pytest.mark.integration
-@pytest.mark.skipif(not os.environ.get("FLEXSC_REPORT_BUILD"), reason="FLEXSC_REPORT_BUILD not set")
-def test_report_of_a_full_reduced_build(tmp_path):
-    """Every figure and table of the default targets is in the report of a full build."""
+def test_report_of_a_full_reduced_build(tmp_path, request):
+    """Every figure and table of the default targets is in the report of a full build (the
+    session's reduced build, or the directory FLEXSC_REPORT_BUILD names)."""
+    build = Path(os.environ.get("FLEXSC_REPORT_BUILD") or request.getfixturevalue("reduced_build"))
     cwd = os.getcwd()
     try:
         wf = _parse(TEST_CONFIG, tmp_path)
@@ -154,7 +155,7 @@ def test_report_of_a_full_reduced_build(tmp_path):
     finally:
         os.chdir(cwd)
     report = tmp_path / "report.zip"
-    _snakemake(Path(os.environ["FLEXSC_REPORT_BUILD"]), "--report", str(report))
+    _snakemake(build, "--report", str(report))
     names, _ = _report_names(report)
     expected = _book_results(targets) + ["results/validation/index.html"]
     missing = [t for t in expected if not any(n.endswith("/" + Path(t).name) for n in names)]

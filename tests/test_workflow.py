@@ -28,10 +28,8 @@ def _planned_jobs(text):
 
 
 @pytest.fixture(scope="module")
-def built(root, tmp_path_factory):
-    work = tmp_path_factory.mktemp("workflow")
-    _snakemake(root, work, "--cores", "2")
-    return work
+def built(reduced_build):
+    return reduced_build
 
 
 def test_every_table_and_figure_is_built(built):
