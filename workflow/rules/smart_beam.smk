@@ -137,6 +137,8 @@ rule control_ppf:
 
 
 rule control_ppf_schedule:
+    # on the chapter's critical path (schedule -> ramp -> Fig 4.7): start it before the studies
+    priority: 10
     input:
         model="results/modal/smart_beam.h5",
     output:
@@ -232,6 +234,8 @@ rule simulate_ppf:
 
 
 rule simulate_spin_ramp:
+    # on the chapter's critical path (schedule -> ramp -> Fig 4.7): start it before the studies
+    priority: 10
     input:
         schedule="results/control/ppf_schedule.h5",
     output:
