@@ -329,9 +329,12 @@ def ppf_schedule_data(cfg: dict):
     return data, {"critical_Omega_rad_s": Om_c, "max_real_eig": float(max(eig_max))}
 
 
-def ramp_simulations(cfg: dict, schedule: dict):
-    """Open loop, invariable PPF (designed at Omega = 0) and scheduled PPF along the ramp."""
-    from ..structures.spin_ramp import project, ramp, simulate_ramp, static_tip_shape
+def _ramp_setup(cfg: dict):
+    """What both spin-ramp runs share (the book's case and the issue-12 study): the smart beam, its
+    non-spinning modal damping D, the real reduced basis (structures.spin_ramp.project), the PPF
+    pairs' actuator/sensor names, their modal influence Ba / Cs, the output times, the initial static
+    tip shape and the tip DOFs."""
+    from ..structures.spin_ramp import project, static_tip_shape
 
     p, rp = cfg["ppf"], cfg["ramp"]
     sb = build_smart_beam(cfg)
@@ -342,6 +345,18 @@ def ramp_simulations(cfg: dict, schedule: dict):
     ia, isn = sb.rows("actuator", acts), sb.rows("sensor", sens)
     Ba = rr.Phi0.T @ sb.chi[ia].T @ Ta
     Cs = Ts @ (sb.chi[isn] / sb.gamma[isn, None]) @ rr.Phi0
+    t = np.arange(int(round(rp["t_end"] / rp["dt_out"])) + 1) * rp["dt_out"]
+    q0 = static_tip_shape(sb.mats, sb.tip["w"], rp["tip_w0"])
+    tip = [sb.tip[k] for k in ("v", "w", "theta_x")]
+    return sb, D, rr, acts, sens, Ba, Cs, t, q0, tip
+
+
+def ramp_simulations(cfg: dict, schedule: dict):
+    """Open loop, invariable PPF (designed at Omega = 0) and scheduled PPF along the ramp."""
+    from ..structures.spin_ramp import ramp, simulate_ramp
+
+    p, rp = cfg["ppf"], cfg["ramp"]
+    sb, D, rr, acts, sens, Ba, Cs, t, q0, tip = _ramp_setup(cfg)
     grid, W, G = (np.asarray(schedule[k]) for k in ("Omega", "frequency", "G"))
     knots = grid.tolist()
     zc = p["zeta_c"]
@@ -354,9 +369,6 @@ def ramp_simulations(cfg: dict, schedule: dict):
         return w**2, 2 * zc * w, g
 
     Om, dOm = ramp(rp["Omega_end"], rp["t_ramp"])
-    t = np.arange(int(round(rp["t_end"] / rp["dt_out"])) + 1) * rp["dt_out"]
-    q0 = static_tip_shape(sb.mats, sb.tip["w"], rp["tip_w0"])
-    tip = [sb.tip[k] for k in ("v", "w", "theta_x")]
     out = {"t": Q(t, "s"), "Omega": Q(np.array([Om(x) for x in t]), "rad/s")}
     with threadpool_limits(limits=1, user_api="blas"):
         damping = _ramp_damping(sb, rr, p, grid)   # None (rr.D) for the default damping model
@@ -697,22 +709,12 @@ def ramp_gap_study(cfg: dict, schedule: dict):
     (tracking) and the linear interpolation against the exact frequencies at the grid midpoints.
     ``schedule`` is the default design (ppf_schedule.h5), reused for the default case.
     The runs use the exponential-midpoint integrator (simulate_ramp method="magnus")."""
-    from ..structures.spin_ramp import project, ramp, simulate_ramp, static_tip_shape
+    from ..structures.spin_ramp import ramp, simulate_ramp
 
     p, rp, st = cfg["ppf"], cfg["ramp"], cfg["studies"]["ramp"]
-    sb = build_smart_beam(cfg)
+    sb, D0, rr, acts, sens, Ba, Cs, t, q0, tip = _ramp_setup(cfg)
     grid = np.asarray(rp["schedule_Omega"], dtype=float)
     knots = grid.tolist()
-    with threadpool_limits(limits=1, user_api="blas"):
-        D0 = modal_damping(sb.mats, p["zeta_structure"])
-        rr = project(sb.mats, rp["n_basis"], D0)
-    Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])
-    ia, isn = sb.rows("actuator", acts), sb.rows("sensor", sens)
-    Ba = rr.Phi0.T @ sb.chi[ia].T @ Ta
-    Cs = Ts @ (sb.chi[isn] / sb.gamma[isn, None]) @ rr.Phi0
-    t = np.arange(int(round(rp["t_end"] / rp["dt_out"])) + 1) * rp["dt_out"]
-    q0 = static_tip_shape(sb.mats, sb.tip["w"], rp["tip_w0"])
-    tip = [sb.tip[k] for k in ("v", "w", "theta_x")]
     rows = []
 
     def add(model, zc, tr, ctrl, qty, val, units):
