@@ -64,9 +64,11 @@ rule all:
 # Every rule depends on the code it runs: the sha256 of the flexsc modules its script imports
 # (transitively) is a param, so Snakemake re-runs exactly the rules whose code changed (params
 # are a rerun trigger), and each artefact records it as `code_sha256` (see flexsc.io.provenance).
-from flexsc.io.provenance import script_code_hash  # noqa: E402
+from flexsc.io.provenance import frozen_sources, script_code_hash  # noqa: E402
 
-for _rule in workflow.rules:
-    if _rule.script is not None and "code" not in _rule.params.keys():
-        _script = Path(workflow.basedir) / "workflow" / "rules" / str(_rule.script)
-        _rule.set_params(code=script_code_hash(_script.resolve()))
+# (the parsed imports of each source are kept by content in .snakemake/flexsc/imports.json)
+with frozen_sources(cache=Path(".snakemake") / "flexsc" / "imports.json"):
+    for _rule in workflow.rules:
+        if _rule.script is not None and "code" not in _rule.params.keys():
+            _script = Path(workflow.basedir) / "workflow" / "rules" / str(_rule.script)
+            _rule.set_params(code=script_code_hash(_script.resolve()))

@@ -337,7 +337,7 @@ smart_beam:
     q_energy: 1.0          # state weight on 2 x mechanical energy [1/J]
     r_rel: 1.0e-2          # voltage weight r = r_rel / voltage_limit^2 [1/V^2]
     log10_gain_bounds: [-2.0, 4.0]   # search range of log10 G_i (G in V/V)
-    de: {seed: 1, popsize: 10, maxiter: 300, tol: 1.0e-6}
+    de: {seed: 1, popsize: 10, maxiter: 300, tol: 1.0e-6, criterion: auto}   # differential evolution of the gains; criterion auto: the cost on the balanced real closed loop (4x cheaper, exact to 1e-14), complex: the complex-mode cost
   ramp:                    # spin ramp with invariable / scheduled PPF (4.3.2.3, Fig 4.7)
     Omega_end: 3.1415927   # rad/s, 1.0 pi
     t_ramp: 50.0           # s, linear ramp 0 -> Omega_end
@@ -349,6 +349,7 @@ smart_beam:
     settle_fraction: 0.05  # settling: |tip| below this fraction of its peak
     rtol: 1.0e-7           # solve_ivp
     atol: 1.0e-9           # solve_ivp, relative to tip_w0
+    backend: fast          # fast: compiled RK45 / exponential midpoint (flexsc.structures.spin_ramp_fast), reference: solve_ivp / scipy expm
   sim:                     # 4.3.2 simulations (exact discretisation)
     dt: 0.01               # s, step (zero-order hold of the load)
     t_end: 50.0            # s
@@ -403,7 +404,7 @@ shaping:
   sweep:                       # beyond the book: residual vibration maps, one job per chunk
     freq_error_pct: {min: -20.0, max: 20.0, n: 5}
     damping: {min: 0.0, max: 0.05, n: 3}
-    chunks: 4
+    chunks: 2                  # 1, jobs of the sweep (15 points of 4 shapers: ~1 s of CPU each with the compiled backend; raise it for a finer grid or a cluster)
   tradeoff:
     durations: [10.0, 20.0, 30.0, 40.0]   # s, slew times of the trade-off study
     shaper: zv

@@ -90,3 +90,90 @@ def test_ppf_cost_is_the_lyapunov_trace_of_scipy(rng=None):
     assert J == float(np.real(np.trace(P)) / n)
     assert mre == float(np.linalg.eigvals(A).real.max()) < 0
     assert ppf_cost(A + 7.0 * np.eye(n), Q, Cu, 0.3)[0] == np.inf      # unstable: infinite cost
+
+
+# --- the DE criterion on the balanced real form (control.ppf.real_closed_loop / real_cost) ---------
+def _loop_parts(setup, cfg, Omega=None):
+    """(model, Kc, Cc, Ta, Ts, Qz, r) of a design at ``Omega`` (None: the 4.3.2 speed)."""
+    from flexsc.stages.smart_beam import damped_model
+
+    sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = setup
+    p = cfg["ppf"]
+    m = rm if Omega is None else damped_model(sb, Omega, p["n_pairs"], p, D, acts, sens)
+    w = m.frequency[: p["n_filters"]]
+    n2, nf = m.A.shape[0], len(w)
+    Qz = np.zeros((n2 + 2 * nf,) * 2, dtype=complex)
+    Qz[:n2, :n2] = p["q_energy"] * energy_weight(m, sb.mats)
+    return m, w**2, 2 * p["zeta_c"] * w, Ta, Ts, Qz, p["r_rel"] / cfg["voltage_limit"] ** 2
+
+
+def _refined_trace(A, W):
+    """trace(P)/dim of A^H P + P A + W = 0 by scipy plus iterative refinement of the residual in
+    extended precision (long double): the reference value of the criterion."""
+    import scipy.linalg as sla
+
+    P = sla.solve_continuous_lyapunov(A.conj().T, -W)
+    Al, Wl = A.astype(np.clongdouble), W.astype(np.clongdouble)
+    for _ in range(3):
+        Pl = P.astype(np.clongdouble)
+        R = Al.conj().T @ Pl + Pl @ Al + Wl
+        Pl = Pl + sla.solve_continuous_lyapunov(A.conj().T, -R.astype(complex)).astype(np.clongdouble)
+        P = Pl.astype(complex)
+    return float(np.real(np.trace(Pl))) / A.shape[0]
+
+
+@pytest.mark.parametrize("Omega", [None, 0.0])
+def test_real_criterion_equals_the_complex_one_and_is_accurate(setup, cfg, Omega):
+    """The balanced real form gives the complex criterion J = trace(P)/dim and the same stability
+    margin: against an extended-precision refinement it is accurate to 1e-11, where the complex
+    criterion's rounding reaches ~1e-6 at Omega = 0 (the K_c C_s ~ 1e7 block against decay rates
+    ~5e-3 1/s; balancing removes it)."""
+    from flexsc.control.ppf import ppf_cost, real_closed_loop, real_cost
+
+    m, Kc, Cc, Ta, Ts, Qz, r = _loop_parts(setup, cfg, Omega)
+    cost = real_cost(*real_closed_loop(m, Kc, Cc, Ta, Ts, Qz), Ta.T @ Ta, r)
+    rng = np.random.default_rng(2)
+    n_stable, worst = 0, 0.0
+    for logg in rng.uniform(-1.0, 3.0, (25, len(Kc))):
+        G = 10.0 ** logg
+        A, _, Cu = ppf_closed_loop(m, Kc, Cc, G, Ta, Ts)
+        Jc, mc = ppf_cost(A, Qz, Cu, r)
+        Jr, mr = cost(G)
+        assert abs(mr - mc) <= 1e-9 * np.abs(np.linalg.eigvals(A)).max()
+        assert np.isfinite(Jr) == np.isfinite(Jc)
+        if np.isfinite(Jc):
+            n_stable += 1
+            Je = _refined_trace(A, Qz + r * (Cu.conj().T @ Cu))
+            assert abs(Jr - Je) <= 1e-11 * Je
+            worst = max(worst, abs(Jc - Je) / Je)
+    assert n_stable >= 5
+    print(f"Omega {Omega}: complex criterion's largest relative error {worst:.1e} ({n_stable} stable gains)")
+
+
+def test_de_on_the_real_criterion_returns_the_gains_of_the_complex_one(setup, cfg):
+    """At spin the complex criterion's rounding is far below the DE tolerance: the DE on the real
+    form takes the same path (same evaluations, same gains)."""
+    m, Kc, Cc, Ta, Ts, Qz, r = _loop_parts(setup, cfg)
+    n2 = m.A.shape[0]
+    de = cfg["ppf"]["de"]
+    kw = dict(seed=de["seed"], popsize=de["popsize"], maxiter=de["maxiter"], tol=de["tol"])
+    a = optimise_ppf_gains(m, Kc, Cc, Ta, Ts, Qz[:n2, :n2], r, (-2.0, 4.0), **kw)
+    b = optimise_ppf_gains(m, Kc, Cc, Ta, Ts, Qz[:n2, :n2], r, (-2.0, 4.0), criterion="complex", **kw)
+    assert a["nfev"] == b["nfev"]
+    np.testing.assert_allclose(a["G"], b["G"], rtol=1e-9)
+    assert a["J"] == pytest.approx(b["J"], rel=1e-9)
+
+
+def test_real_form_only_for_conjugate_structured_models(setup, cfg):
+    from dataclasses import replace
+
+    from flexsc.control.ppf import real_closed_loop
+
+    m, Kc, Cc, Ta, Ts, Qz, r = _loop_parts(setup, cfg)
+    assert real_closed_loop(m, Kc, Cc, Ta, Ts, Qz) is not None
+    B = m.B.copy()
+    B[m.n:] *= 1.0 + 1e-3j                          # no longer the conjugates of the first rows
+    assert real_closed_loop(replace(m, B=B), Kc, Cc, Ta, Ts, Qz) is None
+    with pytest.raises(ValueError, match="criterion"):
+        optimise_ppf_gains(m, Kc, Cc, Ta, Ts, Qz[:m.A.shape[0], :m.A.shape[0]], r, (-2, 4), seed=0,
+                           criterion="bogus")

@@ -117,7 +117,47 @@ def test_common_smk_runs_each_check_once(root):
     text = (root / "workflow" / "rules" / "common.smk").read_text()
     for check in ("check_spinning_beam(", "check_solar_wing(", "check_spacecraft(", "check_smart_beam(",
                   "check_smart_beam_speeds(", "check_shaping_section("):
-        assert len(re.findall(r"^" + re.escape(check), text, re.M)) == 1, check
+        assert len(re.findall(r"^\s*" + re.escape(check), text, re.M)) == 1, check
+
+
+def _dry_run(root, work, cfg=None):
+    args = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(work), "-n"]
+    return subprocess.run(args + (["--configfile", str(cfg)] if cfg else []), capture_output=True, text=True,
+                          timeout=180)
+
+
+def test_a_config_that_passed_is_not_checked_again_and_a_changed_one_is(root, tmp_path):
+    """The parse-time checks run once per (config, schema, code): the second dry run of the same
+    config finds its key in .snakemake/flexsc/parse_checks.json (and does not import the stage
+    modules), while a bad value in the same working directory is still refused."""
+    import json
+
+    work = tmp_path / "work"
+    work.mkdir()
+    first = _dry_run(root, work)
+    assert first.returncode == 0, first.stderr[-2000:]
+    memo = json.loads((work / ".snakemake" / "flexsc" / "parse_checks.json").read_text())
+    assert len(memo) == 1
+    (defaults,) = [v["defaults"] for v in memo.values()]
+    assert ["beams", "symmetric", "values", "corrected"] in defaults, defaults   # a schema default
+    # the second parse: a memo hit, so no stage module is imported while parsing
+    probe = tmp_path / "probe.py"
+    probe.write_text(
+        "import sys, runpy\n"
+        "sys.argv = ['snakemake', '-s', sys.argv[1], '--directory', sys.argv[2], '-n']\n"
+        "try:\n    runpy.run_module('snakemake', run_name='__main__')\n"
+        "except SystemExit:\n    pass\n"
+        "print('STAGES', sorted(m for m in sys.modules if m.startswith('flexsc.stages.')))\n")
+    second = subprocess.run([sys.executable, str(probe), str(root / "Snakefile"), str(work)], capture_output=True,
+                            text=True, timeout=180)
+    assert "STAGES []" in second.stdout, second.stdout[-2000:] + second.stderr[-2000:]
+    assert len(json.loads((work / ".snakemake" / "flexsc" / "parse_checks.json").read_text())) == 1
+    # a bad value, in the same directory: checked, refused, not memoised
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({"smart_beam": {"ppf": {"Omega_if_divergent": 3.9}}}))
+    refused = _dry_run(root, work, bad)
+    assert refused.returncode != 0 and "smart_beam.ppf.Omega_if_divergent" in refused.stdout + refused.stderr
+    assert len(json.loads((work / ".snakemake" / "flexsc" / "parse_checks.json").read_text())) == 1
 
 
 def test_rules_files_share_names_only_through_common(root):

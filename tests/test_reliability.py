@@ -64,7 +64,10 @@ def _failing_solve_ivp(*args, **kwargs):
 
 
 def test_case_3_integrator_failure_fails_with_keys(cfg, monkeypatch):
-    monkeypatch.setattr(sat, "solve_ivp", _failing_solve_ivp)
+    import scipy.integrate
+
+    # flexsc.control.saturated imports solve_ivp where it integrates (not at module import)
+    monkeypatch.setattr(scipy.integrate, "solve_ivp", _failing_solve_ivp)
     with pytest.raises(NumericalFailure) as info:
         stage.saturated_simulations(cfg)
     msg = str(info.value)

@@ -108,7 +108,7 @@ def test_unreachable_tolerance_fails_with_the_residuals(wing):
         wc.verify(bad, bad["geometry"])
 
 
-def test_spin_sweep_softens_the_first_mode_and_stiffens_the_second(wing, root):
+def test_spin_sweep_softens_the_first_mode_and_stiffens_the_second(wing, root, tmp_path):
     mesh = sw.wing_from_config(wing, mesh_cfg={"n_span": 6, "n_width_inner": 6, "n_width_outer": 1, "n_arm": 8})
     w = copy.deepcopy(wing)
     w["modal"] = {"n_modes": 6, "spin": {"omega_star_max": 0.5, "n_points": 6, "extra_points": [0.1]}}
@@ -125,6 +125,14 @@ def test_spin_sweep_softens_the_first_mode_and_stiffens_the_second(wing, root):
     M = data["matrices"]["M"].value
     assert np.allclose(Phi.T @ (M @ Phi), np.eye(Phi.shape[1]), atol=1e-9)
     assert data["hinge_inertia_kg_m2"].value.shape == (3, 3)
+    # the spin table from the data in memory is the one from the artefact written from it
+    import yaml
+
+    from flexsc.io.artefacts import load, write_h5
+    with open(root / "workflow" / "reference" / "book_values_solar_wing.yaml") as fh:
+        book = yaml.safe_load(fh)
+    write_h5(tmp_path / "modal.h5", data, config={})
+    assert ws.spin_table(ws.DataView(data), book).equals(ws.spin_table(load(tmp_path / "modal.h5"), book))
 
 
 @pytest.fixture(scope="module")
@@ -168,3 +176,179 @@ def test_refit_recovers_a_perturbed_geometry(wing):
     for k in ("nonstructural_mass", "panel_thickness"):
         assert geo[k] == pytest.approx(wing["geometry"][k], rel=0.03)
     wc.verify(cfg, geo, ev)
+
+
+# ------------------------------------------------------------------ fast paths (assembly, modes, sweep, figure)
+def _reference_assembly(mesh):
+    """Independent assembly: every element's matrices computed on their own (fe.plate directly)
+    and scattered entry by entry (np.add.at), free DOFs selected by fancy indexing."""
+    import scipy.sparse as sp
+    from flexsc.fe.plate import beam_element, beam_frame, plate_element, transform
+
+    g, pm, ym = mesh.geometry, mesh.panel, mesh.yoke
+    nt = mesh.n_nodes * sw.NDOF
+    K, M = np.zeros((nt, nt)), np.zeros((nt, nt))
+    for e, pid in zip(mesh.plates, mesh.plate_panel):
+        P = mesh.xyz[e]
+        jt = pid < 0
+        dx, dy = (np.round((P[2, :2] - P[0, :2]) * 1e9) / 1e9)        # element sizes to 1 nm, as assembled
+        el = plate_element(dx / 2, dy / 2,
+                           g["joint_thickness"] if jt else g["panel_thickness"], pm.E, pm.nu, pm.rho,
+                           g["joint_nonstructural_mass"] if jt else g["nonstructural_mass"], mesh.drill)
+        d = (e[:, None] * 6 + np.arange(6)).ravel()
+        np.add.at(K, (d[:, None], d[None, :]), el.K)
+        np.add.at(M, (d[:, None], d[None, :]), el.M)
+    r, tw = g["yoke_tube_radius"], g["yoke_tube_wall"]
+    A = np.pi * (r**2 - (r - tw) ** 2)
+    I = np.pi / 4 * (r**4 - (r - tw) ** 4)
+    for n0, n1 in mesh.beams:
+        p0, p1 = mesh.xyz[n0], mesh.xyz[n1]
+        el = beam_element(float(np.linalg.norm(p1 - p0)), ym.E, ym.G, ym.rho, A, I, I, 2 * I)
+        Lam = transform(beam_frame(p0, p1), 2)
+        d = np.concatenate([n0 * 6 + np.arange(6), n1 * 6 + np.arange(6)])
+        np.add.at(K, (d[:, None], d[None, :]), Lam.T @ el.K @ Lam)
+        np.add.at(M, (d[:, None], d[None, :]), Lam.T @ el.M @ Lam)
+    idx = np.flatnonzero(mesh.dof_map.ravel() >= 0)
+    return sp.csc_matrix(K), sp.csc_matrix(M), idx
+
+
+@pytest.mark.parametrize("tip", [1.0, 0.6])
+def test_assembly_matches_an_element_by_element_reference(wing, tip):
+    mesh = sw.wing_from_config(wing, geometry=dict(wing["geometry"], yoke_tip_fraction=tip),
+                               mesh_cfg={"n_span": 3, "n_width_inner": 2, "n_width_outer": 1, "n_arm": 3})
+    K, M, idx = _reference_assembly(mesh)
+    full, free = sw.assemble_all(mesh)
+    for A, B in ((full["K"], K), (full["M"], M), (free.K0, K[idx][:, idx]), (free.M, M[idx][:, idx])):
+        assert abs(A - B).max() <= 1e-13 * abs(B).max()
+    # the restriction of assemble_all is restrict()'s, and a second mesh (another pattern in the
+    # kept caches) does not disturb the first
+    other = sw.wing_from_config(wing, mesh_cfg={"n_span": 2, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 2})
+    sw.assemble(other)
+    again = sw.restrict(mesh, sw.assemble(mesh, full=True))
+    for k in ("M", "K0", "G1", "K_Omega"):
+        assert abs(getattr(again, k) - getattr(free, k)).max() == 0.0
+    assert np.array_equal(again.f_c, free.f_c)
+
+
+def test_spin_integrals_match_the_einsum_definition():
+    from flexsc.fe.plate import E_SPIN, P_SPIN, plate_element, spin_integrals
+
+    e = plate_element(0.3, 0.2, 0.015, 28e9, 0.3, 150.0, 4.0)
+    r = np.column_stack([e.xy + [2.0, 0.5], np.full(len(e.weight), 0.1)])
+    G1, KO, fc = spin_integrals(e.N, e.weight, r)
+    assert np.allclose(G1, 2 * np.einsum("q,qia,ij,qjb->ab", e.weight, e.N, E_SPIN, e.N), rtol=0, atol=1e-14 * abs(G1).max())
+    assert np.allclose(KO, np.einsum("q,qia,ij,qjb->ab", e.weight, e.N, P_SPIN, e.N), rtol=0, atol=1e-14 * abs(KO).max())
+    assert np.allclose(fc, np.einsum("q,qia,ij,qj->a", e.weight, e.N, P_SPIN, r), rtol=0, atol=1e-14 * abs(fc).max())
+
+
+@pytest.fixture(scope="module")
+def study_mesh(wing):
+    mesh = sw.wing_from_config(wing, mesh_cfg={"n_span": 4, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 5})
+    return mesh, sw.assemble(mesh)
+
+
+def test_banded_cantilever_modes_match_arpack_generalized_mode(study_mesh):
+    """The banded symmetric shift-invert (structures.solar_wing._BandedShiftInvert) against
+    eigsh's own generalized shift-invert mode with SuperLU: the wing's two lowest frequencies
+    are reproducible to ~1e-10 only (ill-conditioned in double precision: the same solver on
+    matrices equal to 1e-16 moves them that much), the others to ~1e-12."""
+    import scipy.sparse.linalg as spla
+
+    _, mats = study_mesh
+    before = [(X.data.copy(), X.indices.copy(), X.indptr.copy()) for X in (mats.K0, mats.M)]
+    f, Phi = sw.cantilever_modes(mats, 12)
+    for X, (d, i, p) in zip((mats.K0, mats.M), before):       # the inputs are left alone
+        assert np.array_equal(X.data, d) and np.array_equal(X.indices, i) and np.array_equal(X.indptr, p)
+    lam, ref = spla.eigsh(mats.K0, k=12, M=mats.M, sigma=-1e-2, which="LM", v0=np.ones(mats.M.shape[0]))
+    fref = np.sqrt(np.sort(lam)) / (2 * np.pi)
+    assert np.max(np.abs(f / fref - 1)) < 1e-8
+    ref = ref[:, np.argsort(lam)]
+    ref /= np.sqrt(np.einsum("ij,ij->j", ref, mats.M @ ref))
+    s = np.sign(np.sum(ref * Phi, axis=0))
+    assert np.abs(Phi - ref * s).max() < 1e-6 * np.abs(ref).max()
+    assert np.allclose(Phi.T @ (mats.M @ Phi), np.eye(12), atol=1e-10)
+    # sign convention: the first of the (mirror-tied) largest entries is positive
+    a = np.abs(Phi)
+    first = np.argmax(a >= (1 - 1e-6) * a.max(axis=0), axis=0)
+    assert np.all(Phi[first, np.arange(12)] > 0)
+
+
+def test_banded_shift_invert_refuses_an_indefinite_pencil(study_mesh):
+    _, mats = study_mesh
+    f, _ = sw.cantilever_modes(mats, 3)
+    with pytest.raises(ValueError, match="positive definite"):
+        sw._BandedShiftInvert(mats.K0, mats.M, (2 * np.pi * f[1]) ** 2)     # between modes 2 and 3
+
+
+def test_sweep_with_the_wing_lu_options_matches_the_default_factorisation(study_mesh):
+    from flexsc.modal.spin_sweep import spin_sweep
+
+    _, mats = study_mesh
+    f, _ = sw.cantilever_modes(mats, 1)
+    w10 = 2 * np.pi * f[0]
+    Om = np.array([0.0, 0.25, 0.5]) * w10
+    a = spin_sweep(mats, Om, 6, tol=1e-8)
+    b = spin_sweep(mats, Om, 6, tol=1e-8, lu_options=sw.PENCIL_LU_OPTIONS, omega_lowest=w10)
+    assert np.nanmax(np.abs(b.frequency / a.frequency - 1)) < 1e-8
+    assert np.array_equal(a.branch, b.branch) and np.array_equal(a.stable, b.stable)
+
+
+def test_real_times_complex_is_the_complex_product():
+    import scipy.sparse as sp
+    from flexsc.modal.complex_modes import _real_times
+
+    rng = np.random.default_rng(3)
+    A = sp.random(40, 30, density=0.2, random_state=4, format="csc")
+    X = rng.standard_normal((30, 5)) + 1j * rng.standard_normal((30, 5))
+    assert np.array_equal(_real_times(A, X), A @ X)
+    assert np.array_equal(_real_times(A, X[:, ::2]), A @ X[:, ::2])          # a non-contiguous view
+
+
+def _per_element_mode_shapes(modal, mesh_art, n: int, path, title: str) -> None:
+    """Fig 3.9 as it was drawn before: one line artist per element (the reference)."""
+    from flexsc.io.figures import plt, save_figure
+
+    xyz, dmap = np.asarray(mesh_art["nodes/xyz"]), np.asarray(mesh_art["dof_map"])
+    Phi, f = np.asarray(modal["cantilever/Phi"]), np.asarray(modal["cantilever/frequency_hz"])
+    desc = modal["cantilever/description"]
+    plates, beams = np.asarray(mesh_art["plates"]), np.asarray(mesh_art["beams"])
+    fig = plt.figure(figsize=(13, 7))
+    span = np.ptp(xyz, axis=0).max()
+    for i in range(n):
+        u = np.zeros(dmap.shape)
+        u[dmap >= 0] = Phi[dmap[dmap >= 0], i]
+        p = xyz + u[:, :3] * (0.15 * span / np.abs(u[:, :3]).max())
+        ax = fig.add_subplot(2, 3, i + 1, projection="3d")
+        for e in plates:
+            q = p[np.append(e, e[0])]
+            ax.plot(q[:, 0], q[:, 1], q[:, 2], color="tab:blue", lw=0.4)
+        for e in beams:
+            q = p[e]
+            ax.plot(q[:, 0], q[:, 1], q[:, 2], color="tab:red", lw=1.5)
+        ax.set_title(f"#{i + 1}: {f[i]:.3f} Hz\n{desc[i]}", fontsize=9)
+        ax.set_xlabel("x_s [m]")
+        ax.set_ylabel("y_s [m]")
+        ax.set_zlim(-0.3 * span, 0.3 * span)
+        ax.view_init(elev=25, azim=-60)
+    fig.suptitle(title)
+    fig.tight_layout()
+    save_figure(fig, path, dpi=110)
+
+
+def test_mode_shape_figure_is_the_per_element_drawing(tmp_path, coarse):
+    """Fig 3.9 draws each element kind as one line collection: pixel for pixel the drawing with
+    one line artist per element."""
+    from PIL import Image
+
+    from flexsc.reports import solar_wing as wr
+
+    mesh, mats, _ = coarse
+    f, Phi = sw.cantilever_modes(mats, 6)
+    modal = {"cantilever/Phi": Phi, "cantilever/frequency_hz": f,
+             "cantilever/description": sw.describe(sw.classify_modes(mesh, mats.M, Phi)[0])}
+    art = {"nodes/xyz": mesh.xyz, "dof_map": mesh.dof_map, "plates": mesh.plates, "beams": mesh.beams}
+    wr.plot_mode_shapes(modal, art, 6, tmp_path / "new.png", "t")
+    _per_element_mode_shapes(modal, art, 6, tmp_path / "ref.png", "t")
+    a = np.asarray(Image.open(tmp_path / "new.png").convert("RGB"))
+    b = np.asarray(Image.open(tmp_path / "ref.png").convert("RGB"))
+    assert a.shape == b.shape and np.array_equal(a, b)

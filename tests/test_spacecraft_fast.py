@@ -166,3 +166,21 @@ def test_slew_and_torque_table_equal_reference(book, short_slew):
     r2 = slew.simulate_slew(book, rig, man, 1.0, rtol, atol, 0.05)
     f2 = slew.simulate_slew(book, rig, man, 1.0, rtol, atol, 0.05, backend="fast")
     assert np.abs(f2["eta"] - r2["eta"]).max() <= 1e-7 * np.abs(r2["eta"]).max()
+
+
+def test_system_rule_check_of_the_compiled_backend(fe, monkeypatch):
+    """stages.spacecraft.compiled_backend_check (run by the system rules, which also compiles the
+    kernels before the simulations): rounding-level agreement on a coupled model, and a failure
+    when the compiled coefficients are wrong (here: the fitted harmonics of one model given to
+    another)."""
+    from flexsc.fe.errors import NumericalFailure
+    from flexsc.stages.spacecraft import compiled_backend_check
+
+    got = compiled_backend_check(fe)
+    assert set(got) == {"fast", "compiled_dop853", "prescribed_torque"}
+    assert max(got.values()) < 1e-9, got
+    stiffer = sc.SpacecraftModel(J_fixed=fe.J_fixed, parts=fe.parts, omega=1.5 * fe.omega,
+                                 mode_types=fe.mode_types, labels=fe.labels, zeta=fe.zeta)
+    monkeypatch.setattr(fe, "fast_arrays", stiffer.fast_arrays)
+    with pytest.raises(NumericalFailure, match="compiled backend differs"):
+        compiled_backend_check(fe)

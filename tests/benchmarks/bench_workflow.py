@@ -12,9 +12,16 @@ and the no-op rerun time.
 ignored, so no ``__pycache__`` and thus no numba cache) to the temporary directory and runs its
 own Snakefile: the closest to a clean clone that keeps uncommitted changes.
 
-Run:  python tests/benchmarks/bench_workflow.py [--fresh] [--cores 2] [--keep] [--top 15]
+``--baseline REV`` first builds commit REV the same way (``git archive``: a clean tree, no numba
+cache) and prints every figure of both runs with the ratio, so that both are measured under the
+same machine load.  Issue 13's targets are printed with each figure: clean build under 120 s,
+no job over 20 s, no-op rerun under 2 s (on 2 cores).
+
+Run:  python tests/benchmarks/bench_workflow.py [--fresh] [--baseline REV] [--cores 2] [--keep] [--top 15]
 """
 import argparse
+import io
+import tarfile
 import os
 import resource
 import shutil
@@ -65,38 +72,70 @@ def benchmark_table(workdir: Path) -> pd.DataFrame:
     return pd.DataFrame(rows).sort_values("cpu_time", ascending=False, ignore_index=True)
 
 
+TARGETS = {"clean build wall [s]": 120.0, "slowest job wall [s]": 20.0, "no-op rerun wall [s]": 2.0}
+
+
+def export_revision(rev: str, dest: Path) -> None:
+    """The tree of commit ``rev`` (``git archive``) into ``dest``."""
+    data = subprocess.run(["git", "archive", "--format=tar", rev], cwd=ROOT, check=True, capture_output=True).stdout
+    with tarfile.open(fileobj=io.BytesIO(data)) as tar:
+        tar.extractall(dest, filter="data")
+
+
+def measure(tree: Path | None, workdir: Path, cores: int) -> tuple[dict, pd.DataFrame]:
+    """Clean build then no-op rerun of the Snakefile of ``tree`` (the checkout when None) in ``workdir``."""
+    snakefile = (tree or ROOT) / "Snakefile"
+    cmd = ["snakemake", "--snakefile", str(snakefile), "--cores", str(cores), "--directory", str(workdir),
+           "--quiet", "rules"]
+    print("command:", " ".join(cmd), flush=True)
+    load0 = os.getloadavg()
+    wall, cpu = run(cmd, workdir)
+    load1 = os.getloadavg()
+    noop, _ = run(cmd, workdir)
+    bt = benchmark_table(workdir)
+    figures = {"clean build wall [s]": wall, "clean build CPU [s]": cpu, "jobs": float(len(bt)),
+               "sum of job wall [s]": bt.s.sum(), "sum of job cpu_time [s]": bt.cpu_time.sum(),
+               "slowest job wall [s]": bt.s.max(), "max max_rss [MB]": bt.max_rss.max(),
+               "no-op rerun wall [s]": noop, "load before (1 min)": load0[0], "load after (1 min)": load1[0]}
+    return figures, bt
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--fresh", action="store_true", help="copy the checkout first (no numba cache)")
+    ap.add_argument("--baseline", default=None, help="git revision to build first, for the ratios")
     ap.add_argument("--keep", action="store_true", help="keep the temporary directory")
     ap.add_argument("--top", type=int, default=15, help="slowest rules to print")
     ap.add_argument("--dir", type=Path, default=None, help="build here instead of a new temp dir")
     args = ap.parse_args()
     tmp = args.dir or Path(tempfile.mkdtemp(prefix="flexsc_bench_"))
     tmp.mkdir(parents=True, exist_ok=True)
+    runs = {}
+    if args.baseline:
+        base = tmp / "baseline"
+        base.mkdir()
+        export_revision(args.baseline, base)
+        runs[f"baseline {args.baseline}"] = measure(base, base, args.cores)
+    new = tmp / "new"
+    new.mkdir()
     if args.fresh:
-        copy_checkout(tmp)
-        snakefile = tmp / "Snakefile"
-    else:
-        snakefile = ROOT / "Snakefile"
-    cmd = ["snakemake", "--snakefile", str(snakefile), "--cores", str(args.cores), "--directory", str(tmp),
-           "--quiet", "rules"]
-    print("command:", " ".join(cmd))
-    load0 = os.getloadavg()
-    wall, cpu = run(cmd, tmp)
-    load1 = os.getloadavg()
-    noop, _ = run(cmd, tmp)
-    bt = benchmark_table(tmp)
-    print(f"load average before {load0[0]:.2f} {load0[1]:.2f} {load0[2]:.2f}, "
-          f"after {load1[0]:.2f} {load1[1]:.2f} {load1[2]:.2f} (1/5/15 min)")
-    print(f"clean build   wall {wall:7.1f} s   CPU {cpu:7.1f} s   ({len(bt)} jobs; cores {args.cores})")
-    print(f"jobs (benchmark files): sum of s {bt.s.sum():7.1f} s, sum of cpu_time {bt.cpu_time.sum():7.1f} s, "
-          f"max max_rss {bt.max_rss.max():.0f} MB")
-    print(f"no-op rerun   wall {noop:7.2f} s")
-    print(f"slowest {args.top} jobs by CPU time (s: wall, under the machine's load):")
-    with pd.option_context("display.width", 120):
-        print(bt.head(args.top).to_string(float_format=lambda v: f"{v:8.2f}"))
+        copy_checkout(new)
+    runs["this checkout" + (" (fresh copy)" if args.fresh else "")] = measure(new if args.fresh else None, new,
+                                                                             args.cores)
+    names = list(runs)
+    table = pd.DataFrame({n: runs[n][0] for n in names})
+    if len(names) == 2:
+        table["ratio"] = table[names[1]] / table[names[0]]
+    table["target"] = [f"< {TARGETS[k]:g}" if k in TARGETS else "" for k in table.index]
+    table["met"] = ["yes" if k in TARGETS and table.loc[k, names[-1]] < TARGETS[k] else ("no" if k in TARGETS else "")
+                    for k in table.index]
+    with pd.option_context("display.width", 160, "display.max_colwidth", 40):
+        print(table.to_string(float_format=lambda v: f"{v:9.2f}"))
+        for n in names:
+            print(f"\n{n}: slowest {args.top} jobs by wall time (s; under the machine's load):")
+            print(runs[n][1].sort_values("s", ascending=False).head(args.top).to_string(
+                index=False, float_format=lambda v: f"{v:8.2f}"))
     if args.keep or args.dir:
         print("kept:", tmp)
     else:

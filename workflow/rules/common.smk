@@ -4,44 +4,60 @@
 from copy import deepcopy
 from pathlib import Path
 
-from snakemake.utils import validate
-
 # Snakefile put the checkout's own flexsc package (workflow/flexsc) first on sys.path
-from flexsc.io.config import validate_config
-from flexsc.stages.shaping import check_shaping_section
-from flexsc.stages.smart_beam import check_smart_beam, check_smart_beam_speeds
-from flexsc.stages.solar_wing import check_solar_wing
-from flexsc.stages.spacecraft import check_spacecraft
-from flexsc.stages.spinning_beam import check_spinning_beam
-from flexsc.stages.attitude_smc import check_attitude_smc
-from flexsc.stages.hub_plate import check_hub_plate
-from flexsc.stages.attitude_hinf import check_attitude_hinf
-from flexsc.stages.coupling import check_coupling
-from flexsc.stages.testbed import check_testbed
+from flexsc.io.config import ParseCheckMemo, added_entries, apply_entries, load_yaml, validate_config
+from flexsc.io.provenance import code_hash, frozen_sources
 
 # --- config validation, all of it at parse time: `snakemake -n` refuses a bad value anywhere in
 # the config before any job runs, naming the dotted key, its value and the allowed range.
 SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
-# the schema, NaN/inf anywhere, integers given as floats, cross-references of beams and cases
-validate_config(config, SCHEMA)
-# Snakemake's own validation, which also fills the schema's defaults into the config
-validate(config, schema=SCHEMA)
-# the semantic checks of each subsystem, once each (no rule script repeats them); the two
-# that need a model build it from the config here (smart beam: its critical spin speed;
-# shaping: the book-set spacecraft model).  Checks that need an artefact stay in their rule:
-# shaping on the fe parameter set (shaping_design, shaping_tradeoff: check_shaping_fe).
-check_spinning_beam(config)
-check_solar_wing(config["solar_wing"])
-check_spacecraft(config["spacecraft"], solar_wing=config["solar_wing"])
-check_smart_beam(config["smart_beam"])
-check_smart_beam_speeds(deepcopy(config["smart_beam"]))
-check_shaping_section(config["shaping"], deepcopy(config["spacecraft"]))
-# chapter 6-7 subsystems: add one `check_<subsystem>(config["<section>"])` line here
-check_attitude_smc(config["attitude_smc"])
-check_hub_plate(config["hub_plate"])
-check_attitude_hinf(config["attitude_hinf"])
-check_coupling(config["coupling"])
-check_testbed(config["testbed"])
+# the modules of the checks: a change to their code checks every config again
+CHECK_MODULES = ["flexsc.io.config"] + [f"flexsc.stages.{s}" for s in (
+    "spinning_beam", "solar_wing", "spacecraft", "smart_beam", "shaping", "attitude_smc", "hub_plate",
+    "attitude_hinf", "coupling", "testbed")]
+# a config that passed every check below with the same schema and code is not checked again
+# (the checks import the numerics and build two models: most of a no-op run's time otherwise);
+# the schema's defaults it got are filled in from the memo
+_PARSE_MEMO = ParseCheckMemo(Path(".snakemake") / "flexsc" / "parse_checks.json")
+with frozen_sources(cache=Path(".snakemake") / "flexsc" / "imports.json"):   # see Snakefile
+    _PARSE_KEY = _PARSE_MEMO.key(config, SCHEMA, code_hash(CHECK_MODULES))
+_defaults = _PARSE_MEMO.get(_PARSE_KEY)
+if _defaults is not None:
+    apply_entries(config, _defaults)
+else:
+    from flexsc.stages.shaping import check_shaping_section
+    from flexsc.stages.smart_beam import check_smart_beam, check_smart_beam_speeds
+    from flexsc.stages.solar_wing import check_solar_wing
+    from flexsc.stages.spacecraft import check_spacecraft
+    from flexsc.stages.spinning_beam import check_spinning_beam
+    from flexsc.stages.attitude_smc import check_attitude_smc
+    from flexsc.stages.hub_plate import check_hub_plate
+    from flexsc.stages.attitude_hinf import check_attitude_hinf
+    from flexsc.stages.coupling import check_coupling
+    from flexsc.stages.testbed import check_testbed
+
+    _given = deepcopy(config)
+    # the schema (filling its defaults in, as snakemake.utils.validate would), NaN/inf anywhere,
+    # integers given as floats, cross-references of beams and cases
+    validate_config(config, SCHEMA, fill_defaults=True)
+    # the semantic checks of each subsystem, once each (no rule script repeats them); the two
+    # that need a model build it from the config here (smart beam: its critical spin speed;
+    # shaping: the book-set spacecraft model).  Checks that need an artefact stay in their rule:
+    # shaping on the fe parameter set (shaping_design, shaping_tradeoff: check_shaping_fe).
+    check_spinning_beam(config)
+    check_solar_wing(config["solar_wing"])
+    check_spacecraft(config["spacecraft"], solar_wing=config["solar_wing"])
+    check_smart_beam(config["smart_beam"])
+    check_smart_beam_speeds(deepcopy(config["smart_beam"]))
+    check_shaping_section(config["shaping"], deepcopy(config["spacecraft"]))
+    # chapter 6-7 subsystems: add one `check_<subsystem>(config["<section>"])` line here and
+    # its module to CHECK_MODULES
+    check_attitude_smc(config["attitude_smc"])
+    check_hub_plate(config["hub_plate"])
+    check_attitude_hinf(config["attitude_hinf"])
+    check_coupling(config["coupling"])
+    check_testbed(config["testbed"])
+    _PARSE_MEMO.put(_PARSE_KEY, added_entries(_given, config))
 
 ENV = "../envs/flexsc.yaml"
 
@@ -101,9 +117,8 @@ TARGETS = {}
 # section for a figure, "Tables" for a table) and its rule has the param
 # caption=report_caption(<its report outputs>), which workflow/report/caption.rst renders.  The
 # captions, chapters and sections are in workflow/report/captions.yaml (keyed by file name).
-import yaml as _yaml
 
-REPORT_CATALOGUE = _yaml.safe_load((Path(workflow.basedir) / "workflow" / "report" / "captions.yaml").read_text())
+REPORT_CATALOGUE = load_yaml(Path(workflow.basedir) / "workflow" / "report" / "captions.yaml")
 REPORT_CAPTION = "../report/caption.rst"  # relative to workflow/rules, the directory of every rules file
 
 

@@ -1,8 +1,7 @@
 # Input shaping (book chapter 5): rest-to-rest slews of the spacecraft with rotating wings
 # (plant: SC_SYSTEM of spacecraft.parameter_set, common.smk) -> shaper designs -> slew
 # simulations on the nominal and perturbed plants, the residual-vibration sweep and the
-# maneuver-time trade-off -> Figs 5.13-5.31 and tables.  The figure rules share
-# shaping_figure.py.
+# maneuver-time trade-off -> Figs 5.13-5.31 (one rule, shaping_figures) and tables.
 
 SHAPING = config["shaping"]
 _R = SHAPING["robustness"]
@@ -178,34 +177,33 @@ rule shaping_sweep:
         "../scripts/shaping_sweep.py"
 
 
-for _fig, (_q, _c, _series, _title) in SHAPING_FIGURES.items():
-
-    rule:
-        name:
-            _fig
-        input:
-            SLEWS,
-        output:
-            report_file(f"results/figures/{_fig}.png"),
-        params:
-            caption=report_caption(f"results/figures/{_fig}.png"),
-            spec={"quantity": _q, "components": _c if _q != "schematic" else None,
-                  "order": _c if _q == "schematic" else None,
-                  "series": [list(s) for s in _series], "title": _title},
-            shapers=SHAPING["shapers"],
-            cfg={"maneuver": SHAPING["maneuver"]},
-        log:
-            f"logs/figures/{_fig}.log",
-        benchmark:
-            f"benchmarks/figures/{_fig}.tsv"
-        threads: 1
-        resources:
-            mem_mb=500,
-            runtime=2,
-        conda:
-            ENV
-        script:
-            "../scripts/shaping_figure.py"
+# Figs 5.13-5.31: one job draws all of them (they read the same four slews; one job instead of
+# nineteen saves their start-up, most of the time of each)
+rule shaping_figures:
+    input:
+        SLEWS,
+    output:
+        **{_fig: report_file(f"results/figures/{_fig}.png") for _fig in SHAPING_FIGURES},
+    params:
+        caption=report_caption([f"results/figures/{_fig}.png" for _fig in SHAPING_FIGURES]),
+        specs={_fig: {"quantity": _q, "components": _c if _q != "schematic" else None,
+                      "order": _c if _q == "schematic" else None,
+                      "series": [list(s) for s in _series], "title": _title}
+               for _fig, (_q, _c, _series, _title) in SHAPING_FIGURES.items()},
+        shapers=SHAPING["shapers"],
+        cfg={"maneuver": SHAPING["maneuver"]},
+    log:
+        "logs/figures/shaping_figures.log",
+    benchmark:
+        "benchmarks/figures/shaping_figures.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    conda:
+        ENV
+    script:
+        "../scripts/shaping_figures.py"
 
 
 # --- issue 12, item 4: the robustness ordering with one cause removed per variant

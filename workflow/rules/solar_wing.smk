@@ -1,5 +1,5 @@
 # Solar wing (book 2.3.3, 3.2.2): calibration of the geometry (Table 3.8) -> mesh -> cantilever
-# modes and spin sweep -> Figs 3.9-3.15.  The figure rules share wing_figure.py.
+# modes and spin sweep -> Figs 3.9-3.15 (one rule, wing_figures).
 
 WING_BOOK = reference("book_values_solar_wing.yaml")
 WING = config.get("solar_wing", {})
@@ -91,35 +91,31 @@ rule modal_solar_wing:
         "../scripts/modal_solar_wing.py"
 
 
-for _wfig, (_wkind, _warg, _wtitle) in WING_FIGURES.items():
-
-    rule:
-        name:
-            _wfig
-        input:
-            modal="results/modal/solar_wing.h5",
-            mesh="results/mesh/solar_wing.h5",
-            book=WING_BOOK,
-        output:
-            report_file(f"results/figures/{_wfig}.png"),
-        params:
-            caption=report_caption(f"results/figures/{_wfig}.png"),
-            kind=_wkind,
-            arg=_warg,
-            title=_wtitle,
-            n_modes=WING.get("figures", {}).get("n_modes", 10),
-        log:
-            f"logs/figures/{_wfig}.log",
-        benchmark:
-            f"benchmarks/figures/{_wfig}.tsv"
-        threads: 1
-        resources:
-            mem_mb=500,
-            runtime=2,
-        conda:
-            ENV
-        script:
-            "../scripts/wing_figure.py"
+# Figs 3.9-3.15: one job draws all of them (same inputs; one start-up instead of seven)
+rule wing_figures:
+    input:
+        modal="results/modal/solar_wing.h5",
+        mesh="results/mesh/solar_wing.h5",
+        book=WING_BOOK,
+    output:
+        **{_wfig: report_file(f"results/figures/{_wfig}.png") for _wfig in WING_FIGURES},
+    params:
+        caption=report_caption([f"results/figures/{_wfig}.png" for _wfig in WING_FIGURES]),
+        figures={_wfig: {"kind": _wkind, "arg": _warg, "title": _wtitle}
+                 for _wfig, (_wkind, _warg, _wtitle) in WING_FIGURES.items()},
+        n_modes=WING.get("figures", {}).get("n_modes", 10),
+    log:
+        "logs/figures/wing_figures.log",
+    benchmark:
+        "benchmarks/figures/wing_figures.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    conda:
+        ENV
+    script:
+        "../scripts/wing_figures.py"
 
 
 # --- issue 12, item 5: Table 3.8 modes 7-10 against the calibrated layout

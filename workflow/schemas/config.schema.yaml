@@ -936,6 +936,7 @@ properties:
               popsize: {type: integer, minimum: 2, maximum: 1000, description: "2..1000"}
               maxiter: {type: integer, minimum: 1, maximum: 100000, description: "1..100000"}
               tol: {type: number, exclusiveMinimum: 0, maximum: 1, description: "0..1"}
+              criterion: {enum: [auto, complex], default: auto, description: "auto (real balanced form) | complex (the reference)"}
       ramp:
         type: object
         additionalProperties: false
@@ -951,6 +952,7 @@ properties:
           settle_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "0..1"}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
           atol: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "0..0.1"}
+          backend: {enum: [fast, reference], default: fast, description: "fast (compiled) | reference (solve_ivp / scipy expm)"}
       sim:
         type: object
         additionalProperties: false

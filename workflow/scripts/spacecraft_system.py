@@ -5,7 +5,7 @@ import numpy as np
 
 from flexsc import spacecraft as sc
 from flexsc.stages import spacecraft as stage
-from flexsc.io.artefacts import load, write_h5
+from flexsc.io.artefacts import Q, load, write_h5
 from flexsc.io.rule_io import rule_log
 
 
@@ -22,6 +22,11 @@ def main(snakemake):
             model = sc.fe_model(cfg, blocks, omega, desc)
         grid = stage.gamma_grid(cfg["gamma_grid_deg"])
         data = stage.model_to_h5(model, grid)
+        # the compiled backend on this model (and its kernels compiled once, before the simulations)
+        check = stage.compiled_backend_check(model)
+        log.info("compiled backend vs reference (of the peak): %s", check)
+        data["compiled_backend_check"] = {k: Q(v, "1", "max |compiled - reference| / peak, 2 s free motion")
+                                          for k, v in check.items()}
         for g in (0.0, 45.0, 90.0):
             log.info("J(%g deg) = %s", g, np.round(model.coefficients(np.radians(g), False)["J"], 2).tolist())
         write_h5(snakemake.output[0], data, config=cfg, attrs={"parameter_set": p.parameter_set})

@@ -30,7 +30,6 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ..spacecraft import mrp
 from ..spacecraft.dynamics import rhs_factory
@@ -240,6 +239,8 @@ def _adapt_rate(s, khat, gains: SmcGains, n_axes: int):
 
 
 def _solve(f, x0, duration, output_step, method, rtol, atol, max_step):
+    from scipy.integrate import solve_ivp
+
     t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
     t_eval = t_eval[t_eval <= duration + 1e-12]
     t0 = time.perf_counter()

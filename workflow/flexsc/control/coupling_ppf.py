@@ -37,7 +37,6 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 __all__ = ["PPF", "design_ppf", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
            "second_order_matrices", "simulate_coupled", "smc_law_single_axis", "slew_mrp"]
@@ -156,6 +155,8 @@ def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end
     """The coupled slew of Eq 6.63 (single axis, error coordinates: theta0 -> 0), the attitude
     law ``law(theta, omega) -> (tau, s)`` and, if given, the PPF with saturated voltages.
     Continuous time (the 'ideal' simulation); raises if the integrator fails."""
+    from scipy.integrate import solve_ivp
+
     n = plant.n
     nc = 0 if ppf is None else ppf.n_c
     Mi = np.linalg.inv(plant.mass_matrix())

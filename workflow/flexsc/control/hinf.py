@@ -32,7 +32,7 @@ checked independently on the frozen-gamma grid (stability and the norm by :func:
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.linalg as sla

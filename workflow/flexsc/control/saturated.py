@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.linalg as la
-from scipy.integrate import solve_ivp
 
 from ..control.lqr import complex_lqr
 from ..fe.errors import NumericalFailure, check_solve_ivp
@@ -124,6 +123,8 @@ def simulate_saturated(A, B, Ctip, levels, x0, u_max, t_end, dt, schedule=False,
     Without scheduling every segment is LTI and is advanced exactly (matrix exponential,
     level switches checked every dt).  With scheduling, x and s = int eta/2 are integrated by
     solve_ivp (RK45, rtol/atol), with a terminal event at the next ellipsoid's boundary."""
+    from scipy.integrate import solve_ivp
+
     n_out = int(round(t_end / dt)) + 1
     t = np.arange(n_out) * dt
     X = np.empty((n_out, A.shape[0]), dtype=complex)

@@ -18,8 +18,6 @@ standard construction (Utkin; Edwards & Spurgeon) applied to the complex-mode mo
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.signal import place_poles
 
 from ..fe.errors import NumericalFailure, check_solve_ivp
 
@@ -40,6 +38,8 @@ def real_coordinates(A, B):
 
 def smc_design(A, B, poles):
     """Regular form and sliding surface.  Returns a dict with T, F, the blocks and checks."""
+    from scipy.signal import place_poles
+
     Ar, Br, W, Wi = real_coordinates(A, B)
     nx, m = Br.shape
     Qf, _ = np.linalg.qr(Br, mode="complete")
@@ -76,6 +76,8 @@ def smc_control(d, x, k, Phi, lam, u_max):
 
 def simulate_feedback(A, B, Ctip, law, x0, t_eval, rtol=1e-8, atol=1e-12):
     """x' = A x + B law(x) (law returns real saturated voltages), by solve_ivp (RK45)."""
+    from scipy.integrate import solve_ivp
+
     def rhs(t, x):
         return A @ x + B @ law(x)
 

@@ -47,7 +47,6 @@ import warnings
 
 import numpy as np
 from scipy.linalg import expm
-from scipy.optimize import brentq, minimize_scalar
 
 # Roots of 1 + cos(b) cosh(b) (clamped-free Euler-Bernoulli beam), used for grid sizing.
 _CANTILEVER_BETA = np.array([1.875104069, 4.694091133, 7.854757438, 10.99554073])
@@ -171,6 +170,8 @@ def _grid(w_hi, p):
 
 def _roots_in(w_hi, p):
     """All real roots in (0, w_hi], ascending, double roots listed twice."""
+    from scipy.optimize import brentq, minimize_scalar
+
     det = lambda x: _det_and_smin(x, p)[0][0]
     smin = lambda x: _det_and_smin(x, p)[1][0]
     w = _grid(w_hi, p)

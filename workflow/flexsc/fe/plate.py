@@ -52,13 +52,22 @@ E_SPIN = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 _CORNERS = np.array([[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]])
 
 
+@lru_cache(maxsize=16)
+def _leggauss(n: int):
+    x, w = np.polynomial.legendre.leggauss(n)
+    x.flags.writeable = w.flags.writeable = False
+    return x, w
+
+
 def gauss(n: int):
-    """Gauss-Legendre points and weights on [-1, 1]."""
-    return np.polynomial.legendre.leggauss(n)
+    """Gauss-Legendre points and weights on [-1, 1] (computed once per n, as the solar-wing
+    calibration builds its elements hundreds of times; copies, which callers may modify)."""
+    x, w = _leggauss(int(n))
+    return x.copy(), w.copy()
 
 
 def _gauss2(n: int):
-    x, w = gauss(n)
+    x, w = _leggauss(int(n))
     X, Y = np.meshgrid(x, x, indexing="ij")
     W = np.outer(w, w)
     return X.ravel(), Y.ravel(), W.ravel()
@@ -237,9 +246,14 @@ def spin_integrals(N: np.ndarray, weight: np.ndarray, r: np.ndarray):
     r (nq, 3) sample positions.  Returns (G1, K_Omega, f_c):
     G1 = 2 sum m N^T skew(e_x) N (= (G7 - G7^T)/Omega, skew), K_Omega = sum m N^T P N
     (= G8/Omega^2) and f_c = sum m N^T P r (= G9/Omega^2), with P = I - e_x e_x^T."""
-    G1 = 2.0 * np.einsum("q,qia,ij,qjb->ab", weight, N, E_SPIN, N)
-    KO = np.einsum("q,qia,ij,qjb->ab", weight, N, P_SPIN, N)
-    fc = np.einsum("q,qia,ij,qj->a", weight, N, P_SPIN, r)
+    # as matrix products over the stacked (point, direction) rows: BLAS instead of a 4-operand
+    # einsum loop (the solar-wing calibration assembles the wing hundreds of times)
+    N = np.asarray(N, float)
+    n = N.shape[2]
+    wN = (np.asarray(weight, float)[:, None, None] * N).reshape(-1, n)
+    G1 = 2.0 * (wN.T @ np.einsum("ij,qjb->qib", E_SPIN, N).reshape(-1, n))
+    KO = wN.T @ np.einsum("ij,qjb->qib", P_SPIN, N).reshape(-1, n)
+    fc = wN.T @ (np.asarray(r, float) @ P_SPIN.T).ravel()
     return G1, KO, fc
 
 

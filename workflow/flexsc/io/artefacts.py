@@ -21,6 +21,7 @@ import hashlib
 import json
 import os
 import re
+import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -28,7 +29,6 @@ from typing import Any, Mapping
 
 import h5py
 import numpy as np
-import scipy.sparse as sp
 
 from . import provenance as _prov
 
@@ -62,7 +62,8 @@ def _write_node(group: h5py.Group, name: str, item: Any) -> None:
     if not isinstance(item, Q):
         raise TypeError(f"artefact entry {group.name}/{name}: wrap values in Q(value, units)")
     value = item.value
-    if sp.issparse(value):
+    sp = sys.modules.get("scipy.sparse")   # a sparse value implies scipy.sparse is loaded
+    if sp is not None and sp.issparse(value):
         csr = sp.csr_matrix(value)
         csr.sort_indices()
         sub = group.create_group(name, track_order=True)
@@ -80,7 +81,9 @@ def _write_node(group: h5py.Group, name: str, item: Any) -> None:
         data = np.asarray(value)
         if data.dtype == object:
             raise TypeError(f"artefact entry {group.name}/{name}: object arrays cannot be stored")
-    big = data.ndim > 0 and data.size > 4096
+    # gzip for large integer/boolean/text arrays only: solver output (float, complex) shrinks by ~20 %
+    # at 5-8 x the write time and 4 x the read time (measured on the solar wing's 97 MB of modes)
+    big = data.ndim > 0 and data.size > 4096 and data.dtype.kind not in "fc"
     ds = group.create_dataset(name, data=data, track_times=False,
                               **({"compression": "gzip", "compression_opts": 4, "shuffle": True} if big else {}))
     ds.attrs["units"] = item.units
@@ -249,6 +252,8 @@ def _read_node(node: h5py.Group | h5py.Dataset, units: dict[str, str]) -> Any:
     if node.attrs.get("sparse_format", None) is not None:
         units[node.name] = _attr(node.attrs["units"])
         shape = tuple(int(s) for s in node.attrs["shape"])
+        import scipy.sparse as sp
+
         return sp.csr_matrix((node["data"][()], node["indices"][()], node["indptr"][()]), shape=shape)
     return {key: _read_node(child, units) for key, child in node.items()}
 

@@ -11,16 +11,21 @@ line and column.
 """
 from __future__ import annotations
 
+import contextlib
+import copy
 import hashlib
 import json
 import math
+import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
 import yaml
 
 __all__ = ["ConfigError", "canonical_json", "config_hash", "validate_config", "check_references",
-           "check_finite", "check_yaml_syntax", "load_schema", "beam_properties"]
+           "check_finite", "check_yaml_syntax", "load_schema", "load_yaml", "beam_properties",
+           "ParseCheckMemo", "added_entries", "apply_entries"]
 
 
 class ConfigError(ValueError):
@@ -36,9 +41,19 @@ def config_hash(obj: Any) -> str:
     return hashlib.sha256(canonical_json(obj).encode()).hexdigest()
 
 
+# libyaml's loader where PyYAML was built with it (10x faster than the pure-Python one; the
+# same documents): the config, the schema and the reference files are read at every parse
+_SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def load_yaml(path: str | Path) -> Any:
+    """A YAML file (safe loader)."""
+    with open(path, "rb") as f:
+        return yaml.load(f, Loader=_SAFE_LOADER)
+
+
 def load_schema(path: str | Path) -> dict:
-    with open(path) as f:
-        return yaml.safe_load(f)
+    return load_yaml(path)
 
 
 def _allowed(schema: dict) -> str:
@@ -61,8 +76,7 @@ def _allowed(schema: dict) -> str:
 def check_yaml_syntax(path: str | Path) -> None:
     """Raise :class:`ConfigError` with file, line and column if ``path`` is not valid YAML."""
     try:
-        with open(path) as f:
-            yaml.safe_load(f)
+        load_yaml(path)
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark is not None else str(path)
@@ -90,23 +104,39 @@ def check_finite(config: dict) -> None:
             f"config key '{k}': value {v!r} not allowed; allowed: a finite number" for k, v in bad[:10]))
 
 
-def _strict_validator(schema: dict):
+def _strict_validator(schema: dict, fill_defaults: bool = False):
     """Draft 2020-12 validator whose ``integer`` is a Python int (not 12.0, which the draft
-    counts as an integer): a count given as a float is a typo."""
+    counts as an integer): a count given as a float is a typo.  ``fill_defaults``: the
+    validator also sets each missing property that has a ``default`` (a copy of it), where
+    validation reaches it, before validating it: the recipe of the jsonschema FAQ that
+    ``snakemake.utils.validate(set_default=True)`` uses, so one pass does both."""
     import jsonschema
 
     base = jsonschema.Draft202012Validator
     checker = base.TYPE_CHECKER.redefine(
         "integer", lambda _checker, inst: isinstance(inst, int) and not isinstance(inst, bool))
-    return jsonschema.validators.extend(base, type_checker=checker)(schema)
+    validators = {}
+    if fill_defaults:
+        validate_properties = base.VALIDATORS["properties"]
+
+        def set_defaults(validator, properties, instance, schema):
+            if validator.is_type(instance, "object"):
+                for prop, sub in properties.items():
+                    if "default" in sub and prop not in instance:
+                        instance[prop] = copy.deepcopy(sub["default"])
+            yield from validate_properties(validator, properties, instance, schema)
+
+        validators["properties"] = set_defaults
+    return jsonschema.validators.extend(base, validators, type_checker=checker)(schema)
 
 
-def validate_config(config: dict, schema: dict | str | Path) -> None:
-    """Raise :class:`ConfigError` naming the first offending key and its allowed range."""
+def validate_config(config: dict, schema: dict | str | Path, fill_defaults: bool = False) -> None:
+    """Raise :class:`ConfigError` naming the first offending key and its allowed range.
+    ``fill_defaults``: also fill the schema's defaults into ``config`` (in place, in the same pass)."""
     if not isinstance(schema, dict):
         schema = load_schema(schema)
     check_finite(config)
-    validator = _strict_validator(schema)
+    validator = _strict_validator(schema, fill_defaults)
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
         lines = []
@@ -153,3 +183,86 @@ def beam_properties(beam: dict) -> dict:
     if beam.get("values", "corrected") == "printed":
         props.update(beam.get("printed", {}))
     return props
+
+
+# --- the parse-time checks, once per (config, schema, code) ------------------------------------
+def added_entries(before: Any, after: Any, path: tuple = ()) -> list[list]:
+    """``[[key, ..., value], ...]``: the entries of ``after`` that ``before`` lacks (dict keys added
+    at any depth, e.g. the schema's defaults filled in), as paths of dict keys and list indices."""
+    out: list[list] = []
+    if isinstance(after, dict) and isinstance(before, dict):
+        for k, v in after.items():
+            if k not in before:
+                out.append([*path, k, v])
+            else:
+                out.extend(added_entries(before[k], v, path + (k,)))
+    elif isinstance(after, list) and isinstance(before, list) and len(after) == len(before):
+        for i, (b, a) in enumerate(zip(before, after)):
+            out.extend(added_entries(b, a, path + (i,)))
+    return out
+
+
+def apply_entries(config: dict, entries: list[list]) -> None:
+    """Set the entries of :func:`added_entries` into ``config`` (copies of the values)."""
+    for *path, key, value in entries:
+        node = config
+        for k in path:
+            node = node[k]
+        node[key] = copy.deepcopy(value)
+
+
+class ParseCheckMemo:
+    """The keys of the configs that passed every parse-time check, with the defaults the schema
+    filled into each, in a small JSON file (``.snakemake/flexsc/parse_checks.json`` of the working
+    directory).  The key hashes the config as given, the schema's bytes and the code of the checks
+    (:func:`flexsc.io.provenance.code_hash` of their modules), so a config that passed is not checked
+    again with the same code (the checks import the numerics and build two models), while any
+    change to the config, the schema or that code checks again.  Only passes are kept: a config
+    that fails is refused on every parse."""
+
+    def __init__(self, path: str | Path, keep: int = 32):
+        self.path, self.keep = Path(path), keep
+
+    @staticmethod
+    def key(config: dict, schema_path: str | Path, code: str) -> str | None:
+        """None for a config that is not plain JSON (NaN, say): it is always checked."""
+        try:
+            text = canonical_json(config)
+        except (TypeError, ValueError):
+            return None
+        h = hashlib.sha256()
+        h.update(text.encode())
+        h.update(b"\0" + Path(schema_path).read_bytes() + b"\0" + code.encode())
+        return h.hexdigest()
+
+    def _read(self) -> dict:
+        try:
+            data = json.loads(self.path.read_text())
+            return data if isinstance(data, dict) else {}
+        except (OSError, ValueError):
+            return {}
+
+    def get(self, key: str | None) -> list | None:
+        """The filled-in defaults of a config that passed, or None."""
+        if key is None:
+            return None
+        entry = self._read().get(key)
+        return None if entry is None else entry["defaults"]
+
+    def put(self, key: str | None, defaults: list[list]) -> None:
+        if key is None:
+            return
+        data = self._read()
+        data.pop(key, None)
+        data[key] = {"defaults": defaults}
+        data = dict(list(data.items())[-self.keep:])
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=".parse_checks.")
+        try:
+            with os.fdopen(fd, "w") as f:
+                json.dump(data, f)
+            os.replace(tmp, self.path)          # atomic: a concurrent parse reads old or new
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
+            raise

@@ -57,9 +57,10 @@ def _version(dist: str) -> str:
 
 
 def _blas() -> list[dict[str, str]]:
+    """The BLAS/OpenMP libraries loaded in this process (the ones the job's results came from; a
+    job that never imported scipy has only numpy's: importing scipy here would cost 0.2 s a job)."""
     try:
-        import numpy  # noqa: F401  (load the BLAS numpy and scipy use, so threadpoolctl sees it)
-        import scipy.linalg  # noqa: F401
+        import numpy  # noqa: F401  (numpy's BLAS at least, so threadpoolctl sees it)
         from threadpoolctl import threadpool_info
         libs = threadpool_info()
     except Exception as err:                               # pragma: no cover - provenance never fails a run
@@ -263,19 +264,6 @@ def provenance_record(config: Any = None, *, inputs=None, code: str | None = Non
 
 
 # --- code hashes ---------------------------------------------------------------------------------
-def _module_file(name: str, package_dir: Path) -> Path | None:
-    """Source file of dotted ``name`` (``flexsc...``) under ``package_dir`` (the flexsc directory)."""
-    parts = name.split(".")
-    if parts[0] != package_dir.name:
-        return None
-    base = package_dir.joinpath(*parts[1:])
-    if (base / "__init__.py").is_file():
-        return base / "__init__.py"
-    if base.with_suffix(".py").is_file():
-        return base.with_suffix(".py")
-    return None
-
-
 @functools.lru_cache(maxsize=4096)
 def _parse_imports(path: str, mtime_ns: int, size: int, module: str, is_pkg: bool) -> tuple[str, ...]:
     """Absolute dotted names imported by the source at ``path`` (module ``module``)."""
@@ -297,26 +285,109 @@ def _parse_imports(path: str, mtime_ns: int, size: int, module: str, is_pkg: boo
     return tuple(n for n in names if n)
 
 
+def _package_state(pkg_dir: Path) -> tuple[tuple[str, int, int], ...]:
+    """(module file relative to the package, mtime_ns, size) of every source of the package: the
+    key of :func:`_import_graph` (one directory walk, no reads)."""
+    out = []
+    for f in sorted(pkg_dir.rglob("*.py")):
+        st = f.stat()
+        out.append((f.relative_to(pkg_dir).as_posix(), st.st_mtime_ns, st.st_size))
+    return tuple(out)
+
+
+_FROZEN: dict[Path, tuple] = {}
+_IMPORT_MEMO: dict | None = None      # inside frozen_sources(cache=...): {"known": ..., "used": ...}
+
+
+@contextlib.contextmanager
+def frozen_sources(package_dir: str | os.PathLike | None = None, cache: str | os.PathLike | None = None):
+    """Inside the block the package's sources are listed once (not at every :func:`code_hash`):
+    for hashing the code of every rule at parse time, when no source changes.  ``cache``: a JSON
+    file of the parsed imports of each source keyed by the sha256 of its bytes and its module
+    name, read at entry and rewritten at exit, so an unchanged source is not parsed again by the
+    next run; content-addressed, it cannot go stale."""
+    global _IMPORT_MEMO
+    pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
+    _FROZEN[pkg_dir] = _package_state(pkg_dir)
+    if cache is not None:
+        known = {}
+        with contextlib.suppress(OSError, ValueError):
+            known = json.loads(Path(cache).read_text())
+        _IMPORT_MEMO = {"known": known if isinstance(known, dict) else {}, "used": {}}
+    try:
+        yield
+    finally:
+        _FROZEN.pop(pkg_dir, None)
+        memo, _IMPORT_MEMO = _IMPORT_MEMO, None
+        if cache is not None:
+            # this run's entries first, then the others (a later block of the same parse, or an
+            # older version of a script), at most 4096 in all
+            merged = dict(list({**memo["used"], **{k: v for k, v in memo["known"].items()
+                                                   if k not in memo["used"]}}.items())[:4096])
+            if merged != memo["known"]:
+                with contextlib.suppress(OSError):
+                    target = Path(cache)
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    tmp = target.with_name(f".{target.name}.{os.getpid()}")
+                    tmp.write_text(json.dumps(merged))
+                    os.replace(tmp, target)
+
+
+def _imports_of(path: str, mtime_ns: int, size: int, module: str, is_pkg: bool) -> tuple[str, ...]:
+    """:func:`_parse_imports`, through the cache of :func:`frozen_sources` when there is one."""
+    if _IMPORT_MEMO is None:
+        return _parse_imports(path, mtime_ns, size, module, is_pkg)
+    key = f"{_source_sha256(path, mtime_ns, size)}:{module}:{int(is_pkg)}"
+    names = _IMPORT_MEMO["known"].get(key)
+    if not isinstance(names, list):
+        names = list(_parse_imports(path, mtime_ns, size, module, is_pkg))
+    _IMPORT_MEMO["used"][key] = names
+    return tuple(names)
+
+
+def _package_index(pkg_dir: Path):
+    state = _FROZEN.get(pkg_dir) or _package_state(pkg_dir)
+    return _import_graph(pkg_dir, state)
+
+
+@functools.lru_cache(maxsize=8)
+def _import_graph(pkg_dir: Path, state: tuple) -> tuple[dict, dict]:
+    """(module name -> (source path, mtime_ns, size, is package), module name -> the package modules
+    it imports (parsed) and its parent packages), for every module of the package in ``state``
+    (:func:`_package_state`): built once per parse, so the closures of a hundred rule scripts are
+    walks of one graph."""
+    top = pkg_dir.name
+    files = {}
+    for rel, mtime_ns, size in state:
+        parts = [top, *rel[:-3].split("/")]
+        is_pkg = parts[-1] == "__init__"
+        if is_pkg:
+            parts.pop()
+        files[".".join(parts)] = (str(pkg_dir / rel), mtime_ns, size, is_pkg)
+    graph = {}
+    for name, (path, mtime_ns, size, is_pkg) in files.items():
+        parts = name.split(".")
+        deps = [".".join(parts[:i]) for i in range(1, len(parts))]          # parent packages
+        # ``from pkg.mod import function``: the name is not a module and is dropped
+        deps += [n for n in _imports_of(path, mtime_ns, size, name, is_pkg) if n in files]
+        graph[name] = tuple(dict.fromkeys(deps))
+    return files, graph
+
+
 def module_closure(roots: Iterable[str], package_dir: str | os.PathLike | None = None) -> list[str]:
     """Dotted names of the package modules that importing ``roots`` (dotted names) executes,
     transitively: every imported module of the package and the ``__init__`` of every package
     on its path.  Found by parsing the sources (nothing is imported).  Sorted."""
     pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
-    top = pkg_dir.name
+    _, graph = _package_index(pkg_dir)
     seen: set[str] = set()
-    stack = [r for r in roots]
+    stack = [r for r in roots if r in graph]
     while stack:
         name = stack.pop()
-        if name in seen or name.split(".")[0] != top:
-            continue
-        f = _module_file(name, pkg_dir)
-        if f is None:                              # ``from pkg.mod import function``: not a module
+        if name in seen:
             continue
         seen.add(name)
-        parts = name.split(".")
-        stack.extend(".".join(parts[:i]) for i in range(1, len(parts)))      # parent packages
-        st = f.stat()
-        stack.extend(_parse_imports(str(f), st.st_mtime_ns, st.st_size, name, f.name == "__init__.py"))
+        stack.extend(graph[name])
     return sorted(seen)
 
 
@@ -336,12 +407,12 @@ def code_hash(modules: Iterable[str], package_dir: str | os.PathLike | None = No
     pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
     skip = tuple(exclude)
     h = hashlib.sha256()
+    files, _ = _package_index(pkg_dir)
     for name in module_closure(modules, pkg_dir):
         if any(name == x or name.startswith(x + ".") for x in skip):
             continue
-        f = _module_file(name, pkg_dir)
-        st = f.stat()
-        h.update(f"{name}\0{_source_sha256(str(f), st.st_mtime_ns, st.st_size)}\n".encode())
+        path, mtime_ns, size, _ = files[name]
+        h.update(f"{name}\0{_source_sha256(path, mtime_ns, size)}\n".encode())
     for f in sorted(Path(p) for p in extra_files):
         h.update(f"file:{f.name}\0{file_sha256(f)}\n".encode())
     return h.hexdigest()
@@ -352,7 +423,7 @@ def script_modules(script: str | os.PathLike, package_dir: str | os.PathLike | N
     pkg_dir = Path(package_dir or PACKAGE_DIR).resolve()
     p = Path(script)
     st = p.stat()
-    names = _parse_imports(str(p), st.st_mtime_ns, st.st_size, "__main__", False)
+    names = _imports_of(str(p), st.st_mtime_ns, st.st_size, "__main__", False)
     return sorted({n for n in names if n.split(".")[0] == pkg_dir.name})
 
 

@@ -22,7 +22,6 @@ import numpy as np
 import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from scipy.optimize import linear_sum_assignment
 
 __all__ = ["ComplexModes", "first_order_matrices", "complex_modes", "dense_complex_modes",
            "pair_modes"]
@@ -99,23 +98,35 @@ def pair_modes(lam: np.ndarray, n_pairs: int, rtol: float = 1e-6) -> np.ndarray:
     return np.array(first + second, dtype=np.int64)
 
 
+def _real_times(A, X):
+    """A @ X for a real sparse A and a dense complex X (n, m): one real product with X's
+    interleaved real and imaginary parts, (n, 2m), instead of scipy's complex product, which
+    first copies A to complex.  The same products and sums, so the same result, in half the
+    time."""
+    if not np.iscomplexobj(X) or np.iscomplexobj(A.data) or X.ndim != 2:
+        return A @ X
+    X = np.ascontiguousarray(X, dtype=np.complex128)
+    Y = np.ascontiguousarray(A @ X.view(np.float64))
+    return Y.view(np.complex128)
+
+
 def _normalise(lam, Phi, Psi, A):
     N = Phi.shape[0] // 2
     disp = Phi[N:]
     k = np.argmax(np.abs(disp), axis=0)
     Phi = Phi / disp[k, np.arange(disp.shape[1])]
-    W = Psi.T @ (A @ Phi)
+    W = Psi.T @ _real_times(A, Phi)
     Psi = Psi @ np.linalg.inv(W).T          # Psi^T A Phi = I, also across (near-)repeated roots
     return lam, Phi, Psi
 
 
-def _factorise(M, C, K, sigma):
+def _factorise(M, C, K, sigma, lu_options=None):
     # P(sigma) is singular only when sigma is an eigenvalue (sigma = 0 at a critical spin
     # speed): move the shift by a small fraction of the lowest-frequency scale and retry.
     scale = np.sqrt(abs(K.diagonal()).min() / max(M.diagonal().max(), 1e-300))
     for s in (sigma, sigma - 1e-3 * scale, sigma - 1e-2 * scale):
         try:
-            lu = spla.splu(sp.csc_matrix(s * s * M + s * C + K))
+            lu = spla.splu(sp.csc_matrix(s * s * M + s * C + K), **(lu_options or {}))
         except RuntimeError:
             continue
         d = np.abs(lu.U.diagonal())
@@ -129,9 +140,9 @@ def _refine(lam, U, Bv, M, C, K, skew: bool):
     b^T (lam^2 M + lam C + K) u = 0 nearest the Arnoldi estimate.  For an undamped
     gyroscopic system (b = conj(u), C skew) the coefficients are real, imaginary, real,
     so a stable mode comes out with a real part of exactly zero."""
-    a2 = np.einsum("ij,ij->j", Bv, M @ U)
-    a1 = np.einsum("ij,ij->j", Bv, C @ U)
-    a0 = np.einsum("ij,ij->j", Bv, K @ U)
+    a2 = np.einsum("ij,ij->j", Bv, _real_times(M, U))
+    a1 = np.einsum("ij,ij->j", Bv, _real_times(C, U))
+    a0 = np.einsum("ij,ij->j", Bv, _real_times(K, U))
     if skew:
         a2, a1, a0 = a2.real + 0j, 1j * a1.imag, a0.real + 0j
     disc = np.sqrt(a1 * a1 - 4 * a2 * a0)
@@ -140,15 +151,23 @@ def _refine(lam, U, Bv, M, C, K, skew: bool):
 
 
 def complex_modes(M, C, K, n_pairs: int, sigma: float = 0.0, tol: float = 1e-8,
-                  v0=None) -> ComplexModes:
+                  v0=None, lu_options: dict | None = None) -> ComplexModes:
     """The ``n_pairs`` mode pairs nearest the real shift ``sigma`` [1/s] by sparse
     shift-invert Arnoldi on the first-order pencil, refined by the pencil's two-sided
     Rayleigh quotient.  A shift of a fraction of the lowest frequency, on the negative real
-    axis, keeps the solve well conditioned near a critical spin speed."""
+    axis, keeps the solve well conditioned near a critical spin speed.
+
+    ``lu_options``: keyword arguments of :func:`scipy.sparse.linalg.splu` for the pencil's
+    factorisation (default: SuperLU's, COLAMD order and partial pivoting).  A structure whose
+    DOF numbering is already banded (the solar wing's grid) factors several times faster,
+    and with a smaller backward error, in its natural order with threshold pivoting
+    (``{"permc_spec": "NATURAL", "diag_pivot_thresh": 0.1}``)."""
+    from scipy.optimize import linear_sum_assignment
+
     M, C, K = (sp.csc_matrix(X) for X in (M, C, K))
     N = M.shape[0]
     k = min(2 * n_pairs + 2, 2 * N - 2)
-    lu, sigma = _factorise(M, C, K, sigma)
+    lu, sigma = _factorise(M, C, K, sigma, lu_options)
 
     # the velocity half is scaled by 1/s: with s near the frequencies sought both halves of
     # an eigenvector have similar norms, so Arnoldi's residual controls the displacements

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as la
 import scipy.sparse.linalg as spla
-from scipy.optimize import brentq, linear_sum_assignment
 from threadpoolctl import threadpool_limits
 
 from ..fe.errors import NumericalFailure
@@ -61,6 +60,8 @@ def track_branches(lams: np.ndarray, shapes: list[np.ndarray], max_cost: float =
     the MAC alone is no criterion, since near-degenerate modes mix quickly with spin.
     Returns (branch (ns, n), smallest MAC of the assignment per speed).
     """
+    from scipy.optimize import linear_sum_assignment
+
     ns, n2 = lams.shape
     n = n2 // 2
     full = np.zeros((ns, n2), dtype=np.int64)
@@ -116,12 +117,16 @@ def lowest_frequency(mats) -> float:
 
 def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
                shift_fraction: float = 0.5, *, min_mac: float | None = None, on_low_mac: str = "warn",
-               label: str = "") -> SweepResult:
+               label: str = "", lu_options: dict | None = None, omega_lowest: float | None = None) -> SweepResult:
     """Complex modes at every spin speed in ``Omegas`` [rad/s] (``mats``: see beam_fe.BeamMatrices).
 
     The shift-invert pole sits at -shift_fraction times the lowest non-spinning frequency:
     near the critical speed an eigenvalue passes through zero and a pole at zero would
     make that one mode swamp the Krylov space.
+
+    ``lu_options`` go to the pencil's sparse LU (:func:`flexsc.modal.complex_modes.complex_modes`);
+    ``omega_lowest`` is the lowest non-spinning frequency [rad/s] if the caller has it
+    (default: :func:`lowest_frequency`).
 
     Failures: an eigen-solver that does not converge to ``tol`` raises
     :class:`~flexsc.fe.errors.NumericalFailure` naming the speed.  With ``min_mac`` given, a
@@ -134,11 +139,11 @@ def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
     results: list[ComplexModes] = []
     v0 = None
     with threadpool_limits(limits=1, user_api="blas"):  # tiny dense kernels: threads only cost
-        sigma = -shift_fraction * lowest_frequency(mats)
+        sigma = -shift_fraction * (lowest_frequency(mats) if omega_lowest is None else float(omega_lowest))
         for Om in Omegas:
             M, C, K = mats.at_spin(Om, damping)
             try:
-                cm = complex_modes(M, C, K, n_pairs, sigma=sigma, tol=tol, v0=v0)
+                cm = complex_modes(M, C, K, n_pairs, sigma=sigma, tol=tol, v0=v0, lu_options=lu_options)
             except (spla.ArpackNoConvergence, spla.ArpackError) as err:
                 raise NumericalFailure(f"spin sweep{' of ' + label if label else ''} at Omega = {Om:.6g} rad/s: shift-invert Arnoldi "
                                        f"did not converge ({err})",
@@ -167,6 +172,8 @@ def _lambda_min(mats, Omega: float) -> float:
 def critical_spin_speed(mats) -> float:
     """First spin speed [rad/s] at which the effective stiffness K0 - Omega^2 K_Omega becomes
     singular (a rotating-frame frequency reaches zero).  ``inf`` if it never does."""
+    from scipy.optimize import brentq
+
     K0, KO = mats.K0.toarray(), mats.K_Omega.toarray()
     with threadpool_limits(limits=1, user_api="blas"):
         nu = la.eigh(KO, K0, eigvals_only=True)[-1]   # det(K0 - mu K_O) = 0  <=>  nu = 1/mu

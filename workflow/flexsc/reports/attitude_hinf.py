@@ -2,12 +2,16 @@
 are this project's, defined in workflow/rules/attitude_hinf.smk) and the hub-plate tables."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import textwrap
 
 import numpy as np
-import pandas as pd
 
 from ..io.figures import pyplot, save_figure
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 FIGURES = ("fig_6_2", "fig_6_3", "fig_6_4", "fig_6_5", "fig_6_6", "fig_6_7")
 
@@ -127,5 +131,7 @@ def fig_frozen(design_tv, caption, path, prov=None):
 
 
 def convergence_table(rows) -> pd.DataFrame:
+    import pandas as pd
+
     return pd.DataFrame(rows, columns=["n_length", "n_width", "mode", "frequency_hz", "euler_bernoulli_hz",
                                        "euler_bernoulli_beam_hz", "rel_to_finest"])

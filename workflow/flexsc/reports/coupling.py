@@ -2,10 +2,14 @@
 with the testbed."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from ..io.figures import plt, save_figure
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["concat_metrics", "overlay", "figures"]
 
@@ -14,6 +18,8 @@ COLUMNS = ["case", "metric", "value", "unit", "book"]
 
 def concat_metrics(paths) -> pd.DataFrame:
     """One long table (case, metric, value, unit, book) from per-case CSVs, in the given order."""
+    import pandas as pd
+
     tab = pd.concat([pd.read_csv(p) for p in paths], ignore_index=True)
     missing = [c for c in COLUMNS if c not in tab.columns]
     if missing:

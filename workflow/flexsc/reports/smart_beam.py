@@ -2,11 +2,15 @@
 saturated cases (Figs 4.2-4.4), the spin ramp (Fig 4.7) and SMC against LQR."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from ..io.figures import plt, save_figure
 from ..stages.smart_beam import SAT_CASES
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["ppf_gains_table", "fig_ppf_response", "saturated_table", "fig_saturated", "spin_ramp_table",
            "fig_spin_ramp", "smc_table", "fig_smc_vs_lqr"]
@@ -16,6 +20,8 @@ _TIP = (("y deflection (mm)", 1e3), ("z deflection (mm)", 1e3), ("torsion (deg)"
 
 def ppf_gains_table(ppf, book: dict) -> pd.DataFrame:
     """PPF filter stiffness Kc, damping Cc and gain G at rest and at the design speed, against the book."""
+    import pandas as pd
+
     rows = []
     for label in ("rest", "design"):
         for q in ("Kc", "Cc", "G"):
@@ -42,6 +48,8 @@ def fig_ppf_response(sim: dict, case: str, Omega: float, path) -> None:
 
 def saturated_table(sims: dict, names, limit: float) -> pd.DataFrame:
     """Settling time and voltages of the saturated Cases I-III."""
+    import pandas as pd
+
     rows = []
     for c, (_, _, title) in SAT_CASES.items():
         s = sims[c]
@@ -87,6 +95,8 @@ def fig_saturated(sims: dict, names, limit: float, paths: dict) -> None:
 
 def spin_ramp_table(s) -> pd.DataFrame:
     """Settling times and peaks of the open loop and the invariable/variable PPF on the spin ramp."""
+    import pandas as pd
+
     rows = []
     for law in ("open", "invariable", "variable"):
         for k, q in enumerate(("y", "z", "torsion")):
@@ -115,6 +125,8 @@ def fig_spin_ramp(s, path) -> None:
 
 def smc_table(s) -> pd.DataFrame:
     """Settling time, peaks and control energy of the smart-beam SMC against the LQR."""
+    import pandas as pd
+
     rows = []
     for law in ("smc", "lqr"):
         tip, u = np.asarray(s[f"{law}/tip"]), np.asarray(s[f"{law}/u"])

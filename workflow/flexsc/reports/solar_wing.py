@@ -3,6 +3,7 @@ influence on the frequencies (Figs 3.10-3.15)."""
 from __future__ import annotations
 
 import numpy as np
+from mpl_toolkits.mplot3d.art3d import Line3DCollection
 
 from ..io.figures import plt, save_figure
 
@@ -22,12 +23,13 @@ def plot_mode_shapes(modal, mesh_art, n: int, path, title: str) -> None:
         d = u[:, :3] * (0.15 * span / np.abs(u[:, :3]).max())
         p = xyz + d
         ax = fig.add_subplot(2, 3, i + 1, projection="3d")
-        for e in plates:
-            q = p[np.append(e, e[0])]
-            ax.plot(q[:, 0], q[:, 1], q[:, 2], color="tab:blue", lw=0.4)
-        for e in beams:
-            q = p[e]
-            ax.plot(q[:, 0], q[:, 1], q[:, 2], color="tab:red", lw=1.5)
+        # one collection of outlines per element kind instead of one line artist per element
+        # (~500 per panel): the same segments, styles and drawing order (plates, then yoke)
+        ax.computed_zorder = False
+        for segs, color, lw in ((p[np.concatenate([plates, plates[:, :1]], axis=1)], "tab:blue", 0.4),
+                                (p[beams], "tab:red", 1.5)):
+            ax.add_collection3d(Line3DCollection(segs, colors=color, linewidths=lw, capstyle="projecting",
+                                                 joinstyle="round"))
         ax.set_title(f"#{i + 1}: {f[i]:.3f} Hz\n{desc[i]}", fontsize=9)
         ax.set_xlabel("x_s [m]")
         ax.set_ylabel("y_s [m]")

@@ -2,11 +2,15 @@
 simulation artefacts: Table 3.9, the parameter comparison, Figs 3.16-3.28."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from .. import spacecraft as sc
 from ..io.figures import plt, save_figure
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["table_3_9", "parameters_table", "fig_inertia", "fig_coupling", "fig_sigma",
            "sim_figures", "first_vs_zero_table", "momentum_drift_table", "sim_to_h5",
@@ -31,6 +35,8 @@ def table_3_9(models: dict, angles_deg, n_modes: int) -> pd.DataFrame:
     platform rotation at all (two-wing combinations that only couple with the skipped
     translation; they stay at the cantilever frequencies) are left out and counted in
     ``n_decoupled_skipped``."""
+    import pandas as pd
+
     rows = []
     for name, model in models.items():
         for gdeg in angles_deg:
@@ -62,6 +68,8 @@ def combo_coupling(model: sc.SpacecraftModel, g: float = 0.0) -> tuple[np.ndarra
 def parameters_table(book: sc.SpacecraftModel, fe: sc.SpacecraftModel, angles_deg) -> pd.DataFrame:
     """J entries at the given angles and |D| entries at gamma = 0 of both sets, with the
     relative difference fe vs book."""
+    import pandas as pd
+
     rows = []
     names = "xyz"
     for gdeg in angles_deg:
@@ -213,6 +221,8 @@ def sim_figures(art, paths: list[str], rate_dps: float) -> None:
 
 def first_vs_zero_table(arts: dict, book: dict) -> pd.DataFrame:
     """Largest Euler-angle deviation first-order vs zero-order model per rate and axis."""
+    import pandas as pd
+
     rows = []
     for rate, art in arts.items():
         d = np.degrees(np.asarray(art["first_order/euler_321"]) - np.asarray(art["zero_order/euler_321"]))
@@ -228,6 +238,8 @@ def first_vs_zero_table(arts: dict, book: dict) -> pd.DataFrame:
 def momentum_drift_table(model: sc.SpacecraftModel, rates_dps, rtols, sim: dict, eta0) -> pd.DataFrame:
     """Drift max_t |H_I(t) - H_I(0)| (and |H_I(T) - H_I(0)| at the end) of the inertial
     angular momentum, both models, each rate and solver tolerance (atol = rtol / 100)."""
+    import pandas as pd
+
     rows = []
     ini = sim["initial"]
     for rate in rates_dps:

@@ -6,10 +6,14 @@ value the table carries it in ``book`` with ``rel_error`` = |value - book| / |bo
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from ..io.figures import plt, save_figure
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["speed_index", "modes_at", "table_3_2", "table_3_3", "table_3_4", "table_spin",
            "plot_mode_shapes", "plot_spin_curves"]
@@ -44,6 +48,8 @@ def _compare(df: pd.DataFrame) -> pd.DataFrame:
 
 def table_3_2(modal, omega_star, n_modes: int, book_rows) -> pd.DataFrame:
     """Symmetric beam: omega_i* at each Omega* (all branches; the book omits 22.034 - Omega*)."""
+    import pandas as pd
+
     book = {(float(s), int(m)): float(v) for s, m, v in book_rows}
     rows = []
     for s in omega_star:
@@ -58,6 +64,8 @@ def table_3_2(modal, omega_star, n_modes: int, book_rows) -> pd.DataFrame:
 def table_3_3(modals: dict, n_modes: int, book: dict) -> pd.DataFrame:
     """Examples I and II at rest, with and without warping, Hz.  ``modals`` maps
     (example, warping) -> modal artefact; ``book`` is the reference's table_3_3."""
+    import pandas as pd
+
     rows = []
     for (example, warping), modal in modals.items():
         vals, _ = modes_at(modal, 0.0, n_modes, key="frequency_hz")
@@ -73,6 +81,8 @@ def table_3_3(modals: dict, n_modes: int, book: dict) -> pd.DataFrame:
 
 def table_3_4(modal, omega_star, n_modes: int, book: dict) -> pd.DataFrame:
     """Example III: frequencies in Hz against Omega*."""
+    import pandas as pd
+
     ref = {float(s): v for s, v in zip(book["omega_star"], book["values"])}
     rows = []
     for s in omega_star:
@@ -87,6 +97,8 @@ def table_3_4(modal, omega_star, n_modes: int, book: dict) -> pd.DataFrame:
 
 def table_spin(modal, omega_star, n_modes: int) -> pd.DataFrame:
     """Tables 3.5/3.6: omega_i* against Omega*, and the critical speed as its own rows."""
+    import pandas as pd
+
     rows = []
     for s in omega_star:
         vals, stable = modes_at(modal, s, n_modes)

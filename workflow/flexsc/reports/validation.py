@@ -15,14 +15,18 @@ number is published but withheld from the text the project has: computed, not co
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import math
 from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
-import pandas as pd
 
 from ..io.figures import plt, save_figure
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["COLUMNS", "STATUSES", "book_value", "validation_table", "status_summary", "write_index"]
 
@@ -81,6 +85,8 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
     entry explains a deviation found by the tolerance.  ``tolerance`` falls back to
     ``spec['tolerance']``.
     """
+    import pandas as pd
+
     default_tol = float(spec.get("tolerance", 0.01))
     rows = []
     for e in spec["entries"]:

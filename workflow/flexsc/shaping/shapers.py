@@ -42,7 +42,6 @@ from math import comb
 from typing import Callable
 
 import numpy as np
-from scipy.optimize import minimize
 
 __all__ = ["Shaper", "damping_factor", "zv", "zvd", "zvdd", "classic_shaper", "convolve",
            "residual_vibration", "shape_signal", "quat_multiply", "quat_conj", "omega_matrix",
@@ -335,6 +334,8 @@ def _rates(chi: np.ndarray, p: VAProblem) -> np.ndarray:
 def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAResult:
     """Minimise the smoothness function (Eq 5.30) subject to the vibration constraints
     (Eq 5.24 / 5.36-5.47), zero final rate and the quaternion end state (Eq 5.29), by SQP."""
+    from scipy.optimize import minimize
+
     n = p.n_intervals
     G, m_list, rounding = _vibration_constraints(p)
     rate_rows = np.kron(np.diag(p.a0) * p.dt, np.ones((1, n)))          # final rate = 0

@@ -23,8 +23,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.spatial.transform import Rotation
 
 from ..fe.errors import check_solve_ivp
 from ..shaping import shapers as sh
@@ -65,6 +63,8 @@ def target_quaternion(target: dict) -> np.ndarray:
     if target.get("quaternion") is not None:
         q = np.asarray(target["quaternion"], float)
         return q / np.linalg.norm(q)
+    from scipy.spatial.transform import Rotation
+
     return Rotation.from_euler(target["sequence"], target["euler_deg"], degrees=True).as_quat()
 
 
@@ -161,6 +161,8 @@ def chebyshev_torque(coef: np.ndarray, man: Maneuver):
 
 def _integrate(f, x0, edges, t_out, rtol, atol, dense=False):
     """Integrate interval by interval (the input jumps at each edge); samples at t_out."""
+    from scipy.integrate import solve_ivp  # here, not at import: the parse-time checks import this module
+
     X = np.empty((t_out.size, x0.size))
     x, sols, nfev = x0, [], 0
     for a, b in zip(edges[:-1], edges[1:]):
@@ -214,6 +216,8 @@ def simulate_slew(model: SpacecraftModel, torque, man: Maneuver, settle: float, 
     Chebyshev torque (:func:`chebyshev_torque`) is integrated by the compiled DOP853 of
     flexsc.spacecraft (equal to the reference to rounding), any other torque function by
     solve_ivp with the compiled right-hand side."""
+    from scipy.spatial.transform import Rotation
+
     N = model.N
     x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], np.zeros(3 + 2 * N)])
     t_end = man.duration + settle

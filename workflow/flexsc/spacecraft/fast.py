@@ -29,6 +29,8 @@ import numpy as np
 from numba import njit
 from scipy.integrate._ivp import dop853_coefficients as _dc
 
+from ..fe.ode import step_factor
+
 _NS = _dc.N_STAGES                                    # 12
 _NSE = _dc.N_STAGES_EXTENDED                          # 16
 _A = np.ascontiguousarray(_dc.A[:_NS, :_NS])
@@ -40,9 +42,6 @@ _DD = np.ascontiguousarray(_dc.D)
 _AX = np.ascontiguousarray(_dc.A[_NS + 1:])
 _CX = np.ascontiguousarray(_dc.C[_NS + 1:])
 
-SAFETY = 0.9
-MIN_FACTOR = 0.2
-MAX_FACTOR = 10.0
 ERR_EXP = -1.0 / 8.0                                  # -1 / (error estimator order 7 + 1)
 
 # torque modes
@@ -334,24 +333,9 @@ def _segment(t0, t1, y0, te, Yout, rtol, atol, fo, g0, rate, mode, coef, tdt, te
                 err = 0.0
             else:
                 err = abs(h) * e5 / np.sqrt((e5 + 0.01 * e3) * n)
-            if err < 1.0:
-                if err == 0.0:
-                    factor = MAX_FACTOR
-                else:
-                    factor = SAFETY * err ** ERR_EXP
-                    if not factor < MAX_FACTOR:
-                        factor = MAX_FACTOR
-                if rejected and not factor < 1.0:
-                    factor = 1.0
-                h_abs *= factor
-                accepted = True
-            else:
-                # max(MIN_FACTOR, .) with Python's semantics: a NaN error norm shrinks the
-                # step by MIN_FACTOR until it is too small (then the integration fails)
-                factor = SAFETY * err ** ERR_EXP
-                if not factor > MIN_FACTOR:
-                    factor = MIN_FACTOR
-                h_abs *= factor
+            factor, accepted = step_factor(err, rejected, ERR_EXP)
+            h_abs *= factor
+            if not accepted:
                 rejected = True
         t_old = t
         t = t_new

@@ -3,16 +3,20 @@ two simulations (hub-plate single axis 6.3.2.1, spacecraft three axes 6.3.2.2) f
 config subtrees, their HDF5 datasets and per-case metrics."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import math
 
 import numpy as np
-import pandas as pd
 
 from ..control import metrics as mt
 from ..control.attitude_smc import SmcGains, simulate_hub_plate, simulate_spacecraft
 from ..io.artefacts import Q
 from ..io.config import ConfigError
 from ..spacecraft import mrp
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["check_attitude_smc", "gains", "run_hub_plate", "run_spacecraft", "spacecraft_target",
            "hub_plate_h5", "spacecraft_h5", "hub_plate_metrics", "spacecraft_metrics", "table_6_2"]
@@ -165,6 +169,8 @@ def spacecraft_h5(J_nom, q0, q_d, run, cfg: dict) -> dict:
 
 # ------------------------------------------------------------------ metrics
 def hub_plate_metrics(run, cfg: dict, book: dict) -> pd.DataFrame:
+    import pandas as pd
+
     c = cfg["hub_plate"]
     t, d = run.t, run.data
     err = np.degrees(np.abs(d["theta"] - math.radians(c["theta_target_deg"])))
@@ -184,6 +190,8 @@ def hub_plate_metrics(run, cfg: dict, book: dict) -> pd.DataFrame:
 
 
 def spacecraft_metrics(run, q0, q_d, cfg: dict, book: dict) -> pd.DataFrame:
+    import pandas as pd
+
     c = cfg["spacecraft"]
     t, d = run.t, run.data
     err = np.degrees(d["principal_error"])
@@ -207,6 +215,8 @@ def spacecraft_metrics(run, q0, q_d, cfg: dict, book: dict) -> pd.DataFrame:
 def table_6_2(c: dict, book: dict) -> pd.DataFrame:
     """Table 6.2 recomputed in the configured Euler convention (used) and in the other one,
     beside the printed values (quaternion printed vector first, q4 scalar)."""
+    import pandas as pd
+
     b = book["table_6_2"]
     rows = []
     names = {"321": "3-2-1: R = Rz(yaw) Ry(pitch) Rx(roll), body -> inertial",

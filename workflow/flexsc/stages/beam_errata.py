@@ -7,15 +7,19 @@ numbers the workflow rebuilds.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from dataclasses import replace
 
 import numpy as np
-import pandas as pd
 
 from ..fe.beam import BeamSection, assemble, build_mesh, omega0
 from ..modal.complex_modes import complex_modes
 from ..io.config import beam_properties
 from ..modal.spin_sweep import lowest_frequency
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["section_of", "frequencies_hz", "errata_table"]
 
@@ -55,6 +59,8 @@ def _rows(erratum, table, example, book_rows, used, alt, n_elements):
 def errata_table(beams: dict, book: dict) -> pd.DataFrame:
     """Long-form table: every book value each erratum touches, computed both ways (each
     beam with its own configured mesh)."""
+    import pandas as pd
+
     n_el = {k: beams[k]["n_elements"] for k in ("example_1", "example_2", "example_3")}
     rows = []
     t33 = book["table_3_3"]

@@ -2,13 +2,17 @@
 slew simulations -> residual tables, sensitivity maps and the maneuver-time trade-off."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from ..shaping import slew
 from ..io.artefacts import Q
 from ..io.config import ConfigError
 from ..spacecraft.model import SpacecraftModel, book_model
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 __all__ = ["check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
            "design", "torque_table", "simulate_perturbations", "residual_table",
@@ -162,6 +166,8 @@ def residual_rows(sims: dict, shaper: str, t_from: float, t_to: float) -> list[d
 
 def residual_table(sim_arts: dict, t_from: float, t_to: float) -> pd.DataFrame:
     """Long-form residual table from loaded simulation artefacts {shaper: artefact}."""
+    import pandas as pd
+
     rows = []
     for shaper, art in sim_arts.items():
         sims = {}
@@ -183,6 +189,8 @@ def sweep_grid(cfg: dict) -> list[tuple[float, float]]:
 
 def sweep_chunk(model, cfg: dict, table_by_shaper: dict, chunk: int) -> pd.DataFrame:
     """Residuals of every shaper on the chunk-th slice of the (freq error, damping) grid."""
+    import pandas as pd
+
     grid = sweep_grid(cfg)
     mine = grid[chunk::cfg["sweep"]["chunks"]]
     settle = cfg["maneuver"]["settle"]
@@ -195,6 +203,8 @@ def sweep_chunk(model, cfg: dict, table_by_shaper: dict, chunk: int) -> pd.DataF
 
 def tradeoff_table(model, cfg: dict) -> pd.DataFrame:
     """Residual vibration and peak torque against slew duration (unshaped and the chosen shaper)."""
+    import pandas as pd
+
     rows = []
     for T in cfg["tradeoff"]["durations"]:
         for shaper in dict.fromkeys(["unshaped", cfg["tradeoff"]["shaper"]]):
@@ -257,6 +267,8 @@ def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers,
 
     Plant frequencies (1 + e) times the design's, no damping.  Returns residual rows (as
     shaping_residuals.csv, with ``variant``)."""
+    import pandas as pd
+
     if variant not in ROBUSTNESS_VARIANTS:
         raise ValueError(f"robustness variant {variant!r}; allowed: {ROBUSTNESS_VARIANTS}")
     c = cfg
@@ -285,6 +297,8 @@ def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers,
 def robustness_ordering(df: pd.DataFrame, quantity: str = "eta1") -> pd.DataFrame:
     """Per variant and frequency error: the shapers ranked by the peak residual of
     ``quantity`` (most robust first) and whether the book's ZVDD < ZVD < ZV holds."""
+    import pandas as pd
+
     rows = []
     sel = df[(df.quantity == quantity) & (df.damping_ratio == 0.0)]
     for (v, e), g in sel.groupby(["variant", "freq_error_pct"], sort=False):

@@ -4,10 +4,7 @@ Thin scripts call these functions; each returns (datasets, attrs) for write_h5 o
 """
 from __future__ import annotations
 
-from bisect import bisect_left, bisect_right
-
 import numpy as np
-import pandas as pd
 from threadpoolctl import threadpool_limits
 
 from ..io.artefacts import Q
@@ -17,6 +14,7 @@ from ..control.lqr import block_swap, complex_lqr, energy_weight
 from ..control.ppf import optimise_ppf_gains, ppf_closed_loop, ppf_maps
 from ..structures.smart_beam import (DAMPING_MODELS, build_smart_beam, complex_modal_damping, modal_damping,
                                       reduced_model, spinning_modal_damping)
+from ..structures.spin_ramp import DampingSchedule, PPFSchedule, interp_rows  # noqa: F401  (interp_rows: re-export)
 from ..control.lti_sim import envelope_reduction, impulse_load, random_load, simulate_lti
 from ..modal.spin_sweep import critical_spin_speed
 
@@ -102,12 +100,20 @@ def lqr_data(cfg: dict):
     return data, {"Omega_rad_s": c["Omega"], "riccati_residual": res, "max_real_eig": float(eig.real.max())}
 
 
-def _ppf_setup(cfg: dict, n_pairs=None):
-    p = cfg["ppf"]
+def _ppf_beam(cfg: dict):
+    """(beam, its critical speed, the non-spinning modal damping D): what the PPF designs of one
+    config share whatever ``ppf.damping_model`` (built once per job by the studies)."""
     sb = build_smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         Om_c = critical_spin_speed(sb.mats)
-        D = modal_damping(sb.mats, p["zeta_structure"])
+        D = modal_damping(sb.mats, cfg["ppf"]["zeta_structure"])
+    return sb, Om_c, D
+
+
+def _ppf_setup(cfg: dict, n_pairs=None, beam=None):
+    """``beam``: :func:`_ppf_beam` of the same model config (and ppf.zeta_structure), if at hand."""
+    p = cfg["ppf"]
+    sb, Om_c, D = _ppf_beam(cfg) if beam is None else beam
     Om, replaced = ppf_speed(cfg, Om_c)
     nf = p["n_filters"]
     Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])   # len(pairs) == n_filters: checked at parse time
@@ -119,7 +125,9 @@ def _ppf_setup(cfg: dict, n_pairs=None):
 @controlled_by("smart_beam.ppf.log10_gain_bounds", "smart_beam.ppf.de.popsize", "smart_beam.ppf.de.maxiter",
                "smart_beam.ppf.de.tol", "smart_beam.ppf.de.seed", "smart_beam.ppf.q_energy", "smart_beam.ppf.r_rel")
 def ppf_data(cfg: dict):
-    """PPF compensator at the 4.3.2 speed and at Omega = 0, gains by differential evolution."""
+    """PPF compensator at the 4.3.2 speed and at Omega = 0, gains by differential evolution
+    (``ppf.de.criterion``, default ``auto``: the DE evaluates the criterion on the balanced real
+    form, control.ppf module docstring; ``complex``: on the complex closed loop, the former way)."""
     p = cfg["ppf"]
     out, attrs = {}, {}
     sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = _ppf_setup(cfg)
@@ -132,7 +140,8 @@ def ppf_data(cfg: dict):
         de = p["de"]
         with threadpool_limits(limits=1, user_api="blas"):
             res = optimise_ppf_gains(m, kc, cc, Ta, Ts, Qw, r, p["log10_gain_bounds"], seed=de["seed"],
-                                     popsize=de["popsize"], maxiter=de["maxiter"], tol=de["tol"])
+                                     popsize=de["popsize"], maxiter=de["maxiter"], tol=de["tol"],
+                                     criterion=de.get("criterion", "auto"))
         # spillover check: the same compensator on a model with more retained pairs
         big = damped_model(sb, Omega, p["spillover_pairs"], p, D, acts, sens)
         A_big, _, _ = ppf_closed_loop(big, kc, cc, res["G"], Ta, Ts)
@@ -184,6 +193,8 @@ def ppf_simulations(cfg: dict, G: np.ndarray):
 
 def ppf_tables(sims: dict, window: float, book: dict):
     """(ppf_impulse table, ppf_random table) from the simulation artefacts."""
+    import pandas as pd
+
     imp = sims["impulse"]
     t = np.asarray(imp["t"])
     rows = []
@@ -302,23 +313,35 @@ def saturated_simulations(cfg: dict):
                "smart_beam.ppf.de.maxiter", "smart_beam.ppf.de.tol", "smart_beam.ppf.de.seed")
 def ppf_schedule_data(cfg: dict):
     """PPF designs (K_c, C_c and DE-optimised G) on the grid ramp.schedule_Omega."""
-    p, rp = cfg["ppf"], cfg["ramp"]
+    p = cfg["ppf"]
     sb = build_smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         D = modal_damping(sb.mats, p["zeta_structure"])
         Om_c = critical_spin_speed(sb.mats)
+    data, _ = _schedule_designs(cfg, sb, D)
+    return data, {"critical_Omega_rad_s": Om_c, "max_real_eig": float(max(data["max_real_eig"].value))}
+
+
+@controlled_by("smart_beam.ramp.schedule_Omega", "smart_beam.ppf.log10_gain_bounds", "smart_beam.ppf.de.popsize",
+               "smart_beam.ppf.de.maxiter", "smart_beam.ppf.de.tol", "smart_beam.ppf.de.seed")
+def _schedule_designs(cfg: dict, sb, D, models=None):
+    """(datasets of :func:`ppf_schedule_data`, the damped models on the grid) for the beam ``sb``
+    with non-spinning damping D; ``models``: those grid models if at hand (they depend on
+    ppf.damping_model, not on ppf.zeta_c)."""
+    p, rp = cfg["ppf"], cfg["ramp"]
     Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])
     r = p["r_rel"] / cfg["voltage_limit"] ** 2
     grid = np.asarray(rp["schedule_Omega"], dtype=float)   # below the critical speed: checked at parse time
+    if models is None:
+        models = [damped_model(sb, Om, p["n_pairs"], p, D, acts, sens) for Om in grid]
     W, G, eig_max, at_bound = [], [], [], []
-    for Om in grid:
-        m = damped_model(sb, Om, p["n_pairs"], p, D, acts, sens)
+    for m in models:
         w = m.frequency[: p["n_filters"]]
         de = p["de"]
         with threadpool_limits(limits=1, user_api="blas"):
             res = optimise_ppf_gains(m, w**2, 2 * p["zeta_c"] * w, Ta, Ts, p["q_energy"] * energy_weight(m, sb.mats),
                                      r, p["log10_gain_bounds"], seed=de["seed"], popsize=de["popsize"],
-                                     maxiter=de["maxiter"], tol=de["tol"])
+                                     maxiter=de["maxiter"], tol=de["tol"], criterion=de.get("criterion", "auto"))
         W.append(w)
         G.append(res["G"])
         eig_max.append(res["max_real"])
@@ -326,7 +349,7 @@ def ppf_schedule_data(cfg: dict):
     data = {"Omega": Q(grid, "rad/s"), "frequency": Q(np.array(W), "rad/s", "filter tuning omega_i(Omega)"),
             "G": Q(np.array(G), "1", "optimised PPF gains"), "max_real_eig": Q(np.array(eig_max), "1/s"),
             "gain_at_bound": Q(np.array(at_bound), "1", "gain at its search bound (ppf.log10_gain_bounds)")}
-    return data, {"critical_Omega_rad_s": Om_c, "max_real_eig": float(max(eig_max))}
+    return data, models
 
 
 def _ramp_setup(cfg: dict):
@@ -352,29 +375,26 @@ def _ramp_setup(cfg: dict):
 
 
 def ramp_simulations(cfg: dict, schedule: dict):
-    """Open loop, invariable PPF (designed at Omega = 0) and scheduled PPF along the ramp."""
+    """Open loop, invariable PPF (designed at Omega = 0) and scheduled PPF along the ramp (RK45 at
+    ramp.rtol / ramp.atol; ``ramp.backend``, default ``fast``: the compiled right-hand side and
+    integrator of structures.spin_ramp_fast, ``reference``: solve_ivp on the Python one)."""
     from ..structures.spin_ramp import ramp, simulate_ramp
 
     p, rp = cfg["ppf"], cfg["ramp"]
     sb, D, rr, acts, sens, Ba, Cs, t, q0, tip = _ramp_setup(cfg)
     grid, W, G = (np.asarray(schedule[k]) for k in ("Omega", "frequency", "G"))
-    knots = grid.tolist()
     zc = p["zeta_c"]
-
-    def fixed(Om):
-        return W[0] ** 2, 2 * zc * W[0], G[0]
-
-    def scheduled(Om):
-        w, g = interp_rows(Om, knots, W), interp_rows(Om, knots, G)
-        return w**2, 2 * zc * w, g
+    fixed = PPFSchedule.invariable(W, G, zc)             # the Omega = 0 design all along the ramp
+    scheduled = PPFSchedule(grid, W, G, zc)              # interpolated in Omega on the design grid
+    backend = rp.get("backend", "fast")
 
     Om, dOm = ramp(rp["Omega_end"], rp["t_ramp"])
     out = {"t": Q(t, "s"), "Omega": Q(np.array([Om(x) for x in t]), "rad/s")}
     with threadpool_limits(limits=1, user_api="blas"):
-        damping = _ramp_damping(sb, rr, p, grid)   # None (rr.D) for the default damping model
+        damping = _ramp_damping(sb, rr, p, grid)   # None (rr.D) for the nonspinning damping model
         for name, law in (("open", None), ("invariable", fixed), ("variable", scheduled)):
             q, u = simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, ppf=law, rtol=rp["rtol"],
-                                 atol=rp["atol"] * rp["tip_w0"], damping=damping)
+                                 atol=rp["atol"] * rp["tip_w0"], damping=damping, backend=backend)
             y = q[:, tip]
             out[name] = {"tip": Q(y, "m, m, rad", "tip v, w, theta_x"),
                          "settling_time": Q(np.array([settling_time(t, y[:, k], rp["settle_fraction"])
@@ -382,6 +402,44 @@ def ramp_simulations(cfg: dict, schedule: dict):
             out[name]["settled"] = Q(np.isfinite(out[name]["settling_time"].value), "1", "y, z, torsion")
             if u is not None:
                 out[name]["voltage"] = Q(u, "V")
+    return out
+
+
+def ramp_backend_check(cfg: dict, schedule: dict, t_check: float = 1.0, tol: float = 1e-6) -> dict:
+    """The compiled spin-ramp backend (structures.spin_ramp_fast) against the reference
+    (solve_ivp RK45 on the Python right-hand side; scipy's expm for the exponential midpoint
+    rule) on the first ``t_check`` s of the book's ramp with the scheduled PPF law of
+    ``schedule`` and the configured damping model: the largest tip difference relative to its
+    peak, per integrator.  Run by rule control_ppf_schedule, upstream of the three ramp jobs,
+    which thus find both kernels compiled (numba's disk cache) instead of compiling them at the
+    same time.  Raises :class:`NumericalFailure` above ``tol``."""
+    from ..fe.errors import NumericalFailure
+    from ..structures.spin_ramp import ramp, simulate_ramp
+
+    p, rp = cfg["ppf"], cfg["ramp"]
+    sb, D, rr, acts, sens, Ba, Cs, t, q0, tip = _ramp_setup(cfg)
+    # the datasets of ppf_schedule_data (Q) or of its loaded artefact (arrays)
+    grid, W, G = (np.asarray(getattr(schedule[k], "value", schedule[k])) for k in ("Omega", "frequency", "G"))
+    law = PPFSchedule(grid, W, G, p["zeta_c"])
+    t = t[t <= t_check]
+    Om, dOm = ramp(rp["Omega_end"], rp["t_ramp"])
+    out = {}
+    with threadpool_limits(limits=1, user_api="blas"):
+        damping = _ramp_damping(sb, rr, p, grid)
+        for method in ("RK45", "magnus"):
+            tips = {}
+            for backend in ("reference", "fast"):
+                q, _ = simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, ppf=law, rtol=rp["rtol"],
+                                     atol=rp["atol"] * rp["tip_w0"], damping=damping, method=method,
+                                     substeps=2, backend=backend)
+                tips[backend] = q[:, tip]
+            peak = np.abs(tips["reference"]).max(axis=0)
+            out[method] = float((np.abs(tips["fast"] - tips["reference"]) / peak).max())
+    worst = max(out, key=out.get)
+    if not out[worst] <= tol:
+        raise NumericalFailure(f"compiled spin-ramp backend differs from the reference ({worst}) by "
+                               f"{out[worst]:.3g} of the peak tip motion (allowed {tol:g})", {"t_check": t_check},
+                               keys=("smart_beam.ramp.backend",))
     return out
 
 
@@ -546,16 +604,16 @@ def _with_damping(cfg: dict, model: str, **ppf_over) -> dict:
     return {**cfg, "ppf": {**cfg["ppf"], "damping_model": model, **ppf_over}}
 
 
-def _design_and_loop(cfg: dict):
+def _design_and_loop(cfg: dict, beam=None):
     """Design-speed PPF (same DE criterion as :func:`ppf_data`) and its closed loop."""
     p = cfg["ppf"]
-    sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = _ppf_setup(cfg)
+    sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = _ppf_setup(cfg, beam=beam)
     r = p["r_rel"] / cfg["voltage_limit"] ** 2
     de = p["de"]
     with threadpool_limits(limits=1, user_api="blas"):
         res = optimise_ppf_gains(rm, Kc, Cc, Ta, Ts, p["q_energy"] * energy_weight(rm, sb.mats), r,
                                  p["log10_gain_bounds"], seed=de["seed"], popsize=de["popsize"],
-                                 maxiter=de["maxiter"], tol=de["tol"])
+                                 maxiter=de["maxiter"], tol=de["tol"], criterion=de.get("criterion", "auto"))
     A, Bf, Cu = ppf_closed_loop(rm, Kc, Cc, res["G"], Ta, Ts)
     return rm, Om, res, A, Bf, Cu
 
@@ -592,6 +650,8 @@ def ppf_gap_studies(cfg: dict, book: dict):
     reductions for each reading of the load (bandwidth, direction) and of the measure.
 
     Returns (damping table, random table), long form with ``book`` and ``rel_error``."""
+    import pandas as pd
+
     st, s = cfg["studies"], cfg["sim"]
     dt = s["dt"]
     n = int(round(s["t_end"] / dt))
@@ -600,8 +660,9 @@ def ppf_gap_studies(cfg: dict, book: dict):
     bi = book["impulse"]
     rows, designs = [], {}
     models = list(dict.fromkeys(st["damping_models"] + st["random"]["damping_models"]))
+    beam = _ppf_beam(cfg)                # the same beam, critical speed and D for every damping model
     for model in models:
-        rm, Om, res, A, Bf, Cu = _design_and_loop(_with_damping(cfg, model))
+        rm, Om, res, A, Bf, Cu = _design_and_loop(_with_damping(cfg, model), beam)
         designs[model] = (rm, A, Bf, Cu, res)
         if model not in st["damping_models"]:
             continue
@@ -662,43 +723,21 @@ def ppf_gap_studies(cfg: dict, book: dict):
     return damping_df, pd.DataFrame(rows)
 
 
-def interp_rows(x: float, xp, fp) -> np.ndarray:
-    """``[np.interp(x, xp, fp[:, j]) for j]`` for a scalar ``x`` in one call, with numpy's own
-    formula (fp[j] + slope (x - xp[j]), ends held): equal to it bit for bit, about 20 x cheaper
-    inside a right-hand side."""
-    x = float(x)
-    if x <= xp[0]:
-        return np.array(fp[0], dtype=float)
-    if x >= xp[-1]:
-        return np.array(fp[-1], dtype=float)
-    j = bisect_right(xp, x) - 1
-    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
-    return slope * (x - xp[j]) + fp[j]
-
-
 _FULL_EQUIVALENT = {"complex_reduced": "complex_full", "complex_rate": "complex_rate_full"}
 
 
 def _ramp_damping(sb, rr, p: dict, grid):
     """damping(Omega) for the spin ramp in the real basis: None for ``nonspinning`` (the fixed
     rr.D); otherwise the full-model equivalent D(Omega) of the complex-mode damping on the
-    schedule grid, projected (Phi0^T D Phi0) and interpolated linearly in Omega."""
+    schedule grid, projected (Phi0^T D Phi0) and interpolated linearly in Omega (a
+    structures.spin_ramp.DampingSchedule)."""
     model = _FULL_EQUIVALENT.get(p.get("damping_model", "nonspinning"), p.get("damping_model", "nonspinning"))
     if model == "nonspinning":
         return None
     Ds = np.array([rr.Phi0.T @ spinning_modal_damping(sb.mats, Om, p["zeta_structure"], p["spillover_pairs"],
                                                       rate=model == "complex_rate_full")[0] @ rr.Phi0
                    for Om in grid])
-
-    knots = [float(x) for x in grid]
-
-    def damping(Om):
-        # = clip(searchsorted(grid, Om) - 1, 0, n - 2) and clip(a, 0, 1), on Python floats (the
-        # right-hand side calls this at every evaluation)
-        j = min(max(bisect_left(knots, Om) - 1, 0), len(knots) - 2)
-        a = min(max((Om - knots[j]) / (knots[j + 1] - knots[j]), 0.0), 1.0)
-        return (1 - a) * Ds[j] + a * Ds[j + 1]
-    return damping
+    return DampingSchedule(grid, Ds)
 
 
 def ramp_gap_study(cfg: dict, schedule: dict):
@@ -708,13 +747,16 @@ def ramp_gap_study(cfg: dict, schedule: dict):
     design: the filter frequencies against the real-basis model's own frequencies on the grid
     (tracking) and the linear interpolation against the exact frequencies at the grid midpoints.
     ``schedule`` is the default design (ppf_schedule.h5), reused for the default case.
-    The runs use the exponential-midpoint integrator (simulate_ramp method="magnus")."""
+    The runs use the exponential-midpoint integrator (simulate_ramp method="magnus"; ``ramp.backend``
+    as in :func:`ramp_simulations`: compiled by default, the exponential's action by its Taylor
+    series instead of scipy's expm, the same to rounding)."""
+    import pandas as pd
     from ..structures.spin_ramp import ramp, simulate_ramp
 
     p, rp, st = cfg["ppf"], cfg["ramp"], cfg["studies"]["ramp"]
     sb, D0, rr, acts, sens, Ba, Cs, t, q0, tip = _ramp_setup(cfg)
     grid = np.asarray(rp["schedule_Omega"], dtype=float)
-    knots = grid.tolist()
+    backend = rp.get("backend", "fast")
     rows = []
 
     def add(model, zc, tr, ctrl, qty, val, units):
@@ -730,24 +772,20 @@ def ramp_gap_study(cfg: dict, schedule: dict):
         mid = 0.5 * (grid[1:] + grid[:-1])
         w_mid = np.array([damped_model(sb, Om, p["n_pairs"], pm, D0, acts, sens).frequency[: p["n_filters"]]
                           for Om in mid])
+        grid_models = None                   # the damped models on the grid, shared by the zeta_c designs
         for zc in st["zeta_c"]:
             if (model, zc) == default:
                 W, G = np.asarray(schedule["frequency"]), np.asarray(schedule["G"])
             else:
-                sd, _ = ppf_schedule_data({**cfg, "ppf": {**pm, "zeta_c": zc}})
+                # = ppf_schedule_data({**cfg, "ppf": {**pm, "zeta_c": zc}}) on this job's beam and D
+                sd, grid_models = _schedule_designs({**cfg, "ppf": {**pm, "zeta_c": zc}}, sb, D0, grid_models)
                 W, G = sd["frequency"].value, sd["G"].value
             w_int = np.array([[np.interp(Om, grid, W[:, j]) for j in range(W.shape[1])] for Om in mid])
             add(model, zc, np.nan, "variable", "interp_freq_error_max_pct", 100 * np.abs(w_int / w_mid - 1).max(), "%")
             for j in range(G.shape[1]):
                 add(model, zc, np.nan, "variable", f"G_{j + 1}_ratio_end_to_rest", G[-1, j] / G[0, j], "1")
 
-            def fixed(Om, W=W, G=G, zc=zc):
-                return W[0] ** 2, 2 * zc * W[0], G[0]
-
-            def scheduled(Om, W=W, G=G, zc=zc):
-                w, g = interp_rows(Om, knots, W), interp_rows(Om, knots, G)
-                return w**2, 2 * zc * w, g
-
+            fixed, scheduled = PPFSchedule.invariable(W, G, zc), PPFSchedule(grid, W, G, zc)
             for tr in st["t_ramp"]:
                 Om, dOm = ramp(rp["Omega_end"], tr)
                 laws = (("open", None), ("invariable", fixed), ("variable", scheduled))
@@ -757,7 +795,7 @@ def ramp_gap_study(cfg: dict, schedule: dict):
                         continue
                     with threadpool_limits(limits=1, user_api="blas"):
                         q, u = simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, ppf=law, damping=damping,
-                                             method="magnus", substeps=st["substeps"])
+                                             method="magnus", substeps=st["substeps"], backend=backend)
                     y = q[:, tip]
                     for k, qn in enumerate(("y", "z", "torsion")):
                         ts[name, qn] = settling_time(t, y[:, k], rp["settle_fraction"])

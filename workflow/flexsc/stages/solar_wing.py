@@ -5,8 +5,9 @@ the scripts stay thin and the stage can be run and tested without Snakemake.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from ..structures import solar_wing as sw
 from ..structures import wing_calibration as wc
@@ -16,8 +17,11 @@ from ..structures.solar_wing import GEOMETRY_KEYS
 from ..fe.plate import rigid_body_vectors
 from ..modal.spin_sweep import spin_sweep
 
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
+
 __all__ = ["calibration_data", "geometry_from_calibration", "mesh_data", "wing_from_mesh_artefact",
-           "modal_data", "table_3_8", "spin_table", "tracked", "spin_grid"]
+           "modal_data", "DataView", "table_3_8", "spin_table", "tracked", "spin_grid"]
 
 
 def calibration_data(cfg: dict, log=None):
@@ -117,8 +121,7 @@ def spin_grid(spin_cfg: dict) -> np.ndarray:
 
 def modal_data(mesh, cfg: dict, solver_cfg: dict):
     """Cantilever modes, mass properties and the spin sweep of the wing."""
-    full = sw.assemble(mesh, full=True)
-    mats = sw.restrict(mesh, full)
+    full, mats = sw.assemble_all(mesh)
     modal = cfg["modal"]
     n = int(modal["n_modes"])
     f, Phi = sw.cantilever_modes(mats, n)
@@ -128,7 +131,8 @@ def modal_data(mesh, cfg: dict, solver_cfg: dict):
     w10 = 2 * np.pi * f[0]
     star = spin_grid(modal["spin"])
     tol = modal.get("tol", solver_cfg["tol"])
-    res = spin_sweep(mats, star * w10, n, tol=tol, shift_fraction=solver_cfg["shift_fraction"])
+    res = spin_sweep(mats, star * w10, n, tol=tol, shift_fraction=solver_cfg["shift_fraction"],
+                     lu_options=sw.PENCIL_LU_OPTIONS, omega_lowest=w10)
     fhz = res.frequency / (2 * np.pi)
     ft = tracked(res.branch, fhz)
     free = mesh.dof_map.ravel()
@@ -171,7 +175,31 @@ def modal_data(mesh, cfg: dict, solver_cfg: dict):
     return data, attrs
 
 
+class DataView:
+    """The stage's data (nested dict of :class:`Q`) read like the artefact written from it
+    (``view["spin/omega_star"]``, as :func:`flexsc.io.artefacts.load` gives): to build the
+    tables from what was just computed instead of reading the artefact back."""
+
+    def __init__(self, data: dict):
+        self.data = data
+
+    def __getitem__(self, key: str):
+        node = self.data
+        for part in key.strip("/").split("/"):
+            node = node[part]
+        return node.value if isinstance(node, Q) else node
+
+    def __contains__(self, key: str) -> bool:
+        try:
+            self[key]
+        except KeyError:
+            return False
+        return True
+
+
 def table_3_8(modal, book: dict) -> pd.DataFrame:
+    import pandas as pd
+
     ref = book["table_3_8"]
     f = np.asarray(modal["cantilever/frequency_hz"])
     desc = modal["cantilever/description"]
@@ -186,6 +214,8 @@ def table_3_8(modal, book: dict) -> pd.DataFrame:
 
 
 def spin_table(modal, book: dict) -> pd.DataFrame:
+    import pandas as pd
+
     star = np.asarray(modal["spin/omega_star"])
     ft = np.asarray(modal["modes/tracked_frequency_hz"])
     ws = np.asarray(modal["modes/omega_star_frequency"])
@@ -264,6 +294,7 @@ def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
       default mesh.
 
     Returns (long table, sensitivity table, attrs)."""
+    import pandas as pd
     import copy
 
     c = copy.deepcopy(cfg)
@@ -292,7 +323,7 @@ def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
 
     ev0 = wc.evaluate(c, g0, study["n_modes"])
     add("pinned_6", "actual", ev0.residuals, ev0)
-    names, r0, S = wc.sensitivities(c, g0, free, study["step"], study["n_modes"])
+    names, r0, S = wc.sensitivities(c, g0, free, study["step"], study["n_modes"], ev0=ev0)
     sens = pd.DataFrame([{"target": n, "parameter": p, "d_residual_d_ln_p": float(S[i, j])}
                          for i, n in enumerate(names) for j, p in enumerate(free)])
     keep = [i for i, n in enumerate(names) if not n.startswith("mode_") or int(n.split("_")[1]) <= 6]

@@ -2,14 +2,18 @@
 grid of its simulations, and the model <-> HDF5 artefact mapping."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 
 from ..io.artefacts import Q
 from ..io.config import ConfigError
 from ..spacecraft.dynamics import static_tip_initial
 from ..spacecraft.linearisation import coefficient_grid
 from ..spacecraft.model import Part, SpacecraftModel
+
+if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
+    import pandas as pd
 
 
 # ------------------------------------------------------------------ config checks
@@ -151,6 +155,54 @@ def model_to_h5(model: SpacecraftModel, gammas_deg: np.ndarray) -> dict:
     }
 
 
+def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: float = 1e-10,
+                           atol: float = 1e-12) -> dict:
+    """The compiled backend (flexsc.spacecraft.fast) against the reference right-hand side on this
+    model: a free motion of ``t_end`` s from a tumbling, vibrating state with the wings turning,
+    by solve_ivp (DOP853) on the reference equations (Eq 2.132), by solve_ivp on the compiled
+    right-hand side and by the compiled DOP853; plus the compiled prescribed-acceleration torques
+    against tau = (J - D D^T)(a - w'_0) from the reference coefficients.  Returns the largest
+    differences relative to each quantity's peak.  Run by the system rule: it also compiles every
+    kernel once (numba caches them on disk), before the simulations that use them run in parallel.
+    """
+    from scipy.integrate import solve_ivp
+
+    from ..fe.errors import check_solve_ivp
+    from ..spacecraft import fast
+    from ..spacecraft.dynamics import integrate_compiled, rhs_factory
+
+    N, g0, rate = model.N, 0.3, 0.05                     # rad, rad/s: wings turning
+    x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], [0.01, -0.02, 0.015], np.full(N, 1e-3), np.zeros(N)])
+    t = np.linspace(0.0, t_end, 21)
+    runs = {}
+    for backend in ("reference", "fast"):
+        f = rhs_factory(model, g0, order=1, rate=rate, backend=backend)
+        sol = solve_ivp(f, (0.0, t_end), x0, method="DOP853", rtol=rtol, atol=atol, t_eval=t)
+        check_solve_ivp(sol, f"compiled-backend check ({backend} right-hand side)", t_end=t_end, rtol=rtol, atol=atol)
+        runs[backend] = sol.y.T
+    runs["compiled_dop853"], _, _ = integrate_compiled(model, order=1, gamma0=g0, rate=rate, x0=x0,
+                                                        edges=np.array([0.0, t_end]), t_out=t, rtol=rtol, atol=atol)
+    ref = runs["reference"]
+    peak = np.maximum(np.abs(ref).max(axis=0), 1e-300)
+    out = {k: float((np.abs(v - ref) / peak).max()) for k, v in runs.items() if k != "reference"}
+    # prescribed platform acceleration a on one interval: the compiled inverse dynamics
+    a = np.array([[1e-3, -2e-3, 5e-4]])
+    tau = fast.prescribed_torques(t, ref, np.ascontiguousarray(a[:, None, :]), float(t_end), 1.0, g0, rate,
+                                  *model.fast_arrays())
+    f_ref = rhs_factory(model, g0, order=1, rate=rate, backend="reference")
+    w0dot = np.array([f_ref(tk, xk)[4:7] for tk, xk in zip(t, ref)])     # free platform acceleration
+    tau_ref = np.array([(c["J"] - c["D"] @ c["D"].T) @ (a[0] - wd) for c, wd in
+                        zip((model.coefficients(g0 + rate * tk) for tk in t), w0dot)])
+    out["prescribed_torque"] = float(np.abs(tau - tau_ref).max() / np.abs(tau_ref).max())
+    worst = max(out, key=out.get)
+    if out[worst] > 1e3 * rtol:                        # rounding is ~1e-14; a wrong kernel is O(1)
+        from ..fe.errors import NumericalFailure
+        raise NumericalFailure(f"compiled backend differs from the reference equations: {worst} by "
+                               f"{out[worst]:.3g} of the peak (allowed {1e3 * rtol:.3g})",
+                               {"t_end": t_end, "rtol": rtol, "atol": atol})
+    return out
+
+
 def model_from_artefact(art) -> SpacecraftModel:
     """Rebuild the model written by :func:`model_to_h5`."""
     parts = []
@@ -187,6 +239,7 @@ def _with_J0(model: SpacecraftModel, J0_target: np.ndarray) -> SpacecraftModel:
 def _attitude_mode_table(models: dict, angles_deg, n_modes: int) -> pd.DataFrame:
     """The n lowest elastic modes that move the platform, per model and wing angle (the rows of
     reports.spacecraft.table_3_9, which the stages layer may not import)."""
+    import pandas as pd
     from ..spacecraft.linearisation import classify, linear_modes
 
     rows = []

@@ -40,7 +40,6 @@ from functools import cached_property
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-from scipy.optimize import brentq
 
 from ..fe.plate import acm_shape, plate_element, rigid_body_vectors
 
@@ -205,6 +204,8 @@ def calibrate_r0(mesh: PlateMesh, M, J_hub: float, J_yoke: float, J_target: floa
                  bracket: tuple[float, float], tol: float = 1e-10) -> tuple[float, dict]:
     """Root offset r0 [m] with J_hub + J_yoke + J_plate(r0) = J_target (brentq on the bracket);
     raises ValueError if the bracket does not contain a root or the tolerance is missed."""
+    from scipy.optimize import brentq
+
     f = lambda r: J_hub + J_yoke + plate_inertia(mesh, M, r) - J_target  # noqa: E731
     lo, hi = bracket
     if f(lo) * f(hi) > 0:

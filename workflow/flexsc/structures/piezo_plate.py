@@ -39,7 +39,6 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.linalg as la
-from scipy.interpolate import RectBivariateSpline
 
 __all__ = ["MFC", "PatchSite", "PlateModes", "PiezoHubPlate", "add_patches", "plate_modes_from_grid",
            "plate_modes_from_fe", "patch_mass"]
@@ -92,6 +91,8 @@ class PlateModes:
     zeta: float = 0.01
 
     def splines(self):
+        from scipy.interpolate import RectBivariateSpline
+
         return [RectBivariateSpline(self.x, self.y, wi, kx=3, ky=3, s=0) for wi in self.w]
 
 

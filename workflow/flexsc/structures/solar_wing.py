@@ -31,25 +31,53 @@ f_c = G9/Omega^2 (the centrifugal load).  As in the book, no geometric (membrane
 stiffening by the centrifugal load is included.  The matrices are a
 :class:`flexsc.beam_fe.BeamMatrices`, so :func:`flexsc.complex_modes.complex_modes` and
 :func:`flexsc.spin_sweep.spin_sweep` apply unchanged.
+
+Numerics (the calibration study evaluates some 240 geometries, so each evaluation counts):
+
+- assembly: the elements of equal size (plates) or equal length and direction (yoke
+  members) share their matrices, computed once per block (and kept across geometries that
+  leave them unchanged); the sparsity pattern and the scatter of element entries into it are
+  kept per mesh connectivity, so an assembly is one sparse product for K, M, G1 and K_Omega;
+- cantilever modes: shift-invert Lanczos on the symmetric standard form U^-T M U^-1 of the
+  pencil, with K0 - sigma M = U^T U a banded Cholesky factor in reverse Cuthill-McKee order
+  (:class:`_BandedShiftInvert`), converged to machine precision; the sign of each shape is
+  fixed by its largest entry, the first of a mirror-tied pair (:func:`_shape_signs`);
+- spin sweep: :data:`PENCIL_LU_OPTIONS` for the pencil's SuperLU factorisations.
+
+The two lowest frequencies are determined by the double-precision matrices to ~1e-9 only
+(a cantilever of stiff membrane and soft bending): the same solver on matrices that differ in
+the last bit (another summation order) moves them by that much; the others agree to ~1e-12.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
+import scipy.linalg as la
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+from scipy.linalg.blas import dtbsv as _tbsv
+from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..fe.beam import BeamMatrices
-from ..fe.plate import (beam_element, beam_frame, plate_element, rigid_body_vectors, spin_integrals,
-                    transform)
+from ..fe.errors import NumericalFailure
+from ..fe.plate import (P_SPIN, beam_element, beam_frame, plate_element, rigid_body_vectors,
+                        spin_integrals, transform)
 
-__all__ = ["GEOMETRY_KEYS", "GEOMETRY_UNITS", "Material", "WingMesh", "build_mesh", "assemble", "restrict",
+__all__ = ["GEOMETRY_KEYS", "GEOMETRY_UNITS", "Material", "WingMesh", "build_mesh", "assemble", "assemble_all",
+           "restrict",
            "mass_properties", "cantilever_modes", "classify_modes", "describe",
-           "geometric_mass_properties", "wing_from_config", "mode_families", "NDOF", "DOF_NAMES"]
+           "geometric_mass_properties", "wing_from_config", "mode_families", "NDOF", "DOF_NAMES",
+           "PENCIL_LU_OPTIONS"]
 
 NDOF = 6
 DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
+# SuperLU options of the spin sweep's pencil factorisations (flexsc.modal.spin_sweep): the grid
+# numbering of build_mesh is already banded, so the natural order fills less than COLAMD, and
+# threshold pivoting keeps the diagonal pivots of this nearly symmetric-definite pencil (3x
+# faster factorisation, 2x faster solves and a smaller backward error than the defaults).
+PENCIL_LU_OPTIONS = {"permc_spec": "NATURAL", "diag_pivot_thresh": 0.1}
 GEOMETRY_KEYS = ("panel_length", "panel_width", "panel_thickness", "nonstructural_mass",
                  "yoke_length", "yoke_root_half_spacing", "yoke_tip_fraction",
                  "yoke_tube_radius", "yoke_tube_wall", "joint_gap", "joint_thickness",
@@ -99,8 +127,12 @@ class WingMesh:
     def mirror(self) -> np.ndarray:
         """Index of each node's mirror image in the x_s-z_s plane (y -> -y)."""
         key = np.round(self.xyz * 1e6).astype(np.int64)
-        lookup = {tuple(k): i for i, k in enumerate(key)}
-        out = np.array([lookup.get((k[0], -k[1], k[2]), -1) for k in key])
+        n = key.shape[0]
+        _, inv = np.unique(np.vstack([key, key * np.array([1, -1, 1])]), axis=0, return_inverse=True)
+        inv = inv.ravel()
+        node = np.full(inv.max() + 1, -1)
+        node[inv[:n]] = np.arange(n)
+        out = node[inv[n:]]
         if np.any(out < 0):
             raise ValueError("the wing mesh is not mirror-symmetric about y = 0")
         return out
@@ -183,10 +215,51 @@ def build_mesh(geometry: dict, mesh_cfg: dict, yoke: Material, panel: Material,
                     yoke=yoke, panel=panel, drill=drill)
 
 
+def _frozen(*arrays):
+    for x in arrays:
+        x.flags.writeable = False
+    return arrays
+
+
+@lru_cache(maxsize=64)
+def _plate_blocks(a: float, b: float, t: float, E: float, nu: float, rho: float, nsm: float, drill: float):
+    """One plate element of size 2a x 2b in the wing frame (its axes are the wing's): K, M, the
+    spin terms G1, K_Omega (Eq 2.104) and the centrifugal load f_c = f0 + A r_centre, linear in
+    the element's centre r_centre.  Kept for the calibration, whose Jacobian steps leave most
+    element sizes and properties unchanged (read-only arrays)."""
+    e = plate_element(a, b, t, E, nu, rho, nsm, drill)
+    G1, KO, f0 = spin_integrals(e.N, e.weight, np.column_stack([e.xy, np.zeros(len(e.weight))]))
+    A = np.einsum("q,qia,ij->aj", e.weight, e.N, P_SPIN)
+    return _frozen(e.K, e.M, G1, KO, f0, A)
+
+
+@lru_cache(maxsize=64)
+def _beam_blocks(d: tuple, E: float, G: float, rho: float, A: float, I: float, J: float):
+    """One yoke tube element from p0 to p0 + d in the wing frame (Eq 2.89-2.93): K, M, G1,
+    K_Omega and f_c = f0 + A p0, linear in its first node p0 (r = p0 + x e_x), read-only."""
+    d = np.array(d)
+    e = beam_element(float(np.linalg.norm(d)), E, G, rho, A, I, I, J)
+    T = beam_frame(np.zeros(3), d)
+    Lam = transform(T, 2)
+    Nw = np.einsum("ij,qjb,bc->qic", T, e.N, Lam)
+    G1, KO, f0 = spin_integrals(Nw, e.weight, np.outer(e.x, T[:, 0]))
+    Af = np.einsum("q,qia,ij->aj", e.weight, Nw, P_SPIN)
+    return _frozen(Lam.T @ e.K @ Lam, Lam.T @ e.M @ Lam, G1, KO, f0, Af)
+
+
 def _element_data(mesh: WingMesh):
-    """Per-element (K, M, G1, K_Omega, f_c) in the wing frame and the element DOF indices."""
+    """Blocks of elements that share their matrices: per block, the element's (K, M, G1,
+    K_Omega) (m x m, wing frame), the (k, m) centrifugal loads f_c of its k elements and their
+    (k, m) DOF indices."""
     g = mesh.geometry
     out = {k: [] for k in ("K", "M", "G1", "KO", "fc", "dofs")}
+
+    def add(blocks, pos, nodes):
+        for name, B in zip(("K", "M", "G1", "KO"), blocks[:4]):
+            out[name].append(B)
+        out["fc"].append(blocks[4][None, :] + pos @ blocks[5].T)
+        out["dofs"].append((nodes[:, :, None] * NDOF + np.arange(NDOF)).reshape(nodes.shape[0], -1))
+
     # plates: elements of equal size share their matrices
     P = mesh.xyz[mesh.plates]                               # (ne, 4, 3)
     joint = (mesh.plate_panel < 0).astype(float)
@@ -197,71 +270,144 @@ def _element_data(mesh: WingMesh):
     pm = mesh.panel
     for u, (dx, dy, jt) in enumerate(uniq):
         # joint strips: the panel material at the joint thickness, the hinges' mass as NSM
-        e = plate_element(dx / 2, dy / 2, g["joint_thickness"] if jt else g["panel_thickness"], pm.E,
-                          pm.nu, pm.rho, g["joint_nonstructural_mass"] if jt else g["nonstructural_mass"],
-                          mesh.drill)
-        G1, KO, f0 = spin_integrals(e.N, e.weight, np.column_stack([e.xy, np.zeros(len(e.weight))]))
-        A = np.einsum("q,qia,ij->aj", e.weight, e.N, np.diag([0.0, 1.0, 1.0]))   # f_c per centre shift
+        blocks = _plate_blocks(float(dx / 2), float(dy / 2), float(g["joint_thickness"] if jt else g["panel_thickness"]),
+                               pm.E, pm.nu, pm.rho,
+                               float(g["joint_nonstructural_mass"] if jt else g["nonstructural_mass"]), float(mesh.drill))
         sel = np.flatnonzero(inv == u)
-        k = sel.size
-        out["K"].append(np.broadcast_to(e.K, (k, 24, 24)))
-        out["M"].append(np.broadcast_to(e.M, (k, 24, 24)))
-        out["G1"].append(np.broadcast_to(G1, (k, 24, 24)))
-        out["KO"].append(np.broadcast_to(KO, (k, 24, 24)))
-        out["fc"].append(f0[None, :] + centre[sel] @ A.T)
-        out["dofs"].append((mesh.plates[sel][:, :, None] * NDOF + np.arange(NDOF)).reshape(k, -1))
-    # yoke beams
+        add(blocks, centre[sel], mesh.plates[sel])
+    # yoke beams: the members of equal length and direction (the elements of one arm, of the
+    # cross bar) share their matrices; only the centrifugal load depends on the position, and
+    # linearly: f_c = f_c(p0 = 0) + (sum m N^T P) p0 with r = p0 + x e_x (Eq 2.104, G9)
     A_, I_, J_ = _tube(g["yoke_tube_radius"], g["yoke_tube_wall"])
     ym = mesh.yoke
-    for b, (n0, n1) in enumerate(mesh.beams):
-        p0, p1 = mesh.xyz[n0], mesh.xyz[n1]
-        L = float(np.linalg.norm(p1 - p0))
-        e = beam_element(L, ym.E, ym.G, ym.rho, A_, I_, I_, J_)
-        T = beam_frame(p0, p1)
-        Lam = transform(T, 2)
-        Nw = np.einsum("ij,qjb,bc->qic", T, e.N, Lam)
-        r = p0 + np.outer(e.x, T[:, 0])
-        G1, KO, fc = spin_integrals(Nw, e.weight, r)
-        out["K"].append((Lam.T @ e.K @ Lam)[None])
-        out["M"].append((Lam.T @ e.M @ Lam)[None])
-        out["G1"].append(G1[None])
-        out["KO"].append(KO[None])
-        out["fc"].append(fc[None])
-        out["dofs"].append(np.concatenate([n0 * NDOF + np.arange(NDOF), n1 * NDOF + np.arange(NDOF)])[None])
+    p0 = mesh.xyz[mesh.beams[:, 0]]
+    d = mesh.xyz[mesh.beams[:, 1]] - p0
+    key = np.round(d / max(np.abs(d).max(), 1e-300) * 1e9)        # equal up to round-off
+    _, first, inv = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    inv = inv.ravel()
+    for u, b0 in enumerate(first):
+        sel = np.flatnonzero(inv == u)
+        blocks = _beam_blocks(tuple(float(v) for v in d[b0]), ym.E, ym.G, ym.rho, float(A_), float(I_), float(J_))
+        add(blocks, p0[sel], mesh.beams[sel])
     return out
 
 
-def _coo(blocks, dofs, n):
-    rows, cols, vals = [], [], []
-    for B, d in zip(blocks, dofs):
-        rows.append(np.broadcast_to(d[:, :, None], B.shape).ravel())
-        cols.append(np.broadcast_to(d[:, None, :], B.shape).ravel())
-        vals.append(np.ascontiguousarray(B).ravel())
-    A = sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
-    A.sum_duplicates()
-    return A
+_PATTERNS: dict = {}
+
+
+def _remember(cache: dict, key, value, size: int = 8):
+    if len(cache) >= size:
+        cache.pop(next(iter(cache)))
+    cache[key] = value
+    return value
+
+
+def _index_array(a):
+    """Index arrays in the dtype scipy.sparse would pick, so that building a matrix on a kept
+    pattern copies nothing."""
+    return np.asarray(a, dtype=np.int32 if a.size == 0 or a.max() < np.iinfo(np.int32).max else np.int64)
+
+
+def _csc_pattern(dofs, n: int):
+    """CSC structure of the sum of element matrices on the DOF lists ``dofs`` (one (k, m) array
+    per block of k elements that share one m x m matrix): (indptr, indices, S) with the scatter
+    matrix S (nnz x sum m^2) such that the CSC data are S @ [B_0.ravel(), B_1.ravel(), ...].
+
+    Every matrix of the wing (K, M, G1, K_Omega) shares it, and so does every geometry of a
+    calibration on the same mesh: the sort is done once per connectivity and kept (a few
+    connectivities at most); an assembly is one sparse product for all four matrices.
+    Explicit zeros (e.g. the rotational entries of K_Omega) stay in the pattern, as in
+    ``sum_duplicates``."""
+    key = (n, tuple(d.shape for d in dofs), b"".join(np.ascontiguousarray(d, np.int64).tobytes() for d in dofs))
+    hit = _PATTERNS.get(key)
+    if hit is not None:
+        return hit
+    rows = np.concatenate([np.broadcast_to(d[:, :, None], d.shape + d.shape[1:]).ravel() for d in dofs])
+    cols = np.concatenate([np.broadcast_to(d[:, None, :], d.shape[:1] + d.shape[1:] * 2).ravel() for d in dofs])
+    uniq, slot = np.unique(cols.astype(np.int64) * n + rows, return_inverse=True)
+    indptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(uniq // n, minlength=n), out=indptr[1:])
+    indptr, indices = _index_array(indptr), _index_array(uniq % n)
+    offset = np.cumsum([0] + [d.shape[1] ** 2 for d in dofs])
+    entry = np.concatenate([o + np.tile(np.arange(d.shape[1] ** 2), d.shape[0]) for o, d in zip(offset, dofs)])
+    S = sp.csr_matrix((np.ones(slot.size), (slot.ravel(), entry)), shape=(uniq.size, offset[-1]))
+    return _remember(_PATTERNS, key, (indptr, indices, S, {}))
+
+
+_NAMES = ("K", "M", "G1", "KO")
+
+
+def _assembled(mesh: WingMesh):
+    """(CSC data of K, M, G1, K_Omega as the rows of a (4, nnz) array, their pattern
+    (:func:`_csc_pattern`), f_c) of the unconstrained wing."""
+    d = _element_data(mesh)
+    nt = mesh.n_nodes * NDOF
+    pattern = _csc_pattern(d["dofs"], nt)
+    data = np.ascontiguousarray((pattern[2] @ np.column_stack([np.concatenate([B.ravel() for B in d[k]])
+                                                               for k in _NAMES])).T)
+    fc = np.bincount(np.concatenate([dd.ravel() for dd in d["dofs"]]),
+                     weights=np.concatenate([f.ravel() for f in d["fc"]]), minlength=nt)
+    return data, pattern, fc
 
 
 def assemble(mesh: WingMesh, full: bool = False):
     """Global matrices.  Returns a :class:`BeamMatrices` on the free DOFs, or, with
     ``full=True``, a dict of the unconstrained (all-node) matrices."""
-    d = _element_data(mesh)
+    mats, free = assemble_all(mesh)
+    return mats if full else free
+
+
+def assemble_all(mesh: WingMesh):
+    """(dict of the unconstrained matrices as :func:`assemble` with ``full=True``, their
+    free-DOF :class:`BeamMatrices`) from one assembly."""
+    data, (indptr, indices, _, restrictions), fc = _assembled(mesh)
     nt = mesh.n_nodes * NDOF
-    mats = {k: _coo(d[k], d["dofs"], nt) for k in ("K", "M", "G1", "KO")}
-    fc = np.zeros(nt)
-    for f, dd in zip(d["fc"], d["dofs"]):
-        np.add.at(fc, dd.ravel(), f.ravel())
+    mats = {k: sp.csc_matrix((data[i], indices, indptr), shape=(nt, nt)) for i, k in enumerate(_NAMES)}
     mats["fc"] = fc
-    if full:
-        return mats
-    return restrict(mesh, mats)
+    idx = np.flatnonzero(mesh.dof_map.ravel() >= 0)
+    pos, sub_indices, sub_indptr = _restriction(indptr, indices, idx, restrictions)
+    sub_data = data[:, pos]
+    sub = {k: sp.csc_matrix((sub_data[i], sub_indices, sub_indptr), shape=(idx.size, idx.size))
+           for i, k in enumerate(_NAMES)}
+    return mats, BeamMatrices(M=sub["M"], G1=sub["G1"], K0=sub["K"], K_Omega=sub["KO"], f_c=fc[idx])
+
+
+_RESTRICTIONS: dict = {}
+
+
+def _restriction(indptr, indices, idx, cache: dict):
+    """(positions of the kept entries in the CSC data, indices, indptr) of A[idx][:, idx] for a
+    CSC pattern (indptr, indices) with sorted indices and increasing idx (kept in ``cache``)."""
+    key = idx.tobytes()
+    hit = cache.get(key)
+    if hit is not None:
+        return hit
+    n = indptr.size - 1
+    new = np.full(n, -1, dtype=np.int64)
+    new[idx] = np.arange(idx.size)
+    col = np.repeat(np.arange(n), np.diff(indptr))
+    pos = np.flatnonzero((new[indices] >= 0) & (new[col] >= 0))
+    sub_indptr = np.zeros(idx.size + 1, dtype=np.int64)
+    np.cumsum(np.bincount(new[col[pos]], minlength=idx.size), out=sub_indptr[1:])
+    return _remember(cache, key, (pos, _index_array(new[indices[pos]]), _index_array(sub_indptr)), size=4)
 
 
 def restrict(mesh: WingMesh, mats: dict) -> BeamMatrices:
     """The free-DOF :class:`BeamMatrices` of the unconstrained matrices of :func:`assemble`."""
     free = mesh.dof_map.ravel()
     idx = np.flatnonzero(free >= 0)
-    sub = lambda A: sp.csc_matrix(A[idx][:, idx])  # noqa: E731
+
+    def sub(A):
+        A = sp.csc_matrix(A)
+        if not A.has_sorted_indices:
+            A = A.sorted_indices()                      # a copy: the caller's matrix is left alone
+        key = (A.shape, A.indptr.tobytes(), A.indices.tobytes())
+        cache = _RESTRICTIONS.get(key)
+        if cache is None:
+            cache = _remember(_RESTRICTIONS, key, {})
+        pos, indices, indptr = _restriction(A.indptr, A.indices, idx, cache)
+        return sp.csc_matrix((A.data[pos], indices, indptr), shape=(idx.size, idx.size))
+
     return BeamMatrices(M=sub(mats["M"]), G1=sub(mats["G1"]), K0=sub(mats["K"]), K_Omega=sub(mats["KO"]),
                         f_c=mats["fc"][idx])
 
@@ -318,17 +464,153 @@ def geometric_mass_properties(mesh: WingMesh) -> dict:
     return {"mass_kg": m, "first_moment_kg_m": S, "hinge_inertia_kg_m2": J}
 
 
+_BANDS: dict = {}
+
+
+def _same_pattern(A, B) -> bool:
+    return A.shape == B.shape and np.array_equal(A.indptr, B.indptr) and np.array_equal(A.indices, B.indices)
+
+
+def _pattern_key(A):
+    return (A.format, A.shape, A.indptr.tobytes(), A.indices.tobytes())
+
+
+def _nonzeros(A):
+    """A copy of the CSC matrix A without its explicit zeros (A itself and the arrays it may
+    share with other matrices are left alone, unlike ``eliminate_zeros``)."""
+    keep = A.data != 0
+    if keep.all():
+        return A
+    col = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
+    indptr = np.zeros(A.shape[1] + 1, dtype=A.indptr.dtype)
+    np.cumsum(np.bincount(col[keep], minlength=A.shape[1]), out=indptr[1:])
+    return sp.csc_matrix((A.data[keep], A.indices[keep], indptr), shape=A.shape)
+
+
+def _band_layout(A):
+    """For a CSC A with sorted indices (symmetric up to round-off): the reverse Cuthill-McKee
+    order perm of its graph, the positions ``up`` in A.data of its upper triangle in that
+    order, their index in the flattened (bw + 1, n) upper band storage and the bandwidth bw
+    (kept per pattern).
+    Raises ``ValueError`` when the band is too wide to pay against a sparse LU."""
+    key = ("band",) + _pattern_key(A)
+    hit = _BANDS.get(key)
+    if hit is None:
+        n = A.shape[0]
+        G = sp.csr_matrix((np.ones(A.nnz), A.indices, A.indptr), shape=A.shape)
+        perm = reverse_cuthill_mckee(G + G.T, symmetric_mode=True)   # the graph, symmetric in any case
+        rank = np.empty(n, dtype=np.int64)
+        rank[perm] = np.arange(n)
+        r = rank[A.indices]
+        c = rank[np.repeat(np.arange(n), np.diff(A.indptr))]
+        up = np.flatnonzero(r <= c)
+        bw = int((c[up] - r[up]).max(initial=0))
+        hit = _remember(_BANDS, key, (perm, up, (bw + r[up] - c[up]) * n + c[up], bw))
+    if (hit[3] + 1) * A.shape[0] > 4 * A.nnz + 64 * A.shape[0]:     # a wide band: SuperLU is cheaper
+        raise ValueError(f"band {hit[3]} too wide for {A.shape[0]} DOF")
+    return hit
+
+
+def _permutation(M, perm):
+    """(q, indices, indptr) with M[perm][:, perm] = csr((M.data[q], indices, indptr)) for a CSC
+    M (kept per pattern and order)."""
+    key = ("perm", perm.tobytes()) + _pattern_key(M)
+    hit = _BANDS.get(key)
+    if hit is None:
+        pos = sp.csc_matrix((np.arange(1.0, M.nnz + 1.0), M.indices, M.indptr), shape=M.shape)
+        P = sp.csr_matrix(pos)[perm][:, perm]
+        P.sort_indices()
+        hit = _remember(_BANDS, key, (P.data.astype(np.int64) - 1, P.indices, P.indptr))
+    return hit
+
+
+class _BandedShiftInvert:
+    """Shift-invert operator of K phi = lam M phi for sparse symmetric K - sigma M > 0, in the
+    symmetric standard form of the pencil: with K - sigma M = U^T U (banded Cholesky, LAPACK
+    pbtrf, in the reverse Cuthill-McKee order of the graph),
+
+        U^-T M U^-1 psi = nu psi,   lam = sigma + 1 / nu,   phi = U^-1 psi.
+
+    Against ARPACK's generalized mode (an M inner product, so two to three M products per
+    step besides the solve) each Lanczos step is one M product and two band triangular solves
+    (BLAS tbsv).  The wing's structured mesh has a narrow band in that order (44 of 966 DOF on
+    the 6 x 6 study mesh, 80 of 3222 on the default one), where the dense band kernels factor
+    and solve several times faster than a sparse LU.  Raises ``ValueError`` when
+    K - sigma M is not positive definite or its band too wide to pay (the caller then falls
+    back to SuperLU)."""
+
+    def __init__(self, K, M, sigma: float):
+        K, M = (X if X.has_sorted_indices else X.sorted_indices() for X in (sp.csc_matrix(K), sp.csc_matrix(M)))
+        if _same_pattern(K, M):                         # as assembled: one pattern, no sparse add
+            A = sp.csc_matrix((K.data - sigma * M.data, K.indices, K.indptr), shape=K.shape)
+        else:
+            A = sp.csc_matrix(K - sigma * M).sorted_indices()
+        # the element pattern holds exact zeros (membrane and bending do not couple in the flat
+        # wing): the graph of the nonzeros has half the band
+        A, M = _nonzeros(A), _nonzeros(M)
+        perm, up, band, bw = _band_layout(A)
+        n = A.shape[0]
+        ab = np.zeros((bw + 1) * n)
+        ab[band] = A.data[up]                          # upper band storage: ab[bw + i - j, j] = A[i, j]
+        try:
+            self.U = la.cholesky_banded(ab.reshape(bw + 1, n), lower=False, overwrite_ab=True,
+                                        check_finite=False)
+        except la.LinAlgError as err:
+            raise ValueError(f"K - sigma M is not positive definite ({err})") from err
+        self.bw, self.perm, self.sigma = bw, perm, float(sigma)
+        q, indices, indptr = _permutation(M, perm)
+        self.Mp = sp.csr_matrix((M.data[q], indices, indptr), shape=M.shape)    # M[perm][:, perm]
+
+    def operator(self) -> spla.LinearOperator:
+        U, bw, Mp = self.U, self.bw, self.Mp
+
+        def matvec(psi):
+            y = _tbsv(bw, U, np.ravel(psi))                       # U y = psi
+            return _tbsv(bw, U, Mp @ y, trans=1)                  # U^T z = M y
+        return spla.LinearOperator(Mp.shape, matvec=matvec, dtype=np.float64)
+
+    def modes(self, nu, Psi):
+        """(lam, Phi) in the original DOF order from the standard-form eigenpairs."""
+        Phi = np.empty_like(Psi)
+        for j in range(Psi.shape[1]):
+            Phi[self.perm, j] = _tbsv(self.bw, self.U, Psi[:, j])
+        return self.sigma + 1.0 / nu, Phi
+
+
 def cantilever_modes(mats: BeamMatrices, n_modes: int):
-    """Lowest n_modes modes at rest: frequencies [Hz] and mass-normalised shapes."""
+    """Lowest n_modes modes at rest: frequencies [Hz] and mass-normalised shapes.
+
+    K0 phi = omega^2 M phi (Eq 2.108 at Omega = 0) by shift-invert Lanczos (ARPACK, converged to
+    machine precision) about sigma = -1e-2 s^-2, in the banded symmetric form of
+    :class:`_BandedShiftInvert` (ARPACK's generalized mode with SuperLU when K0 is not
+    positive definite or not banded)."""
     n = min(n_modes, mats.M.shape[0] - 2)
-    lam, Phi = spla.eigsh(mats.K0, k=n, M=mats.M, sigma=-1e-2, which="LM",
-                          v0=np.ones(mats.M.shape[0]))
+    sigma = -1e-2
+    v0 = np.ones(mats.M.shape[0])
+    try:
+        try:
+            si = _BandedShiftInvert(mats.K0, mats.M, sigma)
+        except ValueError:
+            lam, Phi = spla.eigsh(mats.K0, k=n, M=mats.M, sigma=sigma, which="LM", v0=v0)
+        else:
+            lam, Phi = si.modes(*spla.eigsh(si.operator(), k=n, which="LA", v0=v0))
+    except (spla.ArpackNoConvergence, spla.ArpackError) as err:
+        raise NumericalFailure(f"cantilever modes of the solar wing: shift-invert Lanczos did not converge to "
+                               f"machine precision ({err})", {"n_modes": n_modes, "sigma": sigma}) from err
     order = np.argsort(lam)
     lam, Phi = lam[order], Phi[:, order]
     Phi = Phi / np.sqrt(np.einsum("ij,ij->j", Phi, mats.M @ Phi))
-    k = np.argmax(np.abs(Phi), axis=0)
-    Phi = Phi * np.sign(Phi[k, np.arange(n)])
-    return np.sqrt(np.maximum(lam, 0.0)) / (2 * np.pi), Phi
+    return np.sqrt(np.maximum(lam, 0.0)) / (2 * np.pi), Phi * _shape_signs(Phi)
+
+
+def _shape_signs(Phi, rtol: float = 1e-6):
+    """+-1 per column: its largest entry positive.  On the mirror-symmetric wing the largest
+    entry comes in pairs equal up to round-off (mirror nodes), opposite in sign for the
+    antisymmetric modes; the first of the entries within ``rtol`` of the largest decides, so
+    that the sign does not depend on the solver's round-off."""
+    a = np.abs(Phi)
+    k = np.argmax(a >= (1.0 - rtol) * a.max(axis=0), axis=0)
+    return np.sign(Phi[k, np.arange(Phi.shape[1])])
 
 
 FAMILIES = ("out-of-plane bending", "torsion", "in-plane bending", "in-plane extension")
@@ -351,12 +633,13 @@ def classify_modes(mesh: WingMesh, M_free, Phi, purity: float = 0.8):
     S = (F[mir] * sign[None, :, None])
     oop = np.zeros(NDOF, bool)
     oop[[2, 3, 4]] = True
-    fr = np.zeros((Phi.shape[1], 4))
-    for c, (part, sym) in enumerate(((oop, 1), (oop, -1), (~oop, -1), (~oop, 1))):
+    parts = []
+    for part, sym in ((oop, 1), (oop, -1), (~oop, -1), (~oop, 1)):
         G = 0.5 * (F + sym * S)
         G[:, ~part] = 0.0
-        g = G.reshape(mesh.n_nodes * NDOF, -1)[free >= 0]
-        fr[:, c] = np.einsum("ij,ij->j", g, M_free @ g)
+        parts.append(G.reshape(mesh.n_nodes * NDOF, -1)[free >= 0])
+    g = np.hstack(parts)                                        # one sparse product for the four
+    fr = np.einsum("ij,ij->j", g, M_free @ g).reshape(4, -1).T
     fr /= fr.sum(axis=1, keepdims=True)
     fam = np.argmax(fr, axis=1)
     fam[fr.max(axis=1) < purity] = -1

@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
+from threadpoolctl import threadpool_limits
 
 from ..structures import solar_wing as sw
 
@@ -52,8 +52,7 @@ def evaluate(cfg: dict, geometry: dict, n_modes: int = 14) -> Evaluation:
     """Frequencies, mode types, mass properties and residuals of one geometry."""
     tg = cfg["calibration"]["targets"]
     mesh = sw.wing_from_config(cfg, geometry=geometry)
-    full = sw.assemble(mesh, full=True)
-    mats = sw.restrict(mesh, full)
+    full, mats = sw.assemble_all(mesh)
     f, Phi = sw.cantilever_modes(mats, n_modes)
     fam, fr = sw.classify_modes(mesh, mats.M, Phi)
     desc = sw.describe(fam)
@@ -104,6 +103,8 @@ def verify(cfg: dict, geometry: dict, ev: Evaluation | None = None) -> Evaluatio
 def calibrate(cfg: dict, x0: dict | None = None):
     """Fit ``calibration.free`` parameters from ``x0`` (default: the configured geometry).
     Returns (geometry, Evaluation, optimiser result)."""
+    from scipy.optimize import least_squares
+
     cal = cfg["calibration"]
     base = dict(cfg["geometry"] if x0 is None else x0)
     free = list(cal["free"])
@@ -123,27 +124,32 @@ def calibrate(cfg: dict, x0: dict | None = None):
             return np.full(len(cal["targets"]["modes"]) + 4, 10.0)
         return np.array(list(ev.residuals.values()))
 
-    # max_nfev counts the residual evaluations of the steps (a Jacobian costs len(free) more)
-    opt = least_squares(fun, z0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-4,
-                        xtol=1e-6, ftol=1e-8, gtol=1e-8, max_nfev=int(cal["max_evaluations"]), verbose=0)
+    # max_nfev counts the residual evaluations of the steps (a Jacobian costs len(free) more);
+    # each evaluation's dense kernels are small: BLAS threads only cost
+    with threadpool_limits(limits=1, user_api="blas"):
+        opt = least_squares(fun, z0, bounds=(lo, hi), x_scale=1.0, diff_step=1e-4,
+                            xtol=1e-6, ftol=1e-8, gtol=1e-8, max_nfev=int(cal["max_evaluations"]), verbose=0)
     g = geom(opt.x)
     return g, evaluate(cfg, g), opt
 
 
-def sensitivities(cfg: dict, geometry: dict, free, step: float = 1e-3, n_modes: int = 16):
+def sensitivities(cfg: dict, geometry: dict, free, step: float = 1e-3, n_modes: int = 16,
+                  ev0: Evaluation | None = None):
     """(names, r0, S): the residuals of :func:`evaluate` at ``geometry`` and their forward
     difference derivatives S[i, j] = d r_i / d ln p_j for the parameters ``free`` (relative
     step ``step``).  A residual that jumps (a type-matched mode changes rank) shows as a large
-    entry; the caller sees r0 and can judge."""
-    ev0 = evaluate(cfg, geometry, n_modes)
+    entry; the caller sees r0 and can judge.  ``ev0``: the caller's ``evaluate(cfg, geometry,
+    n_modes)``, if it has it (saves one evaluation)."""
+    ev0 = ev0 or evaluate(cfg, geometry, n_modes)
     names = list(ev0.residuals)
     r0 = np.array([ev0.residuals[k] for k in names])
     S = np.zeros((r0.size, len(free)))
-    for j, key in enumerate(free):
-        g = dict(geometry)
-        g[key] = geometry[key] * np.exp(step)
-        ev = evaluate(cfg, g, n_modes)
-        S[:, j] = (np.array([ev.residuals[k] for k in names]) - r0) / step
+    with threadpool_limits(limits=1, user_api="blas"):
+        for j, key in enumerate(free):
+            g = dict(geometry)
+            g[key] = geometry[key] * np.exp(step)
+            ev = evaluate(cfg, g, n_modes)
+            S[:, j] = (np.array([ev.residuals[k] for k in names]) - r0) / step
     return names, r0, S
 
 

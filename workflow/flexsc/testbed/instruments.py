@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import butter
 
 __all__ = ["FOG", "StrainChain", "ADC", "LowPass", "Wheel", "Amplifier", "Biquads"]
 
@@ -129,11 +128,14 @@ class LowPass:
             return None
         if not 0 < self.cutoff_hz < fs / 2:
             raise ValueError(f"low-pass cut-off {self.cutoff_hz} Hz must lie in (0, fs/2 = {fs / 2} Hz)")
+        from scipy.signal import butter
+
         return Biquads(butter(self.order, self.cutoff_hz, btype="low", output="sos", fs=fs))
 
     def phase_lag_deg(self, f_hz: float, fs: float) -> float:
         """Phase lag of the discrete filter at frequency f (deg, positive = lag)."""
-        from scipy.signal import sosfreqz
+        from scipy.signal import butter, sosfreqz
+
         _, h = sosfreqz(butter(self.order, self.cutoff_hz, output="sos", fs=fs), worN=[f_hz], fs=fs)
         return float(-np.degrees(np.angle(h[0])))
 

@@ -1,4 +1,5 @@
-"""Rules fig_5_13 ... fig_5_31: slew responses of the shapers (book 5.3.2, 5.4.2)."""
+"""Rule shaping_figures: Figs 5.13 ... 5.31, the slew responses of the shapers (book 5.3.2, 5.4.2),
+one output per figure (named after it), all drawn from the same four slews."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
 from flexsc.reports import shaping as rep
@@ -10,8 +11,9 @@ def main(snakemake):
     with rule_log(snakemake):
         p = snakemake.params
         arts = {s: load(path) for s, path in zip(p.shapers, snakemake.input)}
-        with atomic_output(snakemake.output[0]) as tmp:
-            rep.plot_figure(p.spec, arts, p.cfg, tmp)
+        for fig, spec in p.specs.items():
+            with atomic_output(snakemake.output[fig]) as tmp:
+                rep.plot_figure(spec, arts, p.cfg, tmp)
 
 
 if __name__ == "__main__":
