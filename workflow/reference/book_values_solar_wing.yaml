@@ -19,6 +19,11 @@ spin_anchors:   # 3.2.2.2: first frequency against Omega* = Omega / omega_1,0
   - {omega_star: 0.1, mode: 1, frequency_hz: 0.315}
   - {omega_star: 0.5, mode: 1, frequency_hz: 0.257}
 
+spin_prose:   # 3.2.2.2 text: "from 0 to 0.1 (speed is 11.48 deg/s) ... (0.8% reduction) ... 0.5 ... (19.2% reduction)"
+  spin_rate_deg_s_at_omega_star_0_1: 11.48
+  reduction_pct_at_omega_star_0_1: 0.8
+  reduction_pct_at_omega_star_0_5: 19.2
+
 mass_properties:   # 3.3.1
   mass_kg: 118.6
   hinge_inertia_kg_m2: [53.6, 1607.9, 1661.6]

@@ -5,6 +5,15 @@
 # (relative, |computed - book| / |book|), and, where the book is wrong or not reproduced, the
 # status with its evidence.  Numbers printed in the text but not computed yet are entries without
 # a table (status missing).  Read by rule validation_report (flexsc.reports.validation).
+#
+# Coverage (how no published number is left out): every row of every result table that has a
+# `book` column is selected by its table's entry; the tables whose book values are held out of
+# our copy (3.5, 3.6, 3.9) row by row; every claim of CH6_7_GUIDE section 5 that a rule computes;
+# and an audit of the prose of chapters 3-5 line by line (2026-12-15): of its 54 result numbers
+# (inputs and the numbered tables aside) 41 had rows; the others are the 3.2.2.2 spin rate and
+# reductions, the 3.3.2.1 inertia changes (computed since), f2-f5 at 1.2 pi rad/s (errata), the
+# 5.3.2 ZV residual, and two `missing` (the 90 deg phase of 3.2.1, the 0.1 m deflection of
+# 3.3.4). The SMC-only "nearly 40 s" of 7.4 was added with them.
 tolerance: 0.01
 
 entries:
@@ -72,6 +81,38 @@ entries:
     unit: "Hz"
     computed: value_hz
     book: book_hz
+    tolerance: 0.01
+  - section: "3.2.2.2"
+    table: wing_spin_sweep
+    where: "omega_star == 0 and mode == 1"
+    label: "spin rate at Omega* = 0.1 (0.1 omega_1,0 in deg/s = 36 f_1,0)"
+    quantity: "Omega"
+    unit: "deg/s"
+    computed: value_hz
+    scale: 36.0
+    book_ref: "book_values_solar_wing:spin_prose.spin_rate_deg_s_at_omega_star_0_1"
+    tolerance: 0.01
+  - section: "3.2.2.2"
+    table: wing_spin_sweep
+    where: "omega_star == 0.1 and mode == 1"
+    label: "reduction of f_1 at Omega* = 0.1"
+    quantity: "reduction"
+    unit: "%"
+    computed: omega_star_frequency
+    scale: -100.0
+    offset: 100.0
+    book_ref: "book_values_solar_wing:spin_prose.reduction_pct_at_omega_star_0_1"
+    tolerance: 0.1       # printed to one digit: 0.8
+  - section: "3.2.2.2"
+    table: wing_spin_sweep
+    where: "omega_star == 0.5 and mode == 1"
+    label: "reduction of f_1 at Omega* = 0.5"
+    quantity: "reduction"
+    unit: "%"
+    computed: omega_star_frequency
+    scale: -100.0
+    offset: 100.0
+    book_ref: "book_values_solar_wing:spin_prose.reduction_pct_at_omega_star_0_5"
     tolerance: 0.01
   # ---------------------------------------------------------------- chapter 3.3: spacecraft
   - section: "3.3.1 Eq 3.4"
@@ -268,6 +309,49 @@ entries:
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[0]"
     status: erratum
     evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+  - section: "4.3.2"
+    item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
+    quantity: "f2"
+    unit: "Hz"
+    book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[1]"
+    status: erratum
+    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+  - section: "4.3.2"
+    item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
+    quantity: "f3"
+    unit: "Hz"
+    book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[2]"
+    status: erratum
+    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+  - section: "4.3.2"
+    item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
+    quantity: "f4"
+    unit: "Hz"
+    book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[3]"
+    status: erratum
+    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+  - section: "4.3.2"
+    item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
+    quantity: "f5"
+    unit: "Hz"
+    book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[4]"
+    status: erratum
+    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+  # ---------------------------------------------------------------- chapter 5: input shaping
+  - section: "5.3.2"
+    table: shaping_residuals
+    where: "shaper == 'zv' and freq_error_pct == 0 and damping_ratio == 0.01 and quantity == 'eta1'"
+    label: "VA-ZV on the plant with damping 0.01: peak residual of the first modal coordinate"
+    quantity: "residual amplitude"
+    unit: "kg^0.5 m"
+    computed: peak
+    book_ref: "book_values_shaping:zv_residual_eta1_at_damping_0_01"
+    needs: "0.01 in shaping.robustness.damping"
+    tolerance: 0.25      # "about 0.02"
+    evidence: >-
+      the book's "about 0.02" is read off Fig 5.20 (its zoomed axis spans about +-0.02); here the
+      residual at damping 0.01 is well below it, though still above the nominal one (damping 0,
+      the same table): the growth with the damping error is reproduced, not its size
   # ---------------------------------------------------------------- chapter 6.3: sliding mode on MRPs
   - section: "6.3.2.2 Table 6.2"
     table: table_6_2
@@ -396,23 +480,49 @@ entries:
     book: book
   - section: "7.4"
     table: testbed_metrics
-    where: "case == 'smc_ppf' and metric == 'attitude_reached_s'"
-    label: "60 deg coupling-control slew on the twin: steady 60 deg reached"
+    where: "case in ['smc', 'smc_ppf'] and metric == 'attitude_reached_s'"
+    label: "60 deg slew on the twin ({case}): steady 60 deg reached"
     quantity: "time"
     unit: "s"
     computed: value
     book: book
     tolerance: 0.1      # "nearly 40 s"
   # ---------------------------------------------------------------- printed, not computed (yet)
+  - section: "3.2.1"
+    item: "Example III, complex modes: 90 deg phase between the y and z bending parts of a mode"
+    quantity: "phase"
+    unit: "deg"
+    book: 90.0
+    evidence: "not tabulated by a rule (the complex mode shapes are in results/modal/beam_example_3.h5, drawn in Figs 3.2-3.3)"
+  - section: "3.3.4"
+    item: "zero input at 5 deg/s: the largest elastic deflection of the wing stays about 0.1 m"
+    quantity: "tip deflection"
+    unit: "m"
+    book: 0.1
+    evidence: "not tabulated by a rule (the tip histories are in results/sim/zero_input_5.h5, drawn in the zero-input figures); the initial deflection is 0.1 m"
+
   - section: "3.3.2.1"
-    item: "change of J_yy from gamma = 0 to 90 deg (Eq 3.4)"
+    table: spacecraft_parameters
+    where: "quantity == 'J_yy change 0-90 deg'"
+    label: "change of J_yy from gamma = 0 to 90 deg, fe set (FE wing)"
     quantity: "relative change"
     unit: "%"
+    computed: fe_set
     book_ref: "book_values_spacecraft:inertia_change_percent.yy"
-    evidence: "follows from Eq 3.4 as printed (107.3 / 7187.7); not tabulated by a rule"
+    tolerance: 0.01
+    evidence: >-
+      the FE wing gives the printed change of J_yy (107.3 kg m^2) but J_yy(0) is larger than
+      Eq 3.4's, whose constant part contradicts the platform and wing data (docs/spacecraft.md,
+      Deviations 1-2); the book set (Eq 3.4 as printed) gives 1.494 %
   - section: "3.3.2.1"
-    item: "change of J_zz from gamma = 0 to 90 deg (Eq 3.4)"
+    table: spacecraft_parameters
+    where: "quantity == 'J_zz change 0-90 deg'"
+    label: "change of J_zz from gamma = 0 to 90 deg, fe set (FE wing)"
     quantity: "relative change"
     unit: "%"
+    computed: fe_set
     book_ref: "book_values_spacecraft:inertia_change_percent.zz"
-    evidence: "follows from Eq 3.4 as printed (107.3 / 5695); not tabulated by a rule"
+    tolerance: 0.01
+    evidence: >-
+      same change of J_zz (107.3 kg m^2) on the larger J_zz(0) of the FE wing: Eq 3.4's constant
+      part is an erratum (docs/spacecraft.md, Deviations 1-2); the book set gives 1.886 %

@@ -2,13 +2,11 @@
 # computes, from the tables the other rules wrote, against workflow/reference/validation.yaml
 # (where each number is, its tolerance, errata and explained deviations).  Include it last: it reads
 # the tables every other rules file registered in TARGETS.
-import yaml
-
 VALIDATION_SPEC = reference("validation.yaml")
 VALIDATION_BOOKS = sorted(str(p) for p in (Path(workflow.basedir) / "workflow" / "reference").glob("book_values*.yaml"))
 _BUILT = {t for stage in TARGETS.values() for t in stage}
 VALIDATION_TABLES = sorted(
-    {e["table"] for e in yaml.safe_load(open(VALIDATION_SPEC))["entries"] if "table" in e}
+    {e["table"] for e in load_yaml(VALIDATION_SPEC)["entries"] if "table" in e}
     & {Path(t).stem for t in _BUILT if t.startswith("results/tables/") and t.endswith(".csv")}
 )
 

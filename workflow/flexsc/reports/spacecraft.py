@@ -66,8 +66,9 @@ def combo_coupling(model: sc.SpacecraftModel, g: float = 0.0) -> tuple[np.ndarra
 
 
 def parameters_table(book: sc.SpacecraftModel, fe: sc.SpacecraftModel, angles_deg) -> pd.DataFrame:
-    """J entries at the given angles and |D| entries at gamma = 0 of both sets, with the
-    relative difference fe vs book."""
+    """J entries at the given angles, the relative changes of J_yy and J_zz from gamma = 0 to
+    90 deg (book 3.3.2.1) and |D| entries at gamma = 0 of both sets, with the relative difference
+    fe vs book."""
     import pandas as pd
 
     rows = []
@@ -79,6 +80,13 @@ def parameters_table(book: sc.SpacecraftModel, fe: sc.SpacecraftModel, angles_de
             for j in range(i, 3):
                 rows.append({"quantity": f"J_{names[i]}{names[j]}", "gamma_deg": float(gdeg), "mode": 0,
                              "book_set": Jb[i, j], "fe_set": Jf[i, j], "units": "kg m^2"})
+    # 3.3.2.1: "the moment of inertia around the y and z axis changes by 1.49 and 1.88 %" as the
+    # wings turn from 0 to 90 deg: |J(90) - J(0)| / J(0)
+    for i in (1, 2):
+        change = [100 * abs(m.coefficients(np.pi / 2, derivatives=False)["J"][i, i] /
+                            m.coefficients(0.0, derivatives=False)["J"][i, i] - 1) for m in (book, fe)]
+        rows.append({"quantity": f"J_{names[i]}{names[i]} change 0-90 deg", "gamma_deg": 90.0, "mode": 0,
+                     "book_set": change[0], "fe_set": change[1], "units": "%"})
     Db, _ = combo_coupling(book)
     Df, _ = combo_coupling(fe)
     n = min(Db.shape[1], Df.shape[1])

@@ -80,7 +80,10 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
     ``spec['entries']`` is a list of entries; each has ``section``, ``quantity``, ``unit`` and either
     ``table`` + ``computed`` (a column; ``where`` a query; ``label`` formatted from the row) with
     ``book`` (a column of the same table) or ``book_ref`` (a path into the book-value files), or no
-    table at all (``status: missing``, ``book`` or ``book_ref``).  ``overrides`` (list of
+    table at all (``status: missing``, ``book`` or ``book_ref``); ``scale`` and ``offset`` make the
+    computed value ``scale * column + offset`` (a unit, or a percentage 100 (1 - ratio)).  An entry
+    whose ``where`` matches no row raises, unless it has ``needs`` (the config it needs, e.g. a case
+    in a list): then it is a ``missing`` row saying so.  ``overrides`` (list of
     ``where``/``status``/``evidence``) mark errata and explained deviations; ``evidence`` of the
     entry explains a deviation found by the tolerance.  ``tolerance`` falls back to
     ``spec['tolerance']``.
@@ -105,14 +108,20 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
                          "evidence": f"results/tables/{e['table']}.csv is not built in this config"})
             continue
         sel = _select(tables[e["table"]], e.get("where"))
+        if sel.empty and "needs" in e:              # a case a config may leave out (``needs`` says which)
+            book = book_value(books, e["book_ref"]) if "book_ref" in e else math.nan
+            rows.append({**base, "item": e.get("item", e.get("label", "")), "book": book, "computed": math.nan,
+                         "rel_error": math.nan, "status": "missing",
+                         "evidence": f"not computed in this config: {e['needs']}"})
+            continue
         if sel.empty:
             raise ValueError(f"validation entry {e.get('item', e['section'])!r}: no row of {e['table']} "
                              f"matches {e.get('where')!r}")
         if "book_ref" in e and len(sel) != 1:
             raise ValueError(f"validation entry {e['item']!r}: {len(sel)} rows match; a book_ref needs exactly one")
-        scale = float(e.get("scale", 1.0))
+        scale, offset = float(e.get("scale", 1.0)), float(e.get("offset", 0.0))
         for _, r in sel.iterrows():
-            computed = scale * float(r[e["computed"]]) if pd.notna(r[e["computed"]]) else math.nan
+            computed = scale * float(r[e["computed"]]) + offset if pd.notna(r[e["computed"]]) else math.nan
             if "book_ref" in e:
                 book = book_value(books, e["book_ref"])
             elif "book" in e:
