@@ -3,7 +3,6 @@ design (hub-plate DGKF + SLICOT checks, spacecraft DGKF, robust small-gain desig
 grid) and each closed-loop simulation, timed separately.  Run:
     python tests/benchmarks/bench_attitude_hinf.py
 """
-import copy
 import sys
 import time
 from pathlib import Path
