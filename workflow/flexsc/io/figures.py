@@ -10,19 +10,30 @@ from __future__ import annotations
 import os
 from typing import Any, Mapping
 
-import matplotlib
-
-matplotlib.use("Agg")  # rule jobs have no display; set once, before pyplot is imported
-import matplotlib.pyplot as plt  # noqa: E402
-
-from .artefacts import atomic_output, provenance  # noqa: E402
+from .artefacts import atomic_output, provenance
 
 __all__ = ["plt", "pyplot", "save_figure", "png_metadata"]
 
 
 def pyplot():
-    """matplotlib.pyplot on the Agg backend."""
-    return plt
+    """matplotlib.pyplot on the Agg backend (imported at the first call: 0.3-0.5 s that a job
+    writing only tables of a report module does not pay)."""
+    import matplotlib
+
+    matplotlib.use("Agg")  # rule jobs have no display; set before pyplot is imported
+    import matplotlib.pyplot
+
+    return matplotlib.pyplot
+
+
+class _Pyplot:
+    """``plt``: matplotlib.pyplot (Agg), imported at the first attribute used (``plt.subplots``)."""
+
+    def __getattr__(self, name: str):
+        return getattr(pyplot(), name)
+
+
+plt = _Pyplot()
 
 
 def save_figure(fig, path: str | os.PathLike, *, dpi: int = 110, metadata: Mapping[str, Any] | None = None,
