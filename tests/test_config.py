@@ -89,3 +89,36 @@ def test_yaml_syntax_error_names_file_line_and_column(tmp_path):
 
 def test_default_config_file_is_valid_yaml(root):
     check_yaml_syntax(root / "config" / "config.yaml")
+
+
+def test_parse_check_memo_keys_passes_only_and_survives_a_read_only_directory(tmp_path):
+    """flexsc.io.config.ParseCheckMemo (common.smk): a key depends on the config, the schema's
+    bytes and the code hash; put/get round-trip the filled-in defaults; a config that is not plain
+    JSON (NaN) has no key; a directory it cannot write only disables the memo."""
+    from flexsc.io.config import ParseCheckMemo, added_entries, apply_entries
+
+    schema = tmp_path / "schema.yaml"
+    schema.write_text("type: object\n")
+    cfg = {"a": {"b": 1}, "l": [{"x": 1}]}
+    k = ParseCheckMemo.key(cfg, schema, "code1")
+    assert k == ParseCheckMemo.key(copy.deepcopy(cfg), schema, "code1")
+    assert k != ParseCheckMemo.key(cfg, schema, "code2") != ParseCheckMemo.key({"a": {"b": 2}, "l": []}, schema, "code1")
+    schema.write_text("type: object\nadditionalProperties: true\n")
+    assert ParseCheckMemo.key(cfg, schema, "code1") != k
+    assert ParseCheckMemo.key({"a": float("nan")}, schema, "code1") is None
+
+    filled = copy.deepcopy(cfg)
+    filled["a"]["c"] = [0.5]
+    filled["l"][0]["side"] = 1
+    entries = added_entries(cfg, filled)
+    memo = ParseCheckMemo(tmp_path / "memo" / "parse_checks.json")
+    assert memo.get(k) is None
+    memo.put(k, entries)
+    again = copy.deepcopy(cfg)
+    apply_entries(again, memo.get(k))
+    assert again == filled
+
+    blocked = tmp_path / "not_a_directory"           # (root ignores permissions: a file in the way)
+    blocked.write_text("")
+    ParseCheckMemo(blocked / "sub" / "parse_checks.json").put(k, entries)     # no error, nothing kept
+    assert ParseCheckMemo(blocked / "sub" / "parse_checks.json").get(k) is None

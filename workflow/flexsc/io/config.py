@@ -256,8 +256,11 @@ class ParseCheckMemo:
         data.pop(key, None)
         data[key] = {"defaults": defaults}
         data = dict(list(data.items())[-self.keep:])
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=".parse_checks.")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(dir=self.path.parent, prefix=".parse_checks.")
+        except OSError:                              # a read-only working directory: check every time
+            return
         try:
             with os.fdopen(fd, "w") as f:
                 json.dump(data, f)
