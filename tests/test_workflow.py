@@ -159,6 +159,7 @@ def test_every_results_table_is_checked(built):
     checked = {"table_3_2", "table_3_3", "table_3_3_saint_venant", "table_3_4", "table_3_5", "table_3_6",
                "errata_table_3_1", "table_3_8", "table_3_8_extended", "wing_mode_sensitivity", "wing_spin_sweep",
                "table_3_9", "table_3_9_fem", "spacecraft_parameters", "first_vs_zero_order", "momentum_drift",
+               "zero_input_deflection",
                "ppf_gains", "ppf_impulse", "ppf_random", "ppf_random_readings", "ppf_damping_models",
                "saturated_cases", "smc_vs_lqr", "spin_ramp_settling", "spin_ramp_study",
                "shaping_residuals", "shaping_sweep", "shaping_tradeoff", "shaping_robustness_variants",
@@ -217,6 +218,17 @@ def test_spacecraft_tables(built, cfg):
     assert par.xs("J_zz", level="quantity").rel_difference.abs().between(0.17, 0.22).all()
     fz = _table(built, "first_vs_zero_order").set_index(["wing_rate_dps", "axis"])
     assert fz.loc[(20, "yaw"), "max_euler_deviation_deg"] > fz.loc[(5, "yaw"), "max_euler_deviation_deg"] > 0
+    # the zero-input runs start from the configured static tip deflection; the largest deflection
+    # recomputed from the simulation artefacts
+    import h5py
+
+    dfl = _table(built, "zero_input_deflection")
+    ini = cfg["spacecraft"]["simulation"]["initial"]["tip_deflection"]
+    assert np.allclose(dfl.initial_tip_deflection_m, ini, rtol=1e-9)
+    for r in dfl.itertuples():
+        with h5py.File(built / "results" / "sim" / f"zero_input_{r.wing_rate_dps:g}.h5") as f:
+            tip = np.linalg.norm(f[f"{r.model}/tip"][()], axis=1)
+        assert r.max_tip_deflection_m == pytest.approx(tip.max(), rel=1e-9)     # CSV: 10 digits
     drift = _table(built, "momentum_drift")
     first, zero = drift[drift.model == "first_order"], drift[drift.model == "zero_order"]
     for rtol, grp in first.groupby("rtol"):

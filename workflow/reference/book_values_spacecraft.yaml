@@ -12,4 +12,8 @@ inertia_change_percent: {yy: 1.49, zz: 1.88}
 # on the yaw angle" at 5 deg/s; only an order of magnitude)
 first_vs_zero_order:
   "5": {yaw: 2.0}
+# 3.3.4: "The maximum value of the elastic deflection of the solar panel remains 0.1 m
+# approximately" (zero input, 5 deg/s), m
+zero_input_deflection_m:
+  "5": 0.1
 # Table 3.9: held out for validation (not in the text available to the project)

@@ -12,8 +12,8 @@
 # and an audit of the prose of chapters 3-5 line by line (2026-12-15): of its 54 result numbers
 # (inputs and the numbered tables aside) 41 had rows; the others are the 3.2.2.2 spin rate and
 # reductions, the 3.3.2.1 inertia changes (computed since), f2-f5 at 1.2 pi rad/s (errata), the
-# 5.3.2 ZV residual, and two `missing` (the 90 deg phase of 3.2.1, the 0.1 m deflection of
-# 3.3.4). The SMC-only "nearly 40 s" of 7.4 was added with them.
+# 5.3.2 ZV residual, the 0.1 m deflection of 3.3.4 (zero_input_deflection, computed since), and
+# one `missing` (the 90 deg phase of 3.2.1). The SMC-only "nearly 40 s" of 7.4 was added with them.
 tolerance: 0.01
 
 entries:
@@ -262,6 +262,15 @@ entries:
     book: book
     tolerance: 0.5     # the book says "of the order of magnitude of 2 deg"
   # ---------------------------------------------------------------- chapter 4: smart beam
+  - section: "3.3.4"
+    table: zero_input_deflection
+    where: "book == book"
+    label: "zero input at {wing_rate_dps:g} deg/s, {model} model: largest elastic tip deflection of the wing"
+    quantity: "tip deflection"
+    unit: "m"
+    computed: max_tip_deflection_m
+    book: book
+    tolerance: 0.1       # "0.1 m approximately"
   - section: "4.3.2 PPF gains"
     table: ppf_gains
     label: "{quantity} of filter {mode}, {speed} (Omega = {Omega} rad/s)"
@@ -494,12 +503,6 @@ entries:
     unit: "deg"
     book: 90.0
     evidence: "not tabulated by a rule (the complex mode shapes are in results/modal/beam_example_3.h5, drawn in Figs 3.2-3.3)"
-  - section: "3.3.4"
-    item: "zero input at 5 deg/s: the largest elastic deflection of the wing stays about 0.1 m"
-    quantity: "tip deflection"
-    unit: "m"
-    book: 0.1
-    evidence: "not tabulated by a rule (the tip histories are in results/sim/zero_input_5.h5, drawn in the zero-input figures); the initial deflection is 0.1 m"
 
   - section: "3.3.2.1"
     table: spacecraft_parameters

@@ -63,6 +63,8 @@ spacecraft_parameters.csv: {chapter: 3, section: "3.3 Spacecraft with rotating w
   caption: "Spacecraft parameters (Eq 3.4, 3.5: inertia and coupling matrices), book against the FE wing."}
 first_vs_zero_order.csv: {chapter: 3, section: "3.3 Spacecraft with rotating wings", label: "first vs zero order",
   caption: "First-order against zero-order model (Eq 2.132-2.135): the largest differences of the zero-input responses (Figs 3.21-3.28)."}
+zero_input_deflection.csv: {chapter: 3, section: "3.3 Spacecraft with rotating wings", label: "zero-input deflection",
+  caption: "Largest elastic tip deflection of the wing in the zero-input runs, first- and zero-order models, beside the initial 0.1 m (3.3.4)."}
 momentum_drift.csv: {chapter: 3, section: "3.3 Spacecraft with rotating wings", label: "momentum drift",
   caption: "Drift of the system angular momentum of the zero-input simulations (a check of the integrator, project's own)."}
 fig_3_16.png: {chapter: 3, section: "3.3 Spacecraft with rotating wings", label: "Fig 3.16",

@@ -20,6 +20,7 @@ for _i, _rate in enumerate(SC_RATES[:2]):
 TARGETS["spacecraft"] = (
     [f"results/system/spacecraft_{s}.h5" for s in SC_SETS]
     + ["results/tables/table_3_9.csv", "results/tables/first_vs_zero_order.csv",
+       "results/tables/zero_input_deflection.csv",
        "results/tables/momentum_drift.csv"]
     + (["results/tables/spacecraft_parameters.csv"] if "fe" in SC_SETS else [])
     + ["results/figures/fig_3_17.png", "results/figures/fig_3_18.png", "results/figures/fig_3_20.png"]
@@ -321,9 +322,10 @@ rule spacecraft_first_vs_zero_order:
         book=SC_BOOK_VALUES,
         sims=[f"results/sim/zero_input_{r}.h5" for r in SC_RATES],
     output:
-        report_file("results/tables/first_vs_zero_order.csv"),
+        table=report_file("results/tables/first_vs_zero_order.csv"),
+        deflection=report_file("results/tables/zero_input_deflection.csv"),
     params:
-        caption=report_caption("results/tables/first_vs_zero_order.csv"),
+        caption=report_caption("results/tables/first_vs_zero_order.csv", "results/tables/zero_input_deflection.csv"),
         kind="first_vs_zero",
         rates=[float(r) for r in SC_RATES],
     log:

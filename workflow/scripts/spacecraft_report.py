@@ -1,5 +1,5 @@
 """Rules of the spacecraft report (book 3.3): Table 3.9, the parameter comparison, Figs 3.17,
-3.18, 3.20, Figs 3.21-3.28 and the first- vs zero-order table."""
+3.18, 3.20, Figs 3.21-3.28, the first- vs zero-order table and the zero-input deflections."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 import yaml
@@ -45,11 +45,14 @@ def main(snakemake):
             rep.sim_figures(load(inp.sim), list(snakemake.output), p.rate_dps)
         elif kind == "first_vs_zero":
             with open(inp.book) as fh:
-                book = yaml.safe_load(fh)["first_vs_zero_order"]
+                book = yaml.safe_load(fh)
             arts = {float(r): load(path) for r, path in zip(p.rates, inp.sims)}
-            df = rep.first_vs_zero_table(arts, book)
+            df = rep.first_vs_zero_table(arts, book["first_vs_zero_order"])
             log.info("\n%s", df.to_string())
-            write_table(snakemake.output[0], df)
+            write_table(snakemake.output.table, df)
+            df = rep.zero_input_deflection_table(arts, book["zero_input_deflection_m"])
+            log.info("\n%s", df.to_string())
+            write_table(snakemake.output.deflection, df)
         else:
             raise ValueError(f"unknown report kind {kind}")
 

@@ -243,6 +243,25 @@ def first_vs_zero_table(arts: dict, book: dict) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def zero_input_deflection_table(arts: dict, book: dict) -> pd.DataFrame:
+    """Largest elastic tip deflection of the wing (norm of the tip displacement in the floating
+    frame, Eq 2.128) in the zero-input runs, per wing rate and model, beside the initial one
+    (3.3.4: "the maximum value of the elastic deflection of the solar panel remains 0.1 m
+    approximately")."""
+    import pandas as pd
+
+    rows = []
+    for rate, art in arts.items():
+        b = book.get(f"{rate:g}")
+        for model in ("first_order", "zero_order"):
+            tip = np.linalg.norm(np.asarray(art[f"{model}/tip"]), axis=1)
+            v = float(tip.max())
+            rows.append({"wing_rate_dps": rate, "model": model, "max_tip_deflection_m": v,
+                         "initial_tip_deflection_m": float(tip[0]), "book": b if b is not None else np.nan,
+                         "rel_error": (v - b) / b if b else np.nan})
+    return pd.DataFrame(rows)
+
+
 def momentum_drift_table(model: sc.SpacecraftModel, rates_dps, rtols, sim: dict, eta0) -> pd.DataFrame:
     """Drift max_t |H_I(t) - H_I(0)| (and |H_I(T) - H_I(0)| at the end) of the inertial
     angular momentum, both models, each rate and solver tolerance (atol = rtol / 100)."""
