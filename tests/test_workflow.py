@@ -67,7 +67,7 @@ def test_beam_change_reruns_only_that_beam(root, built, tmp_path):
     # the errata table reads every Table 3.1 beam, so it depends on this one too; the validation report
     # (issue 13) reads every results table, so also Table 3.4
     assert jobs == {"mesh_beam": 1, "modal_sweep": 1, "table_3_4": 1, "fig_3_2": 1, "fig_3_3": 1,
-                    "errata_table_3_1": 1, "validation_report": 1, "all": 1}
+                    "mode_phases_example_3": 1, "errata_table_3_1": 1, "validation_report": 1, "all": 1}
 
 
 def test_rerun_gives_identical_datasets(root, built):
@@ -157,7 +157,7 @@ def _metrics(built, name):
 def test_every_results_table_is_checked(built):
     """A new table must get a value check here (names listed in the tests below)."""
     checked = {"table_3_2", "table_3_3", "table_3_3_saint_venant", "table_3_4", "table_3_5", "table_3_6",
-               "errata_table_3_1", "table_3_8", "table_3_8_extended", "wing_mode_sensitivity", "wing_spin_sweep",
+               "errata_table_3_1", "mode_phases_example_3", "table_3_8", "table_3_8_extended", "wing_mode_sensitivity", "wing_spin_sweep",
                "table_3_9", "table_3_9_fem", "spacecraft_parameters", "first_vs_zero_order", "momentum_drift",
                "zero_input_deflection",
                "ppf_gains", "ppf_impulse", "ppf_random", "ppf_random_readings", "ppf_damping_models",
@@ -170,6 +170,11 @@ def test_every_results_table_is_checked(built):
 
 
 def test_spinning_beam_tables(built):
+    # undamped gyroscopic system: each complex mode has its y bending in quadrature with its z
+    # bending and its torsion in phase (or in opposition) with it (3.2.1.3)
+    ph = _table(built, "mode_phases_example_3")
+    assert len(ph) >= 2 and np.allclose(ph.abs_phase_v_w_deg, 90.0, atol=1e-6)
+    assert np.allclose(np.abs(np.sin(np.radians(ph.phase_phi_w_deg))), 0.0, atol=1e-8)
     sv = _table(built, "table_3_3_saint_venant")
     assert len(sv) == 14 and not sv.warping.any() and sv.rel_error.abs().max() < 1e-2
     t36 = _table(built, "table_3_6")

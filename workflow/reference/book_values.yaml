@@ -37,3 +37,9 @@ table_3_4:   # Example III, Hz; rows Omega* = 0, 0.2, ..., 1; modes 1-5
     - [0.523, 1.977, 2.506, 3.191, 7.319]
     - [0.491, 1.999, 2.518, 3.196, 7.318]
     - [0.448, 2.027, 2.531, 3.203, 7.316]
+
+# 3.2.1.3 (Fig 3.3, Example III at Omega* = 1): "the z-direction bending mode and the x-direction
+# torsional mode have the same phase, and there is a 90 deg phase difference between the
+# y-direction bending mode and the z-direction bending mode"
+mode_phases_example_3:
+  v_w_deg: 90.0

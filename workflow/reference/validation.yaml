@@ -12,8 +12,8 @@
 # and an audit of the prose of chapters 3-5 line by line (2026-12-15): of its 54 result numbers
 # (inputs and the numbered tables aside) 41 had rows; the others are the 3.2.2.2 spin rate and
 # reductions, the 3.3.2.1 inertia changes (computed since), f2-f5 at 1.2 pi rad/s (errata), the
-# 5.3.2 ZV residual, the 0.1 m deflection of 3.3.4 (zero_input_deflection, computed since), and
-# one `missing` (the 90 deg phase of 3.2.1). The SMC-only "nearly 40 s" of 7.4 was added with them.
+# 5.3.2 ZV residual, the 0.1 m deflection of 3.3.4 (zero_input_deflection) and the 90 deg phase of
+# 3.2.1.3 (mode_phases_example_3), both computed since. The SMC-only "nearly 40 s" of 7.4 was added with them.
 tolerance: 0.01
 
 entries:
@@ -63,6 +63,15 @@ entries:
     quantity: "omega*"
     unit: "1"
     computed: value
+  - section: "3.2.1.3"
+    table: mode_phases_example_3
+    where: "book == book"
+    label: "Example III, Omega* = {omega_star:g}, mode {mode}: phase between the y and z bending parts"
+    quantity: "|arg(v / w)|"
+    unit: "deg"
+    computed: abs_phase_v_w_deg
+    book: book
+    tolerance: 1.0e-3
   # ---------------------------------------------------------------- chapter 3.2.2: solar wing
   - section: "3.2.2 Table 3.8"
     table: table_3_8
@@ -497,12 +506,6 @@ entries:
     book: book
     tolerance: 0.1      # "nearly 40 s"
   # ---------------------------------------------------------------- printed, not computed (yet)
-  - section: "3.2.1"
-    item: "Example III, complex modes: 90 deg phase between the y and z bending parts of a mode"
-    quantity: "phase"
-    unit: "deg"
-    book: 90.0
-    evidence: "not tabulated by a rule (the complex mode shapes are in results/modal/beam_example_3.h5, drawn in Figs 3.2-3.3)"
 
   - section: "3.3.2.1"
     table: spacecraft_parameters

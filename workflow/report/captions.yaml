@@ -7,6 +7,8 @@
 # default targets without an entry here fails the parse of the Snakefile.
 
 # --- Chapter 3: dynamic characteristics -----------------------------------------------------
+mode_phases_example_3.csv: {chapter: 3, section: "3.2.1 Spinning beams", label: "mode phases",
+  caption: "Phases between the y bending, z bending and torsion parts of Example III's complex modes at the free end, Omega* = 1 (3.2.1.3, Fig 3.3)."}
 errata_table_3_1.csv: {chapter: 3, section: "3.2.1 Spinning beams", label: "Table 3.1 (errata)",
   caption: "Errata of Table 3.1 (beam data of Examples I-III): the printed values, the corrected ones and the evidence (docs/spinning_beam.md)."}
 table_3_2.csv: {chapter: 3, section: "3.2.1 Spinning beams", label: "Table 3.2",

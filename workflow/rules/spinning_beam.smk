@@ -26,7 +26,7 @@ BEAM_FIGURES = {
 
 TARGETS["spinning_beam"] = (
     [f"results/tables/{t}.csv" for t in BEAM_TABLES]
-    + ["results/tables/errata_table_3_1.csv"]
+    + ["results/tables/errata_table_3_1.csv", "results/tables/mode_phases_example_3.csv"]
     + [f"results/figures/{f}.png" for f in BEAM_FIGURES]
 )
 
@@ -122,6 +122,31 @@ rule errata_table_3_1:
         ENV
     script:
         "../scripts/errata_table_3_1.py"
+
+
+# the phases between the parts of Example III's complex modes at the speed of Fig 3.3 (3.2.1.3)
+rule mode_phases_example_3:
+    input:
+        modal=modal("example_3"),
+        book=BOOK_VALUES,
+    output:
+        report_file("results/tables/mode_phases_example_3.csv"),
+    params:
+        caption=report_caption("results/tables/mode_phases_example_3.csv"),
+        omega_star=config["beam_reports"]["mode_shapes"]["omega_star"][1],
+        n_modes=config["beam_reports"]["mode_shapes"]["n_modes"],
+    log:
+        "logs/tables/mode_phases_example_3.log",
+    benchmark:
+        "benchmarks/tables/mode_phases_example_3.tsv"
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=2,
+    conda:
+        ENV
+    script:
+        "../scripts/mode_phases.py"
 
 
 for _fig, (_kind, _series, _title, _k) in BEAM_FIGURES.items():

@@ -119,20 +119,52 @@ def table_spin(modal, omega_star, n_modes: int) -> pd.DataFrame:
 
 
 
+def _nodal_shapes(modal, j: int, n_modes: int) -> np.ndarray:
+    """(n_modes, n_nodes, DOF types) complex nodal displacements of the first modes at speed index
+    j: the displacement half of each first-order eigenvector, DOFs placed by ``dof_map`` (0 where
+    restrained)."""
+    dof_map = np.asarray(modal["dof_map"])
+    Phi = np.asarray(modal["modes/Phi"])[j]
+    N = Phi.shape[0] // 2
+    mask = dof_map >= 0
+    out = np.zeros((n_modes,) + dof_map.shape, dtype=complex)
+    for i in range(n_modes):
+        out[i][mask] = Phi[N:, i][dof_map[mask]]
+    return out
+
+
+def mode_phase_table(modal, omega_star: float, n_modes: int, book_v_w_deg: float) -> pd.DataFrame:
+    """Phases between the parts of the complex modes at the free end (3.2.1.3, Fig 3.3: "the z
+    bending and the torsion have the same phase, and there is a 90 deg phase difference between
+    the y and the z bending"): arg(v/w) and arg(phi/w) at the tip node, in degrees, and |arg(v/w)|
+    against the book's 90 deg.  A part smaller than 1e-9 of the mode's largest translation has
+    no phase (NaN)."""
+    import pandas as pd
+
+    j = speed_index(modal, omega_star)
+    freq = np.asarray(modal["modes/frequency_hz"])[j]
+    rows = []
+    for i, nodal in enumerate(_nodal_shapes(modal, j, n_modes)):
+        v, w, phi = nodal[-1, 1], nodal[-1, 2], nodal[-1, 3]
+        scale = max(np.abs(nodal[:, 1:3]).max(), 1e-300)
+        ok_w = abs(w) > 1e-9 * scale
+        vw = float(np.degrees(np.angle(v / w))) if ok_w and abs(v) > 1e-9 * scale else np.nan
+        pw = float(np.degrees(np.angle(phi / w))) if ok_w and abs(phi) > 0 else np.nan
+        rows.append({"omega_star": omega_star, "mode": i + 1, "frequency_hz": float(freq[i]),
+                     "phase_v_w_deg": vw, "abs_phase_v_w_deg": abs(vw), "phase_phi_w_deg": pw,
+                     "book": book_v_w_deg, "rel_error": (abs(vw) - book_v_w_deg) / book_v_w_deg})
+    return pd.DataFrame(rows)
+
+
 def plot_mode_shapes(modal, omega_star: float, n_modes: int, path, title: str) -> None:
     """Real and imaginary parts of v, w and phi along the span (Figs 3.2, 3.3)."""
     j = speed_index(modal, omega_star)
-    dof_map = np.asarray(modal["dof_map"])
     x = np.asarray(modal["nodes_x"])
-    Phi = np.asarray(modal["modes/Phi"])[j]
-    N = Phi.shape[0] // 2
     freq = np.asarray(modal["modes/frequency_hz"])[j]
+    shapes = _nodal_shapes(modal, j, n_modes)
     fig, axes = plt.subplots(1, n_modes, figsize=(3.2 * n_modes, 3.4), sharey=True, constrained_layout=True)
     for i, ax in enumerate(np.atleast_1d(axes)):
-        u = Phi[N:, i]
-        nodal = np.zeros(dof_map.shape, dtype=complex)
-        mask = dof_map >= 0
-        nodal[mask] = u[dof_map[mask]]
+        nodal = shapes[i].copy()
         # phase: the largest component real; translations (m) and twist (rad) are
         # normalised separately, each to a largest magnitude of one
         nodal /= nodal.ravel()[np.argmax(np.abs(nodal))]
