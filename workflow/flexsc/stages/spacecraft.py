@@ -168,6 +168,7 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
     from scipy.integrate import solve_ivp
 
     from ..fe.errors import check_solve_ivp
+    from ..fe.kernel_lock import kernel_compile_lock
     from ..spacecraft import fast
     from ..spacecraft.dynamics import integrate_compiled, rhs_factory
 
@@ -175,20 +176,23 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
     x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], [0.01, -0.02, 0.015], np.full(N, 1e-3), np.zeros(N)])
     t = np.linspace(0.0, t_end, 21)
     runs = {}
-    for backend in ("reference", "fast"):
-        f = rhs_factory(model, g0, order=1, rate=rate, backend=backend)
-        sol = solve_ivp(f, (0.0, t_end), x0, method="DOP853", rtol=rtol, atol=atol, t_eval=t)
-        check_solve_ivp(sol, f"compiled-backend check ({backend} right-hand side)", t_end=t_end, rtol=rtol, atol=atol)
-        runs[backend] = sol.y.T
-    runs["compiled_dop853"], _, _ = integrate_compiled(model, order=1, gamma0=g0, rate=rate, x0=x0,
-                                                        edges=np.array([0.0, t_end]), t_out=t, rtol=rtol, atol=atol)
+    with kernel_compile_lock(fast.__file__):           # the other system rule may be compiling them
+        for backend in ("reference", "fast"):
+            f = rhs_factory(model, g0, order=1, rate=rate, backend=backend)
+            sol = solve_ivp(f, (0.0, t_end), x0, method="DOP853", rtol=rtol, atol=atol, t_eval=t)
+            check_solve_ivp(sol, f"compiled-backend check ({backend} right-hand side)", t_end=t_end, rtol=rtol,
+                            atol=atol)
+            runs[backend] = sol.y.T
+        runs["compiled_dop853"], _, _ = integrate_compiled(model, order=1, gamma0=g0, rate=rate, x0=x0,
+                                                            edges=np.array([0.0, t_end]), t_out=t, rtol=rtol,
+                                                            atol=atol)
+        # prescribed platform acceleration a on one interval: the compiled inverse dynamics
+        a = np.array([[1e-3, -2e-3, 5e-4]])
+        tau = fast.prescribed_torques(t, runs["reference"], np.ascontiguousarray(a[:, None, :]), float(t_end), 1.0,
+                                      g0, rate, *model.fast_arrays())
     ref = runs["reference"]
     peak = np.maximum(np.abs(ref).max(axis=0), 1e-300)
     out = {k: float((np.abs(v - ref) / peak).max()) for k, v in runs.items() if k != "reference"}
-    # prescribed platform acceleration a on one interval: the compiled inverse dynamics
-    a = np.array([[1e-3, -2e-3, 5e-4]])
-    tau = fast.prescribed_torques(t, ref, np.ascontiguousarray(a[:, None, :]), float(t_end), 1.0, g0, rate,
-                                  *model.fast_arrays())
     f_ref = rhs_factory(model, g0, order=1, rate=rate, backend="reference")
     w0dot = np.array([f_ref(tk, xk)[4:7] for tk, xk in zip(t, ref)])     # free platform acceleration
     tau_ref = np.array([(c["J"] - c["D"] @ c["D"].T) @ (a[0] - wd) for c, wd in
