@@ -1,13 +1,23 @@
-"""Step-size control of scipy's explicit Runge-Kutta integrators (``scipy.integrate._ivp.rk``),
+"""Error norm and step-size control of scipy's explicit Runge-Kutta integrators (``scipy.integrate._ivp.rk``),
 compiled: shared by the project's compiled DOP853 (flexsc.spacecraft.fast) and RK45
 (flexsc.structures.spin_ramp_fast), which take scipy's steps to rounding."""
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
 SAFETY = 0.9
 MIN_FACTOR = 0.2
 MAX_FACTOR = 10.0
+
+
+@njit(cache=True)
+def rms(v):
+    """Root mean square of a vector (scipy's ``norm(x) / sqrt(n)`` error and step-size norm)."""
+    s = 0.0
+    for i in range(v.shape[0]):
+        s += v[i] * v[i]
+    return np.sqrt(s) / np.sqrt(v.shape[0])
 
 
 @njit(cache=True)

@@ -232,6 +232,23 @@ class Artefact:
         return True
 
 
+def as_artefact(data: Mapping[str, Any], attrs: Mapping[str, Any] | None = None) -> Artefact:
+    """Stage data (nested dict of :class:`Q`) as the :class:`Artefact` that :func:`load` would give
+    after writing it (values as computed, units by path): to build tables from what a job has just
+    computed instead of reading its artefact back."""
+    units: dict[str, str] = {}
+
+    def unwrap(node, path):
+        if isinstance(node, Mapping):
+            return {str(k): unwrap(v, f"{path}/{k}") for k, v in node.items()}
+        if isinstance(node, Q):
+            units[path] = node.units
+            return node.value
+        return node
+
+    return Artefact(data=unwrap(data, ""), attrs=dict(attrs or {}), units=units)
+
+
 def _attr(value: Any) -> Any:
     if isinstance(value, bytes):
         return value.decode()

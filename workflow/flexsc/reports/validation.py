@@ -96,23 +96,21 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
         tol = float(e.get("tolerance", default_tol))
         base = {"section": str(e["section"]), "quantity": e["quantity"], "unit": e.get("unit", "1"),
                 "tolerance": tol}
+        def uncomputed(status, evidence, book=math.nan):
+            """The row of an entry without a computed value."""
+            book = book_value(books, e["book_ref"]) if "book_ref" in e else book
+            return {**base, "item": e.get("item", e.get("label", "")), "book": book, "computed": math.nan,
+                    "rel_error": math.nan, "status": status, "evidence": evidence}
+
         if "table" not in e:                       # published, not computed (yet)
-            book = book_value(books, e["book_ref"]) if "book_ref" in e else float(e.get("book", math.nan))
-            rows.append({**base, "item": e["item"], "book": book, "computed": math.nan, "rel_error": math.nan,
-                         "status": e.get("status", "missing"), "evidence": e.get("evidence", "")})
+            rows.append(uncomputed(e.get("status", "missing"), e.get("evidence", ""), float(e.get("book", math.nan))))
             continue
         if e["table"] not in tables:               # its subsystem is not built in this config
-            book = book_value(books, e["book_ref"]) if "book_ref" in e else math.nan
-            rows.append({**base, "item": e.get("item", e.get("label", "")), "book": book, "computed": math.nan,
-                         "rel_error": math.nan, "status": "missing",
-                         "evidence": f"results/tables/{e['table']}.csv is not built in this config"})
+            rows.append(uncomputed("missing", f"results/tables/{e['table']}.csv is not built in this config"))
             continue
         sel = _select(tables[e["table"]], e.get("where"))
         if sel.empty and "needs" in e:              # a case a config may leave out (``needs`` says which)
-            book = book_value(books, e["book_ref"]) if "book_ref" in e else math.nan
-            rows.append({**base, "item": e.get("item", e.get("label", "")), "book": book, "computed": math.nan,
-                         "rel_error": math.nan, "status": "missing",
-                         "evidence": f"not computed in this config: {e['needs']}"})
+            rows.append(uncomputed("missing", f"not computed in this config: {e['needs']}"))
             continue
         if sel.empty:
             raise ValueError(f"validation entry {e.get('item', e['section'])!r}: no row of {e['table']} "

@@ -29,7 +29,7 @@ import numpy as np
 from numba import njit
 from scipy.integrate._ivp import dop853_coefficients as _dc
 
-from ..fe.ode import step_factor
+from ..fe.ode import rms, step_factor
 
 _NS = _dc.N_STAGES                                    # 12
 _NSE = _dc.N_STAGES_EXTENDED                          # 16
@@ -225,14 +225,6 @@ def _f(t, x, out, fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2,
 
 
 @njit(cache=True)
-def _rms(v):
-    s = 0.0
-    for i in range(v.shape[0]):
-        s += v[i] * v[i]
-    return np.sqrt(s) / np.sqrt(v.shape[0])
-
-
-@njit(cache=True)
 def _segment(t0, t1, y0, te, Yout, rtol, atol, fo, g0, rate, mode, coef, tdt, tend,
              F, Gm, KW, fc, g10, lam2, cd):
     """solve_ivp(method="DOP853", t_span=(t0, t1), t_eval=te) with ``te`` sorted in [t0, t1]:
@@ -251,8 +243,8 @@ def _segment(t0, t1, y0, te, Yout, rtol, atol, fo, g0, rate, mode, coef, tdt, te
             Yout[i] = y
         return nfev, 0
     sc = atol + np.abs(y) * rtol
-    d0 = _rms(y / sc)
-    d1 = _rms(f / sc)
+    d0 = rms(y / sc)
+    d1 = rms(f / sc)
     if d0 < 1e-5 or d1 < 1e-5:
         h0 = 1e-6
     else:
@@ -263,7 +255,7 @@ def _segment(t0, t1, y0, te, Yout, rtol, atol, fo, g0, rate, mode, coef, tdt, te
     f1 = np.empty(n)
     _f(t0 + h0, y1, f1, fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2, cd, ws)
     nfev += 1
-    d2 = _rms((f1 - f) / sc) / h0
+    d2 = rms((f1 - f) / sc) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = h0 * 1e-3 if h0 * 1e-3 > 1e-6 else 1e-6
     else:

@@ -11,7 +11,7 @@ import numpy as np
 
 from ..structures import solar_wing as sw
 from ..structures import wing_calibration as wc
-from ..io.artefacts import Q
+from ..io.artefacts import Q, as_artefact
 from ..io.config import ConfigError
 from ..structures.solar_wing import GEOMETRY_KEYS
 from ..fe.plate import rigid_body_vectors
@@ -175,26 +175,8 @@ def modal_data(mesh, cfg: dict, solver_cfg: dict):
     return data, attrs
 
 
-class DataView:
-    """The stage's data (nested dict of :class:`Q`) read like the artefact written from it
-    (``view["spin/omega_star"]``, as :func:`flexsc.io.artefacts.load` gives): to build the
-    tables from what was just computed instead of reading the artefact back."""
-
-    def __init__(self, data: dict):
-        self.data = data
-
-    def __getitem__(self, key: str):
-        node = self.data
-        for part in key.strip("/").split("/"):
-            node = node[part]
-        return node.value if isinstance(node, Q) else node
-
-    def __contains__(self, key: str) -> bool:
-        try:
-            self[key]
-        except KeyError:
-            return False
-        return True
+# the stage's data read like its artefact (the spin table from memory in modal_solar_wing)
+DataView = as_artefact
 
 
 def table_3_8(modal, book: dict) -> pd.DataFrame:

@@ -176,9 +176,9 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
     x0 = np.concatenate([[1.0, 0.0, 0.0, 0.0], [0.01, -0.02, 0.015], np.full(N, 1e-3), np.zeros(N)])
     t = np.linspace(0.0, t_end, 21)
     runs = {}
+    rhs = {b: rhs_factory(model, g0, order=1, rate=rate, backend=b) for b in ("reference", "fast")}
     with kernel_compile_lock(fast.__file__):           # the other system rule may be compiling them
-        for backend in ("reference", "fast"):
-            f = rhs_factory(model, g0, order=1, rate=rate, backend=backend)
+        for backend, f in rhs.items():
             sol = solve_ivp(f, (0.0, t_end), x0, method="DOP853", rtol=rtol, atol=atol, t_eval=t)
             check_solve_ivp(sol, f"compiled-backend check ({backend} right-hand side)", t_end=t_end, rtol=rtol,
                             atol=atol)
@@ -193,8 +193,7 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
     ref = runs["reference"]
     peak = np.maximum(np.abs(ref).max(axis=0), 1e-300)
     out = {k: float((np.abs(v - ref) / peak).max()) for k, v in runs.items() if k != "reference"}
-    f_ref = rhs_factory(model, g0, order=1, rate=rate, backend="reference")
-    w0dot = np.array([f_ref(tk, xk)[4:7] for tk, xk in zip(t, ref)])     # free platform acceleration
+    w0dot = np.array([rhs["reference"](tk, xk)[4:7] for tk, xk in zip(t, ref)])   # free platform acceleration
     tau_ref = np.array([(c["J"] - c["D"] @ c["D"].T) @ (a[0] - wd) for c, wd in
                         zip((model.coefficients(g0 + rate * tk) for tk in t), w0dot)])
     out["prescribed_torque"] = float(np.abs(tau - tau_ref).max() / np.abs(tau_ref).max())

@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit
 from scipy.integrate._ivp.rk import RK45 as _RK45
 
-from ..fe.ode import step_factor
+from ..fe.ode import rms, step_factor
 
 _NS = _RK45.n_stages                                  # 6
 _A = np.ascontiguousarray(_RK45.A, dtype=float)       # (6, 5)
@@ -163,14 +163,6 @@ def _rhs(t, y, out, Om_end, t_ramp, Minv, Gm, K0, KO, Dg, Ds, Pg, W, Gt, zc, Ba,
 
 
 @njit(cache=True)
-def _rms(v):
-    s = 0.0
-    for i in range(v.shape[0]):
-        s += v[i] * v[i]
-    return np.sqrt(s) / np.sqrt(v.shape[0])
-
-
-@njit(cache=True)
 def rk45(te, y0, rtol, atol, Om_end, t_ramp, Minv, Gm, K0, KO, Dg, Ds, Pg, W, Gt, zc, Ba, Cs):
     """solve_ivp(rhs, (te[0], te[-1]), y0, method="RK45", t_eval=te, rtol, atol) for te sorted:
     returns (Y (len(te), n), nfev, status) with status 0 success, -1 step too small (or NaN)."""
@@ -204,10 +196,10 @@ def rk45(te, y0, rtol, atol, Om_end, t_ramp, Minv, Gm, K0, KO, Dg, Ds, Pg, W, Gt
     for i in range(N):
         sc[i] = atol + abs(y[i]) * rtol
         v[i] = y[i] / sc[i]
-    d0 = _rms(v)
+    d0 = rms(v)
     for i in range(N):
         v[i] = f[i] / sc[i]
-    d1 = _rms(v)
+    d1 = rms(v)
     if d0 < 1e-5 or d1 < 1e-5:
         h0 = 1e-6
     else:
@@ -222,7 +214,7 @@ def rk45(te, y0, rtol, atol, Om_end, t_ramp, Minv, Gm, K0, KO, Dg, Ds, Pg, W, Gt
     nfev += 1
     for i in range(N):
         v[i] = (f1[i] - f[i]) / sc[i]
-    d2 = _rms(v) / h0
+    d2 = rms(v) / h0
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = h0 * 1e-3 if h0 * 1e-3 > 1e-6 else 1e-6
     else:
