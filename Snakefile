@@ -37,22 +37,19 @@ wildcard_constraints:
     case="|".join(CASES),
 
 
-include: "workflow/rules/spinning_beam.smk"
-include: "workflow/rules/solar_wing.smk"
-include: "workflow/rules/spacecraft.smk"
-include: "workflow/rules/smart_beam.smk"
-include: "workflow/rules/shaping.smk"
+# one rules file per subsystem chain, in dependency order (flexsc.stages.SUBSYSTEMS, imported by
+# common.smk; the same list names the stage modules and their parse-time checks)
+for _chain in SUBSYSTEMS:
 
-
-# chapters 6-7: each subsystem's rules file is included once it exists
-for _chain in ["hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbed"]:
-    if (Path(workflow.basedir) / "workflow" / "rules" / f"{_chain}.smk").exists():
-
-        include: f"workflow/rules/{_chain}.smk"
+    include: f"workflow/rules/{_chain}.smk"
 
 
 # the validation report reads the tables of every subsystem registered above
 include: "workflow/rules/validation.smk"
+# scenarios (config/scenarios.yaml), each a named run built by a nested Snakemake: the default run only
+if not RUN_NAME:
+
+    include: "workflow/rules/scenarios.smk"
 
 
 rule all:
@@ -64,6 +61,11 @@ rule all:
 # Every rule depends on the code it runs: the sha256 of the flexsc modules its script imports
 # (transitively) is a param, so Snakemake re-runs exactly the rules whose code changed (params
 # are a rerun trigger), and each artefact records it as `code_sha256` (see flexsc.io.provenance).
+# Snakemake has no documented hook to add a param to every rule after the rules files are read, so
+# this uses its internals `workflow.rules`, `Rule.script`, `Rule.params` and `Rule.set_params`
+# (Snakemake 8-9): one place instead of a `code=` line in each of ~80 rules, each repeating its
+# script's name.  tests/test_snakefile.py::test_every_script_rule_has_its_code_param fails if these
+# internals change.
 from flexsc.io.provenance import frozen_sources, script_code_hash  # noqa: E402
 
 # (the parsed imports of each source are kept by content in .snakemake/flexsc/imports.json)
@@ -72,3 +74,18 @@ with frozen_sources(cache=Path(".snakemake") / "flexsc" / "imports.json"):
         if _rule.script is not None and "code" not in _rule.params.keys():
             _script = Path(workflow.basedir) / "workflow" / "rules" / str(_rule.script)
             _rule.set_params(code=script_code_hash(_script.resolve()))
+
+
+# A job that ends with a message naming its config keys (a ConfigError or NumericalFailure of the
+# job: flexsc.io.rule_io.fail_with_message) prints no traceback; the message is repeated after
+# Snakemake's own error summary, so that it is the last thing on the console.
+onstart:
+    from flexsc.io.rule_io import clear_job_errors
+
+    clear_job_errors()
+
+
+onerror:
+    from flexsc.io.rule_io import print_job_errors
+
+    print_job_errors()

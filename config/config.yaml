@@ -4,6 +4,14 @@
 # through `params:`).
 
 # ---------------------------------------------------------------------------
+# Named run: an overlay with `run: {name: my_study}` writes every output, log and benchmark
+# under results/my_study/, logs/my_study/, benchmarks/my_study/; the default run (name "")
+# is the book's tree results/ (README, "Your own study").
+# ---------------------------------------------------------------------------
+run:
+  name: ""                     # -, letters, digits, '_' and '-'; "" is the default run
+
+# ---------------------------------------------------------------------------
 # Beams of book 3.2.1 (Table 3.1, and the symmetric beam of Table 3.2 from
 # Banerjee & Su 2004).  Corrected values are the defaults; `printed:` holds what the
 # book prints, used instead when `values: printed` (see docs/errata.md and docs/spinning_beam.md, Deviations).
@@ -116,11 +124,12 @@ beam_reports:
   mode_shapes: {omega_star: [0.0, 1.0], n_modes: 4}   # Figs 3.2, 3.3 (Example III)
   spin_curves: {n_modes: 4}                          # Figs 3.4-3.7
 
-# === solar wing (issue 4) ===
+# === solar wing (book 2.3.3, 3.2.2; docs/solar_wing.md) ===
 # Spinning solar wing of book 2.3.3 / 3.2.2: yoke (two arms + cross bar, aluminium tubes)
 # and three honeycomb panels in a row along x_s (the span and spin axis), rigidly connected.
 # The book does not give the geometry (Fig 3.8 missing): `geometry` holds the CALIBRATED
-# values (pinned; `calibration.refit: true` re-fits them, see docs/solar_wing.md).
+# values (pinned; `calibration.mode: refit` re-fits them, `none` uses your own wing as it is;
+# see docs/solar_wing.md).
 solar_wing:
   materials:                       # Table 3.7
     yoke:  {E: 70.0e+9, nu: 0.3, rho: 2700.0}    # Pa, 1, kg/m^3 (aluminium alloy)
@@ -146,7 +155,8 @@ solar_wing:
                                      # (unused when yoke_tip_fraction = 1)
     n_arm: 16                        # beam elements per yoke arm
   calibration:
-    refit: false                     # false: verify the pinned geometry; true: re-fit it
+    mode: verify                     # verify: check the geometry against the targets; refit: re-fit it;
+                                     # none: use the geometry as it is (your own wing, not checked)
     tolerance_frequency: 0.03        # 1, relative, each target mode
     tolerance_mass: 0.03             # 1, relative, mass and each hinge inertia
     max_evaluations: 60              # least-squares steps (each Jacobian costs len(free) more)
@@ -187,8 +197,9 @@ solar_wing:
   figures:
     n_modes: 10                      # modes drawn in Figs 3.13-3.15
 
-# Issue 12, item 5: can the calibrated layout reach Table 3.8 modes 7-10?  Its own top-level
-# section so that the wing rules' params (the whole solar_wing section) stay unchanged.
+# Study beyond the book (docs/solar_wing.md, Gaps closed): can the calibrated layout reach
+# Table 3.8 modes 7-10?  Its own top-level section so that the wing rules' params (the whole
+# solar_wing section) stay unchanged.
 solar_wing_study:
   enabled: true                      # false: not built by `rule all`
   n_modes: 16                        # cantilever modes computed for the type matching
@@ -197,10 +208,10 @@ solar_wing_study:
   mesh: {n_span: 6, n_width_inner: 6, n_arm: 8}   # coarse mesh of the 10-mode re-fit
   max_evaluations: 20                # least-squares steps of the 10-mode re-fit
 
-# === spacecraft with rotating wings (issue 4) ===
+# === spacecraft with rotating wings (book 2.4, 3.3; docs/spacecraft.md) ===
 # Platform with two solar wings hinged at +r_os and -r_os, each rotating about its x_s axis
 # (parallel to the body x axis) by the prescribed angle gamma(t) (book 2.4, 3.3.1).
-# Frames and signs: see workflow/flexsc/spacecraft.py and docs/spacecraft.md.
+# Frames and signs: see workflow/flexsc/spacecraft/ and docs/spacecraft.md.
 spacecraft:
   parameter_set: book        # book | fe: the set the simulations and later stages use
   platform_inertia: [2666.7, 2666.7, 1666.7]   # kg m^2, platform about o, body axes (3.3.1)
@@ -224,7 +235,7 @@ spacecraft:
     # m kg^-0.5: y_s displacement of wing 1's tip per modal coordinate (same assumption, in-plane mode)
     tip_modal_displacement_y: [0.0, 0.12986, 0.0, 0.0, 0.0, 0.0]
   fe:
-    enabled: true            # needs results/modal/solar_wing.h5 (issue 4, wing FE stage)
+    enabled: true            # needs results/modal/solar_wing.h5 (the solar-wing stage)
     n_modes: 6               # cantilever modes per wing (2 n coordinates for the two wings)
   gamma_grid_deg: {start: 0.0, stop: 360.0, step: 2.5}   # deg, grid of the system artefacts
   frequency_angles_deg: [0.0, 45.0, 90.0]   # deg, Table 3.9 and Fig 3.20
@@ -247,7 +258,7 @@ spacecraft:
       attitude_quaternion: [1.0, 0.0, 0.0, 0.0]   # 1, scalar first, body -> inertial
       angular_velocity: [0.0, 0.0, 0.0]           # rad/s, body axes
 
-# === smart beam and vibration control (issue 3) ===
+# === smart beam and vibration control (book 2.3.2, 4.2-4.4; docs/smart_beam.md) ===
 # Spinning smart beam (book 2.3.2, 4.2-4.4).  The host beam is the Example III beam of
 # Table 3.1 (corrected mass, see beams.example_3), kept as its own block so that this stage
 # and the spinning-beam tables are independent.
@@ -331,8 +342,8 @@ smart_beam:
     spillover_pairs: 8     # pairs of the model used for the spillover check
     zeta_structure: 0.005  # structural modal damping ratio
     damping_model: complex_rate   # how zeta_structure enters: decay rate 0.005 1/s on every spinning mode
-                           # (issue 12, item 1: results/tables/ppf_damping_models.csv); nonspinning: the
-                           # previous default (modal damping of the non-spinning modes)
+                           # (evidence: results/tables/ppf_damping_models.csv, docs/smart_beam.md, Gaps
+                           # closed); nonspinning: modal damping of the non-spinning modes
     zeta_c: 0.5            # compensator damping ratio (book: C_c = omega_i)
     q_energy: 1.0          # state weight on 2 x mechanical energy [1/J]
     r_rel: 1.0e-2          # voltage weight r = r_rel / voltage_limit^2 [1/V^2]
@@ -356,10 +367,11 @@ smart_beam:
     envelope_window: 5.0   # s, window of the envelope at t_end
     impulse: {amplitude: 0.1, duration: 0.1}   # N, s; tip, z direction
     random: {amplitude: 0.01, seed: 7}         # N (std of a Gaussian, held over dt), seed
-  # ppf.damping_model (optional, absent = nonspinning): how zeta_structure enters, one of
+  # ppf.damping_model (default complex_rate, above): how zeta_structure enters, one of
   #   nonspinning | complex_reduced | complex_full | complex_rate | complex_rate_full
-  #   (structures.smart_beam.DAMPING_MODELS; evidence: results/tables/ppf_damping_models.csv)
-  studies:                 # issue 12 evidence tables (new outputs only; the defaults above are untouched)
+  #   (structures.smart_beam.DAMPING_MODELS; evidence: results/tables/ppf_damping_models.csv);
+  #   flexsc.stages.smart_beam uses nonspinning only when it is called without the key
+  studies:                 # studies beyond the book of 4.3.2 (docs/smart_beam.md, Gaps closed): new outputs only
     enabled: true          # false: not built by `rule all` (e.g. a reduced test config)
     damping_models: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]
     random:                # 4.3.2.2 readings: load bandwidth, direction, measure
@@ -374,14 +386,14 @@ smart_beam:
       t_ramp: [10.0, 25.0, 50.0]   # s, ramp 0 -> ramp.Omega_end
       substeps: 2          # exponential-midpoint steps per ramp.dt_out
 
-# === input shaping (issue 5) ===
+# === input shaping (book 5.2-5.4; docs/shaping.md) ===
 # Rest-to-rest slews of the spacecraft with rotating wings by variable-amplitude input
 # shaping (book 5.2-5.4).  The plant is the spacecraft model of spacecraft.parameter_set.
 shaping:
   maneuver:
     duration: 20.0             # s, slew time (bang-bang: accelerate duration/2, decelerate duration/2)
-    target:                    # attitude to reach from identity; quaternion (x, y, z, w) or Euler
-      quaternion: null         # 1, scalar last; when given it overrides euler_deg
+    target:                    # attitude to reach from identity; quaternion (w, x, y, z) or Euler
+      quaternion: null         # 1, scalar first, body -> inertial; when given it overrides euler_deg
       euler_deg: [60.0, 45.0, 30.0]   # deg, roll, pitch, yaw (book 5.3.2)
       sequence: xyz            # scipy sequence: extrinsic x-y-z = intrinsic 3-2-1 (R = Rz Ry Rx)
     wing_rate_dps: 3.0         # deg/s, wings' rotation rate about x_s
@@ -391,7 +403,7 @@ shaping:
     n_intervals: 100           # piecewise-constant intervals of the slew (dt = duration / n)
     n_modes: 3                 # designed modes: the first n of the model (book: 3)
     formulation: exact         # exact | book (Eq 5.17/5.24 class conditions, periods rounded to dt)
-    zeta: 0.0                  # 1, damping ratio assumed by the design
+    zeta: null                 # 1, damping ratio assumed by the design; null: the plant's (spacecraft.damping_ratio)
     tol: 1.0e-10               # SLSQP ftol
     maxiter: 300               # SLSQP iterations
     max_constraint_residual: 1.0e-8   # a design whose constraints miss this fails its rule
@@ -410,25 +422,26 @@ shaping:
     shaper: zv
   solver: {rtol: 1.0e-8, atol: 1.0e-10, output_step: 0.05, backend: fast}   # DOP853; s; backend fast: compiled plant + integrator (flexsc.spacecraft.fast), reference: solve_ivp
 
-# Issue 12, item 4: ZV vs ZVD vs ZVDD robustness with one cause of the unreproduced ordering
-# removed per variant (stages.shaping.robustness_variant); own section so that the shaping
-# rules' params stay unchanged.  book_setting = the default workflow's setting (three of six
-# modes shaped, nominal torque), taken from results/sim/slew_<shaper>.h5 (no re-run).
+# Study beyond the book (5.4.2; docs/shaping.md, Gaps closed): ZV vs ZVD vs ZVDD robustness with
+# one cause of the unreproduced ordering removed per variant (stages.shaping.robustness_variant);
+# own section so that the shaping rules' params stay unchanged.  book_setting = the default
+# workflow's setting (three of six modes shaped, nominal torque), taken from
+# results/sim/slew_<shaper>.h5 (no re-run).
 shaping_study:
   enabled: true                      # false: not built by `rule all`
   variants: [three_modes, all_modes_shaped, tracking_torque, three_modes_tracking]   # + book_setting from the slews
   shapers: [zv, zvd, zvdd]
   freq_error_pct: [5.0, 10.0]        # %, plant frequencies (1 + e) times the design's (no damping)
 
-# === sliding-mode attitude control on MRPs (issue 9, part 3; book 6.3, Eqs 6.51-6.57) ===
+# === sliding-mode attitude control on MRPs (book 6.3, Eq 6.51-6.57; docs/attitude.md) ===
 attitude_smc:
-  error: difference            # difference: sigma_e = sigma - sigma_d, G at sigma (guide 2.1) | composition
+  error: difference            # difference: sigma_e = sigma - sigma_d, G at sigma (Eq 6.53's G^-1(sigma) sigma_e) | composition
   settle_fraction: 0.01        # 1, settling band: principal-angle error below this fraction of the slew
   tip_window_s: 10.0           # s, window [0, t] of initial_tip_amplitude_mm ("at the beginning")
   # per-case metric CSVs gathered into results/tables/attitude_metrics.csv (the hinf_* cases come
   # from the H-infinity rules, attitude_hinf.smk; drop a case here if its rules are not in the workflow)
   metrics_cases: [hinf_hub_plate, hinf_spacecraft, hinf_spacecraft_tv, smc_hub_plate, smc_spacecraft]
-  hub_plate:                   # 6.3.2.1, L2545: plant results/system/hub_plate.h5
+  hub_plate:                   # 6.3.2.1: plant results/system/hub_plate.h5
     n_modes: 4                 # out-of-plane bending modes kept
     zeta: 0.01                 # 1, modal damping ratio
     theta0_deg: 60.0           # deg, initial hub angle (sigma = tan 15 deg = 0.2680)
@@ -442,7 +455,7 @@ attitude_smc:
     adaptive: {enabled: false, gamma_k: 1.0, k_max: 0.2}   # invented: k' = gamma_k |s| outside the layer (N m s/rad /s), cap N m
     duration: 50.0             # s
     solver: {method: DOP853, rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
-  spacecraft:                  # 6.3.2.2, L2633, Table 6.2: plant results/system/spacecraft_book.h5
+  spacecraft:                  # 6.3.2.2, Table 6.2: plant results/system/spacecraft_<spacecraft.parameter_set>.h5
     euler0_deg: [0.0, 0.0, 0.0]          # deg, roll, pitch, yaw
     euler_target_deg: [60.0, 45.0, 30.0] # deg, roll, pitch, yaw
     euler_convention: "321"    # 321: R = Rz(yaw) Ry(pitch) Rx(roll) (project convention) | 123: R = Rx Ry Rz
@@ -461,11 +474,11 @@ attitude_smc:
     backend: fast              # reference | fast (compiled plant of flexsc.spacecraft.fast)
     solver: {method: DOP853, rtol: 1.0e-6, atol: 1.0e-9, max_step: 0.1, output_step: 0.05}
 
-# --- hub-plate system (issue 9 part 1; book 6.2.2.1 / 6.3.2.1, testbed 7.2 L2970) ---
+# === hub-plate system (book 6.2.2.1 / 6.3.2.1, testbed 7.2; docs/attitude.md, Hub-plate) ===
 hub_plate:
-  hub_inertia: 7.33            # kg m^2, platform about the vertical axis y (L2970)
+  hub_inertia: 7.33            # kg m^2, platform about the vertical axis y (7.2)
   yoke_inertia: 0.0            # kg m^2, yoke (not given; 0: r0 absorbs it)
-  target_total_inertia: 10.00  # kg m^2, hub + yoke + plate (L2970; guide 2.3: the 19.8 s of 6.3.2.1)
+  target_total_inertia: 10.00  # kg m^2, hub + yoke + plate (7.2; it also gives the 19.8 s of 6.3.2.1)
   r0_bracket: [0.0, 1.0]       # m, brentq bracket of the plate-root offset from the hub axis
   calibration_tol: 1.0e-9      # kg m^2, |J_total - target| after calibration
   plate:                       # aluminium plate "1.5 x 0.4 x 1.4 mm" read as m x m x mm (erratum 10)
@@ -484,7 +497,7 @@ hub_plate:
   gauge_x: 0.03                # m, root strain-gauge position from the root, mid-width (7.2: "at the root")
   convergence_meshes: [[10, 4], [20, 4], [30, 8], [60, 8]]   # (n_length, n_width) of the mesh-convergence table
 
-# --- robust H-infinity attitude control (issue 9 part 2; book 6.2, Eq 6.1-6.22) ---
+# === robust H-infinity attitude control (book 6.2, Eq 6.1-6.22; docs/attitude.md, H-infinity) ===
 attitude_hinf:
   epsilon: 1.0e-6              # 1, regularisation of the aided system (6.11-6.14)
   level_factor: 2.0            # 1, design level = factor x bisected optimal level (central controller away from the optimum)
@@ -503,13 +516,13 @@ attitude_hinf:
       disturbance: 0.01        # N m per unit w
       noise_theta: 1.0e-3      # rad per unit w
       noise_rate: 1.0e-3       # rad/s per unit w
-    torque_limit: 0.1          # N m, the testbed wheel (L2967)
+    torque_limit: 0.1          # N m, the testbed wheel (7.2, Table 7.1)
     slew_deg: 10.0             # deg, rest-to-rest slew (6.4.3's 10 deg case)
     duration: 60.0             # s
     output_step: 0.05          # s
     disturbance: {torque: 0.01, start: 5.0, stop: 10.0, duration: 60.0}   # N m pulse on [start, stop) s at rest
     hinfsyn_initial_level: 1.0e+4   # SLICOT check of the optimal level: SB10FD level search below this (null: control.hinfsyn as shipped, 4-20 s)
-  spacecraft:                  # plant results/system/spacecraft_book.h5
+  spacecraft:                  # plant: results/system/spacecraft_<spacecraft.parameter_set>.h5
     gamma_nominal_deg: 45.0    # deg, nominal wing angle (as J_nom of Eq 6.57)
     wing_rate_deg_s: 2.0       # deg/s (6.3.2.2)
     gamma0_deg: 0.0            # deg, wing angle at t = 0 of the time-varying case
@@ -531,11 +544,11 @@ attitude_hinf:
     frozen_grid_step_deg: 5.0  # deg, frozen wing-angle grid 0..360 of the independent check
     hinfsyn_initial_level: 1.0e+4   # as hub_plate.hinfsyn_initial_level (control.hinfsyn: 5-15 s for this plant)
 
-# --- coupling control with piezo patches (book 6.4, issue 10; docs/coupling_testbed.md) ---
+# === coupling control with piezo patches (book 6.4; docs/coupling_testbed.md) ===
 coupling:
-  n_modes: 4                   # plate bending modes kept (L2861)
-  zeta: 0.01                   # 1, modal damping ratio (L2861; L2841 says "ignored": contradiction, 0.01 kept)
-  patches:                     # MFC M-8514-P1 (Table 6.3) bonded at the plate root (L2841)
+  n_modes: 4                   # plate bending modes kept (6.4.3)
+  zeta: 0.01                   # 1, modal damping ratio (6.4.3; the same section also says damping is "ignored": contradiction, 0.01 kept)
+  patches:                     # MFC M-8514-P1 (Table 6.3) bonded at the plate root (6.4.3)
     n_basis: 4                 # bare-plate modes of results/system/hub_plate.h5 in the Rayleigh-Ritz basis
     mfc: {length: 0.085, width: 0.014, thickness: 3.0e-4, E: 30.336e+9, nu: 0.31, rho: 5440.0,
           d33: 460.0e-12, d31: -210.0e-12,
@@ -545,9 +558,9 @@ coupling:
       - {x0: 0.005, y_c: -0.05, face: 1}
       - {x0: 0.005, y_c: 0.05, face: 1}
       - {x0: 0.005, y_c: 0.15, face: 1}
-  ppf: {xi_c: 0.4,             # 1, compensator damping (L2861)
+  ppf: {xi_c: 0.4,             # 1, compensator damping (6.4.3)
         kappa: 0.8}            # 1, gain rule: fraction of the 6.62 stability limit (invented; 20 % margin)
-  voltage_limits: [-500.0, 1500.0]   # V, L2841 (Table 6.3's [-1000, 1000] selectable)
+  voltage_limits: [-500.0, 1500.0]   # V, 6.4.3 (Table 6.3's [-1000, 1000] selectable)
   solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
   metrics: {trend_window: 2.0, reached_frac: 0.01}   # s, moving-average trend of rate_jitter; 1 % band of attitude_reached_s
   cases:                       # theta0: initial attitude error (deg), slewed to 0
@@ -556,7 +569,7 @@ coupling:
     slew_60deg:     {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: false, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
     slew_60deg_ppf: {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: true, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
 
-# --- digital twin of the air-bearing testbed (book 7, issue 10; docs/coupling_testbed.md) ---
+# === digital twin of the air-bearing testbed (book chapter 7, Table 7.1; docs/coupling_testbed.md) ===
 testbed:
   sample_rate_hz: 1000.0       # Hz, controller rate (dSPACE; not in the book)
   record_step: 0.01            # s, stored history step
@@ -574,7 +587,7 @@ testbed:
     wheel: {torque_limit: 0.1, h_max: 4.0, time_constant: 0.05, delay_steps: 10, enabled: true}   # lag s, delay samples (10 ms serial port)
     amplifier: {gain: 200.0, v_limits: [-500.0, 1500.0], dac_bits: 16, dac_full_scale_V: 10.0, enabled: true}
   ppf: {xi_c: 0.4, kappa: 0.8, n_c: 4}
-  bang_bang: {t0: 5.0, t_switch: 14.5, t_end: 24.0, level: 0.08}   # s, s, s, N m (L3016)
+  bang_bang: {t0: 5.0, t_switch: 14.5, t_end: 24.0, level: 0.08}   # s, s, s, N m (7.3)
   shaped: {t0: 5.0, duration: 22.0, n_intervals: 88, n_modes: 2, order: 1, formulation: exact, tol: 1.0e-12,
            maxiter: 300, max_residual: 1.0e-8}   # invented VA design (chapter 5 solver), |tau| <= the wheel limit
   ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}

@@ -45,7 +45,7 @@ def synthetic_wing(rng: np.random.Generator, nx: int = 6, ny: int = 3, length: f
 
 
 class _DictArt(dict):
-    """A nested dict read like an :class:`flexsc.artefacts.Artefact` (``art['a/b']``)."""
+    """A nested dict read like an :class:`flexsc.io.artefacts.Artefact` (``art['a/b']``)."""
 
     attrs: dict = {}
 

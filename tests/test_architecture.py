@@ -1,30 +1,33 @@
-"""The package's layers: dependencies point one way (io <- fe <- modal <- structures/spacecraft <-
-control/shaping/testbed <- stages <- reports), checked by parsing every module's imports."""
+"""The package's layers: dependencies point one way (core <- io, fe <- modal <- structures/spacecraft <-
+control/shaping/testbed <- stages <- reports; every layer may import core), checked by parsing every
+module's imports."""
 import ast
 from pathlib import Path
 
 import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "workflow" / "flexsc"
-NUMERICS = ("fe", "modal", "structures", "spacecraft", "control", "shaping", "testbed")
+NUMERICS = ("core", "fe", "modal", "structures", "spacecraft", "control", "shaping", "testbed")
 # what each layer may import from flexsc (besides itself)
 ALLOWED = {
-    "io": set(),
-    "fe": set(),
-    "modal": {"fe"},
-    "structures": {"fe", "modal"},
-    "spacecraft": {"fe", "modal"},
-    "control": {"fe", "modal", "structures", "spacecraft"},
-    "shaping": {"fe", "modal", "structures", "spacecraft", "control"},
-    "testbed": {"fe", "modal", "structures", "spacecraft", "control", "shaping"},
-    "stages": {"io", "fe", "modal", "structures", "spacecraft", "control", "shaping", "testbed"},
-    "reports": {"io", "fe", "modal", "structures", "spacecraft", "control", "shaping", "testbed", "stages"},
+    "core": set(),
+    "io": {"core"},
+    "fe": {"core"},
+    "modal": {"core", "fe"},
+    "structures": {"core", "fe", "modal"},
+    "spacecraft": {"core", "fe", "modal"},
+    "control": {"core", "fe", "modal", "structures", "spacecraft"},
+    "shaping": {"core", "fe", "modal", "structures", "spacecraft", "control"},
+    "testbed": {"core", "fe", "modal", "structures", "spacecraft", "control", "shaping"},
+    "stages": {"core", "io", "fe", "modal", "structures", "spacecraft", "control", "shaping", "testbed"},
+    "reports": {"core", "io", "fe", "modal", "structures", "spacecraft", "control", "shaping", "testbed", "stages"},
 }
 
 
-def _flexsc_imports(path: Path) -> set[str]:
-    """Dotted flexsc modules (without the 'flexsc.' prefix) that a module imports."""
-    rel = path.relative_to(PKG).with_suffix("")
+def _flexsc_imports(path: Path, root: Path = PKG) -> set[str]:
+    """Dotted flexsc modules (without the 'flexsc.' prefix) that a module imports; ``root`` is the
+    flexsc package directory the module sits in (relative imports are resolved against it)."""
+    rel = path.relative_to(root).with_suffix("")
     here = list(rel.parts[:-1])
     out = set()
     for node in ast.walk(ast.parse(path.read_text())):
@@ -53,15 +56,24 @@ def test_every_module_sits_in_a_layer():
     assert layers <= set(ALLOWED), layers - set(ALLOWED)
 
 
-@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PKG)))
-def test_imports_point_one_way(path):
-    layer = path.relative_to(PKG).parts[0]
-    for dep in _flexsc_imports(path):
+def _layer_violations(path: Path, root: Path = PKG) -> list[str]:
+    """The flexsc modules ``path`` imports against the layer order (:data:`ALLOWED`)."""
+    layer = path.relative_to(root).parts[0]
+    bad = []
+    for dep in sorted(_flexsc_imports(path, root)):
         top = dep.split(".")[0]
         if top == layer:
             continue
-        ok = any(dep == a or dep.startswith(a + ".") or top == a for a in ALLOWED[layer])
-        assert ok, f"{path.relative_to(PKG)} ({layer}) imports flexsc.{dep}"
+        if not any(dep == a or dep.startswith(a + ".") or top == a for a in ALLOWED[layer]):
+            bad.append(dep)
+    return bad
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(PKG)))
+def test_imports_point_one_way(path):
+    bad = _layer_violations(path)
+    assert not bad, f"{path.relative_to(PKG)} ({path.relative_to(PKG).parts[0]}) imports " + \
+        ", ".join(f"flexsc.{d}" for d in bad)
 
 
 @pytest.mark.parametrize("path", [p for p in MODULES if p.relative_to(PKG).parts[0] in NUMERICS],
@@ -76,11 +88,12 @@ def test_numerics_never_import_stages_reports_or_config(path):
 
 
 def test_the_import_parser_sees_a_violation(tmp_path):
-    """The checks above can fail: a numerics module importing a stage is caught."""
-    fake = PKG / "control" / "_fake_violation.py"
-    try:
-        fake.write_text("from ..stages.smart_beam import model_data\nfrom flexsc.io.config import ConfigError\n")
-        deps = _flexsc_imports(fake)
-    finally:
-        fake.unlink()
+    """The checks above can fail: a numerics module importing a stage is caught (the fake module
+    sits in a package tree under tmp_path, never in the checkout)."""
+    root = tmp_path / "flexsc"
+    fake = root / "control" / "_fake_violation.py"
+    fake.parent.mkdir(parents=True)
+    fake.write_text("from ..stages.smart_beam import model_data\nfrom flexsc.io.config import ConfigError\n")
+    deps = _flexsc_imports(fake, root)
     assert "stages.smart_beam" in deps and "io.config" in deps
+    assert _layer_violations(fake, root) == ["io.config", "stages.smart_beam"]

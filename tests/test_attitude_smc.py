@@ -11,6 +11,7 @@ from scipy.integrate import solve_ivp
 from flexsc.control import attitude_smc as A
 from flexsc.control import metrics as mt
 from flexsc.io.config import ConfigError
+from flexsc.spacecraft import kinematics as kin
 from flexsc.spacecraft import mrp
 from flexsc.stages.attitude_smc import check_attitude_smc
 from flexsc.structures.hub_plate import HubPlate
@@ -90,8 +91,8 @@ def test_three_axis_delta_matches_sliding_dynamics():
     J = np.diag([2774.0, 7187.7, 5695.0])
     J_nom = np.array([[2774.0, 0.0, 0.0], [0.0, 7241.4, -53.7], [0.0, -53.7, 5641.4]])
     g = A.SmcGains(lam=0.05, k=50.0, phi=PHI)
-    qd = mrp.euler321_to_quat(*np.radians([60.0, 45.0, 30.0]))
-    sd = mrp.quat_to_mrp(qd)
+    qd = kin.euler321_to_quat(*np.radians([60.0, 45.0, 30.0]))
+    sd = kin.quat_to_mrp(qd)
 
     def f(t, x):
         sig, w = x[:3], x[3:]

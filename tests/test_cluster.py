@@ -1,4 +1,4 @@
-"""Cluster execution (issue 13 item 3): a slice of the reduced workflow (the spinning-beam tables 3.2
+"""Cluster execution (README, "On a cluster"): a slice of the reduced workflow (the spinning-beam tables 3.2
 and 3.4 and the hub-plate chain up to its SMC simulation, 10 jobs) run through the real
 cluster-generic executor plugin with ``--profile workflow/profiles/local-cluster`` (every job its own
 detached process started from its jobscript) gives the same HDF5 datasets and CSV tables as a local
@@ -70,6 +70,8 @@ def test_cluster_executor_matches_local_run(root, tmp_path):
 
 
 def test_slurm_profile_dry_run(root, tmp_path):
+    pytest.importorskip("snakemake_executor_plugin_slurm",
+                        reason="the optional SLURM executor plugin (pip install -e '.[slurm]')")
     out = _snakemake(root, tmp_path, "-n", "--quiet", "rules", "--profile",
                      str(root / "workflow" / "profiles" / "slurm"), timeout=120)
     jobs = _planned(out)

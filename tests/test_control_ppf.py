@@ -6,7 +6,8 @@ import pytest
 import yaml
 
 from flexsc.control.ppf import optimise_ppf_gains, ppf_closed_loop
-from flexsc.stages.smart_beam import _ppf_setup, ppf_data, ppf_simulations, ppf_tables
+from flexsc.reports.smart_beam import ppf_tables
+from flexsc.stages.smart_beam import _ppf_setup, ppf_data, ppf_simulations
 from flexsc.control.lqr import energy_weight
 
 
@@ -95,11 +96,11 @@ def test_ppf_cost_is_the_lyapunov_trace_of_scipy(rng=None):
 # --- the DE criterion on the balanced real form (control.ppf.real_closed_loop / real_cost) ---------
 def _loop_parts(setup, cfg, Omega=None):
     """(model, Kc, Cc, Ta, Ts, Qz, r) of a design at ``Omega`` (None: the 4.3.2 speed)."""
-    from flexsc.stages.smart_beam import damped_model
+    from flexsc.stages.smart_beam import _damped_model
 
     sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = setup
     p = cfg["ppf"]
-    m = rm if Omega is None else damped_model(sb, Omega, p["n_pairs"], p, D, acts, sens)
+    m = rm if Omega is None else _damped_model(sb, Omega, p["n_pairs"], p, D, acts, sens)
     w = m.frequency[: p["n_filters"]]
     n2, nf = m.A.shape[0], len(w)
     Qz = np.zeros((n2 + 2 * nf,) * 2, dtype=complex)

@@ -5,8 +5,8 @@ import copy
 import numpy as np
 import pytest
 
-from flexsc.control.saturated import low_gain
-from flexsc.stages.smart_beam import _ellipsoid_inside, _sat_setup, saturated_data, saturated_simulations
+from flexsc.control.saturated import ellipsoid_inside, low_gain
+from flexsc.stages.smart_beam import _sat_setup, saturated_data, saturated_simulations
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +34,7 @@ def test_low_gain_properties(cfg):
     # x0 on the boundary of the first ellipsoid, the ellipsoids nested (Eq 4.34)
     L0 = levels[0]
     assert np.real(x0.conj() @ L0["P"] @ x0) == pytest.approx(L0["c"], rel=1e-6)
-    assert all(_ellipsoid_inside(levels[i + 1], levels[i]) for i in range(len(levels) - 1))
+    assert all(ellipsoid_inside(levels[i + 1], levels[i]) for i in range(len(levels) - 1))
 
 
 def test_design_artefact(cfg):

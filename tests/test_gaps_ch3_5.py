@@ -1,12 +1,19 @@
-"""Issue 12: the evidence studies of the chapter 3-5 reproduction gaps (fast versions)."""
+"""The evidence studies of the chapter 3-5 reproduction gaps (fast versions): the damping models
+and random-load readings of the PPF cases (4.3.2.1-4.3.2.2), the spin-ramp study (4.3.2.3), the
+Table 3.9 variants, the linearised trade-off of the wing calibration and the robustness variants
+of the input shapers (chapter 5)."""
 import copy
 
 import numpy as np
 import pytest
+import scipy.linalg as la
 from threadpoolctl import threadpool_limits
 
+from flexsc.control.lti_sim import random_tip_load
+from flexsc.reports import smart_beam as rep
 from flexsc.stages import smart_beam as stage
-from flexsc.structures.smart_beam import (DAMPING_MODELS, build_smart_beam, complex_modal_damping,
+from flexsc.stages import smart_beam_ramp as ramp_stage
+from flexsc.structures.smart_beam import (DAMPING_MODELS, build_smart_beam, complex_modal_damping, damped_model,
                                           damping_ratios, modal_damping, reduced_model, spinning_modal_damping)
 from flexsc.structures.spin_ramp import project, ramp, simulate_ramp, static_tip_shape
 
@@ -65,32 +72,55 @@ def test_spinning_damping_at_rest_is_the_nonspinning_one(sb):
     assert np.abs(D - D0).max() < 1e-6 * np.abs(D0).max()
 
 
-def test_nonspinning_damping_model_is_the_previous_model_bit_for_bit(cfg, sb):
-    """damping_model: nonspinning (the default before issue 12; complex_rate is the default now)
-    is exactly the reduced model with the non-spinning modal damping matrix."""
+def test_nonspinning_damping_model_against_an_independent_reference(cfg, sb):
+    """damping_model nonspinning (ppf.damping_model absent): the FE model with the modal damping
+    C = Phi^-T diag(2 zeta omega) Phi^-1 of the non-spinning real modes.  The reference is built
+    independently of structures.smart_beam: the real modes by scipy.linalg.eig (not eigh) and
+    explicit mass normalisation, C by the inverse of Phi (not M Phi diag Phi^T M), the eigenvalues
+    of the spinning model by a dense eig of the first-order companion matrix (not the shift-invert
+    complex modes of the reduced model).  At Omega = 0 every mode has the ratio zeta exactly."""
+    zeta, n = cfg["ppf"]["zeta_structure"], 5
+    M, G1, K0, KO = (getattr(sb.mats, k).toarray() for k in ("M", "G1", "K0", "K_Omega"))
+    w2, Phi = la.eig(K0, M)
+    order = np.argsort(w2.real)
+    w2, Phi = w2.real[order], Phi.real[:, order]
+    Phi = Phi / np.sqrt(np.einsum("ij,ij->j", Phi, M @ Phi))
+    Pinv = np.linalg.inv(Phi)
+    C = Pinv.T @ np.diag(2 * zeta * np.sqrt(w2)) @ Pinv
+    N = M.shape[0]
+    Minv = np.linalg.inv(M)
     p = {k: v for k, v in cfg["ppf"].items() if k != "damping_model"}
-    D = modal_damping(sb.mats, p["zeta_structure"])
-    a = stage.damped_model(sb, 3.4, 5, p, D, None, None)
-    b = reduced_model(sb, 3.4, 5, D=D)
-    np.testing.assert_array_equal(a.lam, b.lam)
-    np.testing.assert_array_equal(a.B, b.B)
-    np.testing.assert_array_equal(a.C, b.C)
+    D = modal_damping(sb.mats, zeta)
+    for Omega in (0.0, 3.4):
+        A = np.block([[np.zeros((N, N)), np.eye(N)],
+                      [-Minv @ (K0 - Omega**2 * KO), -Minv @ (C + Omega * G1)]])
+        ev = la.eigvals(A)
+        ev = ev[ev.imag > 0]
+        ev = ev[np.argsort(ev.imag)][:n]
+        for rm in (damped_model(sb, Omega, n, "nonspinning", zeta),
+                   stage._damped_model(sb, Omega, n, p, D, None, None)):
+            lam = rm.lam[:n]
+            lam = np.where(lam.imag < 0, lam.conj(), lam)
+            lam = lam[np.argsort(lam.imag)]
+            np.testing.assert_allclose(lam.imag, ev.imag, rtol=1e-9)
+            np.testing.assert_allclose(lam.real, ev.real, rtol=1e-6)
+        if Omega == 0.0:
+            np.testing.assert_allclose(damping_ratios(lam), zeta, rtol=1e-9)
+            np.testing.assert_allclose(np.abs(lam), np.sqrt(w2[:n]), rtol=1e-9)
     with pytest.raises(ValueError, match="allowed"):
-        stage.damped_model(sb, 3.4, 5, {**p, "damping_model": "bogus"}, D, None, None)
+        damped_model(sb, 3.4, 5, "bogus", zeta)
     assert DAMPING_MODELS[0] == "nonspinning"
-    n = stage.damped_model(sb, 3.4, 5, {**p, "damping_model": "nonspinning"}, D, None, None)
-    np.testing.assert_array_equal(n.lam, b.lam)
 
 
-def test_random_force_std_band_and_direction():
-    f = stage._random_force(20000, 0.01, 0.01, "yz", 3, band_hz=5.0)
+def test_random_tip_load_std_band_and_direction():
+    f = random_tip_load(20000, 0.01, 0.01, "yz", 3, band_hz=5.0)
     assert np.all(f[:, 2] == 0)
     np.testing.assert_allclose(f[:, :2].std(axis=0), 0.01, rtol=1e-12)
     assert abs(np.corrcoef(f[:, 0], f[:, 1])[0, 1]) < 0.05
     spec = np.abs(np.fft.rfft(f[:, 1])) ** 2
     fr = np.fft.rfftfreq(20000, 0.01)
     assert spec[fr > 15].sum() < 1e-3 * spec.sum()
-    w = stage._random_force(20000, 0.01, 0.01, "z", 3)
+    w = random_tip_load(20000, 0.01, 0.01, "z", 3)
     assert np.all(w[:, 0] == 0) and np.all(w[:, 2] == 0)
 
 
@@ -119,7 +149,7 @@ def test_magnus_matches_rk45_on_a_ramp_with_ppf(sb):
 
 def test_ppf_gap_studies_tables(cfg):
     book = {"impulse": {"open": {"z": {"reduction_50s_pct": 25.0}}}, "random_reduction_pct": 80.0}
-    dm, rnd = stage.ppf_gap_studies(cfg, book)
+    dm, rnd = rep.ppf_gap_tables(stage.ppf_gap_study(cfg), book, cfg["sim"]["envelope_window"])
     assert set(dm.damping_model) == {"nonspinning", "complex_rate"}
     for col in ("damping_model", "loop", "direction", "quantity", "value", "book", "rel_error"):
         assert col in dm
@@ -133,8 +163,8 @@ def test_ppf_gap_studies_tables(cfg):
 
 
 def test_ramp_gap_study_table(cfg):
-    sched, _ = stage.ppf_schedule_data(cfg)
-    df = stage.ramp_gap_study(cfg, {k: v.value for k, v in sched.items()})
+    sched, _ = ramp_stage.ppf_schedule_data(cfg)
+    df = rep.ramp_gap_table(ramp_stage.ramp_gap_study(cfg, {k: v.value for k, v in sched.items()}))
     assert set(df.controller) == {"open", "invariable", "variable"}
     assert (df.quantity == "interp_freq_error_max_pct").sum() == 1
     assert (df.quantity == "settling_z_variable_minus_invariable_s").sum() == 1

@@ -1,4 +1,4 @@
-"""Robust H-infinity attitude control (issue 9 part 2, book 6.2): DGKF against SLICOT and
+"""Robust H-infinity attitude control (book 6.2): DGKF against SLICOT and
 hinfsyn, Riccati residuals, closed-loop norm below the level (computed independently), the
 state-feedback design, the time-varying (frozen-gamma) check and the config checks."""
 import copy
@@ -173,10 +173,10 @@ def test_frozen_grid_stable_and_norm_bounded(model, cfg):
 
 def test_attitude_error_small_angle():
     e = np.radians([2.0, -1.0, 0.5])
-    q = st.euler321_to_quat(e)
+    from flexsc.spacecraft.kinematics import dcm_to_euler321, euler321_to_quat, quat_to_dcm
+    q = euler321_to_quat(*e)
     err = st.attitude_error(q, np.array([1.0, 0, 0, 0]))
     assert np.allclose(err, e, atol=1e-3)
-    from flexsc.spacecraft.kinematics import dcm_to_euler321, quat_to_dcm
     assert np.allclose(dcm_to_euler321(quat_to_dcm(q)), e)
     assert np.allclose(st.attitude_error(q, q), 0)
 

@@ -1,5 +1,5 @@
-"""Hub-plate system (issue 9 part 1): FE plate, cantilever modes, r0 calibration, the
-hybrid-coordinate model and its dynamics."""
+"""Hub-plate system (book 6.2.2.1, 7.2; docs/attitude.md, "Hub-plate"): FE plate, cantilever
+modes, r0 calibration, the hybrid-coordinate model and its dynamics."""
 import copy
 
 import numpy as np

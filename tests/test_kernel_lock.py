@@ -1,17 +1,17 @@
-"""flexsc.fe.kernel_lock: two processes that enter the compile lock of the same module run their
+"""flexsc.core.kernel_lock: two processes that enter the compile lock of the same module run their
 blocks one after the other (so a second job loads numba's cached kernels instead of compiling
 them again), and a module in a directory the lock cannot be created in runs unlocked."""
 import subprocess
 import sys
 from pathlib import Path
 
-from flexsc.fe.kernel_lock import kernel_compile_lock
+from flexsc.core.kernel_lock import kernel_compile_lock
 
 ROOT = Path(__file__).resolve().parents[1]
 HOLD = """
 import sys, time
 sys.path.insert(0, {pkg!r})
-from flexsc.fe.kernel_lock import kernel_compile_lock
+from flexsc.core.kernel_lock import kernel_compile_lock
 with kernel_compile_lock({module!r}):
     t0 = time.time()
     time.sleep(0.6)

@@ -1,6 +1,6 @@
 """Every subsystem's config is checked when the Snakefile is parsed: `snakemake -n` with one
 bad value refuses before any job, naming the dotted key and the allowed range, and writes
-nothing (issue 8).  One subprocess dry run per case (~3.5 s of CPU each)."""
+nothing (docs/conventions.md, section 4).  One subprocess dry run per case (~3.5 s of CPU each)."""
 import copy
 import re
 import subprocess
@@ -34,7 +34,7 @@ CASES = {
     # needs the book-set spacecraft model's frequencies (built at parse time)
     "shaping_slew_shorter_than_period": ({"shaping": {"maneuver": {"duration": 2.0}}},
                                          ["shaping.maneuver.duration", "2.0", "longest shaped period", "allowed: >"]),
-    # issue 11: values the schema alone let through before
+    # values the schema alone does not refuse (a float for an integer, NaN, inf, cross-key bounds)
     "integer_given_as_float": ({"beams": {"example_1": {"n_elements": 12.0}}},
                                ["beams.example_1.n_elements", "12.0", "integer"]),
     "beam_mass_nan": ({"beams": {"example_1": {"m": float("nan")}}}, ["beams.example_1.m", "nan", "finite"]),
@@ -59,9 +59,20 @@ CASES = {
     "coupling_voltage_limits_inverted": ({"coupling": {"voltage_limits": [500.0, -500.0]}},
                                          ["coupling.voltage_limits", "lo < 0 < hi"]),
     "testbed_sample_rate_zero": ({"testbed": {"sample_rate_hz": 0.0}}, ["testbed.sample_rate_hz", ">= 10"]),
+    "hub_plate_too_heavy_for_the_target_inertia": ({"hub_plate": {"plate": {"length": 1.8}}},
+                                                   ["hub_plate.target_total_inertia", "not reachable", "10.27"]),
+    "run_named_after_a_book_directory": ({"run": {"name": "tables"}}, ["run.name", "'tables'", "not a directory"]),
+    "lqr_speed_past_critical": ({"smart_beam": {"lqr": {"Omega": 3.9}}},
+                                ["smart_beam.lqr.Omega", "3.9", "critical speed"]),
+    # the book set uses the printed J(gamma) of Eq 3.4: a platform it would ignore is refused
+    "platform_inertia_ignored_by_the_book_set": ({"spacecraft": {"platform_inertia": [5333.4, 5333.4, 3333.4]}},
+                                                 ["spacecraft.platform_inertia", "parameter_set: book", "Eq 3.4"]),
+    "wing_calibration_mode_unknown": ({"solar_wing": {"calibration": {"mode": "skip"}}},
+                                      ["solar_wing.calibration.mode", "skip"]),
 }
 
 
+@pytest.mark.integration          # a dry run of the whole workflow per case
 @pytest.mark.parametrize("case", list(CASES))
 def test_dry_run_refuses_a_bad_value_before_any_job(root, default_config, tmp_path, case):
     overlay, words = CASES[case]
@@ -113,11 +124,33 @@ def test_every_rule_script_is_standalone(root):
         assert src.split('"""', 2)[2].lstrip().startswith("import _checkout"), path.name
 
 
-def test_common_smk_runs_each_check_once(root):
+def test_each_subsystem_check_runs_once(root, default_config, schema_path, monkeypatch):
+    """common.smk calls flexsc.stages.checks.check_config once per parse; it calls every subsystem's
+    check exactly once (counted on the default config, the checks replaced by counters)."""
+    import copy
+    import importlib
+
+    from flexsc.io.config import validate_config
+    from flexsc.stages import SUBSYSTEMS
+    from flexsc.stages.checks import check_config
+
     text = (root / "workflow" / "rules" / "common.smk").read_text()
-    for check in ("check_spinning_beam(", "check_solar_wing(", "check_spacecraft(", "check_smart_beam(",
-                  "check_smart_beam_speeds(", "check_shaping_section("):
-        assert len(re.findall(r"^\s*" + re.escape(check), text, re.M)) == 1, check
+    assert len(re.findall(r"^\s*check_config\(config\)", text, re.M)) == 1
+    calls = {}
+    names = {"spinning_beam": ["check_spinning_beam"], "solar_wing": ["check_solar_wing"],
+             "spacecraft": ["check_spacecraft"], "smart_beam": ["check_smart_beam", "check_smart_beam_speeds"],
+             "shaping": ["check_shaping_section"], "hub_plate": ["check_hub_plate"],
+             "attitude_hinf": ["check_attitude_hinf"], "attitude_smc": ["check_attitude_smc"],
+             "coupling": ["check_coupling"], "testbed": ["check_testbed"]}
+    assert set(names) == set(SUBSYSTEMS)
+    for sub, fns in names.items():
+        module = importlib.import_module(f"flexsc.stages.{sub}")
+        for fn in fns:
+            monkeypatch.setattr(module, fn, lambda *a, _fn=fn, **k: calls.__setitem__(_fn, calls.get(_fn, 0) + 1))
+    cfg = copy.deepcopy(default_config)
+    validate_config(cfg, schema_path, fill_defaults=True)
+    check_config(cfg)
+    assert calls == {fn: 1 for fns in names.values() for fn in fns}
 
 
 def _dry_run(root, work, cfg=None):

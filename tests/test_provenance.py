@@ -1,5 +1,6 @@
-"""Provenance (issue 11): every HDF5, CSV and PNG output can be traced to its config, its inputs
-and its code; code hashes follow the package modules a rule imports, transitively."""
+"""Provenance (README, "Resuming after an interruption"): every HDF5, CSV and PNG output can be
+traced to its config, its inputs and its code; code hashes follow the package modules a rule
+imports, transitively."""
 import json
 import shutil
 import subprocess

@@ -1,4 +1,4 @@
-"""Recovery and determinism (issue 11).
+"""Recovery and determinism (README, "Resuming after an interruption").
 
 * Fault injection: a writer is SIGKILLed in the middle of its write (a dataset whose conversion
   sleeps, so the kill lands with the temporary half written); the output path then holds the old
@@ -122,7 +122,7 @@ def test_killed_png_write(tmp_path):
 def test_stale_temporaries_of_other_outputs_are_kept(tmp_path):
     d = tmp_path / "r"
     d.mkdir()
-    mine = [d / ".a.h5.abcd1234.tmp.h5", d / ".a.k9_xYz12.tmp.h5"]     # this writer's and the old naming
+    mine = [d / ".a.h5.abcd1234.tmp.h5", d / ".a.k9_xYz12.tmp.h5"]     # both forms: .<name>. and .<stem>.
     others = [d / ".a.b.h5.abcd1234.tmp.h5", d / ".a.h5.abcd1234.tmp.csv", d / ".ab.h5.abcd1234.tmp.h5",
               d / "a.h5.abcd1234.tmp.h5"]
     for p in mine + others:

@@ -1,5 +1,5 @@
-"""Numerical failures fail their rule (issue 11): each check is provoked by a tolerance that is
-too tight or a bound that binds, and the diagnostic names what failed and the config keys that
+"""Numerical failures fail their rule (docs/conventions.md, section 5): each check is provoked by
+a tolerance that is too tight or a bound that binds, and the diagnostic names what failed and the config keys that
 control it; a metric that does not exist is NaN, never a substitute number."""
 import copy
 import logging
@@ -12,7 +12,7 @@ import flexsc.control.saturated as sat
 from flexsc.control.lqr import complex_lqr
 from flexsc.control.lti_sim import envelope_reduction, simulate_lti
 from flexsc.control.smc import simulate_feedback
-from flexsc.fe.errors import NumericalFailure, check_solve_ivp, controlled_by
+from flexsc.core.errors import NumericalFailure, check_solve_ivp, controlled_by
 from flexsc.modal.spin_sweep import check_mac, spin_sweep
 from flexsc.stages import smart_beam as stage
 
@@ -145,17 +145,22 @@ def _old_settling_time(t, y, fraction):
 
 
 def test_settling_time_nan_when_it_never_settles():
+    from flexsc.control.metrics import settling_time
+
+    def stage_settling(t, y, fraction):          # the smart-beam reading (stages.smart_beam.SETTLING)
+        return settling_time(t, y, fraction, **stage.SETTLING)
+
     t = np.linspace(0.0, 10.0, 1001)
     decaying = np.exp(-t) * np.cos(5 * t)
-    assert stage.settling_time(t, decaying, 0.02) == _old_settling_time(t, decaying, 0.02) < 10.0
+    assert stage_settling(t, decaying, 0.02) == _old_settling_time(t, decaying, 0.02) < 10.0
     two = np.column_stack([decaying, 0.5 * decaying])
-    assert stage.settling_time(t, two, 0.02) == _old_settling_time(t, two, 0.02)
+    assert stage_settling(t, two, 0.02) == _old_settling_time(t, two, 0.02)
     growing = np.exp(0.1 * t) * np.cos(5 * t)
     assert _old_settling_time(t, growing, 0.02) == 10.0            # the end time, as if it were a result
-    assert np.isnan(stage.settling_time(t, growing, 0.02))
+    assert np.isnan(stage_settling(t, growing, 0.02))
     assert _old_settling_time(t, np.zeros_like(t), 0.02) == 0.0
-    assert np.isnan(stage.settling_time(t, np.zeros_like(t), 0.02))
-    assert np.isnan(stage.settling_time(t, np.full_like(t, np.nan), 0.02))
+    assert np.isnan(stage_settling(t, np.zeros_like(t), 0.02))
+    assert np.isnan(stage_settling(t, np.full_like(t, np.nan), 0.02))
 
 
 def test_settled_flag_in_the_stage_outputs(cfg):

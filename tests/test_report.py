@@ -1,4 +1,4 @@
-"""Snakemake's own HTML report (issue 13, part 2): `snakemake --report report.html`.
+"""Snakemake's own HTML report (README, "The two commands"): `snakemake --report report.html`.
 
 Every book figure and table of the default targets (``rule all``: the union of ``TARGETS``)
 is an output flagged with ``report_file`` (workflow/rules/common.smk): a caption from
@@ -104,7 +104,7 @@ def test_captions_render_and_name_the_book_figure():
 def test_multi_output_caption_names_each_file():
     """A rule with several report outputs gets one caption param naming each of them."""
     text = (ROOT / "workflow" / "rules" / "attitude_smc.smk").read_text()
-    assert "caption=report_caption([f\"results/figures/fig_6_{n}.png\" for n in range(8, 14)])" in text
+    assert "caption=report_caption([results(f\"figures/fig_6_{n}.png\") for n in range(8, 14)])" in text
     from docutils.core import publish_parts
     cat = yaml.safe_load(CATALOGUE.read_text())
     rst = "\n".join(f"- ``{n}``: {cat[n]['caption']}" for n in ("fig_6_8.png", "fig_6_9.png"))

@@ -47,8 +47,8 @@ def test_shaped_step_is_a_staircase_with_the_same_final_value():
 def test_quaternion_propagation_norm_order_and_jacobian():
     rng = np.random.default_rng(4)
     w = np.array([0.1, -0.05, 0.2])
-    q0 = np.array([0.0, 0.0, 0.0, 1.0])
-    exact = Rotation.from_rotvec(w * 2.0).as_quat()         # body rate w for 2 s
+    q0 = np.array([1.0, 0.0, 0.0, 0.0])
+    exact = Rotation.from_rotvec(w * 2.0).as_quat(scalar_first=True)   # body rate w for 2 s
     errs = []
     for n in (20, 40):
         q = sh.propagate_quaternion(np.tile(w, (n, 1)), 2.0 / n, q0)
@@ -66,7 +66,7 @@ def test_quaternion_propagation_norm_order_and_jacobian():
 
 
 def _problem(order, formulation, n=100):
-    q = Rotation.from_euler("xyz", [60, 45, 30], degrees=True).as_quat()
+    q = Rotation.from_euler("xyz", [60, 45, 30], degrees=True).as_quat(scalar_first=True)
 
     def coupling(t):                                          # Eq 3.5 with gamma = 3 deg/s * t
         g = np.deg2rad(3.0 * t)
@@ -112,3 +112,39 @@ def test_va_zv_suppresses_the_designed_modes_unlike_bang_bang():
         shaped = _residual_modal_amplitude(p, r.chi, mode)
         unshaped = _residual_modal_amplitude(p, bang, mode)
         assert shaped < 1e-6 * unshaped and unshaped > 1e-4
+
+
+# ------------------------------------------------ the design follows the plant (configs not the book's)
+def test_design_damping_follows_the_plant_unless_set(default_config):
+    import copy
+    from dataclasses import replace
+
+    from flexsc.spacecraft.model import book_model
+    from flexsc.stages.shaping import design_damping
+
+    design = copy.deepcopy(default_config["shaping"]["design"])
+    assert design["zeta"] is None                       # default: the plant's damping
+    model = book_model(default_config["spacecraft"])
+    assert design_damping(model, design) == 0.0
+    damped = replace(model, zeta=np.full(model.N, 0.01))     # spacecraft.damping_ratio: 0.01
+    assert design_damping(damped, design) == 0.01
+    assert design_damping(damped, {**design, "zeta": 0.0}) == 0.0   # a key that says otherwise
+
+
+def test_restrict_modes_of_the_two_wing_fe_model_keeps_each_wings_shaped_modes(default_config):
+    """The fe set's coordinates are wing 1's modes then wing 2's (same frequencies): the
+    restricted plant keeps the first n modes of each wing and both wings' rigid bodies."""
+    from flexsc import spacecraft as sc
+    from flexsc.stages.shaping import restrict_modes
+    from spacecraft_fixtures import _DictArt, synthetic_wing
+
+    w = synthetic_wing(np.random.default_rng(7), nx=5, ny=3)
+    blocks, omega, desc = sc.wing_from_artefact(_DictArt(w), 5)
+    fe = sc.fe_model(default_config["spacecraft"], blocks, omega, desc)
+    r = restrict_modes(fe, 3)
+    assert [p.n for p in r.parts] == [3, 3] and r.N == 6
+    np.testing.assert_array_equal(r.omega, np.concatenate([fe.omega[:3], fe.omega[5:8]]))
+    np.testing.assert_array_equal(r.J_fixed, fe.J_fixed)
+    c0, c1 = fe.coefficients(0.3, derivatives=False), r.coefficients(0.3, derivatives=False)
+    np.testing.assert_allclose(c1["J"], c0["J"], rtol=1e-12)        # the rigid inertia is kept
+    np.testing.assert_array_equal(c1["D"], c0["D"][:, [0, 1, 2, 5, 6, 7]])

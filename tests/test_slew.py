@@ -31,7 +31,7 @@ def test_rigid_bang_bang_reaches_the_target_at_rest(setup):
     w, a = slew.rigid_rates(chi, man, np.array([0.0, man.duration / 2, man.duration]))
     assert np.allclose(w[0], 0) and np.allclose(w[2], 0, atol=1e-15)
     rates, _ = slew.rigid_rates(chi, man, (np.arange(man.n_intervals) + 0.5) * man.dt)
-    q = sh.propagate_quaternion(rates, man.dt, np.array([0, 0, 0, 1.0]))
+    q = sh.propagate_quaternion(rates, man.dt, np.array([1.0, 0, 0, 0]))
     # fixed eigen-axis: only the Cayley form's O(theta^3) per-step error remains (~1e-5 rad)
     angle = 2 * np.arccos(min(abs(q @ man.q_target), 1.0))
     assert angle < 5e-5

@@ -1,6 +1,8 @@
 """Solar wing FE model: mass properties, spin matrices, mesh convergence of the spinning
-frequencies, the calibrated geometry against its targets, bad config rejected."""
+frequencies, the calibrated geometry against its targets, bad config rejected, the typed
+parameters and their config mapping."""
 import copy
+from dataclasses import FrozenInstanceError, replace
 
 import numpy as np
 import pytest
@@ -25,9 +27,20 @@ def wing(cfg):
     return copy.deepcopy(cfg["solar_wing"])
 
 
+def _wing_mesh(wing, mesh=None, **geometry):
+    """The mesh of the ``solar_wing`` section ``wing``, with another mesh density (a dict of
+    WingMeshSpec fields) and geometry values."""
+    p = ws.wing_params_from_config(wing)
+    if geometry:
+        p = replace(p, geometry=replace(p.geometry, **geometry))
+    if mesh:
+        p = replace(p, mesh=sw.WingMeshSpec(**mesh))
+    return sw.build_mesh(p)
+
+
 @pytest.fixture(scope="module")
 def coarse(wing):
-    mesh = sw.wing_from_config(wing, mesh_cfg={"n_span": 2, "n_width_inner": 2, "n_width_outer": 1, "n_arm": 2})
+    mesh = _wing_mesh(wing, {"n_span": 2, "n_width_inner": 2, "n_width_outer": 1, "n_arm": 2})
     return mesh, sw.assemble(mesh), sw.assemble(mesh, full=True)
 
 
@@ -41,9 +54,7 @@ def test_mass_and_inertia_from_M_match_geometry_sums(coarse):
 
 
 def test_inset_arms_mesh_is_consistent(wing):
-    g = dict(wing["geometry"], yoke_tip_fraction=0.6)
-    mesh = sw.wing_from_config(wing, geometry=g, mesh_cfg={"n_span": 2, "n_width_inner": 2, "n_width_outer": 1,
-                                                           "n_arm": 2})
+    mesh = _wing_mesh(wing, {"n_span": 2, "n_width_inner": 2, "n_width_outer": 1, "n_arm": 2}, yoke_tip_fraction=0.6)
     full = sw.assemble(mesh, full=True)
     fe, geo = sw.mass_properties(mesh, full["M"]), sw.geometric_mass_properties(mesh)
     assert np.allclose(fe["hinge_inertia_kg_m2"], geo["hinge_inertia_kg_m2"], rtol=1e-9, atol=1e-8)
@@ -76,7 +87,7 @@ def test_cantilever_modes_are_mass_normalised_and_classified(coarse):
 
 
 def _spin_freqs(wing, mesh_cfg, star=0.5, n=6):
-    mesh = sw.wing_from_config(wing, mesh_cfg=mesh_cfg)
+    mesh = _wing_mesh(wing, mesh_cfg)
     mats = sw.assemble(mesh)
     f0, _ = sw.cantilever_modes(mats, n)
     w10 = 2 * np.pi * f0[0]
@@ -95,21 +106,20 @@ def test_spinning_frequencies_converge_with_the_mesh(wing):
 
 
 def test_pinned_geometry_meets_the_calibration_targets(wing):
-    ev = wc.verify(wing, wing["geometry"])
+    ev = wc.verify(ws.wing_params_from_config(wing), ws.targets_from_config(wing))
     tol = wing["calibration"]["tolerance_frequency"]
     assert max(abs(v) for k, v in ev.residuals.items() if k.startswith("mode_")) <= tol
     assert ev.description[:6] == [m["description"] for m in wing["calibration"]["targets"]["modes"]]
 
 
 def test_unreachable_tolerance_fails_with_the_residuals(wing):
-    bad = copy.deepcopy(wing)
-    bad["calibration"]["tolerance_frequency"] = 1e-6
+    bad = replace(ws.targets_from_config(wing), tolerance_frequency=1e-6)
     with pytest.raises(wc.CalibrationError, match=r"residuals: mode_1: [+-]\d"):
-        wc.verify(bad, bad["geometry"])
+        wc.verify(ws.wing_params_from_config(wing), bad)
 
 
 def test_spin_sweep_softens_the_first_mode_and_stiffens_the_second(wing, root, tmp_path):
-    mesh = sw.wing_from_config(wing, mesh_cfg={"n_span": 6, "n_width_inner": 6, "n_width_outer": 1, "n_arm": 8})
+    mesh = _wing_mesh(wing, {"n_span": 6, "n_width_inner": 6, "n_width_outer": 1, "n_arm": 8})
     w = copy.deepcopy(wing)
     w["modal"] = {"n_modes": 6, "spin": {"omega_star_max": 0.5, "n_points": 6, "extra_points": [0.1]}}
     data, _ = ws.modal_data(mesh, w, {"tol": 1e-8, "shift_fraction": 0.5})
@@ -128,11 +138,11 @@ def test_spin_sweep_softens_the_first_mode_and_stiffens_the_second(wing, root, t
     # the spin table from the data in memory is the one from the artefact written from it
     import yaml
 
-    from flexsc.io.artefacts import load, write_h5
+    from flexsc.io.artefacts import as_artefact, load, write_h5
     with open(root / "workflow" / "reference" / "book_values_solar_wing.yaml") as fh:
         book = yaml.safe_load(fh)
     write_h5(tmp_path / "modal.h5", data, config={})
-    assert ws.spin_table(ws.DataView(data), book).equals(ws.spin_table(load(tmp_path / "modal.h5"), book))
+    assert ws.spin_table(as_artefact(data), book).equals(ws.spin_table(load(tmp_path / "modal.h5"), book))
 
 
 @pytest.fixture(scope="module")
@@ -166,16 +176,65 @@ def test_semantic_checks(wing):
 def test_refit_recovers_a_perturbed_geometry(wing):
     cfg = copy.deepcopy(wing)
     cfg["mesh"] = {"n_span": 4, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 5}
-    cfg["calibration"].update(free=["nonstructural_mass", "panel_thickness"], max_evaluations=15)
-    start = dict(cfg["geometry"], nonstructural_mass=1.15 * cfg["geometry"]["nonstructural_mass"],
-                 panel_thickness=0.93 * cfg["geometry"]["panel_thickness"])
-    before = np.array(list(wc.evaluate(cfg, start).residuals.values()))
-    geo, ev, opt = wc.calibrate(cfg, x0=start)
+    cfg["calibration"].update(free=["nonstructural_mass", "panel_thickness"])
+    params, targets = ws.wing_params_from_config(cfg), ws.targets_from_config(cfg)
+    g = params.geometry
+    start = replace(params, geometry=replace(g, nonstructural_mass=1.15 * g.nonstructural_mass,
+                                             panel_thickness=0.93 * g.panel_thickness))
+    before = np.array(list(wc.evaluate(start, targets).residuals.values()))
+    geo, ev, opt = wc.calibrate(start, targets, ws.free_parameters_from_config(cfg), 15)
     after = np.array(list(ev.residuals.values()))
     assert opt.status > 0 and np.sum(after**2) < 0.2 * np.sum(before**2)
     for k in ("nonstructural_mass", "panel_thickness"):
-        assert geo[k] == pytest.approx(wing["geometry"][k], rel=0.03)
-    wc.verify(cfg, geo, ev)
+        assert getattr(geo, k) == pytest.approx(wing["geometry"][k], rel=0.03)
+    wc.verify(replace(params, geometry=geo), targets, ev)
+
+
+# ------------------------------------------------------------------ typed parameters and their config mapping
+def test_typed_parameters_hold_python_numbers_and_are_frozen(wing):
+    p = ws.wing_params_from_config(wing)
+    assert p.geometry.panel_length == wing["geometry"]["panel_length"]
+    assert type(replace(p.geometry, panel_length=np.float64(1.5)).panel_length) is float
+    assert type(sw.WingMeshSpec(np.int64(4), 4, 1, 5).n_span) is int
+    assert p.yoke.G == pytest.approx(p.yoke.E / 2.6)
+    assert p.drilling_factor == wing["drilling_factor"]
+    with pytest.raises(FrozenInstanceError):
+        p.geometry.panel_length = 2.0
+    # the stage maps the dataclass fields one to one: every geometry key of the config is a field
+    from dataclasses import fields
+    assert {f.name for f in fields(sw.WingGeometry)} == set(wing["geometry"])
+    t = ws.targets_from_config(wing)
+    assert [m.description for m in t.modes] == [m["description"] for m in wing["calibration"]["targets"]["modes"]]
+    assert t.tolerance_mass == wing["calibration"]["tolerance_mass"]
+    fp = ws.free_parameters_from_config(wing)
+    assert fp.names == tuple(wing["calibration"]["free"])
+    assert fp.bounds[0] == tuple(wing["calibration"]["bounds"][fp.names[0]])
+    with pytest.raises(ValueError, match="not WingGeometry fields"):
+        wc.FreeParameters(names=("panel_mass",), bounds=((1.0, 2.0),))
+
+
+@pytest.mark.parametrize("edit,words", [
+    (lambda w: w["geometry"].pop("panel_length"), ["solar_wing.geometry.panel_length", "missing"]),
+    (lambda w: w["geometry"].update(panel_lenght=1.0), ["solar_wing.geometry.panel_lenght", "unknown",
+                                                         "panel_length"]),
+    (lambda w: w["mesh"].pop("n_arm"), ["solar_wing.mesh.n_arm", "missing"]),
+    (lambda w: w["materials"]["panel"].update(G=1e9), ["solar_wing.materials.panel.G", "unknown"]),
+    (lambda w: w["materials"].pop("yoke"), ["solar_wing.materials.yoke", "missing"]),
+    (lambda w: w["calibration"]["targets"]["modes"][1].pop("frequency_hz"),
+     ["solar_wing.calibration.targets.modes[1].frequency_hz", "missing"]),
+    (lambda w: w["calibration"].pop("tolerance_mass"), ["solar_wing.calibration.tolerance_mass", "missing"]),
+    (lambda w: w["calibration"]["bounds"].pop("panel_width"), ["solar_wing.calibration.bounds.panel_width",
+                                                               "missing"]),
+])
+def test_config_mapping_names_the_dotted_key(wing, edit, words):
+    bad = copy.deepcopy(wing)
+    edit(bad)
+    with pytest.raises(ConfigError) as err:
+        ws.wing_params_from_config(bad)
+        ws.targets_from_config(bad)
+        ws.free_parameters_from_config(bad)
+    for w in words:
+        assert w in str(err.value)
 
 
 # ------------------------------------------------------------------ fast paths (assembly, modes, sweep, figure)
@@ -193,12 +252,12 @@ def _reference_assembly(mesh):
         jt = pid < 0
         dx, dy = (np.round((P[2, :2] - P[0, :2]) * 1e9) / 1e9)        # element sizes to 1 nm, as assembled
         el = plate_element(dx / 2, dy / 2,
-                           g["joint_thickness"] if jt else g["panel_thickness"], pm.E, pm.nu, pm.rho,
-                           g["joint_nonstructural_mass"] if jt else g["nonstructural_mass"], mesh.drill)
+                           g.joint_thickness if jt else g.panel_thickness, pm.E, pm.nu, pm.rho,
+                           g.joint_nonstructural_mass if jt else g.nonstructural_mass, mesh.drill)
         d = (e[:, None] * 6 + np.arange(6)).ravel()
         np.add.at(K, (d[:, None], d[None, :]), el.K)
         np.add.at(M, (d[:, None], d[None, :]), el.M)
-    r, tw = g["yoke_tube_radius"], g["yoke_tube_wall"]
+    r, tw = g.yoke_tube_radius, g.yoke_tube_wall
     A = np.pi * (r**2 - (r - tw) ** 2)
     I = np.pi / 4 * (r**4 - (r - tw) ** 4)
     for n0, n1 in mesh.beams:
@@ -214,15 +273,14 @@ def _reference_assembly(mesh):
 
 @pytest.mark.parametrize("tip", [1.0, 0.6])
 def test_assembly_matches_an_element_by_element_reference(wing, tip):
-    mesh = sw.wing_from_config(wing, geometry=dict(wing["geometry"], yoke_tip_fraction=tip),
-                               mesh_cfg={"n_span": 3, "n_width_inner": 2, "n_width_outer": 1, "n_arm": 3})
+    mesh = _wing_mesh(wing, {"n_span": 3, "n_width_inner": 2, "n_width_outer": 1, "n_arm": 3}, yoke_tip_fraction=tip)
     K, M, idx = _reference_assembly(mesh)
     full, free = sw.assemble_all(mesh)
     for A, B in ((full["K"], K), (full["M"], M), (free.K0, K[idx][:, idx]), (free.M, M[idx][:, idx])):
         assert abs(A - B).max() <= 1e-13 * abs(B).max()
     # the restriction of assemble_all is restrict()'s, and a second mesh (another pattern in the
     # kept caches) does not disturb the first
-    other = sw.wing_from_config(wing, mesh_cfg={"n_span": 2, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 2})
+    other = _wing_mesh(wing, {"n_span": 2, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 2})
     sw.assemble(other)
     again = sw.restrict(mesh, sw.assemble(mesh, full=True))
     for k in ("M", "K0", "G1", "K_Omega"):
@@ -243,7 +301,7 @@ def test_spin_integrals_match_the_einsum_definition():
 
 @pytest.fixture(scope="module")
 def study_mesh(wing):
-    mesh = sw.wing_from_config(wing, mesh_cfg={"n_span": 4, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 5})
+    mesh = _wing_mesh(wing, {"n_span": 4, "n_width_inner": 4, "n_width_outer": 1, "n_arm": 5})
     return mesh, sw.assemble(mesh)
 
 
@@ -352,3 +410,85 @@ def test_mode_shape_figure_is_the_per_element_drawing(tmp_path, coarse):
     a = np.asarray(Image.open(tmp_path / "new.png").convert("RGB"))
     b = np.asarray(Image.open(tmp_path / "ref.png").convert("RGB"))
     assert a.shape == b.shape and np.array_equal(a, b)
+
+
+# ------------------------------------------------ your own wing: solar_wing.calibration.mode
+def _longer_panels(wing, mode):
+    w = copy.deepcopy(wing)
+    w["geometry"]["panel_length"] = 1.686             # 25 % longer panels: misses Table 3.8
+    w["calibration"]["mode"] = mode
+    return w
+
+
+def test_verify_of_a_changed_wing_names_the_keys_and_what_to_do(wing):
+    with pytest.raises(ConfigError) as err:
+        ws.calibration_data(_longer_panels(wing, "verify"))
+    msg = str(err.value)
+    for words in ("solar_wing.calibration.mode", "'verify'", "solar_wing.calibration.targets.modes[0]",
+                  "solar_wing.calibration.targets.hinge_inertia_kg_m2", "solar_wing.calibration.tolerance_frequency",
+                  "set solar_wing.calibration.mode: none to use this wing as it is, or refit"):
+        assert words in msg, msg
+
+
+def test_mode_none_uses_the_wing_as_given(wing):
+    data, attrs, geo = ws.calibration_data(_longer_panels(wing, "none"))
+    assert attrs["mode"] == "none" and attrs["status"] == "as given"
+    assert geo.panel_length == 1.686
+    assert attrs["max_abs_frequency_residual"] > 0.1            # reported, not checked
+    assert data["geometry"]["panel_length"].description.startswith("as given")
+
+
+def test_mode_verify_of_the_default_wing_passes(wing):
+    data, attrs, geo = ws.calibration_data(copy.deepcopy(wing))
+    assert attrs["mode"] == "verify" and attrs["status"] == "pinned"
+    assert attrs["max_abs_frequency_residual"] <= wing["calibration"]["tolerance_frequency"]
+
+
+def test_unknown_calibration_mode_is_refused(wing):
+    w = copy.deepcopy(wing)
+    w["calibration"]["mode"] = "skip"
+    with pytest.raises(ConfigError, match=r"solar_wing\.calibration\.mode.*'skip'.*verify"):
+        check_solar_wing(w)
+
+
+_SCRIPT = """
+import sys
+from types import SimpleNamespace
+from flexsc.io.config import ConfigError
+from flexsc.core.errors import NumericalFailure
+from flexsc.io.debug import run_rule_script
+
+def main(smk):
+    if smk.rule == "other":
+        raise KeyError("a bug")
+    if smk.rule == "numerical":
+        raise NumericalFailure("a solve failed", {"rtol": 1e-8}, ("x.rtol",))
+    raise ConfigError("config key 'a.b': value 1 not allowed; allowed: 2")
+
+run_rule_script(main, {"snakemake": SimpleNamespace(rule=sys.argv[1])}, __file__)
+"""
+
+
+@pytest.mark.parametrize("rule, words", [("my_rule", ["rule my_rule: ConfigError: config key 'a.b'"]),
+                                         ("numerical", ["NumericalFailure", "x.rtol"])])
+def test_a_job_error_naming_its_keys_prints_no_traceback(tmp_path, root, rule, words):
+    """A ConfigError or NumericalFailure of a rule job ends it with its message only (and leaves
+    it for the Snakefile's onerror, flexsc.io.rule_io.print_job_errors); other errors keep their
+    traceback."""
+    import subprocess
+    import sys
+
+    from flexsc.io import rule_io
+
+    script = tmp_path / "job.py"
+    script.write_text(_SCRIPT)
+    env = {"PYTHONPATH": str(root / "workflow"), "PATH": "/usr/bin:/bin"}
+    run = subprocess.run([sys.executable, str(script), rule], cwd=tmp_path, capture_output=True, text=True, env=env)
+    assert run.returncode == 1
+    assert "Traceback" not in run.stderr, run.stderr
+    for w in words:
+        assert w in run.stderr, run.stderr
+    saved = (tmp_path / rule_io.ERROR_DIR / f"{rule}.txt").read_text()
+    assert words[0] in saved
+    bug = subprocess.run([sys.executable, str(script), "other"], cwd=tmp_path, capture_output=True, text=True, env=env)
+    assert bug.returncode == 1 and "Traceback" in bug.stderr and "KeyError" in bug.stderr

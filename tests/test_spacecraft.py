@@ -320,3 +320,32 @@ def test_momentum_invariant_with_accelerating_wings(fe):
     sol = solve_ivp(f2, (0, 4.0), x0, method="DOP853", rtol=1e-10, atol=1e-12, t_eval=[0.0, 4.0])
     H = sc.momentum_inertial(model, sol.t, sol.y.T, gam)
     np.testing.assert_allclose(H[-1] - H[0], 4.0 * tau, atol=1e-6)
+
+
+# ------------------------------------------------ configs that are not the book's
+def test_table_3_9_variants_reports_a_forced_inertia_that_does_not_fit_the_wings(book):
+    """fe_J_eq34 forces Eq 3.4's J(0) onto the fe wings; wings whose coupling D D^T exceeds it
+    (another wing than the book's) make the mass matrix indefinite: the variant is reported as
+    not comparable, with the reason, and the other variants are computed."""
+    from dataclasses import replace
+
+    from flexsc.stages.spacecraft import table_3_9_variants
+
+    p = book.parts[0]
+    other = replace(book, parts=[replace(p, Dh=1.3 * p.Dh, g10=1.3 * p.g10)], J_fixed=book.J_fixed + 5000 * np.eye(3))
+    df = table_3_9_variants({"book": book, "fe": other}, CFG, [0.0, 90.0], 6)
+    skipped = df[df.variant == "fe_J_eq34"]
+    assert len(skipped) == 2 and skipped.value_hz.isna().all()
+    assert skipped.description.str.startswith("not comparable").all()
+    assert "not positive definite" in skipped.description.iloc[0]
+    for v in ("book", "book_Jzz_consistent", "book_Jyy_consistent", "fe"):
+        assert np.isfinite(df[df.variant == v].value_hz).all() and (df.variant == v).sum() == 12
+
+
+def test_platform_inertia_the_book_set_ignores_is_refused():
+    cfg = copy.deepcopy(CFG)
+    cfg["platform_inertia"] = [2 * v for v in CFG["platform_inertia"]]
+    with pytest.raises(ConfigError, match=r"spacecraft\.platform_inertia.*parameter_set: book.*Eq 3\.4"):
+        check_spacecraft(cfg)
+    cfg["parameter_set"] = "fe"                 # the fe set computes J(gamma) from it
+    check_spacecraft(cfg)

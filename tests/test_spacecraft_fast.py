@@ -72,7 +72,7 @@ def test_unknown_backend_rejected(book):
         sc.rhs_factory(book, 0.0, order=1, backend="numba")
     with pytest.raises(ValueError, match="backend"):
         sc.simulate(book, rate=0.1, duration=1.0, order=1, eta0=np.zeros(book.N), backend="gpu")
-    man = slew.Maneuver(duration=4.0, n_intervals=4, q_target=np.array([0, 0, 0, 1.0]), gamma0=0.0, wing_rate=0.0)
+    man = slew.Maneuver(duration=4.0, n_intervals=4, q_target=np.array([1.0, 0, 0, 0]), gamma0=0.0, wing_rate=0.0)
     with pytest.raises(ValueError, match="backend"):
         slew.flexible_torque_table(book, slew.bang_bang_chi(4), man, 1e-8, 1e-10, backend="numba")
     with pytest.raises(ValueError, match="backend"):
@@ -173,7 +173,7 @@ def test_system_rule_check_of_the_compiled_backend(fe, monkeypatch):
     kernels before the simulations): rounding-level agreement on a coupled model, and a failure
     when the compiled coefficients are wrong (here: the fitted harmonics of one model given to
     another)."""
-    from flexsc.fe.errors import NumericalFailure
+    from flexsc.core.errors import NumericalFailure
     from flexsc.stages.spacecraft import compiled_backend_check
 
     got = compiled_backend_check(fe)

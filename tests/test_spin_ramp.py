@@ -52,7 +52,7 @@ def test_interp_rows_equals_numpy_interp_bit_for_bit():
     equals np.interp column by column, at and between the grid points and beyond both ends."""
     import numpy as np
 
-    from flexsc.stages.smart_beam import interp_rows
+    from flexsc.structures.spin_ramp import interp_rows
 
     r = np.random.default_rng(5)
     xp = np.sort(r.uniform(0.0, 3.2, 7))
@@ -129,8 +129,8 @@ def test_compiled_rhs_equals_the_first_order_matrix(tabled, t):
 
 def test_compiled_rk45_takes_the_steps_of_solve_ivp(tabled):
     """backend 'fast' (compiled RK45) against solve_ivp's RK45 on the Python right-hand side: the
-    same number of evaluations (same initial step, step control) and the same trajectory to
-    rounding, far below the tolerance; voltages too."""
+    same number of evaluations to rounding (same initial step, step control) and the same trajectory
+    to rounding, far below the tolerance; voltages too."""
     from scipy.integrate import solve_ivp
 
     from flexsc.structures import spin_ramp as srm
@@ -155,7 +155,11 @@ def test_compiled_rk45_takes_the_steps_of_solve_ivp(tabled):
     def rhs(s, y):
         return srm._first_order_matrix(rr, Om(s), dOm(s), Ba, Cs, law, 2, damping(Om(s))) @ y
     sol = solve_ivp(rhs, (t[0], t[-1]), y0, t_eval=t, rtol=1e-9, atol=1e-13)
-    assert status == 0 and nfev == sol.nfev
+    # the same step control takes the same steps up to rounding: a step whose error norm lies within
+    # rounding of 1 can be accepted by one and rejected by the other (the reference evaluates the
+    # right-hand side by a BLAS product, the compiled one by loops; pow differs by an ulp between
+    # LLVM and CPython), which costs a few evaluations in ~10^4 (seen: 9206 against 9200)
+    assert status == 0 and abs(nfev - sol.nfev) <= 2e-3 * sol.nfev, (nfev, sol.nfev)
 
 
 def test_compiled_magnus_equals_the_expm_midpoint_rule(tabled):
@@ -184,7 +188,7 @@ def test_compiled_magnus_equals_the_expm_midpoint_rule(tabled):
 
 
 def test_compiled_backend_needs_tables_and_fails_loudly(tabled):
-    from flexsc.fe.errors import NumericalFailure
+    from flexsc.core.errors import NumericalFailure
 
     rr, damping, law, Ba, Cs, q0 = tabled
     Om, dOm = ramp(np.pi, 2.0)
@@ -202,11 +206,11 @@ def test_compiled_backend_needs_tables_and_fails_loudly(tabled):
 
 
 def test_schedule_rule_check_of_the_compiled_ramp_backend(root, monkeypatch):
-    """stages.smart_beam.ramp_backend_check (rule control_ppf_schedule; it also compiles both
+    """stages.smart_beam_ramp.ramp_backend_check (rule control_ppf_schedule; it also compiles both
     kernels before the ramp jobs): rounding-level agreement of both integrators on the book's
     ramp with a scheduled law, and a failure when the compiled kernel is fed a wrong table."""
-    from flexsc.fe.errors import NumericalFailure
-    from flexsc.stages import smart_beam as stage
+    from flexsc.core.errors import NumericalFailure
+    from flexsc.stages import smart_beam_ramp as stage
     c = copy.deepcopy(yaml.safe_load(open(root / "config" / "config.yaml"))["smart_beam"])
     grid = np.asarray(c["ramp"]["schedule_Omega"], dtype=float)
     nf = c["ppf"]["n_filters"]

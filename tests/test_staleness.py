@@ -1,5 +1,5 @@
-"""Staleness (issue 11, "Done when"): in a scratch copy of the checkout, a few cheap targets are
-built; then an edit of a ``flexsc`` module makes ``snakemake -n`` plan exactly the built rules whose
+"""Staleness (README, "Resuming after an interruption"): in a scratch copy of the checkout, a few
+cheap targets are built; then an edit of a ``flexsc`` module makes ``snakemake -n`` plan exactly the built rules whose
 script imports that module (transitively), and an edit of a module no built rule imports plans
 nothing.  The expected rule set is found by *importing* each rule's script in a fresh interpreter
 (sys.modules), independently of the AST parser behind ``flexsc.io.provenance.script_code_hash``."""
@@ -132,3 +132,25 @@ def test_unrelated_module_edit_plans_nothing(checkout):
     assert not any(module in _imports(scripts[r], checkout) for r in BUILT_RULES)
     with _appended(checkout / "workflow" / "flexsc" / "testbed" / "twin.py", "\n_STALENESS_TEST_EDIT = 1\n"):
         assert _planned(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}
+
+
+def _relocated_plan(tree):
+    return _planned(_snakemake(tree, *TARGETS, "-n", "--quiet", "rules"))
+
+
+def test_copied_or_moved_tree_plans_nothing(checkout, tmp_path):
+    """A built tree copied elsewhere (``cp -a``: another scratch space, a colleague, a cluster's mount
+    point) or moved (``mv``) is up to date there: every input, output, log and param the Snakemake
+    metadata records is relative to the working directory, the book-values files included (Table 3.2
+    reads one), and no artefact's provenance names the directory it was built in."""
+    copied = tmp_path / "copied"
+    shutil.copytree(checkout, copied, symlinks=True)            # copy2: contents and times, as cp -a
+    assert _relocated_plan(copied) == {}
+    moved = tmp_path / "elsewhere" / "moved"
+    moved.parent.mkdir()
+    shutil.move(str(copied), str(moved))                        # a rename, as mv
+    assert _relocated_plan(moved) == {}
+    old = str(checkout)
+    for path in [*(checkout / ".snakemake" / "metadata").iterdir(), *(checkout / "results").rglob("*.json"),
+                 *(checkout / "results").rglob("*.h5")]:
+        assert old.encode() not in path.read_bytes(), path

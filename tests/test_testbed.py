@@ -69,7 +69,7 @@ def test_zoh_step_is_exact_for_a_held_torque(plant):
     for a, b in zip(edges[:-1], edges[1:]):
         u = bang(0.5 * (a + b))
         te = run["t"][(run["t"] >= a) & (run["t"] < b)]
-        sol = solve_ivp(lambda t, y: A @ y + B[:, 0] * u, (a, b), x, t_eval=np.r_[te, b], method="DOP853",
+        sol = solve_ivp(lambda t, y, u=u: A @ y + B[:, 0] * u, (a, b), x, t_eval=np.r_[te, b], method="DOP853",
                         rtol=1e-12, atol=1e-14)
         assert sol.success
         X.append(sol.y[:, :-1].T)

@@ -46,3 +46,28 @@ def test_an_entry_that_selects_nothing_is_refused_unless_a_config_may_leave_it_o
     (r,) = df.itertuples()
     assert r.status == "missing" and math.isnan(r.computed) and r.book == 2.0
     assert "case c in the config" in r.evidence
+
+
+def test_a_config_that_is_not_the_books_setting_is_not_comparable():
+    """An entry whose section depends on a changed key is `not_comparable` (computed values kept, the
+    keys named), even where its `where` then selects nothing; other sections keep their status."""
+    spec = {"tolerance": 0.01, "depends_by_section": {"6.3": ["hub_plate", "attitude_smc"], "6.3.2.2": ["spacecraft"],
+                                                      "7": ["testbed"]},
+            "entries": [
+                {"section": "6.3.2.1 x", "table": "t", "label": "{case}", "quantity": "f", "computed": "f_hz",
+                 "book": "book"},
+                {"section": "6.3.2.1 y", "table": "t", "where": "case == 'c'", "label": "c", "quantity": "f",
+                 "computed": "f_hz", "book_ref": "book_values_x:f[1]"},
+                {"section": "6.3.2.2", "table": "t", "where": "case == 'a'", "label": "a", "quantity": "f",
+                 "computed": "f_hz", "book": "book"},
+                {"section": "7.3", "table": "t", "where": "case == 'a'", "label": "a", "quantity": "f",
+                 "computed": "f_hz", "book": "book"}]}
+    df = validation_table(spec, TABLES, BOOKS, differs=["hub_plate.plate.thickness", "shaping.maneuver.duration"])
+    assert list(df.status) == ["not_comparable"] * 3 + ["ok", "ok"]
+    assert df.computed.iloc[0] == 1.005 and math.isnan(df.computed.iloc[2])
+    assert all("hub_plate.plate.thickness" in ev for ev in df.evidence.iloc[:3])
+    assert "shaping" not in df.evidence.iloc[0]
+    # the longest section prefix wins: 6.3.2.2 depends on the spacecraft only
+    spec["entries"][1]["needs"] = "case c"
+    other = validation_table(spec, TABLES, BOOKS, differs=["spacecraft.platform_inertia"])
+    assert other.status.tolist() == ["ok", "deviation", "missing", "not_comparable", "ok"]

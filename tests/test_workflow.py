@@ -65,9 +65,31 @@ def test_beam_change_reruns_only_that_beam(root, built, tmp_path):
     changed.write_text(cfg.replace("example_3: {n_elements: 12}", "example_3: {n_elements: 12, EI_y: 190.0}"))
     jobs = _planned_jobs(_snakemake(root, built, "-n", "--quiet", "rules", configfile=changed))
     # the errata table reads every Table 3.1 beam, so it depends on this one too; the validation report
-    # (issue 13) reads every results table, so also Table 3.4
+    # (rule validation_report) reads every results table, so also Table 3.4
     assert jobs == {"mesh_beam": 1, "modal_sweep": 1, "table_3_4": 1, "fig_3_2": 1, "fig_3_3": 1,
                     "mode_phases_example_3": 1, "errata_table_3_1": 1, "validation_report": 1, "all": 1}
+
+
+def _tree_bytes(top):
+    return {p.relative_to(top): p.read_bytes() for p in top.rglob("*") if p.is_file()}
+
+
+def test_named_run_leaves_the_book_tree_alone(root, built, tmp_path):
+    """`run: {name: ...}` in an overlay builds under results/<name>/ (logs/<name>/, benchmarks/<name>/)
+    with the changed value, and the default run's results/ stays byte-identical."""
+    cfg = (root / "tests" / "config" / "config.yaml").read_text()
+    overlay = tmp_path / "stiffer.yaml"
+    overlay.write_text(cfg.replace("symmetric: {n_elements: 12}", "symmetric: {n_elements: 12, EI_y: 600.0}")
+                       + "\nrun: {name: stiffer_beam}\n")
+    before = _tree_bytes(built / "results")
+    _snakemake(root, built, "--cores", "2", "results/stiffer_beam/tables/table_3_2.csv", configfile=overlay)
+    after = {k: v for k, v in _tree_bytes(built / "results").items() if k.parts[0] != "stiffer_beam"}
+    assert after == before
+    assert (built / "logs" / "stiffer_beam" / "tables").is_dir() and (built / "benchmarks" / "stiffer_beam").is_dir()
+    book = pd.read_csv(built / "results/tables/table_3_2.csv")
+    mine = pd.read_csv(built / "results/stiffer_beam/tables/table_3_2.csv")
+    assert len(mine) == len(book) and not np.allclose(mine["value"], book["value"], equal_nan=True)
+    assert "Nothing to be done" in _snakemake(root, built, "-n")          # the default run is still up to date
 
 
 def test_rerun_gives_identical_datasets(root, built):
@@ -125,7 +147,7 @@ def test_rule_script_runs_standalone(root, built, tmp_path):
     assert wrong.returncode != 0 and "beam_table.py" in wrong.stderr
 
 
-# --- value checks of every stage's tables (issue 11 item 5) --------------------------------------
+# --- value checks of every stage's tables ---------------------------------------------------------
 def _merged(base, over):
     out = dict(base)
     for k, v in over.items():
@@ -157,7 +179,8 @@ def _metrics(built, name):
 def test_every_results_table_is_checked(built):
     """A new table must get a value check here (names listed in the tests below)."""
     checked = {"table_3_2", "table_3_3", "table_3_3_saint_venant", "table_3_4", "table_3_5", "table_3_6",
-               "errata_table_3_1", "mode_phases_example_3", "table_3_8", "table_3_8_extended", "wing_mode_sensitivity", "wing_spin_sweep",
+               "errata_table_3_1", "mode_phases_example_3", "table_3_8", "table_3_8_extended", "wing_mode_sensitivity",
+               "wing_spin_sweep",
                "table_3_9", "table_3_9_fem", "spacecraft_parameters", "first_vs_zero_order", "momentum_drift",
                "zero_input_deflection",
                "ppf_gains", "ppf_impulse", "ppf_random", "ppf_random_readings", "ppf_damping_models",

@@ -23,6 +23,7 @@ from flexsc.shaping import shapers as sh  # noqa: E402
 from flexsc.stages import shaping as st  # noqa: E402
 from flexsc.shaping import slew  # noqa: E402
 from flexsc.spacecraft import book_model  # noqa: E402
+from flexsc.spacecraft.kinematics import quat_conjugate, quat_multiply  # noqa: E402
 
 
 def main() -> None:
@@ -82,8 +83,8 @@ def _solve_fd(p):
     A = np.vstack([G, rate_rows / np.linalg.norm(rate_rows, axis=1, keepdims=True)])
     _, sv, Vt = np.linalg.svd(A, full_matrices=False)
     A = Vt[: int(np.sum(sv > 1e-10 * sv[0]))]
-    qt = sh.quat_conj(p.q_target)
-    Lq = np.array([sh.quat_multiply(qt, e)[:3] for e in np.eye(4)]).T
+    qt = quat_conjugate(p.q_target)
+    Lq = np.array([quat_multiply(qt, e)[1:] for e in np.eye(4)]).T
     att = lambda x: Lq @ sh.propagate_quaternion(sh._rates(x.reshape(3, n), p), p.dt, p.q0)  # noqa: E731
     obj = lambda x: float(np.sum((x.reshape(3, n) - x.reshape(3, n).mean(axis=1, keepdims=True)) ** 2)) / n  # noqa: E731
     x0 = np.concatenate([np.r_[np.ones(n // 2), -np.ones(n - n // 2)]] * 3)

@@ -25,6 +25,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc.stages import smart_beam as st  # noqa: E402
+from flexsc.stages import smart_beam_ramp as st_ramp  # noqa: E402
 
 
 def main():
@@ -44,8 +45,8 @@ def main():
     part("PPF impulse + random simulations", st.ppf_simulations, cfg, ppf["design"]["G"].value)
     part("saturated designs", st.saturated_data, cfg)
     part("saturated Cases I-III simulations", st.saturated_simulations, cfg)
-    sched, _ = part("PPF schedule (DE on the grid)", st.ppf_schedule_data, cfg)
-    part("spin ramp simulations (3 laws)", st.ramp_simulations, cfg, {k: v.value for k, v in sched.items()})
+    sched, _ = part("PPF schedule (DE on the grid)", st_ramp.ppf_schedule_data, cfg)
+    part("spin ramp simulations (3 laws)", st_ramp.ramp_simulations, cfg, {k: v.value for k, v in sched.items()})
     smc, _ = part("SMC + LQR designs", st.smc_data, cfg)
     part("SMC vs LQR simulations", st.smc_simulations, cfg, smc["lqr"]["K"].value)
     total = sum(times.values())
@@ -71,10 +72,10 @@ def compare(cfg, sched):
     from flexsc.structures.spin_ramp import PPFSchedule, ramp, simulate_ramp
 
     p, rp = cfg["ppf"], cfg["ramp"]
-    sb, D, rr, acts, sens, Ba, Cs, t, q0, tip = st._ramp_setup(cfg)
+    sb, D, rr, acts, sens, Ba, Cs, t, q0, tip = st_ramp._ramp_setup(cfg)
     grid, W, G = (np.asarray(sched[k]) for k in ("Omega", "frequency", "G"))
     with threadpool_limits(limits=1, user_api="blas"):
-        damping = st._ramp_damping(sb, rr, p, grid)
+        damping = st_ramp._ramp_damping(sb, rr, p, grid)
         laws = {"open": None, "invariable": PPFSchedule.invariable(W, G, p["zeta_c"]),
                 "variable": PPFSchedule(grid, W, G, p["zeta_c"])}
         Om, dOm = ramp(rp["Omega_end"], rp["t_ramp"])
@@ -87,10 +88,10 @@ def compare(cfg, sched):
         cases.append(("ramp study, magnus, 50 s ramp (variable)",
                       dict(ppf=laws["variable"], method="magnus", substeps=cfg["studies"]["ramp"]["substeps"])))
         for label, kw in cases:
-            (qr, _), tr = _timed(lambda: simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, damping=damping,
-                                                       backend="reference", **kw))
-            (qf, _), tf = _timed(lambda: simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, damping=damping,
-                                                       backend="fast", **kw))
+            (qr, _), tr = _timed(lambda kw=kw: simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, damping=damping,
+                                                             backend="reference", **kw))
+            (qf, _), tf = _timed(lambda kw=kw: simulate_ramp(rr, Om, dOm, q0, t, Ba=Ba, Cs=Cs, damping=damping,
+                                                             backend="fast", **kw))
             d = max(np.abs(qr[:, k] - qf[:, k]).max() / np.abs(qr[:, k]).max() for k in tip)
             print(f"{label:44s} {tr:8.2f} {tf:8.3f} {tr / tf:7.1f} {d:16.2e}")
         # the PPF gain optimisation: complex vs balanced real criterion
@@ -98,13 +99,13 @@ def compare(cfg, sched):
         r = p["r_rel"] / cfg["voltage_limit"] ** 2
         de = p["de"]
         for label, Omega in (("PPF DE at the design speed", None), ("PPF DE at Omega = 0", 0.0)):
-            m = rm if Omega is None else st.damped_model(sbp, Omega, p["n_pairs"], p, D0, acts, sens)
+            m = rm if Omega is None else st._damped_model(sbp, Omega, p["n_pairs"], p, D0, acts, sens)
             w = m.frequency[: p["n_filters"]]
             args = (m, w**2, 2 * p["zeta_c"] * w, Ta, Ts, p["q_energy"] * energy_weight(m, sbp.mats), r,
                     p["log10_gain_bounds"])
             kw = dict(seed=de["seed"], popsize=de["popsize"], maxiter=de["maxiter"], tol=de["tol"])
-            ra, tr = _timed(lambda: optimise_ppf_gains(*args, criterion="complex", **kw))
-            rb, tf = _timed(lambda: optimise_ppf_gains(*args, **kw))
+            ra, tr = _timed(lambda args=args, kw=kw: optimise_ppf_gains(*args, criterion="complex", **kw))
+            rb, tf = _timed(lambda args=args, kw=kw: optimise_ppf_gains(*args, **kw))
             dG = np.abs(rb["G"] / ra["G"] - 1).max()
             same = "same G" if np.array_equal(ra["G"], rb["G"]) else f"G differ {dG:.1e}"
             print(f"{label:44s} {tr:8.2f} {tf:8.3f} {tr / tf:7.1f} {same:>16s}  J {ra['J']:.10g} -> {rb['J']:.10g}")

@@ -18,6 +18,7 @@ import argparse
 import copy
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,7 @@ sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc.structures import solar_wing as sw  # noqa: E402
 from flexsc.structures import wing_calibration as wc  # noqa: E402
+from flexsc.stages.solar_wing import targets_from_config, wing_params_from_config  # noqa: E402
 from flexsc.modal.complex_modes import dense_complex_modes  # noqa: E402
 from flexsc.modal.spin_sweep import spin_sweep  # noqa: E402
 
@@ -71,8 +73,9 @@ def main() -> None:
     r = args.repeat
 
     with threadpool_limits(limits=1, user_api="blas"):        # as in a rule job
-        mesh = sw.wing_from_config(wing)
-        t_asm, mats = best_of(r, lambda: sw.assemble(sw.wing_from_config(wing)))
+        params = wing_params_from_config(wing)
+        mesh = sw.build_mesh(params)
+        t_asm, mats = best_of(r, lambda: sw.assemble(sw.build_mesh(params)))
         print(f"solar wing: {mesh.n_nodes} nodes, {mats.M.shape[0]} free DOF (first-order size "
               f"{2 * mats.M.shape[0]}), {args.speeds} spin speeds, {args.modes} modes")
         print(f"assembly                        {t_asm * 1e3:9.1f} ms")
@@ -84,12 +87,13 @@ def main() -> None:
 
         study = copy.deepcopy(wing)
         study["mesh"].update(cfg["solar_wing_study"]["mesh"])
-        g0 = study["geometry"]
-        geos = [dict(g0, panel_thickness=g0["panel_thickness"] * (1 + 1e-4 * k),
-                     yoke_length=g0["yoke_length"] * (1 + 1e-4 * k)) for k in range(20)]
+        sp, targets = wing_params_from_config(study), targets_from_config(study)
+        g0 = sp.geometry
+        geos = [replace(g0, panel_thickness=g0.panel_thickness * (1 + 1e-4 * k),
+                        yoke_length=g0.yoke_length * (1 + 1e-4 * k)) for k in range(20)]
         t = time.perf_counter()
         for g in geos:
-            wc.evaluate(study, g)
+            wc.evaluate(replace(sp, geometry=g), targets)
         t_eval = (time.perf_counter() - t) / len(geos)
         print(f"calibration evaluation, 6 x 6   {t_eval * 1e3:9.1f} ms   (218 of them in the study's re-fit)")
 

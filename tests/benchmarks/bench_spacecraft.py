@@ -73,8 +73,8 @@ def zero_input(models, sim, repeat):
             for order in (1, 0):
                 kw = dict(rate=np.radians(rate), duration=sim["duration"], order=order, eta0=eta0,
                           output_step=sim["output_step"], method=sim["method"], rtol=sim["rtol"], atol=sim["atol"])
-                r, tr = _best(lambda: sc.simulate(model, **kw), 1)
-                f, tf = _best(lambda: sc.simulate(model, backend="fast", **kw), repeat)
+                r, tr = _best(lambda model=model, kw=kw: sc.simulate(model, **kw), 1)
+                f, tf = _best(lambda model=model, kw=kw: sc.simulate(model, backend="fast", **kw), repeat)
                 dr = np.linalg.norm(r.H_inertial - r.H_inertial[0], axis=1).max()
                 df = np.linalg.norm(f.H_inertial - f.H_inertial[0], axis=1).max()
                 _row(f"{name} {rate:g} deg/s {'first' if order else 'zero'}-order {sim['duration']:g} s",
@@ -101,19 +101,21 @@ def slews(model, cfg, repeat):
         if shaper not in tables:
             continue
         chi, ref_tab = tables[shaper]
-        _, tr = _best(lambda: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"]), 1)
-        new_tab, tf = _best(lambda: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"],
-                                                               backend="fast"), repeat)
+        _, tr = _best(lambda chi=chi: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"]), 1)
+        new_tab, tf = _best(lambda chi=chi: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"],
+                                                                       backend="fast"), repeat)
         _row(f"{shaper}: nominal torque table", man.duration, tr, tf,
              float(np.abs(new_tab - ref_tab).max() / np.abs(ref_tab).max()), 0)
         tau = slew.chebyshev_torque(ref_tab, man)
         args = (model, tau, man, settle, so["rtol"], so["atol"], so["output_step"])
-        r, tr = _best(lambda: slew.simulate_slew(*args), 1)
-        f, tf = _best(lambda: slew.simulate_slew(*args, backend="fast"), repeat)
+        r, tr = _best(lambda args=args: slew.simulate_slew(*args), 1)
+        f, tf = _best(lambda args=args: slew.simulate_slew(*args, backend="fast"), repeat)
+
         # middle option: solve_ivp interval by interval with the compiled right-hand side
-        plain = lambda t, x=None: tau(t)  # noqa: E731  (no Chebyshev table attached -> solve_ivp path)
-        m, tm = _best(lambda: slew.simulate_slew(model, plain, man, settle, so["rtol"], so["atol"],
-                                                 so["output_step"], backend="fast"), 1)
+        def plain(t, x=None, tau=tau):  # no Chebyshev table attached -> solve_ivp path
+            return tau(t)
+        m, tm = _best(lambda plain=plain: slew.simulate_slew(model, plain, man, settle, so["rtol"], so["atol"],
+                                                             so["output_step"], backend="fast"), 1)
         _row(f"{shaper}: slew, compiled DOP853", T, tr, tf, _sdiff(_state(r), _state(f)), f["nfev"])
         _row(f"{shaper}: slew, solve_ivp + compiled rhs", T, tr, tm, _sdiff(_state(r), _state(m)), m["nfev"])
         print(f"{'':40s} attitude error at the end: ref {r['attitude_error_deg'][-1]:.6e} deg, "

@@ -14,7 +14,7 @@ own Snakefile: the closest to a clean clone that keeps uncommitted changes.
 
 ``--baseline REV`` first builds commit REV the same way (``git archive``: a clean tree, no numba
 cache) and prints every figure of both runs with the ratio, so that both are measured under the
-same machine load.  Issue 13's targets are printed with each figure: clean build under 120 s,
+same machine load.  The targets are printed with each figure: clean build under 120 s,
 no job over 20 s, no-op rerun under 2 s (on 2 cores).
 
 Run:  python tests/benchmarks/bench_workflow.py [--fresh] [--baseline REV] [--cores 2] [--keep] [--top 15]

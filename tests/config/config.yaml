@@ -1,7 +1,7 @@
 # Reduced config for the integration test: same cases, coarse meshes and sweeps.
-# Passed with --configfile, it is merged over config/config.yaml.  Every stage and every issue-12
-# study stays enabled (142 jobs; about 2 min on 2 quiet cores: 233 s of CPU, most of it the ~1.5 s
-# start-up of each job).  Chapters 6-7 keep every case the issues list (the metrics tables check them).
+# Passed with --configfile, it is merged over config/config.yaml.  Every stage and every study beyond
+# the book stays enabled (142 jobs; about 2 min on 2 quiet cores: 233 s of CPU, most of it the ~1.5 s
+# start-up of each job).  Chapters 6-7 keep every case of the book's sections (the metrics tables check them).
 shaping:
   maneuver: {duration: 8.0, settle: 3.0}
   design: {n_intervals: 20}
@@ -9,7 +9,7 @@ shaping:
   sweep: {freq_error_pct: {min: -10.0, max: 10.0, n: 2}, damping: {min: 0.0, max: 0.0, n: 1}, chunks: 1}
   tradeoff: {durations: [6.0]}
   solver: {rtol: 1.0e-7, atol: 1.0e-9, output_step: 0.1}
-shaping_study:                       # issue 12: two of the four variants, one frequency error
+shaping_study:                       # 5.3 robustness study: two of the four variants, one frequency error
   variants: [three_modes, tracking_torque]
   freq_error_pct: [10.0]
 beams:
@@ -34,7 +34,7 @@ smart_beam:
   saturated: {t_end: 20.0, dt: 0.02}
   ramp: {t_end: 10.0, t_ramp: 10.0, dt_out: 0.05, n_basis: 8, schedule_Omega: [0.0, 3.1415927]}
   smc: {t_end: 10.0}
-  studies:                           # issue 12: two damping models, two seeds, one direction, one ramp
+  studies:                           # 4.3.2 studies: two damping models, two seeds, one direction, one ramp
     damping_models: [nonspinning, complex_rate]
     random: {seeds: [7, 8], directions: [z, yz]}
     ramp: {zeta_c: [0.5], t_ramp: [10.0]}
@@ -45,7 +45,7 @@ spacecraft:
 solar_wing:
   mesh: {n_span: 6, n_width_inner: 6, n_width_outer: 1, n_arm: 8}
   modal: {n_modes: 8, spin: {omega_star_max: 0.5, n_points: 3, extra_points: [0.1]}}
-# --- issue-12 studies, reduced (every study still built: fewer cases, shorter runs) ---
+# --- studies beyond the book, reduced (every study still built: fewer cases, shorter runs) ---
 solar_wing_study:
   trust: [0.3]                       # one linearised trade-off instead of three
   max_evaluations: 4                 # the 10-mode re-fit stops early (its status is recorded, not enforced)

@@ -16,6 +16,21 @@
 # 3.2.1.3 (mode_phases_example_3), both computed since. The SMC-only "nearly 40 s" of 7.4 was added with them.
 tolerance: 0.01
 
+# The config that sets the book's setting of the numbers of each section (prefixes of dotted config
+# keys; an entry may list its own under `depends`).  A run whose config differs from the default
+# config (the book's setting) under one of them reports the section's numbers as `not_comparable`,
+# naming the keys, with the values it computed.
+depends_by_section:
+  "3.2.1": [beams, modal_cases, modal_solver, beam_reports]
+  "3.2.2": [solar_wing]
+  "3.3": [solar_wing, spacecraft]
+  "4": [smart_beam]
+  "5": [shaping, spacecraft, solar_wing]
+  "6.2": [attitude_hinf, hub_plate, spacecraft, solar_wing]
+  "6.3": [attitude_smc, hub_plate, spacecraft, solar_wing]
+  "6.4": [coupling, hub_plate]
+  "7": [testbed, hub_plate]
+
 entries:
   # ---------------------------------------------------------------- chapter 3.2.1: spinning beams
   - section: "3.2.1 Table 3.2"

@@ -40,9 +40,9 @@ table_3_8.csv: {chapter: 3, section: "3.2.2 Solar wing", label: "Table 3.8",
 wing_spin_sweep.csv: {chapter: 3, section: "3.2.2 Solar wing", label: "wing spin sweep",
   caption: "Natural frequencies of the solar wing versus spin speed (the data of Figs 3.10-3.15)."}
 table_3_8_extended.csv: {chapter: 3, section: "3.2.2 Solar wing", label: "Table 3.8 (modes 7-10)",
-  caption: "Table 3.8 modes 7-10 against the calibrated layout (project's study, issue 12)."}
+  caption: "Table 3.8 modes 7-10 against the calibrated layout (project's study beyond the book)."}
 wing_mode_sensitivity.csv: {chapter: 3, section: "3.2.2 Solar wing", label: "wing mode sensitivity",
-  caption: "Sensitivity of the solar-wing modes to the calibrated geometry parameters (project's study, issue 12)."}
+  caption: "Sensitivity of the solar-wing modes to the calibrated geometry parameters (project's study beyond the book)."}
 fig_3_9.png: {chapter: 3, section: "3.2.2 Solar wing", label: "Fig 3.9",
   caption: "Fig 3.9: the first mode shapes of the cantilevered solar wing (plate FE)."}
 fig_3_10.png: {chapter: 3, section: "3.2.2 Solar wing", label: "Fig 3.10",
@@ -97,37 +97,37 @@ fig_3_28.png: {chapter: 3, section: "3.3 Spacecraft with rotating wings", label:
   caption: "Fig 3.28: Euler-angle deviation first-order minus zero-order model, second wing rate."}
 
 # --- Chapter 4: vibration control of the spinning smart beam --------------------------------
-saturated_cases.csv: {chapter: 4, section: "4.3 Saturated LQR", label: "saturated cases",
-  caption: "Settling times and peaks of the saturated-LQR Cases I-III (Figs 4.2-4.4), the numbers quoted in 4.3.2."}
-smc_vs_lqr.csv: {chapter: 4, section: "4.3 Sliding-mode control", label: "SMC vs LQR",
+saturated_cases.csv: {chapter: 4, section: "4.2 Saturated LQR", label: "saturated cases",
+  caption: "Settling times and peaks of the saturated-LQR Cases I-III (Figs 4.2-4.4), the numbers quoted in 4.2.3.2."}
+smc_vs_lqr.csv: {chapter: 4, section: "4.4 Sliding-mode control", label: "SMC vs LQR",
   caption: "Sliding-mode control against LQR under the voltage saturation: settling, peak tip deflections, peak voltage, control energy (project's comparison)."}
-ppf_impulse.csv: {chapter: 4, section: "4.4 PPF control", label: "PPF impulse",
+ppf_impulse.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF impulse",
   caption: "Tip response to an impulse with and without PPF control (the data of Fig 4.5)."}
-ppf_random.csv: {chapter: 4, section: "4.4 PPF control", label: "PPF random",
+ppf_random.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF random",
   caption: "Tip response to a random load with and without PPF control (the data of Fig 4.6)."}
-ppf_gains.csv: {chapter: 4, section: "4.4 PPF control", label: "PPF gains",
+ppf_gains.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF gains",
   caption: "PPF filter gains, frequencies and damping of the invariable and the scheduled (variable) design."}
-spin_ramp_settling.csv: {chapter: 4, section: "4.4 PPF control", label: "spin-ramp settling",
+spin_ramp_settling.csv: {chapter: 4, section: "4.3 PPF control", label: "spin-ramp settling",
   caption: "Settling times of the spin-ramp response under the invariable and the variable PPF (Fig 4.7)."}
-ppf_damping_models.csv: {chapter: 4, section: "4.4 PPF control", label: "PPF damping models",
-  caption: "PPF results under alternative structural-damping models (project's gap study, issue 12)."}
-ppf_random_readings.csv: {chapter: 4, section: "4.4 PPF control", label: "PPF random readings",
-  caption: "Readings of the random-load PPF reduction under the interpretations of the book's text (project's gap study, issue 12)."}
-spin_ramp_study.csv: {chapter: 4, section: "4.4 PPF control", label: "spin-ramp study",
-  caption: "Spin-ramp settling over ramp rates and schedules (project's gap study, issue 12)."}
-fig_4_2.png: {chapter: 4, section: "4.3 Saturated LQR", label: "Fig 4.2",
+ppf_damping_models.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF damping models",
+  caption: "PPF results under alternative structural-damping models (project's study of a gap in the book)."}
+ppf_random_readings.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF random readings",
+  caption: "Readings of the random-load PPF reduction under the interpretations of the book's text (project's study of a gap in the book)."}
+spin_ramp_study.csv: {chapter: 4, section: "4.3 PPF control", label: "spin-ramp study",
+  caption: "Spin-ramp settling over ramp rates and schedules (project's study of a gap in the book)."}
+fig_4_2.png: {chapter: 4, section: "4.2 Saturated LQR", label: "Fig 4.2",
   caption: "Fig 4.2: the time-varying parameter alpha of Case III of the saturated LQR."}
-fig_4_3.png: {chapter: 4, section: "4.3 Saturated LQR", label: "Fig 4.3",
+fig_4_3.png: {chapter: 4, section: "4.2 Saturated LQR", label: "Fig 4.3",
   caption: "Fig 4.3: actuator voltages of the saturated-LQR Cases I-III."}
-fig_4_4.png: {chapter: 4, section: "4.3 Saturated LQR", label: "Fig 4.4",
+fig_4_4.png: {chapter: 4, section: "4.2 Saturated LQR", label: "Fig 4.4",
   caption: "Fig 4.4: tip deflections of the spinning smart beam under the saturated-LQR Cases I-III."}
-fig_4_5.png: {chapter: 4, section: "4.4 PPF control", label: "Fig 4.5",
+fig_4_5.png: {chapter: 4, section: "4.3 PPF control", label: "Fig 4.5",
   caption: "Fig 4.5: tip response to an impulse, without control and with PPF."}
-fig_4_6.png: {chapter: 4, section: "4.4 PPF control", label: "Fig 4.6",
+fig_4_6.png: {chapter: 4, section: "4.3 PPF control", label: "Fig 4.6",
   caption: "Fig 4.6: tip response to a random load, without control and with PPF."}
-fig_4_7.png: {chapter: 4, section: "4.4 PPF control", label: "Fig 4.7",
+fig_4_7.png: {chapter: 4, section: "4.3 PPF control", label: "Fig 4.7",
   caption: "Fig 4.7: tip response during a spin ramp under the invariable and the variable (scheduled) PPF."}
-fig_smc_vs_lqr.png: {chapter: 4, section: "4.3 Sliding-mode control", label: "SMC vs LQR",
+fig_smc_vs_lqr.png: {chapter: 4, section: "4.4 Sliding-mode control", label: "SMC vs LQR",
   caption: "Sliding-mode control against LQR under the +-1000 V saturation: tip deflections and voltages (project's comparison, no book figure)."}
 
 # --- Chapter 5: input shaping --------------------------------------------------------------
@@ -138,9 +138,9 @@ shaping_sweep.csv: {chapter: 5, section: "5.4 Robustness", label: "sensitivity s
 shaping_tradeoff.csv: {chapter: 5, section: "5.4 Robustness", label: "maneuver-time trade-off",
   caption: "Maneuver time against residual vibration of the shapers (project's trade-off study)."}
 shaping_robustness_variants.csv: {chapter: 5, section: "5.4 Robustness", label: "robustness variants",
-  caption: "Robustness of the shapers under the variants of the book's perturbation (project's gap study, issue 12)."}
+  caption: "Robustness of the shapers under the variants of the book's perturbation (project's study of a gap in the book)."}
 shaping_robustness_ordering.csv: {chapter: 5, section: "5.4 Robustness", label: "robustness ordering",
-  caption: "Ordering of the shapers by residual vibration under each perturbation variant (project's gap study, issue 12)."}
+  caption: "Ordering of the shapers by residual vibration under each perturbation variant (project's study of a gap in the book)."}
 fig_5_13.png: {chapter: 5, section: "5.3 Shaped slews", label: "Fig 5.13",
   caption: "Fig 5.13: control torques of the unshaped and the ZV-shaped slew."}
 fig_5_14.png: {chapter: 5, section: "5.3 Shaped slews", label: "Fig 5.14",
@@ -185,11 +185,11 @@ shaping_tradeoff.png: {chapter: 5, section: "5.4 Robustness", label: "trade-off"
   caption: "Maneuver time against residual vibration of the shapers (project's trade-off figure, no book figure)."}
 
 # --- Chapter 6: attitude control and coupling control ---------------------------------------
-hub_plate_parameters.csv: {chapter: 6, section: "6.1 Hub-plate model", label: "hub-plate parameters",
+hub_plate_parameters.csv: {chapter: 6, section: "6.2.2.1 Hub-plate model", label: "hub-plate parameters",
   caption: "Parameters of the hub-plate model (plate FE: inertia, coupling coefficients, modal frequencies)."}
-hub_plate_calibration.csv: {chapter: 6, section: "6.1 Hub-plate model", label: "hub-plate calibration",
+hub_plate_calibration.csv: {chapter: 6, section: "6.2.2.1 Hub-plate model", label: "hub-plate calibration",
   caption: "Calibration of the hub-plate model against the frequencies the book quotes."}
-hub_plate_convergence.csv: {chapter: 6, section: "6.1 Hub-plate model", label: "hub-plate convergence",
+hub_plate_convergence.csv: {chapter: 6, section: "6.2.2.1 Hub-plate model", label: "hub-plate convergence",
   caption: "Mesh convergence of the hub-plate frequencies."}
 fig_6_2.png: {chapter: 6, section: "6.2 H-infinity control", label: "Fig 6.2",
   caption: "Fig 6.2 (project's own scenario: the book's 6.2.2 is lost): hub-plate, H-infinity output feedback (DGKF), 10 deg rest-to-rest slew: hub angle, rate, torque."}

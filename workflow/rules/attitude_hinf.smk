@@ -1,4 +1,4 @@
-# Stage: robust H-infinity attitude control (issue 9 part 2; book 6.2, Eq 6.1-6.22, Figs 6.2-6.7).
+# Stage: robust H-infinity attitude control (book 6.2, Eq 6.1-6.22, Figs 6.2-6.7).
 # Designs (results/control/hinf_<case>.h5) -> closed-loop simulations (results/sim/hinf_<case>.h5,
 # results/attitude/metrics/hinf_<case>.csv) -> Figs 6.2-6.7.  The book's 6.2.2 (the simulations
 # and their figures) is lost: the scenario and the captions below are this project's.
@@ -6,8 +6,8 @@
 AH = config["attitude_hinf"]
 AH_COMMON = {k: AH[k] for k in ("epsilon", "level_factor", "gamma_bracket", "gamma_rtol", "agreement_rtol",
                                 "tolerances")}
-AH_SYSTEM = {"hub_plate": "results/system/hub_plate.h5", "spacecraft": "results/system/spacecraft_book.h5",
-             "spacecraft_tv": "results/system/spacecraft_book.h5"}
+# the spacecraft cases' plant: the system artefact of spacecraft.parameter_set (SC_SYSTEM, common.smk)
+AH_SYSTEM = {"hub_plate": results("system/hub_plate.h5"), "spacecraft": SC_SYSTEM, "spacecraft_tv": SC_SYSTEM}
 AH_SUB = {"hub_plate": "hub_plate", "spacecraft": "spacecraft", "spacecraft_tv": "spacecraft"}
 # figure catalogue: number -> caption (the book's captions of Figs 6.2-6.7 do not survive)
 HINF_FIGURES = {
@@ -26,14 +26,14 @@ rule hinf_design_hub_plate:
     input:
         system=AH_SYSTEM["hub_plate"],
     output:
-        "results/control/hinf_hub_plate.h5",
+        results("control/hinf_hub_plate.h5"),
     params:
         kind="hub_plate",
         cfg={**AH_COMMON, "hub_plate": AH["hub_plate"]},
     log:
-        "logs/control/hinf_hub_plate.log",
+        logs("control/hinf_hub_plate.log"),
     benchmark:
-        "benchmarks/control/hinf_hub_plate.tsv"
+        benchmarks("control/hinf_hub_plate.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -48,14 +48,14 @@ rule hinf_design_spacecraft:
     input:
         system=AH_SYSTEM["spacecraft"],
     output:
-        "results/control/hinf_spacecraft.h5",
+        results("control/hinf_spacecraft.h5"),
     params:
         kind="spacecraft",
         cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
     log:
-        "logs/control/hinf_spacecraft.log",
+        logs("control/hinf_spacecraft.log"),
     benchmark:
-        "benchmarks/control/hinf_spacecraft.tsv"
+        benchmarks("control/hinf_spacecraft.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -69,16 +69,16 @@ rule hinf_design_spacecraft:
 rule hinf_design_spacecraft_tv:
     input:
         system=AH_SYSTEM["spacecraft_tv"],
-        nominal="results/control/hinf_spacecraft.h5",
+        nominal=results("control/hinf_spacecraft.h5"),
     output:
-        "results/control/hinf_spacecraft_tv.h5",
+        results("control/hinf_spacecraft_tv.h5"),
     params:
         kind="spacecraft_tv",
         cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
     log:
-        "logs/control/hinf_spacecraft_tv.log",
+        logs("control/hinf_spacecraft_tv.log"),
     benchmark:
-        "benchmarks/control/hinf_spacecraft_tv.tsv"
+        benchmarks("control/hinf_spacecraft_tv.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -92,17 +92,17 @@ rule hinf_design_spacecraft_tv:
 rule hinf_sim_hub_plate:
     input:
         system=AH_SYSTEM["hub_plate"],
-        design="results/control/hinf_hub_plate.h5",
+        design=results("control/hinf_hub_plate.h5"),
     output:
-        sim="results/sim/hinf_hub_plate.h5",
-        metrics="results/attitude/metrics/hinf_hub_plate.csv",
+        sim=results("sim/hinf_hub_plate.h5"),
+        metrics=results("attitude/metrics/hinf_hub_plate.csv"),
     params:
         kind="hub_plate",
         cfg={**AH_COMMON, "hub_plate": AH["hub_plate"]},
     log:
-        "logs/sim/hinf_hub_plate.log",
+        logs("sim/hinf_hub_plate.log"),
     benchmark:
-        "benchmarks/sim/hinf_hub_plate.tsv"
+        benchmarks("sim/hinf_hub_plate.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -116,17 +116,17 @@ rule hinf_sim_hub_plate:
 rule hinf_sim_spacecraft:
     input:
         system=AH_SYSTEM["spacecraft"],
-        design="results/control/hinf_spacecraft.h5",
+        design=results("control/hinf_spacecraft.h5"),
     output:
-        sim="results/sim/hinf_spacecraft.h5",
-        metrics="results/attitude/metrics/hinf_spacecraft.csv",
+        sim=results("sim/hinf_spacecraft.h5"),
+        metrics=results("attitude/metrics/hinf_spacecraft.csv"),
     params:
         kind="spacecraft",
         cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
     log:
-        "logs/sim/hinf_spacecraft.log",
+        logs("sim/hinf_spacecraft.log"),
     benchmark:
-        "benchmarks/sim/hinf_spacecraft.tsv"
+        benchmarks("sim/hinf_spacecraft.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -140,18 +140,18 @@ rule hinf_sim_spacecraft:
 rule hinf_sim_spacecraft_tv:
     input:
         system=AH_SYSTEM["spacecraft_tv"],
-        design="results/control/hinf_spacecraft_tv.h5",
-        nominal="results/control/hinf_spacecraft.h5",
+        design=results("control/hinf_spacecraft_tv.h5"),
+        nominal=results("control/hinf_spacecraft.h5"),
     output:
-        sim="results/sim/hinf_spacecraft_tv.h5",
-        metrics="results/attitude/metrics/hinf_spacecraft_tv.csv",
+        sim=results("sim/hinf_spacecraft_tv.h5"),
+        metrics=results("attitude/metrics/hinf_spacecraft_tv.csv"),
     params:
         kind="spacecraft_tv",
         cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
     log:
-        "logs/sim/hinf_spacecraft_tv.log",
+        logs("sim/hinf_spacecraft_tv.log"),
     benchmark:
-        "benchmarks/sim/hinf_spacecraft_tv.tsv"
+        benchmarks("sim/hinf_spacecraft_tv.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -164,19 +164,19 @@ rule hinf_sim_spacecraft_tv:
 
 rule hinf_figures:
     input:
-        hub="results/sim/hinf_hub_plate.h5",
-        sc="results/sim/hinf_spacecraft.h5",
-        sc_tv="results/sim/hinf_spacecraft_tv.h5",
-        design_tv="results/control/hinf_spacecraft_tv.h5",
+        hub=results("sim/hinf_hub_plate.h5"),
+        sc=results("sim/hinf_spacecraft.h5"),
+        sc_tv=results("sim/hinf_spacecraft_tv.h5"),
+        design_tv=results("control/hinf_spacecraft_tv.h5"),
     output:
-        [report_file(f"results/figures/{f}.png") for f in HINF_FIGURES],
+        [report_file(results(f"figures/{f}.png")) for f in HINF_FIGURES],
     params:
-        caption=report_caption([f"results/figures/{f}.png" for f in HINF_FIGURES]),
+        caption=report_caption([results(f"figures/{f}.png") for f in HINF_FIGURES]),
         captions=HINF_FIGURES,
     log:
-        "logs/figures/hinf_figures.log",
+        logs("figures/hinf_figures.log"),
     benchmark:
-        "benchmarks/figures/hinf_figures.tsv"
+        benchmarks("figures/hinf_figures.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -188,8 +188,8 @@ rule hinf_figures:
 
 
 TARGETS["attitude_hinf"] = (
-    [f"results/control/hinf_{c}.h5" for c in AH_SYSTEM]
-    + [f"results/sim/hinf_{c}.h5" for c in AH_SYSTEM]
-    + [f"results/attitude/metrics/hinf_{c}.csv" for c in AH_SYSTEM]
-    + [f"results/figures/{f}.png" for f in HINF_FIGURES]
+    [results(f"control/hinf_{c}.h5") for c in AH_SYSTEM]
+    + [results(f"sim/hinf_{c}.h5") for c in AH_SYSTEM]
+    + [results(f"attitude/metrics/hinf_{c}.csv") for c in AH_SYSTEM]
+    + [results(f"figures/{f}.png") for f in HINF_FIGURES]
 )

@@ -1,20 +1,30 @@
 # Shared by every rules file (include it first): the config validation, the values that more
 # than one rules file uses, the small helpers (the other rules files hold no `def`), TARGETS.
 # A rules file uses names of another subsystem's file only through this one.
+import os
 from copy import deepcopy
 from pathlib import Path
 
 # Snakefile put the checkout's own flexsc package (workflow/flexsc) first on sys.path
-from flexsc.io.config import ParseCheckMemo, added_entries, apply_entries, load_yaml, validate_config
-from flexsc.io.provenance import code_hash, frozen_sources
+from flexsc.io.config import (ConfigError, ParseCheckMemo, added_entries, apply_entries, config_differences, config_hash,
+                              load_yaml, merge_overlay, validate_config)
+from flexsc.io.provenance import code_hash, frozen_sources, tree_sha256
+from flexsc.stages import SUBSYSTEMS
+from flexsc.stages.checks import check_run
+
+
+def checkout_file(*parts):
+    """A file of the checkout (the directory of the Snakefile), as a path relative to the working
+    directory: Snakemake's convention for every input, so that the metadata of a built tree
+    names no absolute path and a copied or moved tree plans no job (docs/conventions.md)."""
+    return os.path.relpath(Path(workflow.basedir, *parts), Path.cwd())
+
 
 # --- config validation, all of it at parse time: `snakemake -n` refuses a bad value anywhere in
 # the config before any job runs, naming the dotted key, its value and the allowed range.
-SCHEMA = str(Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+SCHEMA = checkout_file("workflow", "schemas", "config.schema.yaml")
 # the modules of the checks: a change to their code checks every config again
-CHECK_MODULES = ["flexsc.io.config"] + [f"flexsc.stages.{s}" for s in (
-    "spinning_beam", "solar_wing", "spacecraft", "smart_beam", "shaping", "attitude_smc", "hub_plate",
-    "attitude_hinf", "coupling", "testbed")]
+CHECK_MODULES = ["flexsc.io.config", "flexsc.stages", "flexsc.stages.checks"] + [f"flexsc.stages.{s}" for s in SUBSYSTEMS]
 # a config that passed every check below with the same schema and code is not checked again
 # (the checks import the numerics and build two models: most of a no-op run's time otherwise);
 # the schema's defaults it got are filled in from the memo
@@ -25,53 +35,78 @@ _defaults = _PARSE_MEMO.get(_PARSE_KEY)
 if _defaults is not None:
     apply_entries(config, _defaults)
 else:
-    from flexsc.stages.shaping import check_shaping_section
-    from flexsc.stages.smart_beam import check_smart_beam, check_smart_beam_speeds
-    from flexsc.stages.solar_wing import check_solar_wing
-    from flexsc.stages.spacecraft import check_spacecraft
-    from flexsc.stages.spinning_beam import check_spinning_beam
-    from flexsc.stages.attitude_smc import check_attitude_smc
-    from flexsc.stages.hub_plate import check_hub_plate
-    from flexsc.stages.attitude_hinf import check_attitude_hinf
-    from flexsc.stages.coupling import check_coupling
-    from flexsc.stages.testbed import check_testbed
+    from flexsc.stages.checks import check_config
 
     _given = deepcopy(config)
     # the schema (filling its defaults in, as snakemake.utils.validate would), NaN/inf anywhere,
     # integers given as floats, cross-references of beams and cases
     validate_config(config, SCHEMA, fill_defaults=True)
-    # the semantic checks of each subsystem, once each (no rule script repeats them); the two
-    # that need a model build it from the config here (smart beam: its critical spin speed;
-    # shaping: the book-set spacecraft model).  Checks that need an artefact stay in their rule:
-    # shaping on the fe parameter set (shaping_design, shaping_tradeoff: check_shaping_fe).
-    check_spinning_beam(config)
-    check_solar_wing(config["solar_wing"])
-    check_spacecraft(config["spacecraft"], solar_wing=config["solar_wing"])
-    check_smart_beam(config["smart_beam"])
-    check_smart_beam_speeds(deepcopy(config["smart_beam"]))
-    check_shaping_section(config["shaping"], deepcopy(config["spacecraft"]))
-    # chapter 6-7 subsystems: add one `check_<subsystem>(config["<section>"])` line here and
-    # its module to CHECK_MODULES
-    check_attitude_smc(config["attitude_smc"])
-    check_hub_plate(config["hub_plate"])
-    check_attitude_hinf(config["attitude_hinf"])
-    check_coupling(config["coupling"])
-    check_testbed(config["testbed"])
+    # the semantic checks of each subsystem, once each (no rule script repeats them)
+    check_config(config)
     _PARSE_MEMO.put(_PARSE_KEY, added_entries(_given, config))
+
+# --- named runs: `run: {name: <name>}` in an overlay sends every output, log and benchmark of the
+# run to results/<name>/, logs/<name>/, benchmarks/<name>/, so an experiment never overwrites the
+# book's tree; the default run (name "") keeps results/, logs/, benchmarks/ (README, "Your own study")
+RUN_NAME = config["run"]["name"]
+RUN_DIR = f"{RUN_NAME}/" if RUN_NAME else ""
+
+
+def results(path):
+    """``results/<path>`` of the default run, ``results/<run.name>/<path>`` of a named run."""
+    return f"results/{RUN_DIR}{path}"
+
+
+def logs(path):
+    return f"logs/{RUN_DIR}{path}"
+
+
+def benchmarks(path):
+    return f"benchmarks/{RUN_DIR}{path}"
+
 
 ENV = "../envs/flexsc.yaml"
 
 
+# --- scenarios (scenarios.smk): config/scenarios.yaml maps a name to an overlay; each scenario is
+# the config of this run with the overlay merged over it and run.name set to the scenario's name.
+# The schema is checked here, at parse time, for every scenario; a scenario's semantic checks run
+# when its nested build parses (its job then fails naming the key).
+def _load_scenarios():
+    path = Path(checkout_file("config", "scenarios.yaml"))
+    if RUN_NAME or not path.exists():
+        return {}
+    scenarios = load_yaml(path) or {}
+    if not isinstance(scenarios, dict):
+        raise ConfigError(f"{path}: a mapping of scenario name to overlay, not {type(scenarios).__name__}")
+    for name, overlay in scenarios.items():
+        merged = merge_overlay(config, {**(overlay or {}), "run": {"name": str(name)}})
+        try:
+            validate_config(merged, SCHEMA)
+            check_run(merged["run"])
+        except ConfigError as err:
+            raise ConfigError(f"scenario {name!r} of {path}: {err}") from None
+    return {str(k): v or {} for k, v in scenarios.items()}
+
+
+SCENARIOS = _load_scenarios()
+SCENARIO_BASE_SHA256 = config_hash(config)
+# the nested build of a scenario depends on the whole workflow's code (it decides itself what to rebuild)
+WORKFLOW_CODE_SHA256 = tree_sha256(workflow.basedir, ["Snakefile", "workflow/rules/*.smk", "workflow/scripts/*.py",
+                                                     "workflow/flexsc/**/*.py", "workflow/schemas/*.yaml"]) if SCENARIOS else ""
+
+
 def reference(name):
     """A book-values file of workflow/reference (an input of the rules that compare with it)."""
-    return str(Path(workflow.basedir) / "workflow" / "reference" / name)
+    return checkout_file("workflow", "reference", name)
 
 
 # --- values used by more than one rules file
 # the spacecraft system artefact of spacecraft.parameter_set: the plant of the spacecraft
 # simulations (spacecraft.smk) and of the input-shaping slews (shaping.smk)
-SC_SYSTEM = f"results/system/spacecraft_{config['spacecraft']['parameter_set']}.h5"
-# the smart-beam model keys: every smart-beam rule passes them (smart_beam.smk)
+SC_SYSTEM = results(f"system/spacecraft_{config['spacecraft']['parameter_set']}.h5")
+# the smart-beam model keys (beam, mesh, patches, voltage limit), the one list of them: every
+# smart-beam rule passes them (smart_beam.smk)
 SB_MODEL = {k: config["smart_beam"][k] for k in ("beam", "n_elements", "patch", "patches", "voltage_limit")}
 
 # --- spinning beams: modal-case lookups (spinning_beam.smk)
@@ -92,7 +127,7 @@ def mesh_case_cfg(case):
 
 
 def modal(case):
-    return f"results/modal/beam_{case}.h5"
+    return results(f"modal/beam_{case}.h5")
 
 
 def table_points(case, tables, figures):
@@ -118,7 +153,7 @@ TARGETS = {}
 # caption=report_caption(<its report outputs>), which workflow/report/caption.rst renders.  The
 # captions, chapters and sections are in workflow/report/captions.yaml (keyed by file name).
 
-REPORT_CATALOGUE = load_yaml(Path(workflow.basedir) / "workflow" / "report" / "captions.yaml")
+REPORT_CATALOGUE = load_yaml(checkout_file("workflow", "report", "captions.yaml"))
 REPORT_CAPTION = "../report/caption.rst"  # relative to workflow/rules, the directory of every rules file
 
 

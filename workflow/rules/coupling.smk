@@ -1,24 +1,24 @@
-# Stage: coupling control with MFC patches on the hub-plate (issue 10; book 6.4, Eq 6.58-6.67,
+# Stage: coupling control with MFC patches on the hub-plate (book 6.4, Eq 6.58-6.67,
 # Figs 6.22-6.32).  Plant: results/system/hub_plate.h5 (hub_plate.smk).
 # config checks: check_coupling (flexsc.stages.coupling) at parse time in common.smk
 COUPLING = config["coupling"]
 COUPLING_CASES = list(COUPLING["cases"])
 COUPLING_BOOK = reference("book_values_coupling.yaml")
-COUPLING_PLANT = "results/coupling/plant.h5"
+COUPLING_PLANT = results("coupling/plant.h5")
 
 
 rule coupling_plant:
     input:
-        system="results/system/hub_plate.h5",
+        system=results("system/hub_plate.h5"),
     output:
         COUPLING_PLANT,
     params:
         cfg=COUPLING,
         plate_thickness=config["hub_plate"]["plate"]["thickness"],
     log:
-        "logs/coupling/plant.log",
+        logs("coupling/plant.log"),
     benchmark:
-        "benchmarks/coupling/plant.tsv"
+        benchmarks("coupling/plant.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -34,17 +34,17 @@ rule coupling_sim:
         plant=COUPLING_PLANT,
         book=COUPLING_BOOK,
     output:
-        sim="results/coupling/sim/{coupling_case}.h5",
-        metrics="results/coupling/metrics/{coupling_case}.csv",
+        sim=results("coupling/sim/{coupling_case}.h5"),
+        metrics=results("coupling/metrics/{coupling_case}.csv"),
     wildcard_constraints:
         coupling_case="|".join(COUPLING_CASES),
     params:
         cfg=lambda w: {**{k: COUPLING[k] for k in ("voltage_limits", "solver", "metrics")},
                        "cases": {w.coupling_case: COUPLING["cases"][w.coupling_case]}},
     log:
-        "logs/coupling/sim_{coupling_case}.log",
+        logs("coupling/sim_{coupling_case}.log"),
     benchmark:
-        "benchmarks/coupling/sim_{coupling_case}.tsv"
+        benchmarks("coupling/sim_{coupling_case}.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -57,16 +57,16 @@ rule coupling_sim:
 
 rule coupling_table:
     input:
-        [f"results/coupling/metrics/{c}.csv" for c in COUPLING_CASES],
+        [results(f"coupling/metrics/{c}.csv") for c in COUPLING_CASES],
     output:
-        report_file("results/tables/coupling_metrics.csv"),
+        report_file(results("tables/coupling_metrics.csv")),
     params:
-        caption=report_caption("results/tables/coupling_metrics.csv"),
+        caption=report_caption(results("tables/coupling_metrics.csv")),
         cases=COUPLING_CASES,
     log:
-        "logs/tables/coupling_metrics.log",
+        logs("tables/coupling_metrics.log"),
     benchmark:
-        "benchmarks/tables/coupling_metrics.tsv"
+        benchmarks("tables/coupling_metrics.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -79,16 +79,16 @@ rule coupling_table:
 
 rule coupling_figures:
     input:
-        **{c: f"results/coupling/sim/{c}.h5" for c in ("slew_10deg", "slew_10deg_ppf", "slew_60deg", "slew_60deg_ppf")},
+        **{c: results(f"coupling/sim/{c}.h5") for c in ("slew_10deg", "slew_10deg_ppf", "slew_60deg", "slew_60deg_ppf")},
     output:
-        [report_file(f"results/figures/fig_6_{n}.png") for n in range(22, 33)],
+        [report_file(results(f"figures/fig_6_{n}.png")) for n in range(22, 33)],
     params:
-        caption=report_caption([f"results/figures/fig_6_{n}.png" for n in range(22, 33)]),
+        caption=report_caption([results(f"figures/fig_6_{n}.png") for n in range(22, 33)]),
         cfg={c: COUPLING["cases"][c] for c in ("slew_10deg", "slew_10deg_ppf", "slew_60deg", "slew_60deg_ppf")},
     log:
-        "logs/figures/coupling_figures.log",
+        logs("figures/coupling_figures.log"),
     benchmark:
-        "benchmarks/figures/coupling_figures.tsv"
+        benchmarks("figures/coupling_figures.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -99,4 +99,4 @@ rule coupling_figures:
         "../scripts/case_figures.py"
 
 
-TARGETS["coupling"] = ["results/tables/coupling_metrics.csv"] + [f"results/figures/fig_6_{n}.png" for n in range(22, 33)]
+TARGETS["coupling"] = [results("tables/coupling_metrics.csv")] + [results(f"figures/fig_6_{n}.png") for n in range(22, 33)]

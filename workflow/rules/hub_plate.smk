@@ -1,4 +1,4 @@
-# Stage: the hub-plate system (issue 9 part 1; book 6.2.2.1 / 6.3.2.1, testbed 7.2): the clamped
+# Stage: the hub-plate system (book 6.2.2.1 / 6.3.2.1, testbed 7.2): the clamped
 # aluminium plate meshed with the ACM plate element, its cantilever bending modes, the root offset
 # r0 calibrated to the total inertia 10.00 kg m^2, the hybrid-coordinate model of one axis.
 # config checks: check_hub_plate (flexsc.stages.hub_plate) at parse time in common.smk
@@ -11,13 +11,13 @@ HP_MODAL_KEYS = HP_MESH_KEYS + ["hub_inertia", "yoke_inertia", "target_total_ine
 
 rule mesh_hub_plate:
     output:
-        "results/mesh/hub_plate.h5",
+        results("mesh/hub_plate.h5"),
     params:
         cfg={k: HP[k] for k in HP_MESH_KEYS},
     log:
-        "logs/mesh/hub_plate.log",
+        logs("mesh/hub_plate.log"),
     benchmark:
-        "benchmarks/mesh/hub_plate.tsv"
+        benchmarks("mesh/hub_plate.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -30,17 +30,17 @@ rule mesh_hub_plate:
 
 rule modal_hub_plate:
     input:
-        mesh="results/mesh/hub_plate.h5",
+        mesh=results("mesh/hub_plate.h5"),
     output:
-        system="results/system/hub_plate.h5",
-        calibration=report_file("results/tables/hub_plate_calibration.csv"),
+        system=results("system/hub_plate.h5"),
+        calibration=report_file(results("tables/hub_plate_calibration.csv")),
     params:
-        caption=report_caption("results/tables/hub_plate_calibration.csv"),
+        caption=report_caption(results("tables/hub_plate_calibration.csv")),
         cfg={k: HP[k] for k in HP_MODAL_KEYS},
     log:
-        "logs/system/hub_plate.log",
+        logs("system/hub_plate.log"),
     benchmark:
-        "benchmarks/system/hub_plate.tsv"
+        benchmarks("system/hub_plate.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -53,18 +53,18 @@ rule modal_hub_plate:
 
 rule hub_plate_parameters:
     input:
-        system="results/system/hub_plate.h5",
+        system=results("system/hub_plate.h5"),
         book=reference("book_values_hub_plate.yaml"),
     output:
-        table=report_file("results/tables/hub_plate_parameters.csv"),
-        convergence=report_file("results/tables/hub_plate_convergence.csv"),
+        table=report_file(results("tables/hub_plate_parameters.csv")),
+        convergence=report_file(results("tables/hub_plate_convergence.csv")),
     params:
-        caption=report_caption("results/tables/hub_plate_parameters.csv", "results/tables/hub_plate_convergence.csv"),
+        caption=report_caption(results("tables/hub_plate_parameters.csv"), results("tables/hub_plate_convergence.csv")),
         cfg={k: HP[k] for k in HP_MODAL_KEYS + ["convergence_meshes"]},
     log:
-        "logs/tables/hub_plate_parameters.log",
+        logs("tables/hub_plate_parameters.log"),
     benchmark:
-        "benchmarks/tables/hub_plate_parameters.tsv"
+        benchmarks("tables/hub_plate_parameters.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -76,8 +76,8 @@ rule hub_plate_parameters:
 
 
 TARGETS["hub_plate"] = [
-    "results/system/hub_plate.h5",
-    "results/tables/hub_plate_parameters.csv",
-    "results/tables/hub_plate_calibration.csv",
-    "results/tables/hub_plate_convergence.csv",
+    results("system/hub_plate.h5"),
+    results("tables/hub_plate_parameters.csv"),
+    results("tables/hub_plate_calibration.csv"),
+    results("tables/hub_plate_convergence.csv"),
 ]

@@ -28,13 +28,13 @@ SHAPING_FIGURES = {
     "fig_5_30": ("eta", [0], [("zvdd", 0.0, z) for z in _R["damping"]], "VA-ZVDD: first modal coordinate with damping"),
     "fig_5_31": ("tip", [1, 2], [(s, 0.0, _Z_MAX) for s in ("zv", "zvd", "zvdd")], f"Tip deflection, damping {_Z_MAX:g}"),
 }
-SLEWS = expand("results/sim/slew_{shaper}.h5", shaper=SHAPING["shapers"])
+SLEWS = expand(results("sim/slew_{shaper}.h5"), shaper=SHAPING["shapers"])
 
 TARGETS["shaping"] = (
-    [f"results/figures/{f}.png" for f in SHAPING_FIGURES]
-    + ["results/tables/shaping_residuals.csv", "results/tables/shaping_sweep.csv",
-       "results/figures/shaping_sensitivity.png", "results/tables/shaping_tradeoff.csv",
-       "results/figures/shaping_tradeoff.png"]
+    [results(f"figures/{f}.png") for f in SHAPING_FIGURES]
+    + [results("tables/shaping_residuals.csv"), results("tables/shaping_sweep.csv"),
+       results("figures/shaping_sensitivity.png"), results("tables/shaping_tradeoff.csv"),
+       results("figures/shaping_tradeoff.png")]
 )
 
 
@@ -42,15 +42,15 @@ rule shaping_design:
     input:
         system=SC_SYSTEM,
     output:
-        "results/shaping/{shaper}.h5",
+        results("shaping/{shaper}.h5"),
     wildcard_constraints:
         shaper="unshaped|zv|zvd|zvdd",
     params:
         cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "tradeoff", "solver")},
     log:
-        "logs/shaping/{shaper}.log",
+        logs("shaping/{shaper}.log"),
     benchmark:
-        "benchmarks/shaping/{shaper}.tsv"
+        benchmarks("shaping/{shaper}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -64,17 +64,17 @@ rule shaping_design:
 rule shaping_simulate:
     input:
         system=SC_SYSTEM,
-        design="results/shaping/{shaper}.h5",
+        design=results("shaping/{shaper}.h5"),
     output:
-        "results/sim/slew_{shaper}.h5",
+        results("sim/slew_{shaper}.h5"),
     wildcard_constraints:
         shaper="unshaped|zv|zvd|zvdd",
     params:
         cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "robustness", "solver")},
     log:
-        "logs/sim/slew_{shaper}.log",
+        logs("sim/slew_{shaper}.log"),
     benchmark:
-        "benchmarks/sim/slew_{shaper}.tsv"
+        benchmarks("sim/slew_{shaper}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -88,17 +88,17 @@ rule shaping_simulate:
 rule shaping_sweep_chunk:
     input:
         system=SC_SYSTEM,
-        designs=expand("results/shaping/{shaper}.h5", shaper=SHAPING["shapers"]),
+        designs=expand(results("shaping/{shaper}.h5"), shaper=SHAPING["shapers"]),
     output:
-        "results/shaping/sweep/chunk_{chunk}.h5",
+        results("shaping/sweep/chunk_{chunk}.h5"),
     wildcard_constraints:
         chunk=r"\d+",
     params:
         cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "shapers", "sweep", "solver")},
     log:
-        "logs/shaping/sweep_chunk_{chunk}.log",
+        logs("shaping/sweep_chunk_{chunk}.log"),
     benchmark:
-        "benchmarks/shaping/sweep_chunk_{chunk}.tsv"
+        benchmarks("shaping/sweep_chunk_{chunk}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -113,15 +113,15 @@ rule shaping_tradeoff:
     input:
         system=SC_SYSTEM,
     output:
-        table=report_file("results/tables/shaping_tradeoff.csv"),
-        figure=report_file("results/figures/shaping_tradeoff.png"),
+        table=report_file(results("tables/shaping_tradeoff.csv")),
+        figure=report_file(results("figures/shaping_tradeoff.png")),
     params:
-        caption=report_caption("results/tables/shaping_tradeoff.csv", "results/figures/shaping_tradeoff.png"),
+        caption=report_caption(results("tables/shaping_tradeoff.csv"), results("figures/shaping_tradeoff.png")),
         cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "tradeoff", "solver")},
     log:
-        "logs/shaping/tradeoff.log",
+        logs("shaping/tradeoff.log"),
     benchmark:
-        "benchmarks/shaping/tradeoff.tsv"
+        benchmarks("shaping/tradeoff.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -136,14 +136,14 @@ rule shaping_residuals:
     input:
         SLEWS,
     output:
-        report_file("results/tables/shaping_residuals.csv"),
+        report_file(results("tables/shaping_residuals.csv")),
     params:
-        caption=report_caption("results/tables/shaping_residuals.csv"),
+        caption=report_caption(results("tables/shaping_residuals.csv")),
         cfg={k: SHAPING[k] for k in ("maneuver", "shapers")},
     log:
-        "logs/tables/shaping_residuals.log",
+        logs("tables/shaping_residuals.log"),
     benchmark:
-        "benchmarks/tables/shaping_residuals.tsv"
+        benchmarks("tables/shaping_residuals.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -156,17 +156,17 @@ rule shaping_residuals:
 
 rule shaping_sweep:
     input:
-        expand("results/shaping/sweep/chunk_{chunk}.h5", chunk=range(SHAPING["sweep"]["chunks"])),
+        expand(results("shaping/sweep/chunk_{chunk}.h5"), chunk=range(SHAPING["sweep"]["chunks"])),
     output:
-        table=report_file("results/tables/shaping_sweep.csv"),
-        figure=report_file("results/figures/shaping_sensitivity.png"),
+        table=report_file(results("tables/shaping_sweep.csv")),
+        figure=report_file(results("figures/shaping_sensitivity.png")),
     params:
-        caption=report_caption("results/tables/shaping_sweep.csv", "results/figures/shaping_sensitivity.png"),
+        caption=report_caption(results("tables/shaping_sweep.csv"), results("figures/shaping_sensitivity.png")),
         cfg={k: SHAPING[k] for k in ("sweep",)},
     log:
-        "logs/tables/shaping_sweep.log",
+        logs("tables/shaping_sweep.log"),
     benchmark:
-        "benchmarks/tables/shaping_sweep.tsv"
+        benchmarks("tables/shaping_sweep.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -183,9 +183,9 @@ rule shaping_figures:
     input:
         SLEWS,
     output:
-        **{_fig: report_file(f"results/figures/{_fig}.png") for _fig in SHAPING_FIGURES},
+        **{_fig: report_file(results(f"figures/{_fig}.png")) for _fig in SHAPING_FIGURES},
     params:
-        caption=report_caption([f"results/figures/{_fig}.png" for _fig in SHAPING_FIGURES]),
+        caption=report_caption([results(f"figures/{_fig}.png") for _fig in SHAPING_FIGURES]),
         specs={_fig: {"quantity": _q, "components": _c if _q != "schematic" else None,
                       "order": _c if _q == "schematic" else None,
                       "series": [list(s) for s in _series], "title": _title}
@@ -193,9 +193,9 @@ rule shaping_figures:
         shapers=SHAPING["shapers"],
         cfg={"maneuver": SHAPING["maneuver"]},
     log:
-        "logs/figures/shaping_figures.log",
+        logs("figures/shaping_figures.log"),
     benchmark:
-        "benchmarks/figures/shaping_figures.tsv"
+        benchmarks("figures/shaping_figures.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -206,27 +206,27 @@ rule shaping_figures:
         "../scripts/shaping_figures.py"
 
 
-# --- issue 12, item 4: the robustness ordering with one cause removed per variant
+# --- studies beyond the book (docs/shaping.md): the robustness ordering with one cause removed per variant
 SHAPING_STUDY = config["shaping_study"]
-TARGETS["gaps_shaping"] = (["results/tables/shaping_robustness_variants.csv",
-                            "results/tables/shaping_robustness_ordering.csv"] if SHAPING_STUDY["enabled"] else [])
+TARGETS["gaps_shaping"] = ([results("tables/shaping_robustness_variants.csv"),
+                            results("tables/shaping_robustness_ordering.csv")] if SHAPING_STUDY["enabled"] else [])
 
 
 rule shaping_robustness_variant:
     input:
         system=SC_SYSTEM,
-        designs=expand("results/shaping/{shaper}.h5", shaper=SHAPING_STUDY["shapers"]),
+        designs=expand(results("shaping/{shaper}.h5"), shaper=SHAPING_STUDY["shapers"]),
     output:
-        "results/shaping/robustness_{variant}.csv",
+        results("shaping/robustness_{variant}.csv"),
     wildcard_constraints:
         variant="three_modes|all_modes_shaped|tracking_torque|three_modes_tracking|book_setting",
     params:
         cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "solver")},
         study={k: SHAPING_STUDY[k] for k in ("shapers", "freq_error_pct")},
     log:
-        "logs/shaping/robustness_{variant}.log",
+        logs("shaping/robustness_{variant}.log"),
     benchmark:
-        "benchmarks/shaping/robustness_{variant}.tsv"
+        benchmarks("shaping/robustness_{variant}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -239,18 +239,18 @@ rule shaping_robustness_variant:
 
 rule shaping_robustness_variants:
     input:
-        residuals="results/tables/shaping_residuals.csv",
-        variants=expand("results/shaping/robustness_{variant}.csv", variant=SHAPING_STUDY["variants"]),
+        residuals=results("tables/shaping_residuals.csv"),
+        variants=expand(results("shaping/robustness_{variant}.csv"), variant=SHAPING_STUDY["variants"]),
     output:
-        table=report_file("results/tables/shaping_robustness_variants.csv"),
-        ordering=report_file("results/tables/shaping_robustness_ordering.csv"),
+        table=report_file(results("tables/shaping_robustness_variants.csv")),
+        ordering=report_file(results("tables/shaping_robustness_ordering.csv")),
     params:
-        caption=report_caption("results/tables/shaping_robustness_variants.csv", "results/tables/shaping_robustness_ordering.csv"),
+        caption=report_caption(results("tables/shaping_robustness_variants.csv"), results("tables/shaping_robustness_ordering.csv")),
         study=SHAPING_STUDY,
     log:
-        "logs/tables/shaping_robustness_variants.log",
+        logs("tables/shaping_robustness_variants.log"),
     benchmark:
-        "benchmarks/tables/shaping_robustness_variants.tsv"
+        benchmarks("tables/shaping_robustness_variants.tsv")
     threads: 1
     resources:
         mem_mb=500,

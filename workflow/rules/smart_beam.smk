@@ -6,36 +6,36 @@
 SB = config["smart_beam"]
 
 TARGETS["smart_beam"] = [
-    "results/modal/smart_beam.h5",
-    "results/control/lqr.h5",
-    "results/tables/ppf_impulse.csv",
-    "results/tables/ppf_random.csv",
-    "results/tables/ppf_gains.csv",
-    "results/figures/fig_4_5.png",
-    "results/figures/fig_4_6.png",
-    "results/control/saturated.h5",
-    "results/tables/saturated_cases.csv",
-    "results/figures/fig_4_2.png",
-    "results/figures/fig_4_3.png",
-    "results/figures/fig_4_4.png",
-    "results/tables/spin_ramp_settling.csv",
-    "results/figures/fig_4_7.png",
-    "results/control/smc.h5",
-    "results/tables/smc_vs_lqr.csv",
-    "results/figures/fig_smc_vs_lqr.png",
+    results("modal/smart_beam.h5"),
+    results("control/lqr.h5"),
+    results("tables/ppf_impulse.csv"),
+    results("tables/ppf_random.csv"),
+    results("tables/ppf_gains.csv"),
+    results("figures/fig_4_5.png"),
+    results("figures/fig_4_6.png"),
+    results("control/saturated.h5"),
+    results("tables/saturated_cases.csv"),
+    results("figures/fig_4_2.png"),
+    results("figures/fig_4_3.png"),
+    results("figures/fig_4_4.png"),
+    results("tables/spin_ramp_settling.csv"),
+    results("figures/fig_4_7.png"),
+    results("control/smc.h5"),
+    results("tables/smc_vs_lqr.csv"),
+    results("figures/fig_smc_vs_lqr.png"),
 ]
 
 
 rule smart_beam_model:
     output:
-        "results/modal/smart_beam.h5",
+        results("modal/smart_beam.h5"),
     params:
         model=SB_MODEL,
         modal=SB["modal"],
     log:
-        "logs/modal/smart_beam.log",
+        logs("modal/smart_beam.log"),
     benchmark:
-        "benchmarks/modal/smart_beam.tsv"
+        benchmarks("modal/smart_beam.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -49,16 +49,16 @@ rule smart_beam_model:
 # --- controller designs (4.2.1 LQR, 4.2.2 saturated, 4.4 SMC, 4.3.1 PPF and its schedule)
 rule control_lqr:
     input:
-        model="results/modal/smart_beam.h5",
+        model=results("modal/smart_beam.h5"),
     output:
-        "results/control/lqr.h5",
+        results("control/lqr.h5"),
     params:
         model=SB_MODEL,
         lqr=SB["lqr"],
     log:
-        "logs/control/lqr.log",
+        logs("control/lqr.log"),
     benchmark:
-        "benchmarks/control/lqr.tsv"
+        benchmarks("control/lqr.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -71,16 +71,16 @@ rule control_lqr:
 
 rule control_saturated:
     input:
-        model="results/modal/smart_beam.h5",
+        model=results("modal/smart_beam.h5"),
     output:
-        "results/control/saturated.h5",
+        results("control/saturated.h5"),
     params:
         model=SB_MODEL,
         saturated=SB["saturated"],
     log:
-        "logs/control/saturated.log",
+        logs("control/saturated.log"),
     benchmark:
-        "benchmarks/control/saturated.tsv"
+        benchmarks("control/saturated.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -93,17 +93,17 @@ rule control_saturated:
 
 rule control_smc:
     input:
-        model="results/modal/smart_beam.h5",
+        model=results("modal/smart_beam.h5"),
     output:
-        "results/control/smc.h5",
+        results("control/smc.h5"),
     params:
         model=SB_MODEL,
         saturated=SB["saturated"],
         smc=SB["smc"],
     log:
-        "logs/control/smc.log",
+        logs("control/smc.log"),
     benchmark:
-        "benchmarks/control/smc.tsv"
+        benchmarks("control/smc.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -116,16 +116,16 @@ rule control_smc:
 
 rule control_ppf:
     input:
-        model="results/modal/smart_beam.h5",
+        model=results("modal/smart_beam.h5"),
     output:
-        "results/control/ppf.h5",
+        results("control/ppf.h5"),
     params:
         model=SB_MODEL,
         ppf=SB["ppf"],
     log:
-        "logs/control/ppf.log",
+        logs("control/ppf.log"),
     benchmark:
-        "benchmarks/control/ppf.tsv"
+        benchmarks("control/ppf.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -140,17 +140,17 @@ rule control_ppf_schedule:
     # on the chapter's critical path (schedule -> ramp -> Fig 4.7): start it before the studies
     priority: 10
     input:
-        model="results/modal/smart_beam.h5",
+        model=results("modal/smart_beam.h5"),
     output:
-        "results/control/ppf_schedule.h5",
+        results("control/ppf_schedule.h5"),
     params:
         model=SB_MODEL,
         ppf=SB["ppf"],
         ramp=SB["ramp"],
     log:
-        "logs/control/ppf_schedule.log",
+        logs("control/ppf_schedule.log"),
     benchmark:
-        "benchmarks/control/ppf_schedule.tsv"
+        benchmarks("control/ppf_schedule.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -164,18 +164,18 @@ rule control_ppf_schedule:
 # --- simulations (4.2.3.2 Cases I-III, 4.4 SMC vs LQR, 4.3.2 PPF loads, 4.3.2.3 spin ramp)
 rule simulate_saturated:
     input:
-        design="results/control/saturated.h5",
+        design=results("control/saturated.h5"),
     output:
-        case_1="results/sim/saturated_case_1.h5",
-        case_2="results/sim/saturated_case_2.h5",
-        case_3="results/sim/saturated_case_3.h5",
+        case_1=results("sim/saturated_case_1.h5"),
+        case_2=results("sim/saturated_case_2.h5"),
+        case_3=results("sim/saturated_case_3.h5"),
     params:
         model=SB_MODEL,
         saturated=SB["saturated"],
     log:
-        "logs/sim/saturated.log",
+        logs("sim/saturated.log"),
     benchmark:
-        "benchmarks/sim/saturated.tsv"
+        benchmarks("sim/saturated.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -188,17 +188,17 @@ rule simulate_saturated:
 
 rule simulate_smc:
     input:
-        design="results/control/smc.h5",
+        design=results("control/smc.h5"),
     output:
-        "results/sim/smc_vs_lqr.h5",
+        results("sim/smc_vs_lqr.h5"),
     params:
         model=SB_MODEL,
         saturated=SB["saturated"],
         smc=SB["smc"],
     log:
-        "logs/sim/smc_vs_lqr.log",
+        logs("sim/smc_vs_lqr.log"),
     benchmark:
-        "benchmarks/sim/smc_vs_lqr.tsv"
+        benchmarks("sim/smc_vs_lqr.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -211,18 +211,18 @@ rule simulate_smc:
 
 rule simulate_ppf:
     input:
-        ppf="results/control/ppf.h5",
+        ppf=results("control/ppf.h5"),
     output:
-        impulse="results/sim/ppf_impulse.h5",
-        random="results/sim/ppf_random.h5",
+        impulse=results("sim/ppf_impulse.h5"),
+        random=results("sim/ppf_random.h5"),
     params:
         model=SB_MODEL,
         ppf=SB["ppf"],
         sim=SB["sim"],
     log:
-        "logs/sim/ppf.log",
+        logs("sim/ppf.log"),
     benchmark:
-        "benchmarks/sim/ppf.tsv"
+        benchmarks("sim/ppf.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -237,17 +237,17 @@ rule simulate_spin_ramp:
     # on the chapter's critical path (schedule -> ramp -> Fig 4.7): start it before the studies
     priority: 10
     input:
-        schedule="results/control/ppf_schedule.h5",
+        schedule=results("control/ppf_schedule.h5"),
     output:
-        "results/sim/spin_ramp.h5",
+        results("sim/spin_ramp.h5"),
     params:
         model=SB_MODEL,
         ppf=SB["ppf"],
         ramp=SB["ramp"],
     log:
-        "logs/sim/spin_ramp.log",
+        logs("sim/spin_ramp.log"),
     benchmark:
-        "benchmarks/sim/spin_ramp.tsv"
+        benchmarks("sim/spin_ramp.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -261,23 +261,23 @@ rule simulate_spin_ramp:
 # --- tables and figures
 rule saturated_report:
     input:
-        case_1="results/sim/saturated_case_1.h5",
-        case_2="results/sim/saturated_case_2.h5",
-        case_3="results/sim/saturated_case_3.h5",
+        case_1=results("sim/saturated_case_1.h5"),
+        case_2=results("sim/saturated_case_2.h5"),
+        case_3=results("sim/saturated_case_3.h5"),
     output:
-        table=report_file("results/tables/saturated_cases.csv"),
-        fig_4_2=report_file("results/figures/fig_4_2.png"),
-        fig_4_3=report_file("results/figures/fig_4_3.png"),
-        fig_4_4=report_file("results/figures/fig_4_4.png"),
+        table=report_file(results("tables/saturated_cases.csv")),
+        fig_4_2=report_file(results("figures/fig_4_2.png")),
+        fig_4_3=report_file(results("figures/fig_4_3.png")),
+        fig_4_4=report_file(results("figures/fig_4_4.png")),
     params:
-        caption=report_caption("results/tables/saturated_cases.csv", "results/figures/fig_4_2.png", "results/figures/fig_4_3.png",
-                               "results/figures/fig_4_4.png"),
+        caption=report_caption(results("tables/saturated_cases.csv"), results("figures/fig_4_2.png"), results("figures/fig_4_3.png"),
+                               results("figures/fig_4_4.png")),
         actuators=SB["saturated"]["actuators"],
         voltage_limit=SB["voltage_limit"],
     log:
-        "logs/tables/saturated_report.log",
+        logs("tables/saturated_report.log"),
     benchmark:
-        "benchmarks/tables/saturated_report.tsv"
+        benchmarks("tables/saturated_report.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -290,17 +290,17 @@ rule saturated_report:
 
 rule smc_report:
     input:
-        "results/sim/smc_vs_lqr.h5",
+        results("sim/smc_vs_lqr.h5"),
     output:
-        table=report_file("results/tables/smc_vs_lqr.csv"),
-        fig=report_file("results/figures/fig_smc_vs_lqr.png"),
+        table=report_file(results("tables/smc_vs_lqr.csv")),
+        fig=report_file(results("figures/fig_smc_vs_lqr.png")),
     params:
-        caption=report_caption("results/tables/smc_vs_lqr.csv", "results/figures/fig_smc_vs_lqr.png"),
+        caption=report_caption(results("tables/smc_vs_lqr.csv"), results("figures/fig_smc_vs_lqr.png")),
         voltage_limit=SB["voltage_limit"],
     log:
-        "logs/tables/smc_report.log",
+        logs("tables/smc_report.log"),
     benchmark:
-        "benchmarks/tables/smc_report.tsv"
+        benchmarks("tables/smc_report.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -314,23 +314,23 @@ rule smc_report:
 rule ppf_report:
     input:
         book=reference("book_values_smart_beam.yaml"),
-        ppf="results/control/ppf.h5",
-        impulse="results/sim/ppf_impulse.h5",
-        random="results/sim/ppf_random.h5",
+        ppf=results("control/ppf.h5"),
+        impulse=results("sim/ppf_impulse.h5"),
+        random=results("sim/ppf_random.h5"),
     output:
-        impulse=report_file("results/tables/ppf_impulse.csv"),
-        random=report_file("results/tables/ppf_random.csv"),
-        gains=report_file("results/tables/ppf_gains.csv"),
-        fig_4_5=report_file("results/figures/fig_4_5.png"),
-        fig_4_6=report_file("results/figures/fig_4_6.png"),
+        impulse=report_file(results("tables/ppf_impulse.csv")),
+        random=report_file(results("tables/ppf_random.csv")),
+        gains=report_file(results("tables/ppf_gains.csv")),
+        fig_4_5=report_file(results("figures/fig_4_5.png")),
+        fig_4_6=report_file(results("figures/fig_4_6.png")),
     params:
-        caption=report_caption("results/tables/ppf_impulse.csv", "results/tables/ppf_random.csv", "results/tables/ppf_gains.csv",
-                               "results/figures/fig_4_5.png", "results/figures/fig_4_6.png"),
+        caption=report_caption(results("tables/ppf_impulse.csv"), results("tables/ppf_random.csv"), results("tables/ppf_gains.csv"),
+                               results("figures/fig_4_5.png"), results("figures/fig_4_6.png")),
         window=SB["sim"]["envelope_window"],
     log:
-        "logs/tables/ppf_report.log",
+        logs("tables/ppf_report.log"),
     benchmark:
-        "benchmarks/tables/ppf_report.tsv"
+        benchmarks("tables/ppf_report.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -343,17 +343,17 @@ rule ppf_report:
 
 rule spin_ramp_report:
     input:
-        "results/sim/spin_ramp.h5",
+        results("sim/spin_ramp.h5"),
     output:
-        table=report_file("results/tables/spin_ramp_settling.csv"),
-        fig_4_7=report_file("results/figures/fig_4_7.png"),
+        table=report_file(results("tables/spin_ramp_settling.csv")),
+        fig_4_7=report_file(results("figures/fig_4_7.png")),
     params:
-        caption=report_caption("results/tables/spin_ramp_settling.csv", "results/figures/fig_4_7.png"),
+        caption=report_caption(results("tables/spin_ramp_settling.csv"), results("figures/fig_4_7.png")),
         settle_fraction=SB["ramp"]["settle_fraction"],
     log:
-        "logs/tables/spin_ramp_report.log",
+        logs("tables/spin_ramp_report.log"),
     benchmark:
-        "benchmarks/tables/spin_ramp_report.tsv"
+        benchmarks("tables/spin_ramp_report.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -364,32 +364,32 @@ rule spin_ramp_report:
         "../scripts/spin_ramp_report.py"
 
 
-# --- issue 12: evidence for the open gaps of 4.3.2 (new tables only; the defaults are untouched)
+# --- studies beyond the book (docs/smart_beam.md): evidence for the open gaps of 4.3.2 (new tables only; the defaults are untouched)
 # (their own TARGETS entry: `rule all` builds them; the chapter-4 stage list above stays as it was)
 TARGETS["gaps_smart_beam"] = [
-    "results/tables/ppf_damping_models.csv",
-    "results/tables/ppf_random_readings.csv",
-    "results/tables/spin_ramp_study.csv",
+    results("tables/ppf_damping_models.csv"),
+    results("tables/ppf_random_readings.csv"),
+    results("tables/spin_ramp_study.csv"),
 ] if SB["studies"]["enabled"] else []
 
 
 rule ppf_gap_studies:
     input:
         book=reference("book_values_smart_beam.yaml"),
-        model="results/modal/smart_beam.h5",
+        model=results("modal/smart_beam.h5"),
     output:
-        damping=report_file("results/tables/ppf_damping_models.csv"),
-        random=report_file("results/tables/ppf_random_readings.csv"),
+        damping=report_file(results("tables/ppf_damping_models.csv")),
+        random=report_file(results("tables/ppf_random_readings.csv")),
     params:
-        caption=report_caption("results/tables/ppf_damping_models.csv", "results/tables/ppf_random_readings.csv"),
+        caption=report_caption(results("tables/ppf_damping_models.csv"), results("tables/ppf_random_readings.csv")),
         model=SB_MODEL,
         ppf=SB["ppf"],
         sim=SB["sim"],
         studies={k: SB["studies"][k] for k in ("damping_models", "random")},
     log:
-        "logs/tables/ppf_gap_studies.log",
+        logs("tables/ppf_gap_studies.log"),
     benchmark:
-        "benchmarks/tables/ppf_gap_studies.tsv"
+        benchmarks("tables/ppf_gap_studies.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -402,9 +402,9 @@ rule ppf_gap_studies:
 
 rule spin_ramp_study_part:
     input:
-        schedule="results/control/ppf_schedule.h5",
+        schedule=results("control/ppf_schedule.h5"),
     output:
-        "results/studies/spin_ramp_{damping_model}.csv",
+        results("studies/spin_ramp_{damping_model}.csv"),
     wildcard_constraints:
         damping_model="|".join(SB["studies"]["ramp"]["damping_models"]),
     params:
@@ -413,9 +413,9 @@ rule spin_ramp_study_part:
         ramp=SB["ramp"],
         study=lambda wc: {**SB["studies"]["ramp"], "damping_models": [wc.damping_model]},
     log:
-        "logs/studies/spin_ramp_{damping_model}.log",
+        logs("studies/spin_ramp_{damping_model}.log"),
     benchmark:
-        "benchmarks/studies/spin_ramp_{damping_model}.tsv"
+        benchmarks("studies/spin_ramp_{damping_model}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -428,16 +428,16 @@ rule spin_ramp_study_part:
 
 rule spin_ramp_study:
     input:
-        expand("results/studies/spin_ramp_{damping_model}.csv",
+        expand(results("studies/spin_ramp_{damping_model}.csv"),
                damping_model=SB["studies"]["ramp"]["damping_models"]),
     output:
-        report_file("results/tables/spin_ramp_study.csv"),
+        report_file(results("tables/spin_ramp_study.csv")),
     params:
-        caption=report_caption("results/tables/spin_ramp_study.csv"),
+        caption=report_caption(results("tables/spin_ramp_study.csv")),
     log:
-        "logs/tables/spin_ramp_study.log",
+        logs("tables/spin_ramp_study.log"),
     benchmark:
-        "benchmarks/tables/spin_ramp_study.tsv"
+        benchmarks("tables/spin_ramp_study.tsv")
     threads: 1
     resources:
         mem_mb=500,

@@ -15,26 +15,26 @@ WING_FIGURES = {
 }
 
 TARGETS["solar_wing"] = [
-    "results/calibration/solar_wing.h5",
-    "results/tables/table_3_8.csv",
-    "results/modal/solar_wing.h5",
-    "results/tables/wing_spin_sweep.csv",
-] + [f"results/figures/{_f}.png" for _f in WING_FIGURES]
+    results("calibration/solar_wing.h5"),
+    results("tables/table_3_8.csv"),
+    results("modal/solar_wing.h5"),
+    results("tables/wing_spin_sweep.csv"),
+] + [results(f"figures/{_f}.png") for _f in WING_FIGURES]
 
 
 rule wing_calibration:
     input:
         book=WING_BOOK,
     output:
-        h5="results/calibration/solar_wing.h5",
-        table=report_file("results/tables/table_3_8.csv"),
+        h5=results("calibration/solar_wing.h5"),
+        table=report_file(results("tables/table_3_8.csv")),
     params:
-        caption=report_caption("results/tables/table_3_8.csv"),
+        caption=report_caption(results("tables/table_3_8.csv")),
         wing=WING,
     log:
-        "logs/calibration/solar_wing.log",
+        logs("calibration/solar_wing.log"),
     benchmark:
-        "benchmarks/calibration/solar_wing.tsv"
+        benchmarks("calibration/solar_wing.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -47,15 +47,15 @@ rule wing_calibration:
 
 rule mesh_solar_wing:
     input:
-        calibration="results/calibration/solar_wing.h5",
+        calibration=results("calibration/solar_wing.h5"),
     output:
-        "results/mesh/solar_wing.h5",
+        results("mesh/solar_wing.h5"),
     params:
         wing=WING,
     log:
-        "logs/mesh/solar_wing.log",
+        logs("mesh/solar_wing.log"),
     benchmark:
-        "benchmarks/mesh/solar_wing.tsv"
+        benchmarks("mesh/solar_wing.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -68,19 +68,19 @@ rule mesh_solar_wing:
 
 rule modal_solar_wing:
     input:
-        mesh="results/mesh/solar_wing.h5",
+        mesh=results("mesh/solar_wing.h5"),
         book=WING_BOOK,
     output:
-        h5="results/modal/solar_wing.h5",
-        table=report_file("results/tables/wing_spin_sweep.csv"),
+        h5=results("modal/solar_wing.h5"),
+        table=report_file(results("tables/wing_spin_sweep.csv")),
     params:
-        caption=report_caption("results/tables/wing_spin_sweep.csv"),
+        caption=report_caption(results("tables/wing_spin_sweep.csv")),
         wing=WING,
         solver=config["modal_solver"],
     log:
-        "logs/modal/solar_wing.log",
+        logs("modal/solar_wing.log"),
     benchmark:
-        "benchmarks/modal/solar_wing.tsv"
+        benchmarks("modal/solar_wing.tsv")
     threads: 1
     resources:
         mem_mb=600,
@@ -94,20 +94,20 @@ rule modal_solar_wing:
 # Figs 3.9-3.15: one job draws all of them (same inputs; one start-up instead of seven)
 rule wing_figures:
     input:
-        modal="results/modal/solar_wing.h5",
-        mesh="results/mesh/solar_wing.h5",
+        modal=results("modal/solar_wing.h5"),
+        mesh=results("mesh/solar_wing.h5"),
         book=WING_BOOK,
     output:
-        **{_wfig: report_file(f"results/figures/{_wfig}.png") for _wfig in WING_FIGURES},
+        **{_wfig: report_file(results(f"figures/{_wfig}.png")) for _wfig in WING_FIGURES},
     params:
-        caption=report_caption([f"results/figures/{_wfig}.png" for _wfig in WING_FIGURES]),
+        caption=report_caption([results(f"figures/{_wfig}.png") for _wfig in WING_FIGURES]),
         figures={_wfig: {"kind": _wkind, "arg": _warg, "title": _wtitle}
                  for _wfig, (_wkind, _warg, _wtitle) in WING_FIGURES.items()},
         n_modes=WING.get("figures", {}).get("n_modes", 10),
     log:
-        "logs/figures/wing_figures.log",
+        logs("figures/wing_figures.log"),
     benchmark:
-        "benchmarks/figures/wing_figures.tsv"
+        benchmarks("figures/wing_figures.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -118,26 +118,26 @@ rule wing_figures:
         "../scripts/wing_figures.py"
 
 
-# --- issue 12, item 5: Table 3.8 modes 7-10 against the calibrated layout
-TARGETS["gaps_solar_wing"] = (["results/tables/table_3_8_extended.csv", "results/tables/wing_mode_sensitivity.csv"]
+# --- study beyond the book (docs/solar_wing.md): Table 3.8 modes 7-10 against the calibrated layout
+TARGETS["gaps_solar_wing"] = ([results("tables/table_3_8_extended.csv"), results("tables/wing_mode_sensitivity.csv")]
                               if config["solar_wing_study"]["enabled"] else [])
 
 
 rule wing_calibration_study:
     input:
         book=WING_BOOK,
-        calibration="results/calibration/solar_wing.h5",
+        calibration=results("calibration/solar_wing.h5"),
     output:
-        table=report_file("results/tables/table_3_8_extended.csv"),
-        sensitivity=report_file("results/tables/wing_mode_sensitivity.csv"),
+        table=report_file(results("tables/table_3_8_extended.csv")),
+        sensitivity=report_file(results("tables/wing_mode_sensitivity.csv")),
     params:
-        caption=report_caption("results/tables/table_3_8_extended.csv", "results/tables/wing_mode_sensitivity.csv"),
+        caption=report_caption(results("tables/table_3_8_extended.csv"), results("tables/wing_mode_sensitivity.csv")),
         wing=WING,
         study=config["solar_wing_study"],
     log:
-        "logs/calibration/solar_wing_study.log",
+        logs("calibration/solar_wing_study.log"),
     benchmark:
-        "benchmarks/calibration/solar_wing_study.tsv"
+        benchmarks("calibration/solar_wing_study.tsv")
     threads: 1
     resources:
         mem_mb=500,

@@ -15,30 +15,30 @@ SC_RATES = [f"{r:g}" for r in SC["simulation"]["wing_rates_dps"]]
 SC_BOOK_VALUES = reference("book_values_spacecraft.yaml")
 SC_FIGS = {}   # rate -> its four figures (Figs 3.21-3.24 for the first rate, 3.25-3.28 the second)
 for _i, _rate in enumerate(SC_RATES[:2]):
-    SC_FIGS[_rate] = [f"results/figures/fig_3_{21 + 4 * _i + _k}.png" for _k in range(4)]
+    SC_FIGS[_rate] = [results(f"figures/fig_3_{21 + 4 * _i + _k}.png") for _k in range(4)]
 
 TARGETS["spacecraft"] = (
-    [f"results/system/spacecraft_{s}.h5" for s in SC_SETS]
-    + ["results/tables/table_3_9.csv", "results/tables/first_vs_zero_order.csv",
-       "results/tables/zero_input_deflection.csv",
-       "results/tables/momentum_drift.csv"]
-    + (["results/tables/spacecraft_parameters.csv"] if "fe" in SC_SETS else [])
-    + ["results/figures/fig_3_17.png", "results/figures/fig_3_18.png", "results/figures/fig_3_20.png"]
+    [results(f"system/spacecraft_{s}.h5") for s in SC_SETS]
+    + [results("tables/table_3_9.csv"), results("tables/first_vs_zero_order.csv"),
+       results("tables/zero_input_deflection.csv"),
+       results("tables/momentum_drift.csv")]
+    + ([results("tables/spacecraft_parameters.csv")] if "fe" in SC_SETS else [])
+    + [results("figures/fig_3_17.png"), results("figures/fig_3_18.png"), results("figures/fig_3_20.png")]
     + [f for figs in SC_FIGS.values() for f in figs]
-    + [f"results/sim/zero_input_{r}.h5" for r in SC_RATES]
+    + [results(f"sim/zero_input_{r}.h5") for r in SC_RATES]
 )
 
 
 rule spacecraft_system_book:
     output:
-        "results/system/spacecraft_book.h5",
+        results("system/spacecraft_book.h5"),
     params:
         parameter_set="book",
         cfg={k: SC[k] for k in SC_MODEL_KEYS + ["book"]},
     log:
-        "logs/system/spacecraft_book.log",
+        logs("system/spacecraft_book.log"),
     benchmark:
-        "benchmarks/system/spacecraft_book.tsv"
+        benchmarks("system/spacecraft_book.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -51,16 +51,16 @@ rule spacecraft_system_book:
 
 rule spacecraft_system_fe:
     input:
-        wing="results/modal/solar_wing.h5",
+        wing=results("modal/solar_wing.h5"),
     output:
-        "results/system/spacecraft_fe.h5",
+        results("system/spacecraft_fe.h5"),
     params:
         parameter_set="fe",
         cfg={k: SC[k] for k in SC_MODEL_KEYS + ["fe"]},
     log:
-        "logs/system/spacecraft_fe.log",
+        logs("system/spacecraft_fe.log"),
     benchmark:
-        "benchmarks/system/spacecraft_fe.tsv"
+        benchmarks("system/spacecraft_fe.tsv")
     threads: 1
     resources:
         mem_mb=600,
@@ -77,16 +77,16 @@ rule spacecraft_zero_input:
     input:
         system=SC_SYSTEM,
     output:
-        "results/sim/zero_input_{rate}.h5",
+        results("sim/zero_input_{rate}.h5"),
     wildcard_constraints:
         rate="[0-9.]+",
     params:
         rate_dps=lambda w: float(w.rate),
         simulation={k: v for k, v in SC["simulation"].items() if k not in ("wing_rates_dps", "momentum_rtols")},
     log:
-        "logs/sim/zero_input_{rate}.log",
+        logs("sim/zero_input_{rate}.log"),
     benchmark:
-        "benchmarks/sim/zero_input_{rate}.tsv"
+        benchmarks("sim/zero_input_{rate}.tsv")
     threads: 1
     resources:
         mem_mb=600,
@@ -101,14 +101,14 @@ rule spacecraft_momentum_drift:
     input:
         system=SC_SYSTEM,
     output:
-        report_file("results/tables/momentum_drift.csv"),
+        report_file(results("tables/momentum_drift.csv")),
     params:
-        caption=report_caption("results/tables/momentum_drift.csv"),
+        caption=report_caption(results("tables/momentum_drift.csv")),
         simulation={k: v for k, v in SC["simulation"].items() if k not in ("rtol", "atol")},
     log:
-        "logs/tables/momentum_drift.log",
+        logs("tables/momentum_drift.log"),
     benchmark:
-        "benchmarks/tables/momentum_drift.tsv"
+        benchmarks("tables/momentum_drift.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -121,19 +121,19 @@ rule spacecraft_momentum_drift:
 
 rule spacecraft_table_3_9:
     input:
-        **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
+        **{s: results(f"system/spacecraft_{s}.h5") for s in SC_SETS},
     output:
-        report_file("results/tables/table_3_9.csv"),
+        report_file(results("tables/table_3_9.csv")),
     params:
-        caption=report_caption("results/tables/table_3_9.csv"),
+        caption=report_caption(results("tables/table_3_9.csv")),
         kind="table_3_9",
         sets=SC_SETS,
         angles_deg=SC["frequency_angles_deg"],
         n_modes=SC["n_system_modes"],
     log:
-        "logs/tables/table_3_9.log",
+        logs("tables/table_3_9.log"),
     benchmark:
-        "benchmarks/tables/table_3_9.tsv"
+        benchmarks("tables/table_3_9.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -146,18 +146,18 @@ rule spacecraft_table_3_9:
 
 rule spacecraft_parameters:
     input:
-        book="results/system/spacecraft_book.h5",
-        fe="results/system/spacecraft_fe.h5",
+        book=results("system/spacecraft_book.h5"),
+        fe=results("system/spacecraft_fe.h5"),
     output:
-        report_file("results/tables/spacecraft_parameters.csv"),
+        report_file(results("tables/spacecraft_parameters.csv")),
     params:
-        caption=report_caption("results/tables/spacecraft_parameters.csv"),
+        caption=report_caption(results("tables/spacecraft_parameters.csv")),
         kind="parameters",
         angles_deg=SC["frequency_angles_deg"],
     log:
-        "logs/tables/spacecraft_parameters.log",
+        logs("tables/spacecraft_parameters.log"),
     benchmark:
-        "benchmarks/tables/spacecraft_parameters.tsv"
+        benchmarks("tables/spacecraft_parameters.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -173,18 +173,18 @@ if "fe" in SC_SETS:
 
     rule fig_3_16:
         input:
-            system="results/system/spacecraft_fe.h5",
-            wing="results/modal/solar_wing.h5",
+            system=results("system/spacecraft_fe.h5"),
+            wing=results("modal/solar_wing.h5"),
         output:
-            report_file("results/figures/fig_3_16.png"),
+            report_file(results("figures/fig_3_16.png")),
         params:
-            caption=report_caption("results/figures/fig_3_16.png"),
+            caption=report_caption(results("figures/fig_3_16.png")),
             kind="fig_3_16",
             angles_deg=SC["frequency_angles_deg"],
         log:
-            "logs/figures/fig_3_16.log",
+            logs("figures/fig_3_16.log"),
         benchmark:
-            "benchmarks/figures/fig_3_16.tsv"
+            benchmarks("figures/fig_3_16.tsv")
         threads: 1
         resources:
             mem_mb=1000,
@@ -196,19 +196,19 @@ if "fe" in SC_SETS:
 
     rule fig_3_19:
         input:
-            system="results/system/spacecraft_fe.h5",
-            wing="results/modal/solar_wing.h5",
+            system=results("system/spacecraft_fe.h5"),
+            wing=results("modal/solar_wing.h5"),
         output:
-            report_file("results/figures/fig_3_19.png"),
+            report_file(results("figures/fig_3_19.png")),
         params:
-            caption=report_caption("results/figures/fig_3_19.png"),
+            caption=report_caption(results("figures/fig_3_19.png")),
             kind="fig_3_19",
             gamma_deg=0.0,
             n_modes=SC["n_system_modes"],
         log:
-            "logs/figures/fig_3_19.log",
+            logs("figures/fig_3_19.log"),
         benchmark:
-            "benchmarks/figures/fig_3_19.tsv"
+            benchmarks("figures/fig_3_19.tsv")
         threads: 1
         resources:
             mem_mb=1000,
@@ -218,22 +218,22 @@ if "fe" in SC_SETS:
         script:
             "../scripts/spacecraft_report.py"
 
-    TARGETS["spacecraft_fe_figures"] = ["results/figures/fig_3_16.png", "results/figures/fig_3_19.png"]
+    TARGETS["spacecraft_fe_figures"] = [results("figures/fig_3_16.png"), results("figures/fig_3_19.png")]
 
 
 rule fig_3_17:
     input:
-        **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
+        **{s: results(f"system/spacecraft_{s}.h5") for s in SC_SETS},
     output:
-        report_file("results/figures/fig_3_17.png"),
+        report_file(results("figures/fig_3_17.png")),
     params:
-        caption=report_caption("results/figures/fig_3_17.png"),
+        caption=report_caption(results("figures/fig_3_17.png")),
         kind="fig_3_17",
         sets=SC_SETS,
     log:
-        "logs/figures/fig_3_17.log",
+        logs("figures/fig_3_17.log"),
     benchmark:
-        "benchmarks/figures/fig_3_17.tsv"
+        benchmarks("figures/fig_3_17.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -248,14 +248,14 @@ rule fig_3_18:
     input:
         system=SC_SYSTEM,
     output:
-        report_file("results/figures/fig_3_18.png"),
+        report_file(results("figures/fig_3_18.png")),
     params:
-        caption=report_caption("results/figures/fig_3_18.png"),
+        caption=report_caption(results("figures/fig_3_18.png")),
         kind="fig_3_18",
     log:
-        "logs/figures/fig_3_18.log",
+        logs("figures/fig_3_18.log"),
     benchmark:
-        "benchmarks/figures/fig_3_18.tsv"
+        benchmarks("figures/fig_3_18.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -270,16 +270,16 @@ rule fig_3_20:
     input:
         system=SC_SYSTEM,
     output:
-        report_file("results/figures/fig_3_20.png"),
+        report_file(results("figures/fig_3_20.png")),
     params:
-        caption=report_caption("results/figures/fig_3_20.png"),
+        caption=report_caption(results("figures/fig_3_20.png")),
         kind="fig_3_20",
         angles_deg=SC["frequency_angles_deg"],
         bode=SC["bode"],
     log:
-        "logs/figures/fig_3_20.log",
+        logs("figures/fig_3_20.log"),
     benchmark:
-        "benchmarks/figures/fig_3_20.tsv"
+        benchmarks("figures/fig_3_20.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -296,7 +296,7 @@ for _rate, _figs in SC_FIGS.items():
         name:
             f"spacecraft_sim_figures_{_rate.replace('.', 'p')}"
         input:
-            sim=f"results/sim/zero_input_{_rate}.h5",
+            sim=results(f"sim/zero_input_{_rate}.h5"),
         output:
             [report_file(f) for f in _figs],
         params:
@@ -304,9 +304,9 @@ for _rate, _figs in SC_FIGS.items():
             kind="sim_figures",
             rate_dps=float(_rate),
         log:
-            f"logs/figures/zero_input_{_rate}.log",
+            logs(f"figures/zero_input_{_rate}.log"),
         benchmark:
-            f"benchmarks/figures/zero_input_{_rate}.tsv"
+            benchmarks(f"figures/zero_input_{_rate}.tsv")
         threads: 1
         resources:
             mem_mb=500,
@@ -320,18 +320,18 @@ for _rate, _figs in SC_FIGS.items():
 rule spacecraft_first_vs_zero_order:
     input:
         book=SC_BOOK_VALUES,
-        sims=[f"results/sim/zero_input_{r}.h5" for r in SC_RATES],
+        sims=[results(f"sim/zero_input_{r}.h5") for r in SC_RATES],
     output:
-        table=report_file("results/tables/first_vs_zero_order.csv"),
-        deflection=report_file("results/tables/zero_input_deflection.csv"),
+        table=report_file(results("tables/first_vs_zero_order.csv")),
+        deflection=report_file(results("tables/zero_input_deflection.csv")),
     params:
-        caption=report_caption("results/tables/first_vs_zero_order.csv", "results/tables/zero_input_deflection.csv"),
+        caption=report_caption(results("tables/first_vs_zero_order.csv"), results("tables/zero_input_deflection.csv")),
         kind="first_vs_zero",
         rates=[float(r) for r in SC_RATES],
     log:
-        "logs/tables/first_vs_zero_order.log",
+        logs("tables/first_vs_zero_order.log"),
     benchmark:
-        "benchmarks/tables/first_vs_zero_order.tsv"
+        benchmarks("tables/first_vs_zero_order.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -342,26 +342,26 @@ rule spacecraft_first_vs_zero_order:
         "../scripts/spacecraft_report.py"
 
 
-# --- issue 12, item 6: Table 3.9 for the parameter sets and the choices of Eq 3.4's constant part
-TARGETS["gaps_spacecraft"] = ["results/tables/table_3_9_fem.csv"]
+# --- study beyond the book (docs/spacecraft.md): Table 3.9 for the parameter sets and the choices of Eq 3.4's constant part
+TARGETS["gaps_spacecraft"] = [results("tables/table_3_9_fem.csv")]
 
 
 rule table_3_9_variants:
     input:
-        **{s: f"results/system/spacecraft_{s}.h5" for s in SC_SETS},
+        **{s: results(f"system/spacecraft_{s}.h5") for s in SC_SETS},
         book_values=SC_BOOK_VALUES,
     output:
-        report_file("results/tables/table_3_9_fem.csv"),
+        report_file(results("tables/table_3_9_fem.csv")),
     params:
-        caption=report_caption("results/tables/table_3_9_fem.csv"),
+        caption=report_caption(results("tables/table_3_9_fem.csv")),
         sets=SC_SETS,
         model={k: SC[k] for k in ("platform_inertia", "wing")},
         angles_deg=SC["frequency_angles_deg"],
         n_modes=SC["n_system_modes"],
     log:
-        "logs/tables/table_3_9_fem.log",
+        logs("tables/table_3_9_fem.log"),
     benchmark:
-        "benchmarks/tables/table_3_9_fem.tsv"
+        benchmarks("tables/table_3_9_fem.tsv")
     threads: 1
     resources:
         mem_mb=500,

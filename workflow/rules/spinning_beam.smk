@@ -25,22 +25,22 @@ BEAM_FIGURES = {
 }
 
 TARGETS["spinning_beam"] = (
-    [f"results/tables/{t}.csv" for t in BEAM_TABLES]
-    + ["results/tables/errata_table_3_1.csv", "results/tables/mode_phases_example_3.csv"]
-    + [f"results/figures/{f}.png" for f in BEAM_FIGURES]
+    [results(f"tables/{t}.csv") for t in BEAM_TABLES]
+    + [results("tables/errata_table_3_1.csv"), results("tables/mode_phases_example_3.csv")]
+    + [results(f"figures/{f}.png") for f in BEAM_FIGURES]
 )
 
 
 rule mesh_beam:
     output:
-        "results/mesh/beam_{case}.h5",
+        results("mesh/beam_{case}.h5"),
     params:
         beam=lambda w: beam_cfg(w.case),
         case=lambda w: mesh_case_cfg(w.case),
     log:
-        "logs/mesh/beam_{case}.log",
+        logs("mesh/beam_{case}.log"),
     benchmark:
-        "benchmarks/mesh/beam_{case}.tsv"
+        benchmarks("mesh/beam_{case}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -53,17 +53,17 @@ rule mesh_beam:
 
 rule modal_sweep:
     input:
-        mesh="results/mesh/beam_{case}.h5",
+        mesh=results("mesh/beam_{case}.h5"),
     output:
-        "results/modal/beam_{case}.h5",
+        results("modal/beam_{case}.h5"),
     params:
         case=lambda w: case_cfg(w.case),
         solver=config["modal_solver"],
         extra_omega_star=lambda w: table_points(w.case, BEAM_TABLES, BEAM_FIGURES),
     log:
-        "logs/modal/beam_{case}.log",
+        logs("modal/beam_{case}.log"),
     benchmark:
-        "benchmarks/modal/beam_{case}.tsv"
+        benchmarks("modal/beam_{case}.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -83,15 +83,15 @@ for _table, (_cases, _spec) in BEAM_TABLES.items():
             book=BOOK_VALUES,
             **{c: modal(c) for c in _cases},
         output:
-            report_file(f"results/tables/{_table}.csv"),
+            report_file(results(f"tables/{_table}.csv")),
         params:
-            caption=report_caption(f"results/tables/{_table}.csv"),
+            caption=report_caption(results(f"tables/{_table}.csv")),
             table=_table,
             spec=config["beam_reports"][_spec],
         log:
-            f"logs/tables/{_table}.log",
+            logs(f"tables/{_table}.log"),
         benchmark:
-            f"benchmarks/tables/{_table}.tsv"
+            benchmarks(f"tables/{_table}.tsv")
         threads: 1
         resources:
             mem_mb=500,
@@ -106,14 +106,14 @@ rule errata_table_3_1:
     input:
         book=BOOK_VALUES,
     output:
-        report_file("results/tables/errata_table_3_1.csv"),
+        report_file(results("tables/errata_table_3_1.csv")),
     params:
-        caption=report_caption("results/tables/errata_table_3_1.csv"),
+        caption=report_caption(results("tables/errata_table_3_1.csv")),
         beams={k: config["beams"][k] for k in ("example_1", "example_2", "example_3")},
     log:
-        "logs/tables/errata_table_3_1.log",
+        logs("tables/errata_table_3_1.log"),
     benchmark:
-        "benchmarks/tables/errata_table_3_1.tsv"
+        benchmarks("tables/errata_table_3_1.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -130,15 +130,15 @@ rule mode_phases_example_3:
         modal=modal("example_3"),
         book=BOOK_VALUES,
     output:
-        report_file("results/tables/mode_phases_example_3.csv"),
+        report_file(results("tables/mode_phases_example_3.csv")),
     params:
-        caption=report_caption("results/tables/mode_phases_example_3.csv"),
+        caption=report_caption(results("tables/mode_phases_example_3.csv")),
         omega_star=config["beam_reports"]["mode_shapes"]["omega_star"][1],
         n_modes=config["beam_reports"]["mode_shapes"]["n_modes"],
     log:
-        "logs/tables/mode_phases_example_3.log",
+        logs("tables/mode_phases_example_3.log"),
     benchmark:
-        "benchmarks/tables/mode_phases_example_3.tsv"
+        benchmarks("tables/mode_phases_example_3.tsv")
     threads: 1
     resources:
         mem_mb=500,
@@ -158,18 +158,18 @@ for _fig, (_kind, _series, _title, _k) in BEAM_FIGURES.items():
         input:
             [modal(c) for c, _, _ in _series],
         output:
-            report_file(f"results/figures/{_fig}.png"),
+            report_file(results(f"figures/{_fig}.png")),
         params:
-            caption=report_caption(f"results/figures/{_fig}.png"),
+            caption=report_caption(results(f"figures/{_fig}.png")),
             kind=_kind,
             series=[[label, ls] for _, label, ls in _series],
             title=_title.format(s=_shapes["omega_star"][_k]) if _k is not None else _title,
             omega_star=_shapes["omega_star"][_k] if _k is not None else None,
             n_modes=(_shapes if _kind == "mode_shapes" else config["beam_reports"]["spin_curves"])["n_modes"],
         log:
-            f"logs/figures/{_fig}.log",
+            logs(f"figures/{_fig}.log"),
         benchmark:
-            f"benchmarks/figures/{_fig}.tsv"
+            benchmarks(f"figures/{_fig}.tsv")
         threads: 1
         resources:
             mem_mb=500,

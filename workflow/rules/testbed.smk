@@ -1,4 +1,4 @@
-# Stage: the digital twin of the air-bearing testbed (issue 10; book chapter 7, Table 7.1,
+# Stage: the digital twin of the air-bearing testbed (book chapter 7, Table 7.1,
 # Figs 7.4-7.28).  Plant: the hub-plate with the MFC patches of coupling.smk.
 # config checks: check_testbed (flexsc.stages.testbed) at parse time in common.smk
 TESTBED = config["testbed"]
@@ -10,20 +10,20 @@ TESTBED_FIG_CASES = ("bang_bang", "shaped", "smc", "smc_ppf", "lambda_0.2", "lam
 
 rule testbed_sim:
     input:
-        plant="results/coupling/plant.h5",
+        plant=results("coupling/plant.h5"),
         book=TESTBED_BOOK,
     output:
-        sim="results/testbed/sim/{testbed_case}.h5",
-        metrics="results/testbed/metrics/{testbed_case}.csv",
+        sim=results("testbed/sim/{testbed_case}.h5"),
+        metrics=results("testbed/metrics/{testbed_case}.csv"),
     wildcard_constraints:
         testbed_case="|".join(c.replace(".", r"\.") for c in TESTBED_CASES),
     params:
         cfg=lambda w: {**{k: v for k, v in TESTBED.items() if k != "cases"},
                        "cases": {w.testbed_case: TESTBED["cases"][w.testbed_case]}},
     log:
-        "logs/testbed/sim_{testbed_case}.log",
+        logs("testbed/sim_{testbed_case}.log"),
     benchmark:
-        "benchmarks/testbed/sim_{testbed_case}.tsv"
+        benchmarks("testbed/sim_{testbed_case}.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -36,16 +36,16 @@ rule testbed_sim:
 
 rule testbed_table:
     input:
-        [f"results/testbed/metrics/{c}.csv" for c in TESTBED_CASES],
+        [results(f"testbed/metrics/{c}.csv") for c in TESTBED_CASES],
     output:
-        report_file("results/tables/testbed_metrics.csv"),
+        report_file(results("tables/testbed_metrics.csv")),
     params:
-        caption=report_caption("results/tables/testbed_metrics.csv"),
+        caption=report_caption(results("tables/testbed_metrics.csv")),
         cases=TESTBED_CASES,
     log:
-        "logs/tables/testbed_metrics.log",
+        logs("tables/testbed_metrics.log"),
     benchmark:
-        "benchmarks/tables/testbed_metrics.tsv"
+        benchmarks("tables/testbed_metrics.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -58,17 +58,17 @@ rule testbed_table:
 
 rule testbed_figures:
     input:
-        **{c: f"results/testbed/sim/{c}.h5" for c in TESTBED_FIG_CASES},
+        **{c: results(f"testbed/sim/{c}.h5") for c in TESTBED_FIG_CASES},
     output:
-        [report_file(f) for f in ["results/figures/fig_7_1.png"] + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)]],
+        [report_file(f) for f in [results("figures/fig_7_1.png")] + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)]],
     params:
-        caption=report_caption(["results/figures/fig_7_1.png"] + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)]),
+        caption=report_caption([results("figures/fig_7_1.png")] + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)]),
         cfg={"cases": {c: TESTBED["cases"][c] for c in TESTBED_FIG_CASES},
              "instruments": TESTBED["instruments"], "sample_rate_hz": TESTBED["sample_rate_hz"]},
     log:
-        "logs/figures/testbed_figures.log",
+        logs("figures/testbed_figures.log"),
     benchmark:
-        "benchmarks/figures/testbed_figures.tsv"
+        benchmarks("figures/testbed_figures.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -79,5 +79,5 @@ rule testbed_figures:
         "../scripts/case_figures.py"
 
 
-TARGETS["testbed"] = (["results/tables/testbed_metrics.csv", "results/figures/fig_7_1.png"]
-                      + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)])
+TARGETS["testbed"] = ([results("tables/testbed_metrics.csv"), results("figures/fig_7_1.png")]
+                      + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)])

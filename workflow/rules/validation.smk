@@ -1,13 +1,18 @@
-# Stage: the validation report (issue 13, part 1): every number the book publishes that the workflow
+# Stage: the validation report: every number the book publishes that the workflow
 # computes, from the tables the other rules wrote, against workflow/reference/validation.yaml
 # (where each number is, its tolerance, errata and explained deviations).  Include it last: it reads
 # the tables every other rules file registered in TARGETS.
 VALIDATION_SPEC = reference("validation.yaml")
-VALIDATION_BOOKS = sorted(str(p) for p in (Path(workflow.basedir) / "workflow" / "reference").glob("book_values*.yaml"))
+VALIDATION_BOOKS = sorted(reference(p.name) for p in (Path(workflow.basedir) / "workflow" / "reference").glob("book_values*.yaml"))
+# the dotted config keys where this run is not the book's setting (the default config, its schema
+# defaults filled in); the numbers that depend on them are `not_comparable` in the report
+_BOOK_SETTING = load_yaml(DEFAULT_CONFIG)
+validate_config(_BOOK_SETTING, SCHEMA, fill_defaults=True)
+BOOK_SETTING_DIFFERS = [k for k in config_differences(_BOOK_SETTING, config) if k.split(".")[0] != "run"]
 _BUILT = {t for stage in TARGETS.values() for t in stage}
 VALIDATION_TABLES = sorted(
     {e["table"] for e in load_yaml(VALIDATION_SPEC)["entries"] if "table" in e}
-    & {Path(t).stem for t in _BUILT if t.startswith("results/tables/") and t.endswith(".csv")}
+    & {Path(t).stem for t in _BUILT if t.startswith(results("tables/")) and t.endswith(".csv")}
 )
 
 
@@ -15,20 +20,21 @@ rule validation_report:
     input:
         spec=VALIDATION_SPEC,
         books=VALIDATION_BOOKS,
-        tables=[f"results/tables/{t}.csv" for t in VALIDATION_TABLES],
+        tables=[results(f"tables/{t}.csv") for t in VALIDATION_TABLES],
     output:
-        csv=report_file("results/validation/validation.csv"),
-        md="results/validation/index.md",
-        html=report_file("results/validation/index.html"),
-        figure=report_file("results/validation/book_vs_computed.png"),
+        csv=report_file(results("validation/validation.csv")),
+        md=results("validation/index.md"),
+        html=report_file(results("validation/index.html")),
+        figure=report_file(results("validation/book_vs_computed.png")),
     params:
-        caption=report_caption("results/validation/index.html", "results/validation/validation.csv",
-                               "results/validation/book_vs_computed.png"),
+        caption=report_caption(results("validation/index.html"), results("validation/validation.csv"),
+                               results("validation/book_vs_computed.png")),
         tables=VALIDATION_TABLES,
+        differs=BOOK_SETTING_DIFFERS,
     log:
-        "logs/validation/validation_report.log",
+        logs("validation/validation_report.log"),
     benchmark:
-        "benchmarks/validation/validation_report.tsv"
+        benchmarks("validation/validation_report.tsv")
     resources:
         mem_mb=500,
         runtime=2,
@@ -39,5 +45,5 @@ rule validation_report:
         "../scripts/validation_report.py"
 
 
-TARGETS["validation"] = ["results/validation/validation.csv", "results/validation/index.md",
-                         "results/validation/index.html", "results/validation/book_vs_computed.png"]
+TARGETS["validation"] = [results("validation/validation.csv"), results("validation/index.md"),
+                         results("validation/index.html"), results("validation/book_vs_computed.png")]

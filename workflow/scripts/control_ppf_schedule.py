@@ -3,7 +3,7 @@
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 from flexsc.io.artefacts import Q, write_h5
 from flexsc.io.rule_io import rule_log
-from flexsc.stages.smart_beam import ppf_schedule_data, ramp_backend_check
+from flexsc.stages.smart_beam_ramp import ppf_schedule_data, ramp_backend_check
 
 
 def main(snakemake):

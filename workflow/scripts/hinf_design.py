@@ -52,14 +52,14 @@ def main(snakemake):
                      d["sf_gamma_opt"], d["sf_gamma"], d["sf_norm"], d["sf_residual"])
             data = stage.design_h5(d, "dgkf")
             data["agreement_rel"] = Q(agree, "1", "|norm(own) - norm(SB10FD)| / norm(own)")
-            data["time_design_s"] = Q(d["time_dgkf_s"], "s", "bisection + DGKF design time")
+            log.info("bisection + DGKF design time %.2f s", d["time_dgkf_s"])   # logged, not stored
         else:
             d = stage.design_robust(model, cfg, c)
             log.info("robust: level %.6g, ||T_DeltaDelta|| %.6g, certified |delta| <= %.3g (radius %.3g); "
                      "rho(M_nom^-1 E_i) = %s (box beyond 1/max contains singular mass matrices)", d["gamma"],
                      d["T_delta_norm"], d["certified_radius"], d["radius"], np.round(d["rho_MinvE"], 4).tolist())
             data = stage.design_h5(d, "robust")
-            data["time_design_s"] = Q(d["time_design_s"], "s", "design time")
+            log.info("design time %.2f s", d["time_design_s"])                  # logged, not stored
             nominal = _controller(load(snakemake.input.nominal))
             w = c["weights"]
 

@@ -7,7 +7,7 @@ import pandas as pd
 
 from flexsc.control import hinf as H
 from flexsc.control.metrics import metric_rows
-from flexsc.io.artefacts import Q, load, write_h5, write_table
+from flexsc.io.artefacts import load, write_h5, write_table
 from flexsc.io.rule_io import rule_log
 from flexsc.stages import attitude_hinf as stage
 from flexsc.stages.spacecraft import model_from_artefact
@@ -49,7 +49,6 @@ def main(snakemake):
             vals = stage.hub_plate_metrics(s, sd, dsum, float(c["slew_deg"]))
             data["slew"] = stage.sim_h5(s, SIM_KEYS)
             data["disturbance"] = stage.sim_h5(sd, SIM_KEYS)
-            data["time_sim_s"] = Q(s["time_s"] + sd["time_s"], "s", "simulation CPU time")
         else:
             c = cfg["spacecraft"]
             model = model_from_artefact(load(snakemake.input.system))
@@ -77,8 +76,7 @@ def main(snakemake):
                 data["main"] = stage.sim_h5(s, SIM_KEYS)
                 data["nominal_design"] = stage.sim_h5(sn, SIM_KEYS)
                 tsim = s["time_s"] + sn["time_s"]
-            log.info("simulation CPU %.2f s", tsim)
-            data["time_sim_s"] = Q(tsim, "s", "simulation CPU time")
+            log.info("simulation CPU %.2f s", tsim)       # logged, not stored: an artefact holds no timing
         for k, (v, u) in vals.items():
             log.info("%s = %.6g %s", k, v, u)
         write_h5(snakemake.output.sim, data, config=cfg, attrs={"case": f"hinf_{kind}"},

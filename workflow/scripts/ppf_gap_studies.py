@@ -1,12 +1,13 @@
-"""Rule ppf_gap_studies (issue 12, items 1-2): the PPF impulse case under every damping model
-(book 4.3.2.1) and the random-load readings (4.3.2.2) -> results/tables/ppf_damping_models.csv,
+"""Rule ppf_gap_studies: the PPF impulse case under every damping model (book 4.3.2.1) and the
+random-load readings (4.3.2.2) -> results/tables/ppf_damping_models.csv,
 results/tables/ppf_random_readings.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import yaml
 
 from flexsc.io.artefacts import write_table
 from flexsc.io.rule_io import rule_log
-from flexsc.stages.smart_beam import ppf_gap_studies
+from flexsc.reports.smart_beam import ppf_gap_tables
+from flexsc.stages.smart_beam import ppf_gap_study
 
 
 def main(snakemake):
@@ -14,8 +15,8 @@ def main(snakemake):
         p = snakemake.params
         cfg = {**p.model, "ppf": p.ppf, "sim": p.sim, "studies": p.studies}
         book = yaml.safe_load(open(snakemake.input.book))
-        damping, random = ppf_gap_studies(cfg, {"impulse": book["impulse"],
-                                                "random_reduction_pct": book["random_reduction_pct"]})
+        book = {"impulse": book["impulse"], "random_reduction_pct": book["random_reduction_pct"]}
+        damping, random = ppf_gap_tables(ppf_gap_study(cfg), book, p.sim["envelope_window"])
         write_table(snakemake.output.damping, damping)
         write_table(snakemake.output.random, random)
         sel = damping[damping.quantity.isin(["reduction_50s_pct", "zeta_mode_1", "max_real_eig"])]

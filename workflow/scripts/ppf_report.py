@@ -5,15 +5,14 @@ import yaml
 from flexsc.io.artefacts import load, write_table
 from flexsc.io.rule_io import rule_log
 from flexsc.reports import smart_beam as rep
-from flexsc.stages.smart_beam import ppf_tables
 
 
 def main(snakemake):
     with rule_log(snakemake) as log:
         book = yaml.safe_load(open(snakemake.input.book))
         sims = {c: load(getattr(snakemake.input, c)).data for c in ("impulse", "random")}
-        imp, ran = ppf_tables(sims, snakemake.params.window,
-                              {**book["impulse"], "random_reduction_pct": book["random_reduction_pct"]})
+        imp, ran = rep.ppf_tables(sims, snakemake.params.window,
+                                  {**book["impulse"], "random_reduction_pct": book["random_reduction_pct"]})
         write_table(snakemake.output.impulse, imp)
         write_table(snakemake.output.random, ran)
         write_table(snakemake.output.gains, rep.ppf_gains_table(load(snakemake.input.ppf), book))

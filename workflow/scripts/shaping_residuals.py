@@ -12,7 +12,7 @@ def main(snakemake):
         arts = {s: load(p) for s, p in zip(cfg["shapers"], snakemake.input)}
         T = cfg["maneuver"]["duration"]
         df = st.residual_table(arts, T, T + cfg["maneuver"]["settle"])
-        df["variant"] = "book_setting"     # issue 12: see shaping_robustness_variants.csv for the others
+        df["variant"] = "book_setting"     # the book's setting; see shaping_robustness_variants.csv for the others
         write_table(snakemake.output[0], df)
         log.info("%d rows", len(df))
 

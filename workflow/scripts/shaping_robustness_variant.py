@@ -1,4 +1,4 @@
-"""Rule shaping_robustness_variant (issue 12, item 4): ZV/ZVD/ZVDD residuals on perturbed plants
+"""Rule shaping_robustness_variant (docs/shaping.md): ZV/ZVD/ZVDD residuals on perturbed plants
 with one cause of the unreproduced robustness ordering removed (book 5.3)
 -> results/shaping/robustness_<variant>.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)

@@ -1,4 +1,4 @@
-"""Rule shaping_robustness_variants (issue 12, item 4): the variants' residuals beside the book
+"""Rule shaping_robustness_variants (docs/shaping.md): the variants' residuals beside the book
 setting's (from shaping_residuals.csv) and the ZV/ZVD/ZVDD ordering per variant and frequency
 error -> results/tables/shaping_robustness_variants.csv, results/tables/shaping_robustness_ordering.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)

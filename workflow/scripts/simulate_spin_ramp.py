@@ -3,7 +3,7 @@
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 from flexsc.io.artefacts import load, write_h5
 from flexsc.io.rule_io import rule_log
-from flexsc.stages.smart_beam import ramp_simulations
+from flexsc.stages.smart_beam_ramp import ramp_simulations
 
 
 def main(snakemake):

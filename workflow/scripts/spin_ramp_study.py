@@ -1,4 +1,4 @@
-"""Rule spin_ramp_study (issue 12, item 3): the per-damping-model parts in one long table
+"""Rule spin_ramp_study (book 4.3.2.3): the per-damping-model parts of the spin-ramp study in one long table
 -> results/tables/spin_ramp_study.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 import pandas as pd

@@ -16,7 +16,7 @@ def main(snakemake):
         spec = yaml.safe_load(open(snakemake.input.spec))
         books = {Path(p).stem: yaml.safe_load(open(p)) for p in snakemake.input.books}
         tables = {name: pd.read_csv(path) for name, path in zip(snakemake.params.tables, snakemake.input.tables)}
-        df = validation_table(spec, tables, books)
+        df = validation_table(spec, tables, books, differs=snakemake.params.differs)
         write_table(snakemake.output.csv, df)
         write_index(df, snakemake.output.md, snakemake.output.figure, html_path=snakemake.output.html)
         log.info("\n%s", status_summary(df).to_string())

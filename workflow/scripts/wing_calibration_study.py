@@ -1,4 +1,4 @@
-"""Rule wing_calibration_study (issue 12, item 5): Table 3.8 modes 7-10 against the calibrated
+"""Rule wing_calibration_study (book 3.2.2.1): Table 3.8 modes 7-10 against the calibrated
 layout: the pinned fit, the linearised trade-off and a 10-mode re-fit, all type-matched
 -> results/tables/table_3_8_extended.csv, results/tables/wing_mode_sensitivity.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
@@ -13,11 +13,10 @@ from flexsc.stages import solar_wing as ws
 
 def main(snakemake):
     with rule_log(snakemake) as log:
-        cfg = dict(snakemake.params.wing)
-        cfg["geometry"] = ws.geometry_from_calibration(load(snakemake.input.calibration))
+        geometry = ws.geometry_from_calibration(load(snakemake.input.calibration))
         with open(snakemake.input.book) as f:
             book = yaml.safe_load(f)["table_3_8"]
-        df, sens, attrs = ws.calibration_extension(cfg, book, snakemake.params.study, log)
+        df, sens, attrs = ws.calibration_extension(snakemake.params.wing, geometry, book, snakemake.params.study, log)
         write_table(snakemake.output.table, df)
         write_table(snakemake.output.sensitivity, sens)
         log.info("\n%s", df.to_string())

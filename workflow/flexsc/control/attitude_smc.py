@@ -33,7 +33,7 @@ import numpy as np
 
 from ..spacecraft import mrp
 from ..spacecraft.dynamics import rhs_factory
-from ..spacecraft.kinematics import dcm_to_euler321, quat_to_dcm
+from ..spacecraft.kinematics import dcm_to_euler321, principal_angle, quat_to_dcm, quat_to_mrp
 from ..spacecraft.model import SpacecraftModel
 
 __all__ = ["SmcGains", "sat", "attitude_error", "sliding_vector", "smc_torque", "robustness_delta",
@@ -120,10 +120,10 @@ def _terms(sigma, omega, gains: SmcGains, sigma_d, omega_d, domega_d):
     the law is evaluated at every right-hand-side call)."""
     sigma, omega = _vec(sigma), _vec(omega)
     sigma_d = np.zeros(3) if sigma_d is None else _vec(sigma_d)
-    se, sg = attitude_error(sigma, sigma_d, gains.error)
+    se_arr, sg_arr = attitude_error(sigma, sigma_d, gains.error)
     w = tuple(omega.tolist())
-    se = tuple(se.tolist())
-    sg = tuple(sg.tolist())
+    se = tuple(se_arr.tolist())
+    sg = tuple(sg_arr.tolist())
     s2 = _dot(sg, sg)
     c = 4.0 / (1.0 + s2) ** 2
     sg_dot = tuple(0.25 * x for x in _Mv(sg, s2, w, 1.0))       # G(sg) omega
@@ -189,8 +189,11 @@ def smc_torque(sigma, omega, J_nom, gains: SmcGains, sigma_d=None, omega_d=None,
         return _torque_1axis(float(sigma), float(omega), float(J_nom), gains, sigma_d, omega_d, domega_d, k)
     s, a, w = _terms(sigma, omega, gains, sigma_d, omega_d, domega_d)
     one = np.ndim(sigma) == 0
-    kk = gains.k if k is None else k
-    kk = [float(kk)] * 3 if np.ndim(kk) == 0 else [float(x) for x in np.ravel(kk)] * (3 if np.size(kk) == 1 else 1)
+    k_in = gains.k if k is None else k
+    if isinstance(k_in, (int, float)):
+        kk = [float(k_in)] * 3
+    else:                                   # per axis, or one value in a sequence / array
+        kk = [float(x) for x in np.ravel(k_in)] * (3 if np.size(k_in) == 1 else 1)
     Jn = _mat(J_nom).tolist()
     Jw = [_dot(Jn[i], w) for i in range(3)]
     gyro = _cross(w, Jw)
@@ -325,7 +328,7 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
     time-varying disturbance w.r.t. J(gamma(t))), delta (Eq 6.55 with dJ = J(gamma(t)) - J_nom),
     principal_error (rad).  ``backend``: the plant's rhs_factory backend ("fast": compiled)."""
     N = model.N
-    sigma_d = mrp.quat_to_mrp(q_d)
+    sigma_d = quat_to_mrp(q_d)
     J_nom = np.asarray(J_nom, float)
     nk = 3 if gains.adaptive else 0
     holder = {"k": None}
@@ -369,12 +372,12 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
         w = x[4:7]
         h["tau"][i], h["s"][i], h["tau_bar"][i] = tau, s, tb
         h["tau_d"][i] = J @ dw + np.cross(w, J @ w) - tau
-        h["sigma"][i] = mrp.quat_to_mrp(x[:4])
+        h["sigma"][i] = quat_to_mrp(x[:4])
         h["delta"][i] = robustness_delta(h["sigma"][i], w, J, J_nom, gains, sigma_d=sigma_d)
     q = Y[:, :4] / np.linalg.norm(Y[:, :4], axis=1, keepdims=True)
     eta = Y[:, 7:7 + N]
     data = dict(q=q, omega=Y[:, 4:7], euler=dcm_to_euler321(quat_to_dcm(q)), eta=eta, eta_dot=Y[:, 7 + N:nx],
                 tip=model.tip_displacement(eta, 0), gamma=gamma0 + wing_rate * sol.t,
                 k_hat=(Y[:, nx:] if nk else np.broadcast_to(np.asarray(gains.k, float), (nt, 3)).copy()),
-                principal_error=mrp.principal_angle(q, q_d), **h)
+                principal_error=principal_angle(q, q_d), **h)
     return SmcRun(t=sol.t, data=data, nfev=int(sol.nfev), seconds=sec, method=method)

@@ -8,7 +8,7 @@ Plant (Eq 6.58, 6.63 single axis about y, theta the attitude error, omega = thet
     eps'' + 2 xi_c Omega_c eps' + Omega_c^2 eps = Omega_c^2 B_s^T eta       (6.59)
     V = sat(G Omega_c^2 eps)                                                (6.60)
 
-One compensator per retained mode (Omega_c = Omega, n_c = n, L2861), all fed the same
+One compensator per retained mode (Omega_c = Omega, n_c = n, 6.4.3), all fed the same
 collocated sensor signal y = B_s^T eta (the root strain gauge: B_s = the gauge's modal strain
 row), each driving the patch channel(s) through the gain row G (n_ch x n_c).  The printed
 Eq 6.60 is V = G Lambda^2 eps; with Omega_c = Omega this is the same.

@@ -19,7 +19,7 @@ case R1 = I, R2 = I after scaling u and y):
   Y: A Y + Y A^T + Y (g^-2 C1^T C1 - C2^T R2^-1 C2) Y + B1 B1^T = 0   (Hamiltonian J_inf, 6.15)
   F = -R1^-1 B2^T X, L = -Y C2^T R2^-1, Z = (I - g^-2 Y X)^-1,
   A_K = A + g^-2 B1 B1^T X + B2 F + Z L C2, B_K = -Z L, C_K = F          (6.16-6.17; erratum: the
-  print at L2496 drops L in Z L C2), existing iff X >= 0, Y >= 0 and rho(X Y) < g^2.
+  print of Theorem 6.1 in 6.2 drops L in Z L C2), existing iff X >= 0, Y >= 0 and rho(X Y) < g^2.
 State feedback (the "state feedback" of Fig 6.1 / Eq 6.10): K = -R1^-1 B2^T X with the same X.
 
 Time-varying parameters (6.18-6.22): M_s(gamma) = M_nom + sum_i delta_i E_i, |delta_i| <= 1; with
@@ -118,8 +118,10 @@ def attitude_plant(J, D, omega, zeta, *, w_theta, w_rate, w_u, w_d, n_theta, n_r
     A, B2 = mechanical_ss(M, Cs, Ks, F)
     N = A.shape[0]
     m = r + n
-    Sel_th = np.zeros((r, N)); Sel_th[:, :r] = np.eye(r)
-    Sel_w = np.zeros((r, N)); Sel_w[:, m:m + r] = np.eye(r)
+    Sel_th = np.zeros((r, N))
+    Sel_th[:, :r] = np.eye(r)
+    Sel_w = np.zeros((r, N))
+    Sel_w[:, m:m + r] = np.eye(r)
     rows = [w_theta * Sel_th, w_rate * Sel_w]
     if w_tip > 0 and tip is not None:
         T = np.zeros((np.atleast_2d(tip).shape[0], N))
@@ -156,8 +158,9 @@ def ham_riccati(A, R, Q, tol: float = 1e-10, residual_tol: float = 1e-6):
     H = np.block([[A, R], [-Q, -A.T]])
     ev = np.linalg.eigvals(H)
     scale = max(1.0, np.abs(ev).max())
-    info = {"min_abs_real": float(np.abs(ev.real).min() / scale)}
-    if info["min_abs_real"] < tol:
+    min_abs_real = float(np.abs(ev.real).min() / scale)
+    info: dict[str, float | str] = {"min_abs_real": min_abs_real}
+    if min_abs_real < tol:
         info["reason"] = "imaginary-axis eigenvalues"
         return None, info
     T, U, sdim = sla.schur(H, output="real", sort="lhp")
@@ -173,9 +176,10 @@ def ham_riccati(A, R, Q, tol: float = 1e-10, residual_tol: float = 1e-6):
     X = np.linalg.solve(U11.T, U21.T).T
     X = 0.5 * (X + X.T)
     res = A.T @ X + X @ A + X @ R @ X + Q
-    info["residual"] = float(np.linalg.norm(res) / max(1.0, np.linalg.norm(Q), np.linalg.norm(X @ R @ X)))
-    if info["residual"] > residual_tol:
-        info["reason"] = f"Riccati residual {info['residual']:.2e}"
+    residual = float(np.linalg.norm(res) / max(1.0, np.linalg.norm(Q), np.linalg.norm(X @ R @ X)))
+    info["residual"] = residual
+    if residual > residual_tol:
+        info["reason"] = f"Riccati residual {residual:.2e}"
         return None, info
     return X, info
 
@@ -340,7 +344,8 @@ def hinfsyn_design(P: GenPlant, gamma0: float | None = None, job: int = 1, gtol:
 def sb10fd_design(P: GenPlant, lo: float, hi: float, rtol: float = 1e-3):
     """Bisected level with SLICOT SB10FD (Glover-Doyle central controller at a fixed level,
     general D11): a level is accepted when SB10FD returns a controller, the closed loop is
-    stable and its norm (SLICOT AB13DD) is below the level.  Used for the augmented (D11 != 0) plant, on which SB10AD's gamma iteration fails.
+    stable and its norm (SLICOT AB13DD) is below the level.  Used for the augmented (D11 != 0)
+    plant, on which SB10AD's gamma iteration fails.
     Returns (Controller, gamma)."""
     def feasible(g):
         try:

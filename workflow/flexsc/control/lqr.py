@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as la
 
-from ..fe.errors import NumericalFailure
+from ..core.errors import NumericalFailure
 
 __all__ = ["block_swap", "energy_weight", "complex_lqr", "riccati_residual"]
 
@@ -52,7 +52,7 @@ def complex_lqr(A, B, Q, R, *, check: bool = True, residual_tol: float = RICCATI
                 stability_margin: float = 0.0):
     """(K, P, closed-loop eigenvalues, residual) with u = -K x, K = R^-1 B^H P.
 
-    With ``check`` (default) raise :class:`~flexsc.fe.errors.NumericalFailure` if the Riccati
+    With ``check`` (default) raise :class:`~flexsc.core.errors.NumericalFailure` if the Riccati
     solver fails, the relative residual (:func:`riccati_residual`) exceeds ``residual_tol`` or the
     closed loop is not stable, max Re eig(A - B K) >= -``stability_margin`` (Theorem 4.1)."""
     A, B, Q, R = (np.asarray(X, dtype=complex) for X in (A, B, Q, R))

@@ -11,9 +11,10 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as la
 
-from ..fe.errors import NumericalFailure
+from ..core.errors import NumericalFailure
 
-__all__ = ["zoh", "simulate_lti", "envelope_reduction", "impulse_load", "random_load"]
+__all__ = ["zoh", "simulate_lti", "envelope_reduction", "impulse_load", "random_load", "random_tip_load",
+           "open_closed_responses"]
 
 
 def zoh(A, B, dt):
@@ -59,3 +60,73 @@ def envelope_reduction(t, y, window):
     peak = np.abs(y).max()
     late = np.abs(y[t >= t[-1] - window]).max()
     return float(1.0 - late / peak) if peak > 0 else float("nan")
+
+
+def random_tip_load(n_steps, dt, amplitude, direction, seed, band_hz=None, n_inputs=3):
+    """Gaussian tip-load history (book 4.3.2.2, Fig 4.6) in y, z or both.
+
+    Parameters
+    ----------
+    n_steps : int
+        Number of load steps (each held over ``dt``).
+    dt : float
+        Step [s].
+    amplitude : float
+        Standard deviation of each load component [N].
+    direction : {"y", "z", "yz"}
+        Loaded inputs: column 0 (y), 1 (z) or both, as independent streams (seeds ``seed`` and
+        ``seed + 1000``).
+    seed : int
+        Seed of the first stream (numpy's default generator).
+    band_hz : float, optional
+        Band-limited load: a 4th-order Butterworth low-pass at ``band_hz`` [Hz], the filtered
+        stream rescaled to the same standard deviation.  White (held over dt) when None.
+    n_inputs : int, optional
+        Columns of the history (the tip force y, z and torque inputs of the smart beam).
+
+    Returns
+    -------
+    ndarray, shape (n_steps, n_inputs)
+    """
+    from scipy.signal import butter, sosfilt
+
+    cols = {"y": [0], "z": [1], "yz": [0, 1]}[direction]
+    f = np.zeros((n_steps, n_inputs))
+    for j, c in enumerate(cols):
+        x = np.random.default_rng(seed + 1000 * j).standard_normal(n_steps)
+        if band_hz is not None:
+            x = sosfilt(butter(4, band_hz, fs=1.0 / dt, output="sos"), x)
+            x = x / x.std()
+        f[:, c] = amplitude * x
+    return f
+
+
+def open_closed_responses(rm, A, Bf, Cu, f, dt):
+    """Open- and closed-loop responses of a reduced model to the same load history.
+
+    Parameters
+    ----------
+    rm : structures.smart_beam.ReducedModel
+        The open loop z' = rm.A z + rm.Bd f, tip = rm.Ctip z.
+    A, Bf, Cu : ndarray
+        The closed loop (control.ppf.ppf_closed_loop): the model's states first, the
+        compensator's after them; load input matrix; control output matrix.
+    f : ndarray, shape (n_steps, 3)
+        Load history, held over each step (:func:`simulate_lti`).
+    dt : float
+        Step [s].
+
+    Returns
+    -------
+    (ndarray, ndarray, ndarray)
+        Open-loop tip, closed-loop tip (n_steps + 1, 3) and closed-loop control (n_steps + 1, n_u),
+        complex (their imaginary parts vanish to rounding for conjugate-structured models).
+    """
+    from threadpoolctl import threadpool_limits
+
+    nz = A.shape[0] - rm.A.shape[0]
+    Ct = np.hstack([rm.Ctip, np.zeros((3, nz))])
+    with threadpool_limits(limits=1, user_api="blas"):
+        Zo = simulate_lti(rm.A, rm.Bd, np.zeros(rm.A.shape[0], complex), f, dt)
+        Zc = simulate_lti(A, Bf, np.zeros(A.shape[0], complex), f, dt)
+        return Zo @ rm.Ctip.T, Zc @ Ct.T, Zc @ Cu.T

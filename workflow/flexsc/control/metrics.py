@@ -1,7 +1,10 @@
-"""Time-response metrics of the attitude, coupling and testbed cases (book 6.2-6.4, 7.3-7.4).
+"""Time-response metrics of the smart-beam, attitude, coupling and testbed cases (book 4.2-4.4,
+6.2-6.4, 7.3-7.4).
 
 One function per metric, used for every case, so a number in ``attitude_metrics.csv``,
-``coupling_metrics.csv`` or ``testbed_metrics.csv`` means the same thing everywhere.  Each takes
+``coupling_metrics.csv`` or ``testbed_metrics.csv`` means the same thing everywhere (the
+smart-beam settling times read the same :func:`settling_time` with a band relative to the peak
+and the last-sample-outside convention, both explicit arguments).  Each takes
 sampled histories (``t`` increasing, seconds) and returns a float; a metric that does not exist
 for the response (it never settles, never enters the layer, the window is empty) is NaN, never
 a substitute number such as the end time.
@@ -13,8 +16,8 @@ from typing import Mapping
 
 import numpy as np
 
-__all__ = ["settling_time", "boundary_layer_entry", "final_value", "peak_abs", "amplitude_in_window",
-           "amplitude_at", "rate_jitter", "reached_time", "metric_rows"]
+__all__ = ["settling_time", "SETTLING_SAMPLES", "boundary_layer_entry", "final_value", "peak_abs",
+           "amplitude_in_window", "amplitude_at", "rate_jitter", "reached_time", "metric_rows"]
 
 
 def _arrays(t, y):
@@ -25,17 +28,50 @@ def _arrays(t, y):
     return t, y
 
 
-def settling_time(t, err, tol: float) -> float:
-    """First time after which |err| <= tol for the rest of the record (``err`` (nt,) or (nt, k):
-    the largest component counts).  NaN if the last sample is outside the band."""
+SETTLING_SAMPLES = ("first_inside", "last_outside")
+
+
+def settling_time(t, err, tol: float, *, relative: bool = False, sample: str = "first_inside") -> float:
+    """Settling time of ``err`` into the band |err| <= tol for the rest of the record.
+
+    Parameters
+    ----------
+    t : array_like, shape (nt,)
+        Sample times [s], increasing.
+    err : array_like, shape (nt,) or (nt, k)
+        The response; with several components the largest magnitude counts.
+    tol : float
+        Half-width of the band: in the units of ``err``, or with ``relative`` a fraction of the
+        peak max |err| over the record.
+    relative : bool, optional
+        Band ``tol`` times the peak (the smart-beam responses of 4.2.3, 4.3.2.3 and 4.4, which
+        settle from their own largest amplitude).  A response that is identically zero (no peak
+        to settle from), empty or not finite then has no settling time: NaN.
+    sample : {"first_inside", "last_outside"}, optional
+        Which sample is the settling time: the first one from which the response stays inside
+        the band (default: the attitude, coupling and testbed metrics of 6.2-7.4) or the last one
+        outside it, one sample earlier (the smart-beam tables).
+
+    Returns
+    -------
+    float
+        The settling time [s]; ``t[0]`` if the response is never outside the band, NaN if the
+        last sample is outside it (the end time is no settling time).
+    """
+    if sample not in SETTLING_SAMPLES:
+        raise ValueError(f"settling sample {sample!r}: allowed one of {SETTLING_SAMPLES}")
     t, e = _arrays(t, err)
     mag = np.abs(e) if e.ndim == 1 else np.abs(e).max(axis=1)
+    if relative:
+        if mag.size == 0 or not np.all(np.isfinite(mag)) or not mag.max() > 0:
+            return math.nan
+        tol = tol * mag.max()
     outside = np.flatnonzero(mag > tol)
     if outside.size == 0:
         return float(t[0])
     if outside[-1] == t.size - 1:
         return math.nan
-    return float(t[outside[-1] + 1])
+    return float(t[outside[-1] + (1 if sample == "first_inside" else 0)])
 
 
 def boundary_layer_entry(t, s, phi: float) -> float:

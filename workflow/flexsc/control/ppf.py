@@ -41,16 +41,17 @@ optimal G.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
 
 import numpy as np
 import scipy.linalg as la
 
-from ..fe.errors import NumericalFailure
+from ..core.errors import NumericalFailure
 
 __all__ = ["ppf_maps", "ppf_closed_loop", "ppf_cost", "real_closed_loop", "real_cost", "optimise_ppf_gains"]
 
 
-def ppf_maps(sb, pairs, n_f: int = None):
+def ppf_maps(sb, pairs: Sequence[Sequence[str]]) -> tuple[np.ndarray, np.ndarray, list[str], list[str]]:
     """(Ta, Ts) of the book's decentralised PPF: filter j is fed by sensor j and drives
     actuator j (``pairs`` = [[actuator, sensor], ...], filter j tuned to mode j).
 
@@ -59,7 +60,8 @@ def ppf_maps(sb, pairs, n_f: int = None):
     the loop positive position feedback (a collocated pair on opposite faces has
     chi_s = -chi_a).  G is then dimensionless (V/V), like the book's printed gains."""
     names = {p.name: i for i, p in enumerate(sb.patches)}
-    ia, isn = [], []
+    ia: list[int] = []
+    isn: list[int] = []
     for k, (a, s_) in enumerate(pairs):
         for nm, role, lst in ((a, "actuator", ia), (s_, "sensor", isn)):
             if nm not in names or sb.patches[names[nm]].role != role:
@@ -120,7 +122,7 @@ def _no_sort(*_):
     return None
 
 
-def real_closed_loop(model, Kc, Cc, Ta, Ts, Qz):
+def real_closed_loop(model, Kc, Cc, Ta, Ts, Qz) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """The closed loop of :func:`ppf_closed_loop` in the real coordinates of the module docstring:
     (A0, Bv, Wq) real with V^H A_cl(G) V = A0 with its block [:2n, 2n:2n+nf] replaced by Bv diag(G),
     and V^H Qz V = Wq; None when the model lacks the conjugate structure (an imaginary part above
@@ -141,7 +143,8 @@ def real_closed_loop(model, Kc, Cc, Ta, Ts, Qz):
     for X in out:
         if np.abs(X.imag).max() > REAL_FORM_RTOL * max(np.abs(X).max(), 1e-300):
             return None
-    return tuple(np.ascontiguousarray(X.real) for X in out)
+    A0r, Bv, Wq = (np.ascontiguousarray(X.real) for X in out)
+    return A0r, Bv, Wq
 
 
 def real_cost(A0, Bv, Wq, TaTa, r, margin: float = 0.0):
@@ -189,7 +192,7 @@ def optimise_ppf_gains(model, Kc, Cc, Ta, Ts, Q, r, bounds_log10, seed, popsize=
     real form (:func:`real_cost`) when the model has the conjugate structure, else on the complex
     closed loop; "complex": always :func:`ppf_cost` on the complex closed loop (the reference).
 
-    Raises :class:`~flexsc.fe.errors.NumericalFailure` (a ``RuntimeError``) with diagnostics if DE
+    Raises :class:`~flexsc.core.errors.NumericalFailure` (a ``RuntimeError``) with diagnostics if DE
     did not converge, found no stable gains, or the Lyapunov residual of the optimum exceeds
     ``lyapunov_tol``.  A gain at a search bound (within 1e-3 in log10) is returned flagged in
     ``at_bound`` (``on_bound="flag"``) or raises (``on_bound="raise"``)."""

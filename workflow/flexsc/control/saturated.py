@@ -29,9 +29,10 @@ import numpy as np
 import scipy.linalg as la
 
 from ..control.lqr import complex_lqr
-from ..fe.errors import NumericalFailure, check_solve_ivp
+from ..core.errors import NumericalFailure, check_solve_ivp
 
-__all__ = ["low_gain", "ellipsoid_level", "largest_eps", "nested_design", "simulate_saturated"]
+__all__ = ["low_gain", "ellipsoid_level", "ellipsoid_inside", "largest_eps", "nested_design",
+           "simulate_saturated"]
 
 
 def low_gain(A, B, Q0, u_max, eps, check: bool = True):
@@ -107,6 +108,14 @@ def ellipsoid_level(levels, x, current=0):
         if np.real(x.conj() @ levels[i]["P"] @ x) <= levels[i]["c"] * (1 + 1e-12):
             lvl = i
     return lvl
+
+
+def ellipsoid_inside(inner, outer) -> bool:
+    """Whether the ellipsoid E(P_in, c_in) of level ``inner`` lies within E(P_out, c_out) of
+    ``outer`` (levels of :func:`nested_design`; the nesting of Eq 4.34):
+    lambda_max(P_out / c_out, P_in / c_in) <= 1 (to 1e-9)."""
+    w = la.eigh(outer["P"] / outer["c"], inner["P"] / inner["c"], eigvals_only=True)
+    return bool(w.max() <= 1 + 1e-9)
 
 
 def _eta(level, B, u_max, alpha):

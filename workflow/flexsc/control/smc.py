@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..fe.errors import NumericalFailure, check_solve_ivp
+from ..core.errors import NumericalFailure, check_solve_ivp
 
-__all__ = ["real_coordinates", "smc_design", "smc_control", "simulate_feedback"]
+__all__ = ["real_coordinates", "smc_design", "smc_control", "boundary_layer_loop", "simulate_feedback"]
 
 
 def real_coordinates(A, B):
@@ -72,6 +72,32 @@ def smc_control(d, x, k, Phi, lam, u_max):
          - k * np.clip(sigma / Phi, -1.0, 1.0) - lam * sigma)
     u = np.linalg.solve(d["B2"], v)
     return np.clip(u, -u_max, u_max), sigma
+
+
+def boundary_layer_loop(d, k, Phi, lam):
+    """The linear closed loop of :func:`smc_control` inside the boundary layer |sigma| < Phi,
+    unsaturated: sat(sigma / Phi) = sigma / Phi, so with g = k / Phi + lam (Eq 4.87)
+    u = -Kz z, Kz = B2^-1 [A21 + F A11 + g F, A22 + F A12 + g I] in the regular-form coordinates z.
+
+    Parameters
+    ----------
+    d : dict
+        The design of :func:`smc_design`.
+    k, Phi, lam : float
+        Reaching-law gain, boundary-layer width and linear gain (as in :func:`smc_control`).
+
+    Returns
+    -------
+    (ndarray, ndarray)
+        Kz and the eigenvalues of the closed loop A_z - B_z Kz (regular form).
+    """
+    k1 = d["k1"]
+    g = k / Phi + lam
+    Kz = np.linalg.solve(d["B2"], np.hstack([d["A21"] + d["F"] @ d["A11"] + g * d["F"],
+                                             d["A22"] + d["F"] @ d["A12"] + g * np.eye(d["B2"].shape[0])]))
+    At = np.block([[d["A11"], d["A12"]], [d["A21"], d["A22"]]])
+    Bt = np.vstack([np.zeros((k1, d["B2"].shape[1])), d["B2"]])
+    return Kz, np.linalg.eigvals(At - Bt @ Kz)
 
 
 def simulate_feedback(A, B, Ctip, law, x0, t_eval, rtol=1e-8, atol=1e-12):

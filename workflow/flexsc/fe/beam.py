@@ -19,7 +19,7 @@ Omega^2 (Eq 2.46) and f_c the centrifugal load of the eccentric mass (Eq 2.37, 2
 from __future__ import annotations
 
 from dataclasses import dataclass, field, asdict
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 import scipy.sparse as sp
@@ -229,7 +229,8 @@ def expand(mesh: BeamMesh, q: np.ndarray) -> np.ndarray:
 
 def mesh_from_artefact(art) -> BeamMesh:
     """Rebuild a :class:`BeamMesh` from a mesh artefact (see workflow/scripts/mesh_beam.py)."""
-    sec = {k: (None if (isinstance(v, float) and np.isnan(v)) else v)
+    # NaN in the artefact stands for a field switched off (None); the required fields are never NaN
+    sec: dict[str, Any] = {k: (None if (isinstance(v, float) and np.isnan(v)) else v)
            for k, v in ((k, float(np.asarray(v))) for k, v in art["section"].items())}
     section = BeamSection(**sec)
     mesh = BeamMesh(x=np.asarray(art["nodes/x"]), elements=np.asarray(art["elements"]),

@@ -172,8 +172,12 @@ def _roots_in(w_hi, p):
     """All real roots in (0, w_hi], ascending, double roots listed twice."""
     from scipy.optimize import brentq, minimize_scalar
 
-    det = lambda x: _det_and_smin(x, p)[0][0]
-    smin = lambda x: _det_and_smin(x, p)[1][0]
+    def det(x):
+        return _det_and_smin(x, p)[0][0]
+
+    def smin(x):
+        return _det_and_smin(x, p)[1][0]
+
     w = _grid(w_hi, p)
     f, s = _det_and_smin(w, p)
     roots = []
@@ -184,14 +188,14 @@ def _roots_in(w_hi, p):
         if smin(r) < max(1e-6, 1e-3 * max(s[i], s[i + 1])):
             roots.append(r)
         else:
-            warnings.warn(f"sign change at {r:.6g} rad/s is not a root; ignored")
+            warnings.warn(f"sign change at {r:.6g} rad/s is not a root; ignored", stacklevel=2)
     # local minima of smin away from sign changes: close root pairs or double roots
     for i in range(1, len(w) - 1):
         if not (s[i] < s[i - 1] and s[i] <= s[i + 1]) or crossing[i - 1] or crossing[i]:
             continue
         sgn = 1.0 if f[i] > 0 else -1.0
         res = minimize_scalar(
-            lambda x: sgn * det(x), bounds=(w[i - 1], w[i + 1]), method="bounded",
+            lambda x, sgn=sgn: sgn * det(x), bounds=(w[i - 1], w[i + 1]), method="bounded",
             options={"xatol": 1e-13 * w[i + 1]},
         )
         if sgn * det(res.x) < 0:  # det dips through zero twice between grid points
@@ -205,9 +209,12 @@ def _roots_in(w_hi, p):
             # det ~ (w - r)^2 locates r only to ~sqrt(eps); the mult smallest singular
             # values vanish linearly (V-shaped), which pins r down much more tightly
             # (offset variable t: fminbound's tolerance is relative to |t|, not to |w|)
-            at = lambda t: res.x * (1.0 + 1e-6 * t)
-            sv_sum = lambda t: np.linalg.svd(
-                _scaled_bc_matrices(at(t), p)[0], compute_uv=False)[-mult:].sum()
+            def at(t, x0=res.x):
+                return x0 * (1.0 + 1e-6 * t)
+
+            def sv_sum(t, at=at, mult=mult):
+                return np.linalg.svd(_scaled_bc_matrices(at(t), p)[0], compute_uv=False)[-mult:].sum()
+
             t = minimize_scalar(sv_sum, bounds=(-1.0, 1.0), method="bounded",
                                 options={"xatol": 1e-8}).x
             roots.extend([at(t)] * mult)
@@ -245,7 +252,7 @@ def natural_frequencies(
     n_modes = int(n_modes)
     p = dict(EI_y=EI_y, EI_z=EI_z, GJ=GJ, EGamma=EGamma, I_s=I_s, m=m, L=L, e_y=e_y, Omega=Omega)
     if EGamma > 0 and np.sqrt(GJ * L**2 / EGamma) > 30:
-        warnings.warn("EGamma is very small relative to GJ L^2: ill-conditioned; consider EGamma=0")
+        warnings.warn("EGamma is very small relative to GJ L^2: ill-conditioned; consider EGamma=0", stacklevel=2)
     if omega_max is not None:
         if not omega_max > 0:
             raise ValueError(f"omega_max must be positive, got {omega_max!r}")

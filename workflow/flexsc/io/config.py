@@ -269,3 +269,31 @@ class ParseCheckMemo:
             with contextlib.suppress(OSError):
                 os.unlink(tmp)
             raise
+
+
+def merge_overlay(base: dict, overlay: dict) -> dict:
+    """``overlay`` merged over a deep copy of ``base`` as Snakemake merges a ``--configfile``: mappings
+    key by key, recursively; any other value (lists included) replaces the base's."""
+    import copy
+
+    out = copy.deepcopy(base)
+    for key, value in (overlay or {}).items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merge_overlay(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def config_differences(reference: Any, config: Any, path: tuple = ()) -> list[str]:
+    """Dotted keys whose value in ``config`` differs from ``reference`` (mappings compared key by key;
+    a key present in only one of them counts; any other value, lists included, compared whole)."""
+    if isinstance(reference, dict) and isinstance(config, dict):
+        out = []
+        for key in sorted(set(reference) | set(config), key=str):
+            if key not in reference or key not in config:
+                out.append(".".join(map(str, path + (key,))))
+            else:
+                out += config_differences(reference[key], config[key], path + (key,))
+        return out
+    return [] if canonical_json(reference) == canonical_json(config) else [".".join(map(str, path))]

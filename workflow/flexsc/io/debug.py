@@ -125,9 +125,17 @@ def snakemake_from_cli(script: str, argv=None):
 def run_rule_script(main, namespace: dict, script: str) -> None:
     """The entry of every rule script: ``main(snakemake)`` with Snakemake's ``snakemake`` object
     when run by Snakemake's ``script:`` (a global of the script), else with the job built from
-    the command line (``--target``, ``--help``: :func:`snakemake_from_cli`)."""
+    the command line (``--target``, ``--help``: :func:`snakemake_from_cli`).
+
+    A :class:`flexsc.io.config.ConfigError` or :class:`flexsc.core.errors.NumericalFailure` of
+    the job (a message naming the config keys and what to do) ends it with that message only,
+    no traceback (:func:`flexsc.io.rule_io.fail_with_message`; the job's log has the traceback);
+    any other exception propagates with its traceback."""
+    from .rule_io import fail_with_message
+
     smk = namespace.get("snakemake")
-    main(smk if smk is not None else snakemake_from_cli(script))
+    with fail_with_message(smk.rule if smk is not None else None):
+        main(smk if smk is not None else snakemake_from_cli(script))
 
 
 def main(argv=None) -> None:

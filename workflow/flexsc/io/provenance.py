@@ -1,4 +1,4 @@
-"""Provenance of every artefact: config, inputs, code and environment (issue 11).
+"""Provenance of every artefact: config, inputs, code and environment.
 
 What an artefact records (HDF5 root attributes, PNG text chunks, the JSON sidecar of a CSV):
 
@@ -411,6 +411,10 @@ def code_hash(modules: Iterable[str], package_dir: str | os.PathLike | None = No
     for name in module_closure(modules, pkg_dir):
         if any(name == x or name.startswith(x + ".") for x in skip):
             continue
+        if name == pkg_dir.name:
+            # the package's __init__ is the lazy name map of `import flexsc` (it runs nothing:
+            # tests/test_api.py), so an API change re-runs no rule
+            continue
         path, mtime_ns, size, _ = files[name]
         h.update(f"{name}\0{_source_sha256(path, mtime_ns, size)}\n".encode())
     for f in sorted(Path(p) for p in extra_files):
@@ -435,3 +439,16 @@ def script_code_hash(script: str | os.PathLike, package_dir: str | os.PathLike |
     return code_hash(script_modules(script, package_dir), package_dir,
                      extra_files=[script] if include_script else (), exclude=exclude)
 
+
+
+def tree_sha256(root: str | os.PathLike, patterns: Iterable[str]) -> str:
+    """SHA-256 over the files of ``root`` matching the glob ``patterns`` (each as its path relative
+    to ``root`` and the sha256 of its bytes, in path order): the code of a whole workflow, e.g. for
+    a nested build that decides itself what to rebuild.  Paths enter relative, so a moved checkout
+    hashes the same."""
+    top = Path(root)
+    files = sorted({p for pattern in patterns for p in top.glob(pattern) if p.is_file() and "__pycache__" not in p.parts})
+    h = hashlib.sha256()
+    for p in files:
+        h.update(f"{p.relative_to(top).as_posix()}\0{file_sha256(p)}\n".encode())
+    return h.hexdigest()

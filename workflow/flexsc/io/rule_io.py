@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import os
 import sys
 import time
 
@@ -10,7 +11,58 @@ from threadpoolctl import threadpool_limits
 
 from .provenance import job_context
 
-__all__ = ["rule_log"]
+__all__ = ["rule_log", "fail_with_message", "clear_job_errors", "print_job_errors", "ERROR_DIR"]
+
+# where a job that ends with a message (fail_with_message) leaves it, for the workflow's
+# `onerror` handler (Snakefile) to repeat it after Snakemake's own error summary
+ERROR_DIR = os.path.join(".snakemake", "flexsc", "job_errors")
+
+
+@contextlib.contextmanager
+def fail_with_message(rule: str | None = None):
+    """End the job with the message of a :class:`flexsc.io.config.ConfigError` or a
+    :class:`flexsc.core.errors.NumericalFailure` raised in the block (they name the dotted config
+    keys, the value and what to do), without a Python traceback: the message goes to stderr and
+    to ``ERROR_DIR/<rule>.txt`` (the Snakefile's ``onerror`` prints it again as the last thing a
+    user sees) and the process exits with status 1.  Other exceptions propagate unchanged."""
+    from ..core.errors import NumericalFailure
+    from .config import ConfigError
+
+    try:
+        yield
+    except (ConfigError, NumericalFailure) as err:
+        text = f"{type(err).__name__}: {err}"
+        if rule:
+            try:
+                os.makedirs(ERROR_DIR, exist_ok=True)
+                with open(os.path.join(ERROR_DIR, f"{rule}.txt"), "a") as fh:
+                    fh.write(f"rule {rule}: {text}\n")
+            except OSError:
+                pass
+        print(f"\n{'rule ' + rule + ': ' if rule else ''}{text}\n", file=sys.__stderr__, flush=True)
+        raise SystemExit(1) from None
+
+
+def clear_job_errors() -> None:
+    """Forget the messages of earlier runs' failed jobs (the Snakefile's ``onstart``)."""
+    import shutil
+
+    shutil.rmtree(ERROR_DIR, ignore_errors=True)
+
+
+def print_job_errors(stream=None) -> None:
+    """Print the messages of this run's failed jobs (:func:`fail_with_message`) and forget them
+    (the Snakefile's ``onerror``, after Snakemake's error summary)."""
+    stream = stream or sys.stderr
+    if not os.path.isdir(ERROR_DIR):
+        return
+    texts = [open(os.path.join(ERROR_DIR, f)).read().strip() for f in sorted(os.listdir(ERROR_DIR))]
+    if texts:
+        print("\nThe workflow stopped (no traceback: the message names the config keys and what to do):",
+              file=stream)
+        for t in texts:
+            print(t, file=stream)
+    clear_job_errors()
 
 
 @contextlib.contextmanager

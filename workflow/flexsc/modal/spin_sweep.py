@@ -18,7 +18,7 @@ import scipy.linalg as la
 import scipy.sparse.linalg as spla
 from threadpoolctl import threadpool_limits
 
-from ..fe.errors import NumericalFailure
+from ..core.errors import NumericalFailure
 from ..modal.complex_modes import ComplexModes, complex_modes
 
 _log = logging.getLogger(__name__)
@@ -94,7 +94,7 @@ def track_branches(lams: np.ndarray, shapes: list[np.ndarray], max_cost: float =
 
 def check_mac(mac, Omegas, min_mac_allowed: float, on_low_mac: str = "warn", label: str = "") -> list[int]:
     """Speeds whose tracking step has a smallest MAC below ``min_mac_allowed``: logged as a warning
-    (``on_low_mac="warn"``) or raised as :class:`~flexsc.fe.errors.NumericalFailure` (``"raise"``).
+    (``on_low_mac="warn"``) or raised as :class:`~flexsc.core.errors.NumericalFailure` (``"raise"``).
     Returns the indices of the low speeds."""
     mac = np.asarray(mac, float)
     low = [int(j) for j in np.flatnonzero(mac < min_mac_allowed)]
@@ -129,7 +129,7 @@ def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
     (default: :func:`lowest_frequency`).
 
     Failures: an eigen-solver that does not converge to ``tol`` raises
-    :class:`~flexsc.fe.errors.NumericalFailure` naming the speed.  With ``min_mac`` given, a
+    :class:`~flexsc.core.errors.NumericalFailure` naming the speed.  With ``min_mac`` given, a
     tracking step whose smallest MAC is below it is logged as a warning (``on_low_mac="warn"``,
     naming ``label``, the speed and the MAC) or raises (``on_low_mac="raise"``).
     """
@@ -145,8 +145,8 @@ def spin_sweep(mats, Omegas, n_pairs: int, damping=None, tol: float = 1e-8,
             try:
                 cm = complex_modes(M, C, K, n_pairs, sigma=sigma, tol=tol, v0=v0, lu_options=lu_options)
             except (spla.ArpackNoConvergence, spla.ArpackError) as err:
-                raise NumericalFailure(f"spin sweep{' of ' + label if label else ''} at Omega = {Om:.6g} rad/s: shift-invert Arnoldi "
-                                       f"did not converge ({err})",
+                raise NumericalFailure(f"spin sweep{' of ' + label if label else ''} at Omega = {Om:.6g} rad/s: "
+                                       f"shift-invert Arnoldi did not converge ({err})",
                                        {"tol": tol, "n_pairs": n_pairs, "shift_fraction": shift_fraction}) from err
             results.append(cm)
             # warm start: the previous modes span most of the next speed's invariant subspace

@@ -1,21 +1,65 @@
-"""Tables and figures of the smart beam (book 4.3): PPF gains and responses (Figs 4.5-4.6), the
-saturated cases (Figs 4.2-4.4), the spin ramp (Fig 4.7) and SMC against LQR."""
+"""Tables and figures of the smart beam (book 4.2-4.4): PPF gains and responses (Figs 4.5-4.6), the
+saturated cases (Figs 4.2-4.4), the spin ramp (Fig 4.7), SMC against LQR, and the studies of the
+PPF cases (damping models, random-load readings, spin ramps: 4.3.2.1-4.3.2.3)."""
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..control.lti_sim import envelope_reduction
 from ..io.figures import plt, save_figure
-from ..stages.smart_beam import SAT_CASES
+from ..stages.smart_beam import SAT_CASES, TIP
 
 if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
 
-__all__ = ["ppf_gains_table", "fig_ppf_response", "saturated_table", "fig_saturated", "spin_ramp_table",
-           "fig_spin_ramp", "smc_table", "fig_smc_vs_lqr"]
+__all__ = ["ppf_tables", "ppf_gains_table", "fig_ppf_response", "saturated_table", "fig_saturated",
+           "spin_ramp_table", "fig_spin_ramp", "smc_table", "fig_smc_vs_lqr", "ppf_gap_tables", "ramp_gap_table"]
 
 _TIP = (("y deflection (mm)", 1e3), ("z deflection (mm)", 1e3), ("torsion (deg)", 180 / np.pi))
+#: the tip outputs (stages.smart_beam.TIP) in the study tables: scale from SI and units
+_TIP_UNITS = {"y": (1e3, "mm"), "z": (1e3, "mm"), "torsion": (180 / np.pi, "deg")}
+
+
+def ppf_tables(sims: dict, window: float, book: dict) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(ppf_impulse table, ppf_random table) of 4.3.2 (Figs 4.5-4.6) from the simulation artefacts
+    (stages.smart_beam.ppf_simulations): peak tip deflections, the envelope reduction over the last
+    ``window`` s and the random-load peak reductions, against the book."""
+    import pandas as pd
+
+    imp = sims["impulse"]
+    t = np.asarray(imp["t"])
+    rows = []
+    for loop in ("open", "closed"):
+        y = np.asarray(imp[loop])
+        for k, d in enumerate(("y", "z")):
+            for qty, val in (("max_deflection_mm", 1e3 * np.abs(y[:, k]).max()),
+                             ("reduction_50s_pct", 100 * envelope_reduction(t, y[:, k], window))):
+                b = book.get(loop, {}).get(d, {}).get(qty)
+                rows.append({"loop": loop, "direction": d, "quantity": qty, "value": val,
+                             "book": np.nan if b is None else b,
+                             "rel_error": np.nan if b is None else (val - b) / b})
+    imp_df = pd.DataFrame(rows)
+    wide = imp_df.pivot_table(index=["loop", "direction"], columns="quantity", values="value").reset_index()
+    bk = imp_df.pivot_table(index=["loop", "direction"], columns="quantity", values="book", dropna=False).reset_index()
+    wide = wide.merge(bk, on=["loop", "direction"], suffixes=("", "_book"))
+    wide = wide.rename(columns={"max_deflection_mm_book": "book_max_deflection_mm",
+                                "reduction_50s_pct_book": "book_reduction_50s_pct"})
+    wide["book"] = [f"{a:g} mm" if np.isfinite(a) else (f"{b:g} %" if np.isfinite(b) else "")
+                    for a, b in zip(wide["book_max_deflection_mm"], wide["book_reduction_50s_pct"])]
+    wide = wide.sort_values(["loop", "direction"], key=lambda s: s.map({"open": 0, "closed": 1, "y": 0, "z": 1}))
+    ran = sims["random"]
+    scale = (1e3, 1e3, 180 / np.pi)
+    rows = []
+    for k, qname in enumerate(("y", "z", "torsion")):
+        mo = scale[k] * np.abs(np.asarray(ran["open"])[:, k]).max()
+        mc = scale[k] * np.abs(np.asarray(ran["closed"])[:, k]).max()
+        rows.append({"quantity": qname, "units": "mm" if k < 2 else "deg", "max_open": mo, "max_closed": mc,
+                     "reduction_pct": 100 * (1 - mc / mo), "book_reduction_pct": book.get("random_reduction_pct")})
+    return wide[["loop", "direction", "max_deflection_mm", "reduction_50s_pct", "book",
+                 "book_max_deflection_mm", "book_reduction_50s_pct"]], pd.DataFrame(rows)
+
 
 
 def ppf_gains_table(ppf, book: dict) -> pd.DataFrame:
@@ -156,3 +200,103 @@ def fig_smc_vs_lqr(s, path) -> None:
     fig.suptitle("Sliding-mode control vs LQR under +-1000 V saturation")
     fig.tight_layout()
     save_figure(fig, path, dpi=110)
+
+
+# --- the studies of the PPF cases (4.3.2.1-4.3.2.3) --------------------------------------------
+def ppf_gap_tables(study: dict, book: dict, window: float) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(damping table, random table) of stages.smart_beam.ppf_gap_study, long form with ``book``
+    and ``rel_error``.
+
+    Damping table (4.3.2.1), per damping model: the open-loop damping ratio and decay rate of each
+    retained mode, the PPF gains, the closed loop's largest real eigenvalue, the peak tip deflections
+    and the envelope reduction over the last ``window`` s of the impulse case (open and closed
+    loop, y and z; ``book["impulse"]``), the peak voltage.  Random table (4.3.2.2), per damping
+    model, load bandwidth, direction, measure and output: open and closed loop and the reduction
+    ``100 (1 - closed / open)`` averaged over the seeds, with its extremes (``book["random_reduction_pct"]``).
+    """
+    import pandas as pd
+
+    t = study["t"]
+    bi = book["impulse"]
+    rows = []
+    for model, r in study["damping"].items():
+
+        def add(quantity, value, loop="", direction="", bk=None, units="", model=model):
+            rows.append({"damping_model": model, "loop": loop, "direction": direction, "quantity": quantity,
+                         "units": units, "value": float(value), "book": np.nan if bk is None else bk,
+                         "rel_error": np.nan if bk is None else (float(value) - bk) / bk})
+
+        lam = r["lam"]
+        zeta = -lam.real / np.abs(lam)
+        for k in range(lam.size):
+            add(f"zeta_mode_{k + 1}", zeta[k], "open", units="1")
+            add(f"decay_rate_mode_{k + 1}", -lam[k].real, "open", units="1/s")
+        for k, g in enumerate(r["G"]):
+            add(f"G_{k + 1}", g, "closed", units="V/V")
+        add("max_real_eig", r["max_real_eig"], "closed", units="1/s")
+        for loop in ("open", "closed"):
+            y = r[loop]
+            for k, d in enumerate(("y", "z")):
+                b = bi.get(loop, {}).get(d, {})
+                add("max_deflection_mm", 1e3 * np.abs(y[:, k]).max(), loop, d, b.get("max_deflection_mm"), "mm")
+                add("reduction_50s_pct", 100 * envelope_reduction(t, y[:, k], window), loop, d,
+                    b.get("reduction_50s_pct"), "%")
+        add("peak_voltage", np.abs(r["voltage"]).max(), "closed", units="V")
+    damping_df = pd.DataFrame(rows)
+
+    bk = book.get("random_reduction_pct")
+    rows = []
+    for case in study["random"]:
+        for (meas, qn), seeds in case["measures"].items():
+            scale, units = _TIP_UNITS[qn]
+            v = []
+            for o, c in seeds:
+                o, c = scale * o, scale * c
+                v.append((o, c, 100 * (1 - c / o)))
+            v = np.array(v)
+            red = v[:, 2].mean()
+            fc = case["band_hz"]
+            rows.append({"damping_model": case["damping_model"], "bandwidth": case["bandwidth"],
+                         "band_hz": np.nan if fc is None else fc, "direction": case["direction"], "measure": meas,
+                         "quantity": qn, "units": units, "open": v[:, 0].mean(), "closed": v[:, 1].mean(),
+                         "reduction_pct": red, "reduction_min_pct": v[:, 2].min(), "reduction_max_pct": v[:, 2].max(),
+                         "n_seeds": len(v), "book": np.nan if bk is None else bk,
+                         "rel_error": np.nan if bk is None else (red - bk) / bk})
+    return damping_df, pd.DataFrame(rows)
+
+
+def ramp_gap_table(cases: list) -> pd.DataFrame:
+    """Long table (damping_model, zeta_c, t_ramp_s, controller, quantity, value, units) of
+    stages.smart_beam_ramp.ramp_gap_study (4.3.2.3): per case the largest error of the interpolated
+    filter tuning (%) and the ratio of the scheduled gains at the top of the grid to those at rest;
+    per ramp the settling times of y, z and torsion of each law and its peak voltage, the scheduled
+    minus the invariable settling time, and whether the scheduled PPF settles first (1: it does or
+    is the only one to settle within ramp.t_end, 0: the invariable one does, NaN: neither settles)."""
+    import pandas as pd
+
+    rows = []
+
+    def add(model, zc, tr, ctrl, qty, val, units):
+        rows.append({"damping_model": model, "zeta_c": zc, "t_ramp_s": tr, "controller": ctrl, "quantity": qty,
+                     "value": float(val), "units": units})
+
+    for case in cases:
+        model, zc, G = case["damping_model"], case["zeta_c"], case["G"]
+        add(model, zc, np.nan, "variable", "interp_freq_error_max_pct", 100 * case["interp_freq_error_max"], "%")
+        for j in range(G.shape[1]):
+            add(model, zc, np.nan, "variable", f"G_{j + 1}_ratio_end_to_rest", G[-1, j] / G[0, j], "1")
+        for run in case["ramps"]:
+            tr = run["t_ramp"]
+            ts = {}
+            for name, law in run["laws"].items():
+                for qn, val in zip(TIP, law["settling"]):
+                    ts[name, qn] = val
+                    add(model, zc, tr, name, f"settling_{qn}_s", val, "s")
+                if law["peak_voltage"] is not None:
+                    add(model, zc, tr, name, "peak_voltage", law["peak_voltage"], "V")
+            for qn in TIP:
+                v, i = ts["variable", qn], ts["invariable", qn]
+                add(model, zc, tr, "variable", f"settling_{qn}_variable_minus_invariable_s", v - i, "s")
+                first = np.nan if np.isnan(v) and np.isnan(i) else float(np.isnan(i) or (not np.isnan(v) and v < i))
+                add(model, zc, tr, "variable", f"variable_settles_first_{qn}", first, "1")
+    return pd.DataFrame(rows)

@@ -28,11 +28,12 @@ from ..io.figures import plt, save_figure
 if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
 
-__all__ = ["COLUMNS", "STATUSES", "book_value", "validation_table", "status_summary", "write_index"]
+__all__ = ["COLUMNS", "STATUSES", "book_value", "entry_settings", "changed_settings", "validation_table", "status_summary",
+           "write_index"]
 
 COLUMNS = ["section", "item", "quantity", "unit", "book", "computed", "rel_error", "tolerance", "status",
            "evidence"]
-STATUSES = ("ok", "erratum", "deviation", "held_out", "missing")
+STATUSES = ("ok", "erratum", "deviation", "held_out", "missing", "not_comparable")
 
 
 def book_value(books: Mapping[str, Any], ref: str) -> float:
@@ -73,8 +74,28 @@ def _select(table: pd.DataFrame, where: str | None) -> pd.DataFrame:
     return table.query(where, engine="python") if where else table
 
 
+def entry_settings(spec: Mapping[str, Any], entry: Mapping[str, Any]) -> list[str]:
+    """The config key prefixes that set the book's setting of ``entry``: its own ``depends`` or those
+    of the longest prefix of its section in ``spec['depends_by_section']``."""
+    if "depends" in entry:
+        return list(entry["depends"])
+    section = str(entry["section"]).split()[0]
+    best = ""
+    for prefix in spec.get("depends_by_section", {}):
+        if (section == prefix or section.startswith(prefix + ".")) and len(prefix) > len(best):
+            best = prefix
+    return list(spec.get("depends_by_section", {}).get(best, []))
+
+
+def changed_settings(spec: Mapping[str, Any], entry: Mapping[str, Any], differs) -> list[str]:
+    """The keys of ``differs`` (dotted, where the run's config is not the book's setting) that ``entry``
+    depends on."""
+    deps = entry_settings(spec, entry)
+    return [k for k in differs if any(k == d or k.startswith(d + ".") for d in deps)]
+
+
 def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame],
-                     books: Mapping[str, Any]) -> pd.DataFrame:
+                     books: Mapping[str, Any], differs=()) -> pd.DataFrame:
     """One row per book number (columns :data:`COLUMNS`).
 
     ``spec['entries']`` is a list of entries; each has ``section``, ``quantity``, ``unit`` and either
@@ -87,6 +108,11 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
     ``where``/``status``/``evidence``) mark errata and explained deviations; ``evidence`` of the
     entry explains a deviation found by the tolerance.  ``tolerance`` falls back to
     ``spec['tolerance']``.
+
+    ``differs``: the dotted config keys where this run's config is not the book's setting (the
+    default config).  An entry that depends on one of them (:func:`entry_settings`) is
+    ``not_comparable``: its computed values are listed, the evidence names the keys, and an entry
+    whose ``where`` then matches no row gives one such row instead of an error.
     """
     import pandas as pd
 
@@ -96,8 +122,9 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
         tol = float(e.get("tolerance", default_tol))
         base = {"section": str(e["section"]), "quantity": e["quantity"], "unit": e.get("unit", "1"),
                 "tolerance": tol}
-        def uncomputed(status, evidence, book=math.nan):
-            """The row of an entry without a computed value."""
+
+        def uncomputed(status, evidence, book=math.nan, e=e, base=base):
+            """The row of an entry without a computed value (``e``, ``base``: this entry's)."""
             book = book_value(books, e["book_ref"]) if "book_ref" in e else book
             return {**base, "item": e.get("item", e.get("label", "")), "book": book, "computed": math.nan,
                     "rel_error": math.nan, "status": status, "evidence": evidence}
@@ -105,10 +132,16 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
         if "table" not in e:                       # published, not computed (yet)
             rows.append(uncomputed(e.get("status", "missing"), e.get("evidence", ""), float(e.get("book", math.nan))))
             continue
+        changed = changed_settings(spec, e, differs)
+        not_comparable = ("config differs from the book's setting: " + ", ".join(changed[:8])
+                          + (f" and {len(changed) - 8} more" if len(changed) > 8 else "")) if changed else ""
         if e["table"] not in tables:               # its subsystem is not built in this config
             rows.append(uncomputed("missing", f"results/tables/{e['table']}.csv is not built in this config"))
             continue
         sel = _select(tables[e["table"]], e.get("where"))
+        if sel.empty and changed:
+            rows.append(uncomputed("not_comparable", not_comparable))
+            continue
         if sel.empty and "needs" in e:              # a case a config may leave out (``needs`` says which)
             rows.append(uncomputed("missing", f"not computed in this config: {e['needs']}"))
             continue
@@ -133,6 +166,8 @@ def validation_table(spec: Mapping[str, Any], tables: Mapping[str, pd.DataFrame]
                     override, evidence = o["status"], o["evidence"]
                     break
             status = _status(computed, book, rel, tol, override)
+            if changed:
+                status, evidence = "not_comparable", not_comparable
             if status == "deviation" and not evidence:
                 evidence = "not explained yet"
             rows.append({**base, "item": _fmt(e.get("label", e.get("item", "")), r), "book": book,
@@ -152,8 +187,8 @@ def _chapter(section: str) -> str:
 def status_summary(df: pd.DataFrame) -> pd.DataFrame:
     """Share of each status per chapter (rows: chapters; columns: counts and percentages)."""
     df = df.assign(chapter=df.section.map(_chapter))
-    counts = df.groupby(["chapter", "status"]).size().unstack(fill_value=0).reindex(columns=STATUSES,
-                                                                                      fill_value=0)
+    shown = [s for s in STATUSES if s != "not_comparable" or (df.status == s).any()]   # only a non-book config has it
+    counts = df.groupby(["chapter", "status"]).size().unstack(fill_value=0).reindex(columns=shown, fill_value=0)
     counts["total"] = counts.sum(axis=1)
     return counts
 
@@ -162,6 +197,7 @@ def write_index(df: pd.DataFrame, md_path, fig_path, html_path=None) -> None:
     """``index.md`` (and ``index.html``): the status shares per chapter, a book-vs-computed figure and
     the rows by chapter."""
     summ = status_summary(df)
+    shown = [s for s in STATUSES if s in summ.columns]
     fig, ax = plt.subplots(figsize=(6.4, 5.4))
     comp = df[np.isfinite(df.book) & np.isfinite(df.computed) & (df.book != 0) & (df.computed != 0)]
     for ch, g in comp.groupby(comp.section.map(_chapter)):
@@ -183,11 +219,13 @@ def write_index(df: pd.DataFrame, md_path, fig_path, html_path=None) -> None:
              "tolerance and a status: `ok` within tolerance, `erratum` (the book is wrong; evidence "
              "linked), `deviation` (not reproduced; evidence says why), `held_out` (published but "
              "withheld from the project's copy of the text: computed, not compared), `missing` (not "
-             "computed yet).", "", "## Status per chapter", "",
-             "| chapter | " + " | ".join(STATUSES) + " | total |",
-             "|---|" + "---|" * (len(STATUSES) + 1)]
+             "computed yet)" + (", `not_comparable` (this run's config is not the book's setting for the "
+                                "number: the evidence names the keys)" if "not_comparable" in summ else "")
+             + ".", "", "## Status per chapter", "",
+             "| chapter | " + " | ".join(shown) + " | total |",
+             "|---|" + "---|" * (len(shown) + 1)]
     for ch, r in summ.iterrows():
-        cells = [f"{int(r[s])} ({100 * r[s] / r['total']:.0f} %)" for s in STATUSES]
+        cells = [f"{int(r[s])} ({100 * r[s] / r['total']:.0f} %)" for s in shown]
         lines.append(f"| {ch} | " + " | ".join(cells) + f" | {int(r['total'])} |")
     lines += ["", f"![book vs computed]({Path(fig_path).name})", ""]
     for ch, g in df.groupby(df.section.map(_chapter), sort=False):
@@ -216,7 +254,8 @@ def _html(df: pd.DataFrame, summ: pd.DataFrame, fig_name: str) -> str:
 
     esc = html.escape
     colour = {"ok": "#d8f0d8", "erratum": "#dde6f7", "deviation": "#f7dede", "held_out": "#eeeeee",
-              "missing": "#f7efd2"}
+              "missing": "#f7efd2", "not_comparable": "#e8e0f0"}
+    shown = [s for s in STATUSES if s in summ.columns]
     out = ["<!doctype html><html><head><meta charset='utf-8'><title>Validation against the book</title>",
            "<style>body{font-family:sans-serif;margin:1.5em} table{border-collapse:collapse;font-size:12px}"
            " td,th{border:1px solid #ccc;padding:2px 6px} th{background:#f4f4f4}</style></head><body>",
@@ -225,10 +264,10 @@ def _html(df: pd.DataFrame, summ: pd.DataFrame, fig_name: str) -> str:
            "Status: ok (within tolerance), erratum (the book is wrong; evidence), deviation (not reproduced; "
            "evidence), held_out (withheld from the project's copy of the text: computed, not compared), "
            "missing (not computed).</p>", "<h2>Status per chapter</h2><table><tr><th>chapter</th>"
-           + "".join(f"<th>{s}</th>" for s in STATUSES) + "<th>total</th></tr>"]
+           + "".join(f"<th>{s}</th>" for s in shown) + "<th>total</th></tr>"]
     for ch, r in summ.iterrows():
         out.append(f"<tr><td>{esc(str(ch))}</td>" + "".join(
-            f"<td>{int(r[s])} ({100 * r[s] / r['total']:.0f} %)</td>" for s in STATUSES) + f"<td>{int(r['total'])}</td></tr>")
+            f"<td>{int(r[s])} ({100 * r[s] / r['total']:.0f} %)</td>" for s in shown) + f"<td>{int(r['total'])}</td></tr>")
     out.append(f"</table><p>Book against computed: {esc(fig_name)} (same folder).</p>")
     for ch, g in df.groupby(df.section.map(_chapter), sort=False):
         out.append(f"<h2>Chapter {esc(str(ch))}</h2><table><tr><th>section</th><th>item</th><th>quantity</th>"

@@ -43,10 +43,11 @@ from typing import Callable
 
 import numpy as np
 
+from ..spacecraft.kinematics import omega_matrix, quat_conjugate, quat_multiply
+
 __all__ = ["Shaper", "damping_factor", "zv", "zvd", "zvdd", "classic_shaper", "convolve",
-           "residual_vibration", "shape_signal", "quat_multiply", "quat_conj", "omega_matrix",
-           "eigenaxis_bang_bang", "VAProblem", "VAResult", "solve_va_shaper", "propagate_quaternion",
-           "modal_forces"]
+           "residual_vibration", "shape_signal", "eigenaxis_bang_bang", "VAProblem", "VAResult",
+           "solve_va_shaper", "propagate_quaternion", "modal_forces"]
 
 
 # ---------------------------------------------------------------------------
@@ -131,38 +132,37 @@ def shape_signal(t: np.ndarray, u: np.ndarray, shaper: Shaper) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------
-# quaternion kinematics (scalar-last q = [q1, q2, q3, q4], q4 the scalar part)
+# attitude end state (Eq 5.25-5.29)
 # ---------------------------------------------------------------------------
-def quat_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Hamilton product p (x) q, scalar last."""
-    pv, ps = p[..., :3], p[..., 3:]
-    qv, qs = q[..., :3], q[..., 3:]
-    v = ps * qv + qs * pv + np.cross(pv, qv)
-    s = ps * qs - np.sum(pv * qv, axis=-1, keepdims=True)
-    return np.concatenate([v, s], axis=-1)
-
-
-def quat_conj(q: np.ndarray) -> np.ndarray:
-    return np.concatenate([-q[..., :3], q[..., 3:]], axis=-1)
-
-
-def omega_matrix(w: np.ndarray) -> np.ndarray:
-    """Omega(w) with q' = 1/2 Omega(w) q for a body rate w (Eq 5.25), scalar-last q."""
-    wx, wy, wz = w
-    return np.array([[0.0, wz, -wy, wx], [-wz, 0.0, wx, wy], [wy, -wx, 0.0, wz], [-wx, -wy, -wz, 0.0]])
+# Quaternions in and out of this module are the package's: scalar first, Hamilton, body ->
+# inertial (flexsc.spacecraft.kinematics).  The solver of the end-state constraint keeps them
+# in its own component order u = [q1, q2, q3, q0] (vector first), converted once on entry and
+# back on exit: the sums of its 4 x 4 Cayley transitions and of the constraint rows run in this
+# order, and the SQP's designs depend on their last bit.
+_VF = np.array([1, 2, 3, 0])          # u = q[_VF]
+_SF = np.array([3, 0, 1, 2])          # q = u[_SF]
 
 
 def _omega_basis() -> np.ndarray:
-    return np.stack([omega_matrix(e) for e in np.eye(3)])      # (3, 4, 4), Omega is linear in w
+    """Omega(e_c) of ``kinematics.omega_matrix`` for the three body axes, in the solver's order
+    (3, 4, 4): Omega is linear in w."""
+    return np.stack([omega_matrix(e)[np.ix_(_VF, _VF)] for e in np.eye(3)])
 
 
 def propagate_quaternion(rates: np.ndarray, dt: float, q0: np.ndarray, jacobian: bool = False):
-    """Propagate q through intervals of constant body rate ``rates`` (n, 3) with the Cayley
-    transition E_k = (I - X_k)^-1 (I + X_k), X_k = Omega(w_k) dt / 4: the norm-preserving,
-    second-order form of the book's I + 1/2 Omega(w_k) dt (Eq 5.26-5.28).
+    """Propagate the attitude q0 (scalar first) through intervals of constant body rate
+    ``rates`` (n, 3) with the Cayley transition E_k = (I - X_k)^-1 (I + X_k),
+    X_k = Omega(w_k) dt / 4: the norm-preserving, second-order form of the book's
+    I + 1/2 Omega(w_k) dt (Eq 5.26-5.28).
 
-    Returns q_end, and with ``jacobian`` also d q_end / d w_k of shape (n, 4, 3).
+    Returns q_end (scalar first), and with ``jacobian`` also d q_end / d w_k of shape (n, 4, 3).
     """
+    out = _propagate(rates, dt, np.asarray(q0, float)[_VF], jacobian)
+    return (out[0][_SF], out[1][:, _SF]) if jacobian else out[_SF]
+
+
+def _propagate(rates: np.ndarray, dt: float, u0: np.ndarray, jacobian: bool = False):
+    """:func:`propagate_quaternion` in the solver's order u = [q1, q2, q3, q0] (in and out)."""
     basis = _omega_basis()
     n = rates.shape[0]
     X = np.einsum("kc,cij->kij", rates, basis) * (dt / 4.0)
@@ -170,7 +170,7 @@ def propagate_quaternion(rates: np.ndarray, dt: float, q0: np.ndarray, jacobian:
     inv = np.linalg.inv(I4 - X)
     E = inv @ (I4 + X)
     prefix = np.empty((n + 1, 4))
-    prefix[0] = q0
+    prefix[0] = u0
     for k in range(n):
         prefix[k + 1] = E[k] @ prefix[k]
     if not jacobian:
@@ -188,13 +188,13 @@ def propagate_quaternion(rates: np.ndarray, dt: float, q0: np.ndarray, jacobian:
 def eigenaxis_bang_bang(q_target: np.ndarray, duration: float):
     """Rigid rest-to-rest bang-bang about the eigen-axis (Eq 5.10, 5.18-5.19): the body
     acceleration a0 (rad/s^2) applied for duration/2 and reversed for duration/2 rotates
-    the body from identity to ``q_target`` (scalar last)."""
+    the body from identity to ``q_target`` (scalar first)."""
     q = np.asarray(q_target, dtype=float)
-    q = q / np.linalg.norm(q)
-    if q[3] < 0:
+    q = q / np.linalg.norm(q[_VF])                 # the norm summed in the solver's order
+    if q[0] < 0:
         q = -q
-    angle = 2.0 * np.arctan2(np.linalg.norm(q[:3]), q[3])
-    axis = q[:3] / np.linalg.norm(q[:3]) if angle > 0 else np.array([1.0, 0.0, 0.0])
+    angle = 2.0 * np.arctan2(np.linalg.norm(q[1:]), q[0])
+    axis = q[1:] / np.linalg.norm(q[1:]) if angle > 0 else np.array([1.0, 0.0, 0.0])
     ta = duration / 2.0
     return axis * angle / ta**2
 
@@ -210,7 +210,8 @@ class VAProblem:
     matrix D_r(t) of a forcing term -D_r^T omega (the rotating wings' first-order term
     gamma' dD/dgamma); ``omegas``/``zetas`` the designed modes (rad/s, 1); ``order`` 1 (ZV),
     2 (ZVD), 3 (ZVDD); ``a0`` the reference body acceleration per axis (rad/s^2), e.g. the
-    eigen-axis bang-bang's.
+    eigen-axis bang-bang's; ``q_target`` and ``q0`` the final and initial attitude quaternions
+    (scalar first).
     """
 
     duration: float
@@ -222,7 +223,7 @@ class VAProblem:
     zetas: np.ndarray
     order: int = 1
     formulation: str = "exact"
-    q0: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 0.0, 1.0]))
+    q0: np.ndarray = field(default_factory=lambda: np.array([1.0, 0.0, 0.0, 0.0]))
     rate_coupling: Callable[[float], np.ndarray] | None = None
 
     @property
@@ -339,19 +340,22 @@ def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAR
     n = p.n_intervals
     G, m_list, rounding = _vibration_constraints(p)
     rate_rows = np.kron(np.diag(p.a0) * p.dt, np.ones((1, n)))          # final rate = 0
-    qt_conj = quat_conj(np.asarray(p.q_target, float) / np.linalg.norm(p.q_target))
-    Lq = np.array([quat_multiply(qt_conj, e)[:3] for e in np.eye(4)]).T    # vector part of qt^* (x) q
+    qt = np.asarray(p.q_target, float)
+    qt_conj = quat_conjugate(qt / np.linalg.norm(qt[_VF]))
+    # the vector part of qt^* (x) q as a linear map of u (the solver's order; exact entries)
+    Lq = np.array([quat_multiply(qt_conj, e)[1:] for e in np.eye(4)[_VF]]).T
+    u0 = np.asarray(p.q0, float)[_VF]
 
     # d rate_k / d a_l: dt for l < k, dt/2 for l = k
     W = np.tril(np.ones((n, n)), -1) * p.dt + np.eye(n) * (p.dt / 2)
 
     def attitude(x):
         chi = x.reshape(3, n)
-        return Lq @ propagate_quaternion(_rates(chi, p), p.dt, p.q0)
+        return Lq @ _propagate(_rates(chi, p), p.dt, u0)
 
     def attitude_jac(x):
         chi = x.reshape(3, n)
-        _, J = propagate_quaternion(_rates(chi, p), p.dt, p.q0, jacobian=True)   # (n, 4, 3)
+        _, J = _propagate(_rates(chi, p), p.dt, u0, jacobian=True)   # (n, 4, 3)
         dq = np.einsum("kic,kl->icl", J, W) * p.a0[None, :, None]              # (4, 3, n)
         return Lq @ dq.reshape(4, 3 * n)
 

@@ -13,10 +13,11 @@ that acceleration (Eq 5.10 with the time-varying inertia of the rotating wings),
 and the response is that of the flexible, time-varying spacecraft model
 (flexsc.spacecraft, first-order model of Eq 2.132).
 
-Quaternions: scalar LAST in this module and in flexsc.shaping (scipy's convention); the
-spacecraft model stores them scalar first.  Both are Hamilton quaternions of the body ->
-inertial rotation.  Euler angles for targets: scipy's sequences (``"xyz"``: extrinsic x, y,
-z = intrinsic 3-2-1, R = R_z(psi) R_y(theta) R_x(phi)).
+Quaternions: the package's convention (flexsc.spacecraft.kinematics): Hamilton quaternions
+of the body -> inertial rotation, scalar first, in the config, the maneuver, the shaper and
+the spacecraft state; scipy's ``Rotation`` (scalar last) is called with ``scalar_first=True``.
+Euler angles for targets: scipy's sequences (``"xyz"``: extrinsic x, y, z = intrinsic 3-2-1,
+R = R_z(psi) R_y(theta) R_x(phi)).
 """
 from __future__ import annotations
 
@@ -24,7 +25,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..fe.errors import check_solve_ivp
+from ..core.errors import check_solve_ivp
 from ..shaping import shapers as sh
 from ..spacecraft import SpacecraftModel, rhs_factory
 from ..spacecraft.dynamics import BACKENDS, integrate_compiled
@@ -41,7 +42,7 @@ ORDERS = {"unshaped": 0, "zv": 1, "zvd": 2, "zvdd": 3}
 class Maneuver:
     duration: float                 # s
     n_intervals: int
-    q_target: np.ndarray            # scalar last
+    q_target: np.ndarray            # scalar first
     gamma0: float                   # rad
     wing_rate: float                # rad/s
 
@@ -58,14 +59,14 @@ class Maneuver:
 
 
 def target_quaternion(target: dict) -> np.ndarray:
-    """Target attitude (scalar last) from ``{"quaternion": [x, y, z, w]}`` or
+    """Target attitude (scalar first) from ``{"quaternion": [w, x, y, z]}`` (normalised) or
     ``{"euler_deg": [...], "sequence": "xyz"}``."""
     if target.get("quaternion") is not None:
         q = np.asarray(target["quaternion"], float)
         return q / np.linalg.norm(q)
     from scipy.spatial.transform import Rotation
 
-    return Rotation.from_euler(target["sequence"], target["euler_deg"], degrees=True).as_quat()
+    return Rotation.from_euler(target["sequence"], target["euler_deg"], degrees=True).as_quat(scalar_first=True)
 
 
 def maneuver_from_config(cfg: dict) -> Maneuver:
@@ -87,10 +88,13 @@ def design_profile(model: SpacecraftModel, man: Maneuver, shaper: str, design: d
     if ORDERS[shaper] == 0:
         return bang_bang_chi(man.n_intervals), None
     n = design["n_modes"]
+    assert model.zeta is not None       # SpacecraftModel.__post_init__ replaces the default None by zeros
     prob = sh.VAProblem(duration=man.duration, n_intervals=man.n_intervals, a0=man.a0, q_target=man.q_target,
                         coupling=lambda t: model.fast_coefficients(man.gamma(t)[0])[1],
                         rate_coupling=lambda t: man.gamma(t)[1] * model.fast_coefficients(man.gamma(t)[0])[5],
-                        omegas=model.omega[:n], zetas=np.full(n, float(design["zeta"])),
+                        omegas=model.omega[:n],
+                        zetas=(np.asarray(model.zeta[:n], float) if design["zeta"] is None     # null: the plant's
+                               else np.full(n, float(design["zeta"]))),
                         order=ORDERS[shaper], formulation=design["formulation"])
     res = sh.solve_va_shaper(prob, tol=design["tol"], maxiter=design["maxiter"])
     return res.chi, res
@@ -148,15 +152,26 @@ def chebyshev_table(law, man: Maneuver, state=None) -> np.ndarray:
     return coef
 
 
-def chebyshev_torque(coef: np.ndarray, man: Maneuver):
-    """t -> torque from a table of :func:`chebyshev_table` (zero after the maneuver)."""
-    def tau(t, x=None):
+class _ChebyshevTorque:
+    """The torque function ``tau(t, x=None)`` of :func:`chebyshev_torque`; its ``chebyshev``
+    attribute (table, interval, end of the maneuver) is what the compiled backend integrates."""
+
+    def __init__(self, coef: np.ndarray, man: Maneuver):
+        self._coef = coef
+        self._man = man
+        self.chebyshev = (np.asarray(coef, float), man.dt, man.duration)
+
+    def __call__(self, t, x=None):
+        man = self._man
         if t >= man.duration:
             return np.zeros(3)
         k = min(int(t // man.dt), man.n_intervals - 1)
-        return np.polynomial.chebyshev.chebval(2 * (t - k * man.dt) / man.dt - 1, coef[k])
-    tau.chebyshev = (np.asarray(coef, float), man.dt, man.duration)   # for the compiled backend
-    return tau
+        return np.polynomial.chebyshev.chebval(2 * (t - k * man.dt) / man.dt - 1, self._coef[k])
+
+
+def chebyshev_torque(coef: np.ndarray, man: Maneuver) -> _ChebyshevTorque:
+    """t -> torque from a table of :func:`chebyshev_table` (zero after the maneuver)."""
+    return _ChebyshevTorque(coef, man)
 
 
 def _integrate(f, x0, edges, t_out, rtol, atol, dense=False):
@@ -236,14 +251,14 @@ def simulate_slew(model: SpacecraftModel, torque, man: Maneuver, settle: float, 
         f = rhs_factory(model, man.gamma, order=1, torque=lambda t, x: torque(t), backend=backend)
         X, _, nfev = _integrate(f, x0, edges, t_out, rtol, atol)
         torques = None
-    q_first = X[:, :4] / np.linalg.norm(X[:, :4], axis=1, keepdims=True)
-    q_last = np.column_stack([q_first[:, 1:], q_first[:, :1]])
-    err = Rotation.from_quat(man.q_target).inv() * Rotation.from_quat(q_last)
+    q = X[:, :4] / np.linalg.norm(X[:, :4], axis=1, keepdims=True)
+    att = Rotation.from_quat(q, scalar_first=True)
+    err = Rotation.from_quat(man.q_target, scalar_first=True).inv() * att
     eta = X[:, 7:7 + N]
-    return {"t": t_out, "q": q_first, "omega": X[:, 4:7], "eta": eta, "eta_dot": X[:, 7 + N:],
+    return {"t": t_out, "q": q, "omega": X[:, 4:7], "eta": eta, "eta_dot": X[:, 7 + N:],
             "tip": model.tip_displacement(eta, 0),
             "torque": np.array([torque(t) for t in t_out]) if torques is None else torques,
-            "euler_deg": np.degrees(Rotation.from_quat(q_last).as_euler("xyz")),
+            "euler_deg": np.degrees(att.as_euler("xyz")),
             "attitude_error_deg": np.degrees(err.magnitude()), "nfev": nfev}
 
 

@@ -13,7 +13,7 @@ from typing import Callable
 
 import numpy as np
 
-from .kinematics import E_X, dcm_to_euler321, quat_to_dcm
+from .kinematics import E_X, dcm_to_euler321, quat_rate, quat_to_dcm
 from .model import SpacecraftModel
 
 
@@ -54,11 +54,11 @@ def rhs_factory(model: SpacecraftModel, gamma: Callable[[float], tuple] | float,
         return _fast_rhs(model, gamma, order, torque)
     N = model.N
     G, K_W, f_c, g10, Lam2 = model.G, model.K_W, model.f_c, model.g10, model.Lam2
+    assert model.zeta is not None       # SpacecraftModel.__post_init__ replaces the default None by zeros
     Cd = 2 * model.zeta * model.omega
     fo = 1.0 if order == 1 else 0.0
 
     def f(t, x):
-        q0, q1, q2, q3 = x[0], x[1], x[2], x[3]
         w = x[4:7]
         eta = x[7:7 + N]
         deta = x[7 + N:]
@@ -85,10 +85,7 @@ def rhs_factory(model: SpacecraftModel, gamma: Callable[[float], tuple] | float,
         # [[J, D], [D^T, I]] [w'; eta''] = [rw; re]  (Schur complement on the 3x3 block)
         dw = np.linalg.solve(J - D @ D.T, rw - D @ re)
         out = np.empty_like(x)
-        out[0] = 0.5 * (-q1 * w[0] - q2 * w[1] - q3 * w[2])
-        out[1] = 0.5 * (q0 * w[0] + q2 * w[2] - q3 * w[1])
-        out[2] = 0.5 * (q0 * w[1] + q3 * w[0] - q1 * w[2])
-        out[3] = 0.5 * (q0 * w[2] + q1 * w[1] - q2 * w[0])
+        out[:4] = quat_rate(x, w)
         out[4:7] = dw
         out[7:7 + N] = deta
         out[7 + N:] = re - D.T @ dw

@@ -13,8 +13,8 @@ numpy dispatch:
   ``chebval``), or the nominal inverse dynamics of ``flexible_torque_table`` (platform
   acceleration prescribed per interval, Eq 5.10 / 5.15).
 
-The integrator is scipy's DOP853 (Hairer's 8(5,3) pair, the coefficients of
-``scipy.integrate._ivp.dop853_coefficients``) rewritten step for step: the same initial-step
+The integrator is scipy's DOP853 (Hairer's 8(5,3) pair, scipy's coefficients, kept in
+:mod:`flexsc.core.tableaus`) rewritten step for step: the same initial-step
 selection, error norm, step-size control (safety 0.9, factors 0.2 ... 10) and 7th-order dense
 output at the requested times, so a run differs from ``solve_ivp(..., method="DOP853")`` only
 by floating-point rounding (in practice far below the tolerance; the benchmark measures it).
@@ -27,20 +27,20 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from scipy.integrate._ivp import dop853_coefficients as _dc
 
-from ..fe.ode import rms, step_factor
+from ..core import tableaus as _tb
+from ..core.ode import rms, step_factor
 
-_NS = _dc.N_STAGES                                    # 12
-_NSE = _dc.N_STAGES_EXTENDED                          # 16
-_A = np.ascontiguousarray(_dc.A[:_NS, :_NS])
-_B = np.ascontiguousarray(_dc.B)
-_C = np.ascontiguousarray(_dc.C[:_NS])
-_E3 = np.ascontiguousarray(_dc.E3)
-_E5 = np.ascontiguousarray(_dc.E5)
-_DD = np.ascontiguousarray(_dc.D)
-_AX = np.ascontiguousarray(_dc.A[_NS + 1:])
-_CX = np.ascontiguousarray(_dc.C[_NS + 1:])
+_NS = _tb.DOP853_N_STAGES                             # 12
+_NSE = _tb.DOP853_N_STAGES_EXTENDED                   # 16
+_A = np.ascontiguousarray(_tb.DOP853_A[:_NS, :_NS])
+_B = np.ascontiguousarray(_tb.DOP853_B)
+_C = np.ascontiguousarray(_tb.DOP853_C[:_NS])
+_E3 = np.ascontiguousarray(_tb.DOP853_E3)
+_E5 = np.ascontiguousarray(_tb.DOP853_E5)
+_DD = np.ascontiguousarray(_tb.DOP853_D)
+_AX = np.ascontiguousarray(_tb.DOP853_A[_NS + 1:])
+_CX = np.ascontiguousarray(_tb.DOP853_C[_NS + 1:])
 
 ERR_EXP = -1.0 / 8.0                                  # -1 / (error estimator order 7 + 1)
 
@@ -184,6 +184,8 @@ def rhs_core(x, g, gd, gdd, fo, tau, mode, tq_a, F, Gm, KW, fc, g10, lam2, cd, o
     dw0 = (i00 * rhs[0] + i01 * rhs[1] + i02 * rhs[2]) * inv
     dw1 = (i10 * rhs[0] + i11 * rhs[1] + i12 * rhs[2]) * inv
     dw2 = (i20 * rhs[0] + i21 * rhs[1] + i22 * rhs[2]) * inv
+    # q' = 1/2 q (x) [0, w]: flexsc.spacecraft.kinematics.quat_rate written out (numba cannot call it;
+    # the same terms in the same order)
     q0 = x[0]
     q1 = x[1]
     q2 = x[2]

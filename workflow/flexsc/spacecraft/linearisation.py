@@ -46,6 +46,7 @@ def state_space(model: SpacecraftModel, g: float):
     Kk = np.zeros((3 + N, 3 + N))
     Kk[3:, 3:] = model.Lam2
     Cd = np.zeros((3 + N, 3 + N))
+    assert model.zeta is not None       # SpacecraftModel.__post_init__ replaces the default None by zeros
     Cd[3:, 3:] = np.diag(2 * model.zeta * model.omega)
     Mi = np.linalg.inv(Mm)
     n = 3 + N

@@ -197,6 +197,7 @@ class SpacecraftModel:
         F (9 + 6N + 3, 5) of J, D, B, h (row-major, the order of :meth:`fast_coefficients`),
         G, K_W, f_c, g10, the squared frequencies and the damping 2 zeta omega, each a
         contiguous float64 array."""
+        assert self.zeta is not None            # __post_init__ replaces the default None by zeros
         c = np.ascontiguousarray
         return (c(self._F, dtype=float), c(self.G, dtype=float), c(self.K_W, dtype=float),
                 c(self.f_c, dtype=float), c(self.g10, dtype=float), c(self.omega ** 2, dtype=float),
@@ -224,8 +225,12 @@ class SpacecraftModel:
         h = np.zeros(3)
         S = np.zeros(3)
         if derivatives:
-            Jg = np.zeros((3, 3)); Dg = np.zeros((3, self.N)); Bg = np.zeros((3, self.N))
-            Cg = np.zeros((3, self.N)); hg = np.zeros(3); Sg = np.zeros(3)
+            Jg = np.zeros((3, 3))
+            Dg = np.zeros((3, self.N))
+            Bg = np.zeros((3, self.N))
+            Cg = np.zeros((3, self.N))
+            hg = np.zeros(3)
+            Sg = np.zeros(3)
         R, dR = Rx(g), dRx(g)
         ex = skew(E_X)
         I3 = np.eye(3)

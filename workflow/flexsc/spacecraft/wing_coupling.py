@@ -45,8 +45,10 @@ def wing_blocks(M, xyz, dof_map, Phi, G1=None, K_Omega=None, f_c=None, tip_node=
     Phi = np.asarray(Phi, float)
     nf = M.shape[0]
 
-    def field(L, c=np.zeros(3)):
-        """Nodal vector of f(rho) = L rho + c."""
+    def field(L, c=None):
+        """Nodal vector of f(rho) = L rho + c (c = 0 when None)."""
+        if c is None:
+            c = np.zeros(3)
         F = np.zeros(nf)
         vals = xyz @ L.T + c
         rot = np.array([L[2, 1], -L[2, 0], 0.5 * (L[1, 0] - L[0, 1])])
@@ -79,7 +81,8 @@ def wing_blocks(M, xyz, dof_map, Phi, G1=None, K_Omega=None, f_c=None, tip_node=
             Y[k, j] = field(L) @ MPhi
     out = dict(mass=mass, S=S, J_h=J_h, C=C, Dh=Dh, Y=Y)
     out["G"] = Phi.T @ (G1.toarray() if hasattr(G1, "toarray") else G1) @ Phi if G1 is not None else np.zeros((n, n))
-    out["K_W"] = Phi.T @ (K_Omega.toarray() if hasattr(K_Omega, "toarray") else K_Omega) @ Phi if K_Omega is not None else np.zeros((n, n))
+    out["K_W"] = (Phi.T @ (K_Omega.toarray() if hasattr(K_Omega, "toarray") else K_Omega) @ Phi
+                  if K_Omega is not None else np.zeros((n, n)))
     out["f_c"] = Phi.T @ np.asarray(f_c, float).ravel() if f_c is not None else np.zeros(n)
     tip = np.zeros((3, n))
     if tip_node is not None:

@@ -22,7 +22,7 @@ from ..control import metrics as mt
 from ..io.artefacts import Q
 from ..io.config import ConfigError
 from ..spacecraft.dynamics import rhs_factory
-from ..spacecraft.kinematics import dcm_to_euler321, quat_to_dcm
+from ..spacecraft.kinematics import axis_quat, dcm_to_euler321, quat_conjugate, quat_multiply, quat_to_dcm
 from ..structures.hub_plate import HubPlate, hub_plate_rhs
 
 CASES = ("hinf_hub_plate", "hinf_spacecraft", "hinf_spacecraft_tv")
@@ -220,24 +220,17 @@ def simulate_hub_plate(hp: HubPlate, K: H.Controller, c: dict, *, slew_deg: floa
             "disturbance": np.array([tau_d(tt) for tt in T]), "time_s": time.perf_counter() - t0}
 
 
-def _qmul(p, q):
-    p0, pv = p[0], p[1:]
-    q0, qv = q[0], q[1:]
-    return np.r_[p0 * q0 - pv @ qv, p0 * qv + q0 * pv + np.cross(pv, qv)]
-
-
-def euler321_to_quat(e):
-    """Scalar-first quaternion of R = R_z(yaw) R_y(pitch) R_x(roll), e = (roll, pitch, yaw) rad."""
+def _target_quaternion(e):
+    """Scalar-first quaternion of the 3-2-1 target e = (roll, pitch, yaw) rad: the rotation of
+    ``kinematics.euler321_to_quat``, with the product associated as q_z (x) (q_y (x) q_x), the
+    order the H-infinity runs were computed in (the other order differs in the last bit)."""
     r, p, y = e
-    qx = np.array([np.cos(r / 2), np.sin(r / 2), 0, 0])
-    qy = np.array([np.cos(p / 2), 0, np.sin(p / 2), 0])
-    qz = np.array([np.cos(y / 2), 0, 0, np.sin(y / 2)])
-    return _qmul(qz, _qmul(qy, qx))
+    return quat_multiply(axis_quat(2, y), quat_multiply(axis_quat(1, p), axis_quat(0, r)))
 
 
 def attitude_error(q, q_t):
     """Small-angle error vector 2 sign(q_e0) q_e,v of q_e = q_t^* (x) q (body axes)."""
-    qe = _qmul(np.r_[q_t[0], -q_t[1:]], q)
+    qe = quat_multiply(quat_conjugate(q_t), q)
     return 2.0 * np.sign(qe[0] if qe[0] != 0 else 1.0) * qe[1:]
 
 
@@ -245,7 +238,7 @@ def simulate_spacecraft(model, K: H.Controller, c: dict, *, rate_deg_s: float, g
                         tol: dict, disturbance=None) -> dict:
     """Closed loop of the nonlinear first-order time-varying model (``rhs_factory``, quaternion
     attitude) and the controller; y = [2 q_e,v; omega]."""
-    q_t = euler321_to_quat(np.radians(np.asarray(c["target_euler321_deg"], float)))
+    q_t = _target_quaternion(np.radians(np.asarray(c["target_euler321_deg"], float)))
     N = model.N
     u_now = [np.zeros(3)]
 
@@ -326,7 +319,7 @@ def spacecraft_metrics(sim: dict, design: dict, slew_deg: float, grid: dict | No
 
 def principal_slew_deg(c: dict) -> float:
     """Principal angle of the spacecraft target attitude [deg]."""
-    q = euler321_to_quat(np.radians(np.asarray(c["target_euler321_deg"], float)))
+    q = _target_quaternion(np.radians(np.asarray(c["target_euler321_deg"], float)))
     return float(np.degrees(2 * np.arccos(min(1.0, abs(q[0])))))
 
 

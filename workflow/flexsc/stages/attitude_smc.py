@@ -13,7 +13,7 @@ from ..control import metrics as mt
 from ..control.attitude_smc import SmcGains, simulate_hub_plate, simulate_spacecraft
 from ..io.artefacts import Q
 from ..io.config import ConfigError
-from ..spacecraft import mrp
+from ..spacecraft import kinematics as kin
 
 if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
@@ -83,8 +83,8 @@ def run_hub_plate(hp, cfg: dict):
 def spacecraft_target(c: dict) -> np.ndarray:
     """Target quaternion (scalar first) of the spacecraft case."""
     if c.get("target_mrp") is not None:
-        return mrp.mrp_to_quat(np.asarray(c["target_mrp"], float))
-    f = mrp.euler321_to_quat if c["euler_convention"] == "321" else mrp.euler123_to_quat
+        return kin.mrp_to_quat(np.asarray(c["target_mrp"], float))
+    f = kin.euler321_to_quat if c["euler_convention"] == "321" else kin.euler123_to_quat
     return f(*np.radians(c["euler_target_deg"]))
 
 
@@ -93,7 +93,7 @@ def run_spacecraft(model, cfg: dict):
     turning its wings (time-varying plant)."""
     c = cfg["spacecraft"]
     J_nom = model.coefficients(math.radians(c["J_nom_gamma_deg"]), derivatives=False)["J"]
-    f = mrp.euler321_to_quat if c["euler_convention"] == "321" else mrp.euler123_to_quat
+    f = kin.euler321_to_quat if c["euler_convention"] == "321" else kin.euler123_to_quat
     q0 = f(*np.radians(c["euler0_deg"]))
     q_d = spacecraft_target(c)
     run = simulate_spacecraft(model, gains(c, cfg["error"]), J_nom=J_nom, q0=q0, w0=np.radians(c["rate0_dps"]),
@@ -162,7 +162,7 @@ def spacecraft_h5(J_nom, q0, q_d, run, cfg: dict) -> dict:
             "J_nom": Q(J_nom, "kg m^2", "nominal inertia of the law, J(J_nom_gamma_deg) (Eq 6.57)"),
             "q0": Q(q0, "1", "initial quaternion, scalar first"),
             "q_target": Q(q_d, "1", "target quaternion, scalar first"),
-            "sigma_target": Q(mrp.quat_to_mrp(q_d), "1", "target MRP"),
+            "sigma_target": Q(kin.quat_to_mrp(q_d), "1", "target MRP"),
             "solver": {"nfev": Q(run.nfev, "1", "right-hand-side evaluations"),
                        "method": Q(run.method, "1", "solve_ivp method")}}
 
@@ -195,7 +195,7 @@ def spacecraft_metrics(run, q0, q_d, cfg: dict, book: dict) -> pd.DataFrame:
     c = cfg["spacecraft"]
     t, d = run.t, run.data
     err = np.degrees(d["principal_error"])
-    slew = math.degrees(float(mrp.principal_angle(q0, q_d)))
+    slew = math.degrees(float(kin.principal_angle(q0, q_d)))
     td, dl, margin = _bound(run, c["phi"], mt.boundary_layer_entry(t, d["s"], c["phi"]))
     tip = d["tip"][:, 1:]
     vals = {"boundary_layer_entry_s": (mt.boundary_layer_entry(t, d["s"], c["phi"]), "s"),
@@ -223,7 +223,7 @@ def table_6_2(c: dict, book: dict) -> pd.DataFrame:
              "123": "1-2-3: R = Rx(a1) Ry(a2) Rz(a3), body -> inertial"}
     used = c["euler_convention"]
     for conv in (used, "123" if used == "321" else "321"):
-        f = mrp.euler321_to_quat if conv == "321" else mrp.euler123_to_quat
+        f = kin.euler321_to_quat if conv == "321" else kin.euler123_to_quat
         label = names[conv] + ("" if conv == used else " (alternative, not simulated)")
         for when, eul, rate in (("initial", c["euler0_deg"], c["rate0_dps"]),
                                 ("target", c["euler_target_deg"], [0.0, 0.0, 0.0])):
@@ -231,7 +231,7 @@ def table_6_2(c: dict, book: dict) -> pd.DataFrame:
             if q[0] < 0:
                 q = -q
             qv_last = np.r_[q[1:], q[0]]
-            s = mrp.quat_to_mrp(q)
+            s = kin.quat_to_mrp(q)
             for qty, vals, comps in ((f"{when}_euler_deg", eul, "xyz"),
                                      (f"{when}_quaternion", qv_last, ["q1", "q2", "q3", "q4"]),
                                      (f"{when}_mrp", s, "xyz"), (f"{when}_rate_dps", rate, "xyz")):

@@ -53,6 +53,32 @@ def check_hub_plate(cfg: dict) -> None:
             fail("r0_bracket", f"{cfg['r0_bracket']!r} not allowed; allowed: 0 <= lo < hi (m)")
     if "gauge_x" in cfg and "plate" in cfg and not (0 <= cfg["gauge_x"] < cfg["plate"]["length"]):
         fail("gauge_x", f"{cfg['gauge_x']!r} not allowed; allowed: 0 <= x < plate.length (m)")
+    if all(k in cfg for k in ("hub_inertia", "yoke_inertia", "target_total_inertia", "r0_bracket", "plate")):
+        check_target_inertia_reachable(cfg)
+
+
+def rigid_plate_inertia(p: dict, r0: float) -> float:
+    """Inertia [kg m^2] of the rigid uniform plate about the hub axis with its root at r0 [m]:
+    m (r0^2 + r0 L + L^2 / 3) + m t^2 / 12 (the thin-plate estimate of what the FE model computes)."""
+    m = p["rho"] * p["length"] * p["width"] * p["thickness"]
+    return m * (r0 ** 2 + r0 * p["length"] + p["length"] ** 2 / 3.0) + m * p["thickness"] ** 2 / 12.0
+
+
+def check_target_inertia_reachable(cfg: dict, margin: float = 1e-3) -> None:
+    """The root offset r0 is calibrated so that hub + yoke + plate = target_total_inertia (7.2); refuse,
+    before any job, a plate too heavy (or too light) for any r0 in r0_bracket to give the target."""
+    lo, hi = (float(v) for v in cfg["r0_bracket"])
+    need = cfg["target_total_inertia"] - cfg["hub_inertia"] - cfg["yoke_inertia"]
+    j_lo, j_hi = rigid_plate_inertia(cfg["plate"], lo), rigid_plate_inertia(cfg["plate"], hi)
+    keys = ("hub_plate.plate.length, .width, .thickness, .rho (the plate's mass), hub_plate.r0_bracket, "
+            "hub_plate.hub_inertia, hub_plate.yoke_inertia")
+    base = cfg["hub_inertia"] + cfg["yoke_inertia"]
+    if need < j_lo * (1.0 - margin) or need > j_hi * (1.0 + margin):
+        raise ConfigError(
+            f"config key 'hub_plate.target_total_inertia': value {cfg['target_total_inertia']} not reachable; "
+            f"allowed for this plate and r0_bracket {list(cfg['r0_bracket'])} m: "
+            f"{base + j_lo:.4g} .. {base + j_hi:.4g} kg m^2 (hub + yoke + plate, the plate's root offset r0 is "
+            f"calibrated to the target, 7.2); or change {keys}")
 
 
 def plate_spec(cfg: dict) -> hpm.PlateSpec:
@@ -66,6 +92,16 @@ def build(cfg: dict, mesh: dict | None = None, E_factor: float = 1.0):
     if E_factor != 1.0:
         spec = hpm.PlateSpec(spec.length, spec.width, spec.thickness, spec.E * E_factor, spec.nu, spec.rho)
     m = mesh or cfg["mesh"]
+    try:
+        return _build(cfg, spec, m)
+    except ValueError as err:
+        if "calibrate_r0" not in str(err):
+            raise
+        raise ConfigError(f"config key 'hub_plate.target_total_inertia': {err}; change hub_plate.target_total_inertia, "
+                          "hub_plate.r0_bracket or the plate (hub_plate.plate.*)") from None
+
+
+def _build(cfg: dict, spec, m):
     return hpm.build_hub_plate(spec, int(m["n_length"]), int(m["n_width"]), J_hub=float(cfg["hub_inertia"]),
                                J_yoke=float(cfg["yoke_inertia"]), J_target=float(cfg["target_total_inertia"]),
                                r0_bracket=tuple(float(v) for v in cfg["r0_bracket"]),
@@ -88,7 +124,7 @@ def model_to_h5(hp: hpm.HubPlate, d: dict) -> dict:
     keep = d["keep"]
     mesh = d["mesh"]
     out = {"J_total": Q(hp.J_total, "kg m^2", "hub + yoke + plate inertia about the hub axis y"),
-           "J_hub": Q(hp.J_hub, "kg m^2", "hub alone (7.2, L2970)"),
+           "J_hub": Q(hp.J_hub, "kg m^2", "hub alone (7.2)"),
            "J_yoke": Q(d["J_yoke"], "kg m^2", "yoke (config)"),
            "J_plate": Q(d["J_plate"], "kg m^2", "plate about the hub axis, R^T M R"),
            "residual_inertia": Q(hp.residual_inertia, "kg m^2", "J_total - D^T D"),

@@ -15,7 +15,7 @@ if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
 
 __all__ = ["check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
-           "design", "torque_table", "simulate_perturbations", "residual_table",
+           "design_damping", "design", "torque_table", "simulate_perturbations", "residual_table",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
 
 QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
@@ -75,16 +75,30 @@ def check_shaping_config(cfg: dict) -> None:
         raise ConfigError("config key 'shaping.sweep.damping': damping ratios must lie in [0, 1)")
 
 
+def design_damping(model: SpacecraftModel, design_cfg: dict) -> float:
+    """The damping ratio the shaper design assumes: ``shaping.design.zeta``, or, when it is null,
+    the plant's (the model's modal damping of the designed modes, ``spacecraft.damping_ratio``)."""
+    if design_cfg["zeta"] is not None:
+        return float(design_cfg["zeta"])
+    z = np.unique(np.asarray(model.zeta, float)[:design_cfg["n_modes"]])
+    if z.size != 1:
+        raise ConfigError(f"config key 'shaping.design.zeta': null (the plant's damping) needs one damping ratio of "
+                          f"the designed modes, the model has {z.tolist()}; allowed: a number in [0, 1)")
+    return float(z[0])
+
+
 def design(model, cfg: dict, shaper: str, duration: float | None = None):
-    """(chi, data, attrs) of one shaper; raises if the optimiser misses its tolerances."""
+    """(chi, data, attrs) of one shaper; raises if the optimiser misses its tolerances.  The
+    design's damping ratio is :func:`design_damping` (recorded as ``design_damping_ratio``)."""
     man = slew.maneuver_from_config(_with_duration(cfg, duration))
-    chi, res = slew.design_profile(model, man, shaper, cfg["design"])
+    zeta = design_damping(model, cfg["design"])
+    chi, res = slew.design_profile(model, man, shaper, {**cfg["design"], "zeta": zeta})
     attrs = {"shaper": shaper, "order": slew.ORDERS[shaper], "formulation": cfg["design"]["formulation"],
-             "duration_s": man.duration, "n_intervals": man.n_intervals}
+             "duration_s": man.duration, "n_intervals": man.n_intervals, "design_damping_ratio": zeta}
     data = {"chi": Q(chi, "1", "acceleration ratio per axis and interval (Eq 5.18)"),
             "acceleration": Q(chi * man.a0[:, None], "rad/s^2", "body angular acceleration a = chi a0"),
             "a0": Q(man.a0, "rad/s^2", "eigen-axis bang-bang acceleration"),
-            "q_target": Q(man.q_target, "1", "target quaternion, scalar last"),
+            "q_target": Q(man.q_target, "1", "target quaternion, scalar first"),
             "interval_edges": Q(np.arange(man.n_intervals + 1) * man.dt, "s")}
     if res is not None:
         limit = cfg["design"]["max_constraint_residual"]
@@ -171,7 +185,7 @@ def residual_table(sim_arts: dict, t_from: float, t_to: float) -> pd.DataFrame:
     rows = []
     for shaper, art in sim_arts.items():
         sims = {}
-        for key, g in art.data.items():
+        for g in art.data.values():
             if not isinstance(g, dict) or "t" not in g:
                 continue
             sims[(float(g["freq_error_pct"]), float(g["damping"]))] = {
@@ -234,22 +248,33 @@ def check_shaping(cfg: dict, model: SpacecraftModel) -> None:
                               f"period {longest:.3f} s; allowed: > {longest:.3f} s")
 
 
-# ------------------------------------------------------------------ issue 12, item 4
+# ---------------------------------- robustness variants (a study beyond the book, docs/shaping.md)
 ROBUSTNESS_VARIANTS = ("book_setting", "three_modes", "all_modes_shaped", "tracking_torque", "three_modes_tracking")
 
 
 def restrict_modes(model: SpacecraftModel, n: int) -> SpacecraftModel:
-    """The spacecraft with only its first ``n`` modal coordinates (a one-part model, the book
-    set: the coordinates are its six attitude-coupled modes)."""
+    """The spacecraft with only the modal coordinates of the ``n`` shaped modes: the first ``n``
+    of a one-part model (the book set: its six attitude-coupled modes), the first ``n`` of each
+    part of a model of several parts (the fe set: the two wings have the same cantilever
+    frequencies, so a shaper of the first ``n`` coordinates, wing 1's, shapes both wings' first
+    ``n`` modes).  The parts' rigid-body properties are kept."""
     from dataclasses import replace
 
-    if len(model.parts) != 1:
-        raise ValueError(f"restrict_modes: defined for a one-part model (the book set), got {len(model.parts)} parts")
-    p = model.parts[0]
-    part = replace(p, C=p.C[:, :n], Dh=p.Dh[:, :n], E=p.E[:, :n], G=p.G[:n, :n], K_W=p.K_W[:n, :n],
-                   f_c=p.f_c[:n], g10=p.g10[:n], tip=p.tip[:, :n])
-    return replace(model, parts=[part], omega=model.omega[:n], mode_types=list(model.mode_types[:n]),
-                   labels=list(model.labels[:n]), zeta=model.zeta[:n])
+    def cut(p, m):
+        return replace(p, C=p.C[:, :m], Dh=p.Dh[:, :m], E=p.E[:, :m], G=p.G[:m, :m], K_W=p.K_W[:m, :m],
+                       f_c=p.f_c[:m], g10=p.g10[:m], tip=p.tip[:, :m])
+
+    if len(model.parts) == 1:
+        return replace(model, parts=[cut(model.parts[0], n)], omega=model.omega[:n],
+                       mode_types=list(model.mode_types[:n]), labels=list(model.labels[:n]), zeta=model.zeta[:n])
+    parts, keep, start = [], [], 0
+    for p in model.parts:
+        m = min(n, p.n)
+        parts.append(cut(p, m))
+        keep += range(start, start + m)
+        start += p.n
+    return replace(model, parts=parts, omega=model.omega[keep], mode_types=[model.mode_types[i] for i in keep],
+                   labels=[model.labels[i] for i in keep], zeta=model.zeta[keep])
 
 
 def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers, errors_pct, chi_by_shaper=None):

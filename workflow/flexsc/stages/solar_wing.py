@@ -1,50 +1,243 @@
 """The solar-wing stage: calibration -> mesh artefact -> modal artefact -> tables, figures.
 
 Functions turn the ``solar_wing`` config subtree into the data the rule scripts write, so
-the scripts stay thin and the stage can be run and tested without Snakemake.
+the scripts stay thin and the stage can be run and tested without Snakemake.  The stage is
+the only reader of that subtree: :func:`wing_params_from_config`, :func:`targets_from_config`
+and :func:`free_parameters_from_config` map it onto the typed parameters of
+:mod:`flexsc.structures.solar_wing` and :mod:`flexsc.structures.wing_calibration`, with the
+key names of the dataclass fields, so that a missing or unknown key names its dotted config
+key (``solar_wing.geometry.panel_length``).
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import MISSING, fields, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..structures import solar_wing as sw
 from ..structures import wing_calibration as wc
-from ..io.artefacts import Q, as_artefact
+from ..structures.solar_wing import WingGeometry, WingParams
+from ..structures.wing_calibration import CalibrationTargets, FreeParameters
+from ..io.artefacts import Q
 from ..io.config import ConfigError
-from ..structures.solar_wing import GEOMETRY_KEYS
 from ..fe.plate import rigid_body_vectors
 from ..modal.spin_sweep import spin_sweep
 
 if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
 
-__all__ = ["calibration_data", "geometry_from_calibration", "mesh_data", "wing_from_mesh_artefact",
-           "modal_data", "DataView", "table_3_8", "spin_table", "tracked", "spin_grid"]
+__all__ = ["wing_params_from_config", "targets_from_config", "free_parameters_from_config", "calibration_data",
+           "geometry_from_calibration", "mesh_data", "wing_from_mesh_artefact", "modal_data", "table_3_8",
+           "spin_table", "tracked", "spin_grid", "check_solar_wing", "calibration_extension"]
+
+_GEOMETRY = fields(WingGeometry)
+
+
+def _from_config(cls, section, key: str, base=None, **given):
+    """An instance of the dataclass ``cls`` from the config mapping ``section`` at the dotted
+    ``key``: one entry per field, by the field's name (a nested section already built by the
+    caller).  A field in ``given`` (a value kept elsewhere in the config) must not be in
+    ``section``; one missing from ``section`` comes from ``base`` (an instance of ``cls``) or
+    the field's default.
+    Raises :class:`ConfigError` naming ``<key>.<name>`` for a missing or unknown key."""
+    names = [f.name for f in fields(cls)]
+    if not isinstance(section, Mapping):
+        raise ConfigError(f"config key '{key}': value {section!r} not allowed; allowed: a mapping with the keys "
+                          f"{', '.join(n for n in names if n not in given)}")
+    for k in section:
+        if k not in names or k in given:
+            raise ConfigError(f"config key '{key}.{k}': unknown key; allowed: "
+                              f"{', '.join(n for n in names if n not in given)}")
+    values = dict(given)
+    for f in fields(cls):
+        if f.name in values:
+            continue
+        if f.name in section:
+            values[f.name] = section[f.name]
+        elif base is not None:
+            values[f.name] = getattr(base, f.name)
+        elif f.default is MISSING and f.default_factory is MISSING:
+            raise ConfigError(f"config key '{key}.{f.name}': required key is missing")
+    return cls(**values)
+
+
+def _subsection(section: Mapping, name: str, key: str):
+    if name not in section:
+        raise ConfigError(f"config key '{key}.{name}': required key is missing")
+    return section[name]
+
+
+def wing_params_from_config(section: dict, geometry: WingGeometry | None = None,
+                            key: str = "solar_wing") -> WingParams:
+    """The typed wing of a ``solar_wing`` config section.
+
+    Parameters
+    ----------
+    section : dict
+        The ``solar_wing`` section: ``geometry`` (:class:`~flexsc.structures.solar_wing.WingGeometry`),
+        ``mesh`` (:class:`~flexsc.structures.solar_wing.WingMeshSpec`), ``materials.yoke`` and
+        ``materials.panel`` (:class:`~flexsc.structures.solar_wing.Material`), optional
+        ``drilling_factor``; the other keys (calibration, modal, figures) are not read.
+    geometry : WingGeometry, optional
+        Used instead of the section's ``geometry`` (e.g. the calibrated one of an artefact).
+    key : str, optional
+        Dotted config key of ``section``, for the error messages.
+
+    Returns
+    -------
+    flexsc.structures.solar_wing.WingParams
+
+    Raises
+    ------
+    flexsc.io.config.ConfigError
+        For a missing or unknown key, naming it (``solar_wing.geometry.panel_length``).
+    """
+    if geometry is None:
+        geometry = _from_config(sw.WingGeometry, _subsection(section, "geometry", key), f"{key}.geometry")
+    mats = _subsection(section, "materials", key)
+    yoke, panel = (_from_config(sw.Material, _subsection(mats, part, f"{key}.materials"), f"{key}.materials.{part}")
+                   for part in ("yoke", "panel"))
+    extra = {"drilling_factor": section["drilling_factor"]} if "drilling_factor" in section else {}
+    return sw.WingParams(geometry=geometry,
+                         mesh=_from_config(sw.WingMeshSpec, _subsection(section, "mesh", key), f"{key}.mesh"),
+                         yoke=yoke, panel=panel, **extra)
+
+
+def targets_from_config(section: dict, key: str = "solar_wing") -> CalibrationTargets:
+    """The calibration targets and tolerances of a ``solar_wing`` config section
+    (``calibration.targets``, ``calibration.tolerance_frequency``, ``calibration.tolerance_mass``).
+
+    Parameters
+    ----------
+    section : dict
+        The ``solar_wing`` section.
+    key : str, optional
+        Its dotted config key, for the error messages.
+
+    Returns
+    -------
+    flexsc.structures.wing_calibration.CalibrationTargets
+    """
+    cal = _subsection(section, "calibration", key)
+    tkey = f"{key}.calibration.targets"
+    tg = _subsection(cal, "targets", f"{key}.calibration")
+    modes = tuple(_from_config(wc.TargetMode, m, f"{tkey}.modes[{i}]")
+                  for i, m in enumerate(_subsection(tg, "modes", tkey)))
+    tolerances = {k: _subsection(cal, k, f"{key}.calibration") for k in ("tolerance_frequency", "tolerance_mass")}
+    return _from_config(CalibrationTargets, {**tg, "modes": modes}, tkey, **tolerances)
+
+
+def free_parameters_from_config(section: dict, key: str = "solar_wing") -> FreeParameters:
+    """The free parameters of a ``solar_wing`` config section (``calibration.free``) with their
+    ``calibration.bounds``.
+
+    Parameters
+    ----------
+    section : dict
+        The ``solar_wing`` section.
+    key : str, optional
+        Its dotted config key, for the error messages.
+
+    Returns
+    -------
+    flexsc.structures.wing_calibration.FreeParameters
+
+    Raises
+    ------
+    flexsc.io.config.ConfigError
+        For a free parameter that is no geometry key or has no bounds.
+    """
+    cal = _subsection(section, "calibration", key)
+    free = list(_subsection(cal, "free", f"{key}.calibration"))
+    bounds = _subsection(cal, "bounds", f"{key}.calibration")
+    names = [f.name for f in _GEOMETRY]
+    for k in free:
+        if k not in names:
+            raise ConfigError(f"config key '{key}.calibration.free': {k!r} not allowed; allowed: {', '.join(names)}")
+        if k not in bounds:
+            raise ConfigError(f"config key '{key}.calibration.bounds.{k}': required key is missing "
+                              f"({key}.calibration.free names {k!r})")
+    return FreeParameters(names=tuple(free), bounds=tuple(tuple(bounds[k]) for k in free))
+
+
+CALIBRATION_MODES = ("verify", "refit", "none")
+
+
+def _residual_key(name: str, key: str = "solar_wing") -> str:
+    """The config key of the target behind the residual ``name`` of
+    :func:`flexsc.structures.wing_calibration.evaluate` (``mode_4`` -> ``...targets.modes[3]``)."""
+    t = f"{key}.calibration.targets"
+    if name.startswith("mode_"):
+        return f"{t}.modes[{int(name.split('_')[1]) - 1}]"
+    return f"{t}.mass_kg" if name == "mass" else f"{t}.hinge_inertia_kg_m2"
+
+
+def _calibration_miss(mode: str, targets: CalibrationTargets, ev) -> str:
+    """The message of a wing that misses the calibration targets: the keys of the missed
+    targets with their residuals, and what to do."""
+    missed = {}
+    for k, v in ev.residuals.items():
+        tol = targets.tolerance_frequency if k.startswith("mode_") else targets.tolerance_mass
+        if not abs(v) <= tol:
+            missed.setdefault(_residual_key(k), []).append(f"{k} {v:+.1%}")
+    text = [f"{key} ({', '.join(r)})" for key, r in missed.items()]
+    n = len(targets.modes)
+    want = [m.description.lower().replace("in plane", "in-plane") for m in targets.modes]
+    if ev.description[:n] != want:
+        text.append(f"the order of the mode types (computed {ev.description[:n]})")
+    what = ("the wing of solar_wing.geometry" if mode == "verify" else
+            "the re-fit of solar_wing.calibration.free within solar_wing.calibration.bounds")
+    todo = ("set solar_wing.calibration.mode: none to use this wing as it is, or refit to re-fit "
+            "solar_wing.calibration.free to the targets" if mode == "verify" else
+            "widen solar_wing.calibration.bounds, free more parameters (solar_wing.calibration.free), raise "
+            "solar_wing.calibration.max_evaluations, or set solar_wing.calibration.mode: none")
+    return (f"config key 'solar_wing.calibration.mode': value {mode!r}: {what} misses the calibration targets "
+            f"(tolerances solar_wing.calibration.tolerance_frequency {targets.tolerance_frequency:g}, "
+            f"solar_wing.calibration.tolerance_mass {targets.tolerance_mass:g}): {'; '.join(text)}. "
+            f"To go on: {todo}")
 
 
 def calibration_data(cfg: dict, log=None):
-    """Verify the pinned geometry (``refit: false``) or re-fit it (``refit: true``); raise
-    :class:`flexsc.wing_calibration.CalibrationError` when a tolerance is missed.  The config
-    is checked at parse time (:func:`check_solar_wing`)."""
+    """The wing of ``calibration.mode`` (docs/solar_wing.md, "Your own wing"):
+
+    - ``verify``: the configured geometry, checked against the targets (Table 3.8, 3.3.1);
+    - ``refit``: the free parameters re-fitted to the targets (least squares), then checked;
+    - ``none``: the configured geometry as it is, evaluated (the table and the artefact give its
+      residuals against the targets) but not checked.
+
+    A wing that misses a tolerance or the mode-type order raises :class:`ConfigError` naming the
+    keys and what to do (no artefact is written).  The config is checked at parse time
+    (:func:`check_solar_wing`).  Returns (data, attrs, the geometry as a
+    :class:`~flexsc.structures.solar_wing.WingGeometry`)."""
     cal = cfg["calibration"]
+    mode = cal["mode"]
+    params, targets = wing_params_from_config(cfg), targets_from_config(cfg)
     status, message, nfev = "pinned", "configured geometry verified, no re-fit", 0
-    if cal["refit"]:
-        geo, ev, opt = wc.calibrate(cfg)
+    if mode == "refit":
+        geo, ev, opt = wc.calibrate(params, targets, free_parameters_from_config(cfg), cal["max_evaluations"])
         status, message, nfev = f"least_squares status {opt.status}", str(opt.message), int(opt.nfev)
     else:
-        geo = {k: float(cfg["geometry"][k]) for k in sw.GEOMETRY_KEYS}
-        ev = wc.evaluate(cfg, geo)
+        geo = params.geometry
+        ev = wc.evaluate(params, targets)
+    if mode == "none":
+        status, message = "as given", "configured geometry used as it is, not verified against the targets"
     if log:
         log.info("calibration (%s): residuals %s", status, ev.residuals)
-    wc.verify(cfg, geo, ev)
+    if mode != "none":
+        try:
+            wc.verify(replace(params, geometry=geo), targets, ev)
+        except wc.CalibrationError:
+            raise ConfigError(_calibration_miss(mode, targets, ev)) from None
     tg = cal["targets"]
     n = len(tg["modes"])
     names = list(ev.residuals)
     data = {
-        "geometry": {k: Q(geo[k], sw.GEOMETRY_UNITS[k], "calibrated" if k in cal["free"] else "fixed")
-                     for k in sw.GEOMETRY_KEYS},
+        "geometry": {f.name: Q(getattr(geo, f.name), f.metadata["units"],
+                               "as given (calibration.mode: none)" if mode == "none" else
+                               "calibrated" if f.name in cal["free"] else "fixed")
+                     for f in _GEOMETRY},
         "free_parameters": Q(list(cal["free"]), "1", "geometry keys fitted by the calibration"),
         "targets": {
             "frequency_hz": Q(np.array([m["frequency_hz"] for m in tg["modes"]]), "Hz", "Table 3.8 targets"),
@@ -65,18 +258,21 @@ def calibration_data(cfg: dict, log=None):
             "values": Q(np.array([ev.residuals[k] for k in names], float), "1", "achieved/target - 1"),
         },
     }
-    attrs = {"status": status, "message": message, "n_evaluations": nfev, "refit": bool(cal["refit"]),
+    attrs = {"status": status, "message": message, "n_evaluations": nfev, "mode": mode,
              "max_abs_frequency_residual": float(max(abs(ev.residuals[f"mode_{k + 1}"]) for k in range(n))),
              "max_abs_mass_residual": float(max(abs(v) for k, v in ev.residuals.items() if not k.startswith("mode_")))}
     return data, attrs, geo
 
 
-def geometry_from_calibration(art) -> dict:
-    return {k: float(np.asarray(art[f"geometry/{k}"])) for k in sw.GEOMETRY_KEYS}
+def geometry_from_calibration(art) -> WingGeometry:
+    """The geometry group of a calibration (or mesh) artefact."""
+    return WingGeometry(**{f.name: float(np.asarray(art[f"geometry/{f.name}"])) for f in _GEOMETRY})
 
 
-def mesh_data(cfg: dict, geometry: dict):
-    mesh = sw.wing_from_config(cfg, geometry=geometry)
+def mesh_data(cfg: dict, geometry: WingGeometry):
+    """The mesh artefact's data and attrs, and the mesh, of the ``solar_wing`` section ``cfg``
+    with the (calibrated) ``geometry``."""
+    mesh = sw.build_mesh(wing_params_from_config(cfg, geometry=geometry))
     data = {
         "nodes": {"xyz": Q(mesh.xyz, "m", "wing frame: origin at the hinge, x_s the span and spin axis")},
         "plates": Q(mesh.plates, "1", "node ids i, j, k, l of each plate element"),
@@ -86,7 +282,7 @@ def mesh_data(cfg: dict, geometry: dict):
         "root_nodes": Q(mesh.root_nodes, "1", "clamped nodes"),
         "dof_map": Q(mesh.dof_map, "1", "free index of (node, dof), -1 where clamped"),
         "dof_names": Q(list(sw.DOF_NAMES), "1", "ux, uy, uz [m]; rx, ry, rz [rad]"),
-        "geometry": {k: Q(geometry[k], sw.GEOMETRY_UNITS[k]) for k in sw.GEOMETRY_KEYS},
+        "geometry": {f.name: Q(getattr(geometry, f.name), f.metadata["units"]) for f in _GEOMETRY},
     }
     attrs = {"n_nodes": mesh.n_nodes, "n_free": mesh.n_free, "n_plates": len(mesh.plates),
              "n_beams": len(mesh.beams)}
@@ -94,8 +290,9 @@ def mesh_data(cfg: dict, geometry: dict):
 
 
 def wing_from_mesh_artefact(art, cfg: dict):
-    geo = {k: float(np.asarray(art[f"geometry/{k}"])) for k in sw.GEOMETRY_KEYS}
-    mesh = sw.wing_from_config(cfg, geometry=geo)
+    """The mesh of a mesh artefact, rebuilt from its geometry and the ``solar_wing`` section
+    ``cfg``; raises ``ValueError`` when they no longer match."""
+    mesh = sw.build_mesh(wing_params_from_config(cfg, geometry=geometry_from_calibration(art)))
     if not np.allclose(mesh.xyz, np.asarray(art["nodes/xyz"])) or not np.array_equal(mesh.dof_map, art["dof_map"]):
         raise ValueError("the mesh artefact does not match the solar_wing config (mesh or materials changed)")
     return mesh
@@ -144,7 +341,8 @@ def modal_data(mesh, cfg: dict, solver_cfg: dict):
             "G1": Q(mats.G1, "kg (per DOF type)", "gyroscopic per unit spin about x_s: (G7 - G7^T)/Omega, skew"),
             "K_Omega": Q(mats.K_Omega, "kg (per DOF type)", "softening per Omega^2: G8/Omega^2, K = K0 - Omega^2 K_Omega"),
             "f_c": Q(mats.f_c, "kg m (per DOF type)", "centrifugal load per Omega^2: G9/Omega^2"),
-            "R_rigid": Q(R, "m or 1 (per DOF type)", "free-DOF part of the rigid-body vectors (tx, ty, tz, rx, ry, rz about the hinge)"),
+            "R_rigid": Q(R, "m or 1 (per DOF type)",
+                         "free-DOF part of the rigid-body vectors (tx, ty, tz, rx, ry, rz about the hinge)"),
         },
         "nodes": {"xyz": Q(mesh.xyz, "m", "wing frame, origin at the hinge")},
         "dof_map": Q(mesh.dof_map, "1", "free index of (node, dof ux uy uz rx ry rz), -1 where clamped"),
@@ -173,10 +371,6 @@ def modal_data(mesh, cfg: dict, solver_cfg: dict):
     }
     attrs = {"omega_10_rad_s": w10, "n_modes": n, "mass_kg": mp["mass_kg"]}
     return data, attrs
-
-
-# the stage's data read like its artefact (the spin table from memory in modal_solar_wing)
-DataView = as_artefact
 
 
 def table_3_8(modal, book: dict) -> pd.DataFrame:
@@ -214,11 +408,12 @@ def spin_table(modal, book: dict) -> pd.DataFrame:
 
 
 def check_solar_wing(cfg: dict) -> None:
-    """Semantic checks of the ``solar_wing`` config a schema cannot express."""
+    """Semantic checks of the ``solar_wing`` config a schema cannot express (and the mapping
+    onto the typed parameters: :func:`wing_params_from_config`, :func:`targets_from_config`)."""
+    wing_params_from_config(cfg)
+    targets_from_config(cfg)
     g = cfg["geometry"]
-    for k in GEOMETRY_KEYS:
-        if k not in g:
-            raise ConfigError(f"config key 'solar_wing.geometry.{k}': required key is missing")
+    for k in (f.name for f in _GEOMETRY):
         if not g[k] > 0:
             raise ConfigError(f"config key 'solar_wing.geometry.{k}': value {g[k]!r} not allowed; allowed: > 0")
     if g["yoke_tip_fraction"] > 1.0:
@@ -247,7 +442,10 @@ def check_solar_wing(cfg: dict) -> None:
         raise ConfigError("config key 'solar_wing.mesh': too coarse to resolve the six calibration modes "
                           "(need 3 n_span >= 6 and >= 2 elements across the width)")
     cal = cfg["calibration"]
-    if cal["refit"]:                      # the re-fit needs bounds around each free parameter
+    if cal["mode"] not in CALIBRATION_MODES:
+        raise ConfigError(f"config key 'solar_wing.calibration.mode': value {cal['mode']!r} not allowed; allowed: "
+                          f"one of {list(CALIBRATION_MODES)}")
+    if cal["mode"] == "refit":            # the re-fit needs bounds around each free parameter
         for k in cal["free"]:
             b = cal["bounds"].get(k)
             if b is None:
@@ -258,15 +456,16 @@ def check_solar_wing(cfg: dict) -> None:
                                   "[lower, upper] with lower < upper")
 
 
-# ------------------------------------------------------------------ issue 12, item 5
-def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
+# ------------------------------------------------------------------ Table 3.8 modes 7-10 (3.2.2.1)
+def calibration_extension(cfg: dict, geometry: WingGeometry, book_modes: list, study: dict, log=None):
     """Table 3.8 modes 7-10 (book 3.2.2.1): can the calibrated layout (yoke + three equal
     panels, ``calibration.free`` parameters) reach all ten modes with the book's mode types?
 
     With the ten book modes as type-matched targets (each matched to the model's mode of the
     same type and rank, :func:`flexsc.structures.wing_calibration.evaluate`):
 
-    - ``pinned_6``: the pinned geometry (fitted to the first six);
+    - ``pinned_6``: the pinned ``geometry`` (fitted to the first six; the calibration
+      artefact's);
     - ``linearised_<trust>``: the residuals' sensitivities d r / d ln p at the pinned geometry and
       the linear programme min max |r_7..10| with r_1..6 and the mass properties within
       ``calibration.tolerance_frequency`` (|d ln p| <= trust, inside the bounds); the row
@@ -277,17 +476,16 @@ def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
 
     Returns (long table, sensitivity table, attrs)."""
     import pandas as pd
-    import copy
 
-    c = copy.deepcopy(cfg)
-    c["calibration"]["targets"]["modes"] = [{"description": m["description"], "frequency_hz": m["frequency_hz"]}
-                                            for m in book_modes]
-    free = list(c["calibration"]["free"])
-    g0 = dict(c["geometry"])
-    tol = c["calibration"]["tolerance_frequency"]
-    tg = c["calibration"]["targets"]
+    params = wing_params_from_config(cfg, geometry=geometry)
+    targets = replace(targets_from_config(cfg), modes=tuple(
+        wc.TargetMode(description=m["description"], frequency_hz=m["frequency_hz"]) for m in book_modes))
+    fp = free_parameters_from_config(cfg)
+    free = list(fp.names)
+    g0 = params.geometry
+    tol = targets.tolerance_frequency
     book = {f"mode_{k + 1}": m["frequency_hz"] for k, m in enumerate(book_modes)}
-    book.update(mass=tg["mass_kg"], **{f"I_{a}{a}": v for a, v in zip("xyz", tg["hinge_inertia_kg_m2"])})
+    book.update(mass=targets.mass_kg, **{f"I_{a}{a}": v for a, v in zip("xyz", targets.hinge_inertia_kg_m2)})
     bdesc = {f"mode_{k + 1}": m["description"] for k, m in enumerate(book_modes)}
     rows = []
 
@@ -303,18 +501,18 @@ def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
                          "model_description": (ev.description[i] if (ev is not None and i is not None
                                                                     and i < len(ev.description)) else "")})
 
-    ev0 = wc.evaluate(c, g0, study["n_modes"])
+    ev0 = wc.evaluate(params, targets, study["n_modes"])
     add("pinned_6", "actual", ev0.residuals, ev0)
-    names, r0, S = wc.sensitivities(c, g0, free, study["step"], study["n_modes"], ev0=ev0)
+    names, r0, S = wc.sensitivities(params, targets, free, study["step"], study["n_modes"], ev0=ev0)
     sens = pd.DataFrame([{"target": n, "parameter": p, "d_residual_d_ln_p": float(S[i, j])}
                          for i, n in enumerate(names) for j, p in enumerate(free)])
     keep = [i for i, n in enumerate(names) if not n.startswith("mode_") or int(n.split("_")[1]) <= 6]
     fit = [i for i, n in enumerate(names) if n.startswith("mode_") and int(n.split("_")[1]) > 6]
-    bd = c["calibration"]["bounds"]
+    bd = dict(zip(fp.names, fp.bounds))
     attrs = {}
     for trust in study["trust"]:
-        lo = np.array([max(np.log(bd[k][0] / g0[k]), -trust) for k in free])
-        hi = np.array([min(np.log(bd[k][1] / g0[k]), trust) for k in free])
+        lo = np.array([max(np.log(bd[k][0] / getattr(g0, k)), -trust) for k in free])
+        hi = np.array([min(np.log(bd[k][1] / getattr(g0, k)), trust) for k in free])
         t, dz, msg = wc.linearised_tradeoff(r0, S, keep, fit, tol, lo, hi)
         attrs[f"linearised_{trust:g}_max_residual_7_10"] = t
         if log:
@@ -322,22 +520,21 @@ def calibration_extension(cfg: dict, book_modes: list, study: dict, log=None):
         if not np.isfinite(t):
             continue
         add(f"linearised_{trust:g}", "predicted", dict(zip(names, r0 + S @ dz)))
-        g = {**g0, **{k: g0[k] * float(np.exp(d)) for k, d in zip(free, dz)}}
+        g = replace(g0, **{k: getattr(g0, k) * float(np.exp(d)) for k, d in zip(free, dz)})
         try:
-            ev = wc.evaluate(c, g, study["n_modes"])
+            ev = wc.evaluate(replace(params, geometry=g), targets, study["n_modes"])
             add(f"linearised_{trust:g}", "actual", ev.residuals, ev)
         except ValueError as e:            # an infeasible layout
             if log:
                 log.info("trust %g: geometry infeasible: %s", trust, e)
-    cc = copy.deepcopy(c)
-    cc["mesh"].update(study["mesh"])
-    cc["calibration"]["max_evaluations"] = study["max_evaluations"]
-    g10, _, opt = wc.calibrate(cc)
-    ev10 = wc.evaluate(c, g10, study["n_modes"])
+    coarse = replace(params, mesh=_from_config(sw.WingMeshSpec, study["mesh"], "solar_wing_study.mesh",
+                                               base=params.mesh))
+    g10, _, opt = wc.calibrate(coarse, targets, fp, study["max_evaluations"])
+    ev10 = wc.evaluate(replace(params, geometry=g10), targets, study["n_modes"])
     add("refit_10", "actual", ev10.residuals, ev10)
     attrs.update(refit_10_nfev=int(opt.nfev), refit_10_status=int(opt.status), refit_10_message=str(opt.message))
     for k in free:
-        attrs[f"refit_10_{k}"] = float(g10[k])
+        attrs[f"refit_10_{k}"] = float(getattr(g10, k))
     df = pd.DataFrame(rows)
     for fitname, grp in df[df.kind == "actual"].groupby("fit", sort=False):
         m = grp[grp.target.str.startswith("mode_")]

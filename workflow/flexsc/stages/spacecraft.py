@@ -17,6 +17,11 @@ if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
 
 
 # ------------------------------------------------------------------ config checks
+# kg m^2, the platform about o of 3.3.1: the printed J(gamma) of Eq 3.4 (spacecraft.book.J_gamma0),
+# which the book set uses, holds it (and does not follow spacecraft.platform_inertia)
+BOOK_PLATFORM_INERTIA = (2666.7, 2666.7, 1666.7)
+
+
 def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
     """Semantic checks of (a subtree of) the ``spacecraft`` config section: every check runs
     on the keys present; raises ConfigError naming the dotted key and the allowed range.
@@ -41,6 +46,11 @@ def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
             fail("platform_inertia", f"{Jp.tolist()} not allowed; allowed: 3 values > 0 (kg m^2)")
         if not (Jp[0] + Jp[1] >= Jp[2] and Jp[1] + Jp[2] >= Jp[0] and Jp[0] + Jp[2] >= Jp[1]):
             fail("platform_inertia", f"{Jp.tolist()} violates the triangle inequality of a rigid body")
+        if cfg.get("parameter_set") == "book" and not np.array_equal(Jp, BOOK_PLATFORM_INERTIA):
+            fail("platform_inertia", f"{Jp.tolist()} not allowed with spacecraft.parameter_set: book; allowed: "
+                 f"{list(BOOK_PLATFORM_INERTIA)} (3.3.1). The book set uses the printed J(gamma) of Eq 3.4 "
+                 "(spacecraft.book.J_gamma0), which does not follow the platform: change spacecraft.book.J_gamma0, "
+                 "or set spacecraft.parameter_set: fe (J(gamma) from the platform and the FE wings)")
     if "wing" in cfg:
         w = cfg["wing"]
         if not w["mass"] > 0:
@@ -167,8 +177,8 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
     """
     from scipy.integrate import solve_ivp
 
-    from ..fe.errors import check_solve_ivp
-    from ..fe.kernel_lock import kernel_compile_lock
+    from ..core.errors import check_solve_ivp
+    from ..core.kernel_lock import kernel_compile_lock
     from ..spacecraft import fast
     from ..spacecraft.dynamics import integrate_compiled, rhs_factory
 
@@ -199,7 +209,7 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
     out["prescribed_torque"] = float(np.abs(tau - tau_ref).max() / np.abs(tau_ref).max())
     worst = max(out, key=out.get)
     if out[worst] > 1e3 * rtol:                        # rounding is ~1e-14; a wrong kernel is O(1)
-        from ..fe.errors import NumericalFailure
+        from ..core.errors import NumericalFailure
         raise NumericalFailure(f"compiled backend differs from the reference equations: {worst} by "
                                f"{out[worst]:.3g} of the peak (allowed {1e3 * rtol:.3g})",
                                {"t_end": t_end, "rtol": rtol, "atol": atol})
@@ -222,7 +232,7 @@ def model_from_artefact(art) -> SpacecraftModel:
                            zeta=np.asarray(art["modal/zeta"], float), name=str(art.attrs.get("parameter_set", "")))
 
 
-# ------------------------------------------------------------------ issue 12, item 6
+# ---------------------------------------- Table 3.9 variants (a study beyond the book, docs/spacecraft.md)
 def consistent_inertia_gap(cfg: dict) -> float:
     """J_yy(0) - J_zz(0) [kg m^2] that the 3.3.1 data imply (r_os along x: the wings'
     parallel-axis and first-moment terms add equally to yy and zz):
@@ -282,7 +292,26 @@ def table_3_9_variants(models: dict, cfg: dict, angles_deg, n_modes: int, book_f
         variants["fe"] = models["fe"]
         if "book" in models:
             variants["fe_J_eq34"] = _with_J0(models["fe"], models["book"].coefficients(0.0, derivatives=False)["J"])
-    df = _attitude_mode_table(variants, angles_deg, n_modes)
+    # a variant whose forced inertia is smaller than its wings' coupling (J - D D^T not positive
+    # definite: the mass matrix of Eq 2.135 is indefinite) has no modes: another wing than the
+    # book's with Eq 3.4's J(0) (fe_J_eq34) is not comparable, and is reported so, not computed
+    skipped = {}
+    for name, m in list(variants.items()):
+        for gdeg in angles_deg:
+            c = m.coefficients(np.radians(gdeg), derivatives=False)
+            low = float(np.linalg.eigvalsh(c["J"] - c["D"] @ c["D"].T).min())
+            if not low > 0:
+                skipped[name] = (f"not comparable: J({gdeg:g} deg) - D D^T of this variant is not positive definite "
+                                 f"(smallest eigenvalue {low:.4g} kg m^2): its J(0) does not fit these wings")
+                break
+    df = _attitude_mode_table({n: m for n, m in variants.items() if n not in skipped}, angles_deg, n_modes)
+    if skipped:
+        import pandas as pd
+
+        df = pd.concat([df, pd.DataFrame([{"variant": n, "gamma_deg": float(g), "mode": np.nan, "value_hz": np.nan,
+                                           "description": reason, "n_decoupled_skipped": 0}
+                                          for n, reason in skipped.items() for g in angles_deg])],
+                       ignore_index=True)
     base = {"book": "book", "book_Jzz_consistent": "book", "book_Jyy_consistent": "book", "fe": "fe",
             "fe_J_eq34": "fe"}
     # change against the unmodified set's mode of the same type (same dominant cantilever
@@ -295,7 +324,7 @@ def table_3_9_variants(models: dict, cfg: dict, angles_deg, n_modes: int, book_f
                                 for n, g, d, v in zip(df.variant, df.gamma_deg, df.description, df.value_hz)]
     J0s = {n: m.coefficients(0.0, derivatives=False)["J"] for n, m in variants.items()}
     for a, k in (("xx", 0), ("yy", 1), ("zz", 2)):
-        df[f"J0_{a}"] = df["variant"].map(lambda n: float(J0s[n][k, k]))
+        df[f"J0_{a}"] = df["variant"].map(lambda n, k=k: float(J0s[n][k, k]))
     bk = []
     for g, m in zip(df.gamma_deg, df["mode"]):
         v = (book_fem or {}).get(int(m), {}).get(f"{g:g}") if book_fem else None

@@ -45,7 +45,8 @@ from ..fe.plate import acm_shape, plate_element, rigid_body_vectors
 
 __all__ = ["PlateSpec", "PlateMesh", "HubPlate", "build_plate_mesh", "assemble_plate", "plate_modes",
            "classify_plate_modes", "rigid_rotation_vector", "plate_inertia", "calibrate_r0",
-           "modal_rows", "build_hub_plate", "hub_plate_model", "mesh_from_arrays", "hub_plate_rhs", "hub_plate_energy", "hub_plate_from_artefact",
+           "modal_rows", "build_hub_plate", "hub_plate_model", "mesh_from_arrays", "hub_plate_rhs", "hub_plate_energy",
+           "hub_plate_from_artefact",
            "euler_bernoulli_f1", "NDOF", "FAMILIES"]
 
 NDOF = 6
@@ -349,6 +350,8 @@ def hub_plate_model(mesh: PlateMesh, K, M, *, J_hub: float, J_yoke: float, J_tar
         raise ValueError(f"hub_plate_model: only {keep.size} bending modes among the lowest {len(fam)}; "
                          f"raise n_eig")
     if r0 is None:
+        if J_target is None:
+            raise ValueError("hub_plate_model: give r0 or the J_target it is calibrated to")
         r0, cal = calibrate_r0(mesh, M, J_hub, J_yoke, J_target, r0_bracket, calib_tol)
     else:
         cal = {"iterations": 0, "residual": np.nan, "J_plate": plate_inertia(mesh, M, r0)}

@@ -6,7 +6,7 @@ M-8514-P1 (85 x 14 x 0.3 mm; E 30.336 GPa, nu 0.31, rho 5440 kg/m^3, d33 460 pC/
 d31 -210 pC/N, Table 6.3) are bonded near the root with their fibres along the plate axis x.
 
 Model (the book only says "the stiffness and the mass of the piezoelectric layers are
-incorporated into the model", L2841):
+incorporated into the model", 6.4.3):
 
 * Mass and stiffness: a Rayleigh-Ritz correction in the basis of the bare plate's modes
   phi_i (mass-normalised, frequencies omega_i).  Each patch is a thin layer of areal density
@@ -27,7 +27,7 @@ incorporated into the model", L2841):
   plate, the convention of :mod:`flexsc.structures.hub_plate`), s = +1 for a patch on the +z
   face, -1 on the -z face (the strain of the +z face is +z_c u_xx).  This is the modal force per volt of
   Eq 6.58 (B_a).  Patches of one channel share a voltage (wired in parallel).
-* Sensor: the root strain gauge (collocated with the patches, L2967); its modal row is the
+* Sensor: the root strain gauge (collocated with the patches, 7.2); its modal row is the
   hub-plate's ``root_strain`` (surface strain per unit modal coordinate) transformed by U.
 
 All geometry is in the plate frame: x from the clamped root (m), y across the width from

@@ -46,7 +46,7 @@ from ..modal.complex_modes import complex_modes, first_order_matrices
 
 __all__ = ["Patch", "SmartBeam", "ReducedModel", "build_smart_beam",
            "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs",
-           "DAMPING_MODELS", "complex_modal_damping", "spinning_modal_damping", "damping_ratios"]
+           "DAMPING_MODELS", "complex_modal_damping", "spinning_modal_damping", "damping_ratios", "damped_model"]
 
 #: how the structural damping ratio enters (config ``smart_beam.ppf.damping_model``):
 #: ``nonspinning``: modal damping of the non-spinning modes, D = M Phi diag(2 zeta omega) Phi^T M
@@ -128,7 +128,8 @@ def build_smart_beam(cfg: dict) -> SmartBeam:
     patches = [Patch(p["name"], p["role"], p["face"], int(p.get("side", 1)), float(p["x_start"]))
                for p in cfg["patches"]]
     N = mesh.n_free
-    trip = {k: ([], [], []) for k in ("M", "G1", "K0", "K_Omega")}
+    trip: dict[str, tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]] = \
+        {k: ([], [], []) for k in ("M", "G1", "K0", "K_Omega")}
     chi = np.zeros((len(patches), N))
     x = mesh.x
     for ip, p in enumerate(patches):
@@ -136,7 +137,7 @@ def build_smart_beam(cfg: dict) -> SmartBeam:
         py = section.e_y + (p.side * zbar if p.face == "y" else 0.0)
         pz = section.e_z + (p.side * zbar if p.face == "z" else 0.0)
         Ip = mp * (py**2 + pz**2 + (bw**2 + tp**2) / 12)
-        for e, (i, j) in enumerate(mesh.elements):
+        for i, j in mesh.elements:
             lo, hi = max(a, x[i]), min(b, x[j])
             if hi - lo <= 1e-12:
                 continue
@@ -156,7 +157,9 @@ def build_smart_beam(cfg: dict) -> SmartBeam:
             rr, cc = np.meshgrid(free[keep], free[keep], indexing="ij")
             for k in trip:
                 blk = E[k][np.ix_(keep, keep)]
-                trip[k][0].append(rr.ravel()); trip[k][1].append(cc.ravel()); trip[k][2].append(blk.ravel())
+                trip[k][0].append(rr.ravel())
+                trip[k][1].append(cc.ravel())
+                trip[k][2].append(blk.ravel())
             chi[ip, free[keep]] += fv[keep]
     add = {}
     for k, (r, c, v) in trip.items():
@@ -342,3 +345,48 @@ def spinning_modal_damping(mats: BeamMatrices, Omega: float, zeta: float, n_matc
             raise RuntimeError(f"spinning_modal_damping: ratios {achieved} at Omega = {Omega} rad/s miss "
                                f"the targets {goal} by more than rtol = {rtol} after {n_iter} iterations")
     return D, c, achieved
+
+
+def damped_model(sb: SmartBeam, Omega: float, n_pairs: int, damping_model: str, zeta: float,
+                 D_nonspinning=None, actuators=None, sensors=None, n_match: int | None = None) -> ReducedModel:
+    """Reduced complex-mode model at spin rate Omega with the structural damping ``zeta`` entering
+    as ``damping_model`` (one of :data:`DAMPING_MODELS`, Eq 2.84-2.87).
+
+    Parameters
+    ----------
+    sb : SmartBeam
+        The beam with its patches.
+    Omega : float
+        Spin rate [rad/s].
+    n_pairs : int
+        Retained complex-mode pairs.
+    damping_model : str
+        ``nonspinning``: the damping matrix ``D_nonspinning`` (:func:`modal_damping` of ``zeta``
+        when None) in the full model; ``complex_reduced`` / ``complex_rate``:
+        :func:`complex_modal_damping` (ratio / rate) on the undamped reduced model;
+        ``complex_full`` / ``complex_rate_full``: the full-model equivalent
+        :func:`spinning_modal_damping` matched on the first ``n_match`` complex modes.
+    zeta : float
+        Damping ratio (a decay rate [1/s] for the ``*rate*`` models).
+    D_nonspinning : ndarray, optional
+        The non-spinning modal damping matrix, if at hand (``nonspinning`` only).
+    actuators, sensors : list of str, optional
+        Patch names of the inputs and outputs (all actuators / sensors when None).
+    n_match : int, optional
+        Complex modes whose ratio the full-model equivalents set (default ``n_pairs``).
+
+    Returns
+    -------
+    ReducedModel
+    """
+    if damping_model == "nonspinning":
+        D = modal_damping(sb.mats, zeta) if D_nonspinning is None else D_nonspinning
+        return reduced_model(sb, Omega, n_pairs, D=D, actuators=actuators, sensors=sensors)
+    if damping_model in ("complex_reduced", "complex_rate"):
+        return complex_modal_damping(reduced_model(sb, Omega, n_pairs, actuators=actuators, sensors=sensors),
+                                     zeta, "ratio" if damping_model == "complex_reduced" else "rate")
+    if damping_model not in ("complex_full", "complex_rate_full"):
+        raise ValueError(f"damping model {damping_model!r}: allowed {DAMPING_MODELS}")
+    D, _, _ = spinning_modal_damping(sb.mats, Omega, zeta, n_pairs if n_match is None else n_match,
+                                     rate=damping_model == "complex_rate_full")
+    return reduced_model(sb, Omega, n_pairs, D=D, actuators=actuators, sensors=sensors)

@@ -29,8 +29,12 @@ Equations (Eq 2.102-2.108) for a constant spin rate Omega about x_s:
 with G1 = (G7 - G7^T)/Omega (skew), K_Omega = G8/Omega^2 (the spin softening) and
 f_c = G9/Omega^2 (the centrifugal load).  As in the book, no geometric (membrane-stress)
 stiffening by the centrifugal load is included.  The matrices are a
-:class:`flexsc.beam_fe.BeamMatrices`, so :func:`flexsc.complex_modes.complex_modes` and
-:func:`flexsc.spin_sweep.spin_sweep` apply unchanged.
+:class:`flexsc.fe.beam.BeamMatrices`, so :func:`flexsc.modal.complex_modes.complex_modes` and
+:func:`flexsc.modal.spin_sweep.spin_sweep` apply unchanged.
+
+Parameters are typed (:class:`WingParams`: :class:`WingGeometry`, :class:`WingMeshSpec` and
+the two :class:`Material`); the ``solar_wing`` config section maps onto them in
+:func:`flexsc.stages.solar_wing.wing_params_from_config`.
 
 Numerics (the calibration study evaluates some 240 geometries, so each evaluation counts):
 
@@ -50,7 +54,7 @@ the last bit (another summation order) moves them by that much; the others agree
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from functools import lru_cache
 
 import numpy as np
@@ -61,15 +65,13 @@ from scipy.linalg.blas import dtbsv as _tbsv
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
 from ..fe.beam import BeamMatrices
-from ..fe.errors import NumericalFailure
+from ..core.errors import NumericalFailure
 from ..fe.plate import (P_SPIN, beam_element, beam_frame, plate_element, rigid_body_vectors,
                         spin_integrals, transform)
 
-__all__ = ["GEOMETRY_KEYS", "GEOMETRY_UNITS", "Material", "WingMesh", "build_mesh", "assemble", "assemble_all",
-           "restrict",
-           "mass_properties", "cantilever_modes", "classify_modes", "describe",
-           "geometric_mass_properties", "wing_from_config", "mode_families", "NDOF", "DOF_NAMES",
-           "PENCIL_LU_OPTIONS"]
+__all__ = ["Material", "WingGeometry", "WingMeshSpec", "WingParams", "WingMesh", "build_mesh", "assemble",
+           "assemble_all", "restrict", "mass_properties", "cantilever_modes", "classify_modes", "describe",
+           "geometric_mass_properties", "mode_families", "NDOF", "DOF_NAMES", "PENCIL_LU_OPTIONS"]
 
 NDOF = 6
 DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
@@ -78,26 +80,141 @@ DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
 # threshold pivoting keeps the diagonal pivots of this nearly symmetric-definite pencil (3x
 # faster factorisation, 2x faster solves and a smaller backward error than the defaults).
 PENCIL_LU_OPTIONS = {"permc_spec": "NATURAL", "diag_pivot_thresh": 0.1}
-GEOMETRY_KEYS = ("panel_length", "panel_width", "panel_thickness", "nonstructural_mass",
-                 "yoke_length", "yoke_root_half_spacing", "yoke_tip_fraction",
-                 "yoke_tube_radius", "yoke_tube_wall", "joint_gap", "joint_thickness",
-                 "joint_nonstructural_mass")
-GEOMETRY_UNITS = {"panel_length": "m", "panel_width": "m", "panel_thickness": "m",
-                  "nonstructural_mass": "kg/m^2", "yoke_length": "m", "yoke_root_half_spacing": "m",
-                  "yoke_tip_fraction": "1", "yoke_tube_radius": "m", "yoke_tube_wall": "m",
-                  "joint_gap": "m", "joint_thickness": "m",
-                  "joint_nonstructural_mass": "kg/m^2"}
+
+
+def _coerce(obj, kind) -> None:
+    """Store every field of the frozen dataclass ``obj`` as ``kind(value)`` (a Python float or
+    int, whatever numeric type was given), so that the numerics see the same numbers from a
+    config, an artefact or a caller."""
+    for f in fields(obj):
+        object.__setattr__(obj, f.name, kind(getattr(obj, f.name)))
 
 
 @dataclass(frozen=True)
 class Material:
-    E: float        # Pa
-    nu: float       # 1
-    rho: float      # kg/m^3
+    """Isotropic linear-elastic material of the yoke tubes or the panels.
+
+    Parameters
+    ----------
+    E : float
+        Young's modulus [Pa].
+    nu : float
+        Poisson's ratio [1].
+    rho : float
+        Density [kg/m^3].
+    """
+
+    E: float = field(metadata={"units": "Pa"})
+    nu: float = field(metadata={"units": "1"})
+    rho: float = field(metadata={"units": "kg/m^3"})
+
+    def __post_init__(self):
+        _coerce(self, float)
 
     @property
     def G(self) -> float:
+        """Shear modulus E / (2 (1 + nu)) [Pa]."""
         return self.E / (2 * (1 + self.nu))
+
+
+@dataclass(frozen=True)
+class WingGeometry:
+    """Dimensions of the yoke and the three panels (module docstring; calibrated to Table 3.8).
+
+    Parameters
+    ----------
+    panel_length : float
+        Span of each panel along x_s [m].
+    panel_width : float
+        Width W of the panels along y_s [m].
+    panel_thickness : float
+        Panel thickness t [m].
+    nonstructural_mass : float
+        Areal mass of cells and harness on the panels [kg/m^2] (mass, no stiffness).
+    yoke_length : float
+        Distance L_yoke from the hinge to the panels' root edge [m].
+    yoke_root_half_spacing : float
+        Half distance c_root of the two clamped root points [m], > 0.
+    yoke_tip_fraction : float
+        Arm tips at c_tip = yoke_tip_fraction * W/2 [1], in (0, 1].
+    yoke_tube_radius, yoke_tube_wall : float
+        Outer radius and wall of the yoke's circular tubes [m].
+    joint_gap : float
+        Width of the joint strip between panels along x_s [m].
+    joint_thickness : float
+        Thickness of the joint strips (panel material) [m].
+    joint_nonstructural_mass : float
+        Areal mass of the hinges on the joint strips [kg/m^2].
+    """
+
+    panel_length: float = field(metadata={"units": "m"})
+    panel_width: float = field(metadata={"units": "m"})
+    panel_thickness: float = field(metadata={"units": "m"})
+    nonstructural_mass: float = field(metadata={"units": "kg/m^2"})
+    yoke_length: float = field(metadata={"units": "m"})
+    yoke_root_half_spacing: float = field(metadata={"units": "m"})
+    yoke_tip_fraction: float = field(metadata={"units": "1"})
+    yoke_tube_radius: float = field(metadata={"units": "m"})
+    yoke_tube_wall: float = field(metadata={"units": "m"})
+    joint_gap: float = field(metadata={"units": "m"})
+    joint_thickness: float = field(metadata={"units": "m"})
+    joint_nonstructural_mass: float = field(metadata={"units": "kg/m^2"})
+
+    def __post_init__(self):
+        _coerce(self, float)
+
+
+@dataclass(frozen=True)
+class WingMeshSpec:
+    """Mesh density of :func:`build_mesh`.
+
+    Parameters
+    ----------
+    n_span : int
+        Plate elements along x_s per panel.
+    n_width_inner : int
+        Plate elements across the strip between the arm tips (even: the mesh is
+        mirror-symmetric).
+    n_width_outer : int
+        Plate elements across each strip outside the arm tips (0 when the arms end at the
+        panel edges).
+    n_arm : int
+        Beam elements per yoke arm.
+    """
+
+    n_span: int = field(metadata={"units": "1"})
+    n_width_inner: int = field(metadata={"units": "1"})
+    n_width_outer: int = field(metadata={"units": "1"})
+    n_arm: int = field(metadata={"units": "1"})
+
+    def __post_init__(self):
+        _coerce(self, int)
+
+
+@dataclass(frozen=True)
+class WingParams:
+    """Everything :func:`build_mesh` needs: geometry, mesh density, materials.
+
+    Parameters
+    ----------
+    geometry : WingGeometry
+        Dimensions of the yoke and the panels.
+    mesh : WingMeshSpec
+        Mesh density.
+    yoke, panel : Material
+        Materials of the yoke tubes and of the panels (and joint strips).
+    drilling_factor : float, optional
+        Drilling-DOF penalty of the plate elements per G t (:func:`flexsc.fe.plate.plate_element`).
+    """
+
+    geometry: WingGeometry
+    mesh: WingMeshSpec
+    yoke: Material
+    panel: Material
+    drilling_factor: float = 1e-3
+
+    def __post_init__(self):
+        object.__setattr__(self, "drilling_factor", float(self.drilling_factor))
 
 
 @dataclass
@@ -111,7 +228,7 @@ class WingMesh:
     beam_member: np.ndarray          # (n_beams,) 0, 1: arms, 2: cross bar
     dof_map: np.ndarray              # (n_nodes, 6) free index or -1
     root_nodes: np.ndarray
-    geometry: dict
+    geometry: WingGeometry
     yoke: Material
     panel: Material
     drill: float = 1e-3
@@ -146,19 +263,33 @@ def _tube(r: float, tw: float):
     return A, Ib, 2 * Ib
 
 
-def build_mesh(geometry: dict, mesh_cfg: dict, yoke: Material, panel: Material,
-               drill: float = 1e-3) -> WingMesh:
+def build_mesh(params: WingParams) -> WingMesh:
     """Structured mesh of the wing (see the module docstring for the layout).
 
-    mesh_cfg: n_span (plate elements along x_s per panel), n_width_inner (across the strip
-    between the arm tips), n_width_outer (each strip outside them; 0 when the arms end at
-    the panel edges) and n_arm (beam elements per arm)."""
-    g = {k: float(geometry[k]) for k in GEOMETRY_KEYS}
-    Ly, W, Lp = g["yoke_length"], g["panel_width"], g["panel_length"]
-    ct, cr = g["yoke_tip_fraction"] * W / 2, g["yoke_root_half_spacing"]
-    if g["yoke_tip_fraction"] > 1.0:
+    Parameters
+    ----------
+    params : WingParams
+        Geometry, mesh density (:class:`WingMeshSpec`), materials and drilling factor.
+
+    Returns
+    -------
+    WingMesh
+        Nodes in the wing frame, plate and beam connectivity, the DOF map with the two yoke
+        root nodes clamped.
+
+    Raises
+    ------
+    ValueError
+        For a layout the mesh cannot represent: arm tips beyond the panel edge
+        (``yoke_tip_fraction > 1``), an odd ``n_width_inner``, no outer strip for inset arms,
+        or coincident root points.
+    """
+    g, spec = params.geometry, params.mesh
+    Ly, W, Lp = g.yoke_length, g.panel_width, g.panel_length
+    ct, cr = g.yoke_tip_fraction * W / 2, g.yoke_root_half_spacing
+    if g.yoke_tip_fraction > 1.0:
         raise ValueError("yoke_tip_fraction must not exceed 1")
-    ns, ni, no, na = (int(mesh_cfg[k]) for k in ("n_span", "n_width_inner", "n_width_outer", "n_arm"))
+    ns, ni, no, na = spec.n_span, spec.n_width_inner, spec.n_width_outer, spec.n_arm
     if ni % 2:
         raise ValueError("n_width_inner must be even (the mesh is mirror-symmetric)")
     edge = ct >= W / 2 - 1e-9
@@ -168,14 +299,14 @@ def build_mesh(geometry: dict, mesh_cfg: dict, yoke: Material, panel: Material,
     elif not edge:
         raise ValueError("n_width_outer must be >= 1 when the arms end inside the panel width")
     y = np.concatenate(ys)
-    gap = g["joint_gap"]
+    gap = g.joint_gap
     seg = [Ly + np.linspace(0.0, Lp, ns + 1)]
     for k in (1, 2):
         seg.append(Ly + k * (Lp + gap) + np.linspace(0.0, Lp, ns + 1))
     x = np.concatenate(seg)
     X, Y = np.meshgrid(x, y, indexing="ij")
     nx, ny = x.size, y.size
-    xyz = [np.column_stack([X.ravel(), Y.ravel(), np.zeros(X.size)])]
+    xyz_parts = [np.column_stack([X.ravel(), Y.ravel(), np.zeros(X.size)])]
     grid = np.arange(nx * ny).reshape(nx, ny)
     i0 = grid[:-1, :-1].ravel()
     plates = np.column_stack([i0, grid[1:, :-1].ravel(), grid[1:, 1:].ravel(), grid[:-1, 1:].ravel()])
@@ -190,20 +321,20 @@ def build_mesh(geometry: dict, mesh_cfg: dict, yoke: Material, panel: Material,
     beams = [np.column_stack([bar[:-1], bar[1:]])]
     member = [np.full(bar.size - 1, 2)]
     n = nx * ny
-    roots = []
+    root_list = []
     for m, (tip, yr) in enumerate(((grid[0, jt1], cr), (grid[0, jt0], -cr))):
         s = np.linspace(0.0, 1.0, na + 1)[:-1]
         p0 = np.array([0.0, yr, 0.0])
-        pts = p0 + s[:, None] * (xyz[0][tip] - p0)
+        pts = p0 + s[:, None] * (xyz_parts[0][tip] - p0)
         ids = np.arange(n, n + na)
-        xyz.append(pts)
-        roots.append(ids[0])
+        xyz_parts.append(pts)
+        root_list.append(ids[0])
         chain = np.concatenate([ids, [tip]])
         beams.append(np.column_stack([chain[:-1], chain[1:]]))
         member.append(np.full(na, m))
         n += na
-    xyz = np.vstack(xyz)
-    roots = np.array(roots)
+    xyz = np.vstack(xyz_parts)
+    roots = np.array(root_list)
     if cr == 0.0:
         raise ValueError("yoke_root_half_spacing must be > 0")
     active = np.ones((xyz.shape[0], NDOF), dtype=bool)
@@ -212,7 +343,7 @@ def build_mesh(geometry: dict, mesh_cfg: dict, yoke: Material, panel: Material,
     dof_map[active] = np.arange(active.sum())
     return WingMesh(xyz=xyz, plates=plates, plate_panel=panel_id, beams=np.vstack(beams),
                     beam_member=np.concatenate(member), dof_map=dof_map, root_nodes=roots, geometry=g,
-                    yoke=yoke, panel=panel, drill=drill)
+                    yoke=params.yoke, panel=params.panel, drill=params.drilling_factor)
 
 
 def _frozen(*arrays):
@@ -237,9 +368,9 @@ def _plate_blocks(a: float, b: float, t: float, E: float, nu: float, rho: float,
 def _beam_blocks(d: tuple, E: float, G: float, rho: float, A: float, I: float, J: float):
     """One yoke tube element from p0 to p0 + d in the wing frame (Eq 2.89-2.93): K, M, G1,
     K_Omega and f_c = f0 + A p0, linear in its first node p0 (r = p0 + x e_x), read-only."""
-    d = np.array(d)
-    e = beam_element(float(np.linalg.norm(d)), E, G, rho, A, I, I, J)
-    T = beam_frame(np.zeros(3), d)
+    dv = np.array(d)
+    e = beam_element(float(np.linalg.norm(dv)), E, G, rho, A, I, I, J)
+    T = beam_frame(np.zeros(3), dv)
     Lam = transform(T, 2)
     Nw = np.einsum("ij,qjb,bc->qic", T, e.N, Lam)
     G1, KO, f0 = spin_integrals(Nw, e.weight, np.outer(e.x, T[:, 0]))
@@ -252,7 +383,7 @@ def _element_data(mesh: WingMesh):
     K_Omega) (m x m, wing frame), the (k, m) centrifugal loads f_c of its k elements and their
     (k, m) DOF indices."""
     g = mesh.geometry
-    out = {k: [] for k in ("K", "M", "G1", "KO", "fc", "dofs")}
+    out: dict[str, list[np.ndarray]] = {k: [] for k in ("K", "M", "G1", "KO", "fc", "dofs")}
 
     def add(blocks, pos, nodes):
         for name, B in zip(("K", "M", "G1", "KO"), blocks[:4]):
@@ -270,15 +401,15 @@ def _element_data(mesh: WingMesh):
     pm = mesh.panel
     for u, (dx, dy, jt) in enumerate(uniq):
         # joint strips: the panel material at the joint thickness, the hinges' mass as NSM
-        blocks = _plate_blocks(float(dx / 2), float(dy / 2), float(g["joint_thickness"] if jt else g["panel_thickness"]),
+        blocks = _plate_blocks(float(dx / 2), float(dy / 2), float(g.joint_thickness if jt else g.panel_thickness),
                                pm.E, pm.nu, pm.rho,
-                               float(g["joint_nonstructural_mass"] if jt else g["nonstructural_mass"]), float(mesh.drill))
+                               float(g.joint_nonstructural_mass if jt else g.nonstructural_mass), float(mesh.drill))
         sel = np.flatnonzero(inv == u)
         add(blocks, centre[sel], mesh.plates[sel])
     # yoke beams: the members of equal length and direction (the elements of one arm, of the
     # cross bar) share their matrices; only the centrifugal load depends on the position, and
     # linearly: f_c = f_c(p0 = 0) + (sum m N^T P) p0 with r = p0 + x e_x (Eq 2.104, G9)
-    A_, I_, J_ = _tube(g["yoke_tube_radius"], g["yoke_tube_wall"])
+    A_, I_, J_ = _tube(g.yoke_tube_radius, g.yoke_tube_wall)
     ym = mesh.yoke
     p0 = mesh.xyz[mesh.beams[:, 0]]
     d = mesh.xyz[mesh.beams[:, 1]] - p0
@@ -429,13 +560,13 @@ def geometric_mass_properties(mesh: WingMesh) -> dict:
     rectangles of areal density rho t + nsm (plus the rotary terms the element lumps), yoke
     members as uniform line masses rho A (plus the polar rotary inertia rho I_p)."""
     g = mesh.geometry
-    Ly, W, Lp, t = g["yoke_length"], g["panel_width"], g["panel_length"], g["panel_thickness"]
-    gap, tj = g["joint_gap"], g["joint_thickness"]
+    Ly, W, Lp, t = g.yoke_length, g.panel_width, g.panel_length, g.panel_thickness
+    gap, tj = g.joint_gap, g.joint_thickness
     J = np.zeros((3, 3))
     S = np.zeros(3)
     m = 0.0
-    strips = [(Ly + k * (Lp + gap), Lp, t, mesh.panel.rho * t + g["nonstructural_mass"]) for k in range(3)]
-    strips += [(Ly + k * (Lp + gap) + Lp, gap, tj, mesh.panel.rho * tj + g["joint_nonstructural_mass"])
+    strips = [(Ly + k * (Lp + gap), Lp, t, mesh.panel.rho * t + g.nonstructural_mass) for k in range(3)]
+    strips += [(Ly + k * (Lp + gap) + Lp, gap, tj, mesh.panel.rho * tj + g.joint_nonstructural_mass)
                for k in range(2)]
     for x0, length, th, mu in strips:
         x1 = x0 + length
@@ -445,12 +576,12 @@ def geometric_mass_properties(mesh: WingMesh) -> dict:
         J += np.diag([Ixx2 + rot, Iyy2 + rot, Ixx2 + Iyy2 + rot])
         S += np.array([mu * W * (x1**2 - x0**2) / 2, 0.0, 0.0])
         m += mu * W * length
-    A, I_, _ = _tube(g["yoke_tube_radius"], g["yoke_tube_wall"])
+    A, I_, _ = _tube(g.yoke_tube_radius, g.yoke_tube_wall)
     lam = mesh.yoke.rho * A
-    ct, cr = g["yoke_tip_fraction"] * W / 2, g["yoke_root_half_spacing"]
+    ct, cr = g.yoke_tip_fraction * W / 2, g.yoke_root_half_spacing
     segs = [((0, cr, 0), (Ly, ct, 0)), ((0, -cr, 0), (Ly, -ct, 0)), ((Ly, -ct, 0), (Ly, ct, 0))]
-    for p0, p1 in segs:
-        p0, p1 = np.array(p0, float), np.array(p1, float)
+    for end0, end1 in segs:
+        p0, p1 = np.array(end0, float), np.array(end1, float)
         d = p1 - p0
         L = np.linalg.norm(d)
         ml = lam * L
@@ -652,7 +783,7 @@ def _ordinal(k: int) -> str:
 
 def describe(families) -> list[str]:
     """'1st out-of-plane bending', '1st torsion', ... in frequency order."""
-    count = {}
+    count: dict[int, int] = {}
     out = []
     for f in families:
         if f < 0:
@@ -671,11 +802,3 @@ def mode_families(descriptions) -> list[tuple[int, int]]:
         out.append((FAMILIES.index(words[1].strip()), int("".join(c for c in words[0] if c.isdigit()))))
     return out
 
-
-def wing_from_config(cfg: dict, geometry: dict | None = None, mesh_cfg: dict | None = None) -> WingMesh:
-    """The wing mesh of a ``solar_wing`` config subtree (geometry and mesh overridable)."""
-    mat = cfg["materials"]
-    return build_mesh(geometry or cfg["geometry"], mesh_cfg or cfg["mesh"],
-                      Material(**{k: float(mat["yoke"][k]) for k in ("E", "nu", "rho")}),
-                      Material(**{k: float(mat["panel"][k]) for k in ("E", "nu", "rho")}),
-                      drill=float(cfg.get("drilling_factor", 1e-3)))

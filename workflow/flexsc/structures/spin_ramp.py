@@ -39,10 +39,11 @@ from bisect import bisect_left, bisect_right
 
 import numpy as np
 
-from ..fe.errors import NumericalFailure, check_solve_ivp
+from ..core.errors import NumericalFailure, check_solve_ivp
 
 __all__ = ["RealReduced", "project", "ramp", "RampOmega", "RampRate", "interp_rows", "PPFSchedule",
-           "DampingSchedule", "simulate_ramp", "simulate_full_fe", "static_tip_shape"]
+           "DampingSchedule", "FULL_EQUIVALENT", "ramp_damping_schedule", "patch_influence", "simulate_ramp",
+           "simulate_full_fe", "static_tip_shape"]
 
 
 class RealReduced:
@@ -159,6 +160,62 @@ class DampingSchedule:
         return (1 - a) * self.Ds[j] + a * self.Ds[j + 1]
 
 
+#: the full-model equivalent of each damping model of the reduced complex-mode model
+#: (structures.smart_beam.DAMPING_MODELS): the real basis needs a damping matrix
+FULL_EQUIVALENT = {"complex_reduced": "complex_full", "complex_rate": "complex_rate_full"}
+
+
+def ramp_damping_schedule(mats, rr: RealReduced, damping_model: str, zeta: float, n_match: int, grid):
+    """The structural damping along a spin ramp in the real basis, the ``damping`` argument of
+    :func:`simulate_ramp`.
+
+    Parameters
+    ----------
+    mats : BeamMatrices
+        The FE matrices of the smart beam.
+    rr : RealReduced
+        The real reduced basis (:func:`project`).
+    damping_model : str
+        One of structures.smart_beam.DAMPING_MODELS; the reduced-model ones are taken as their
+        full-model equivalents (:data:`FULL_EQUIVALENT`).
+    zeta : float
+        Damping ratio (a decay rate [1/s] for the ``*rate*`` models).
+    n_match : int
+        Complex modes whose ratio structures.smart_beam.spinning_modal_damping sets.
+    grid : array_like
+        Spin speeds [rad/s] of the table, strictly increasing.
+
+    Returns
+    -------
+    DampingSchedule or None
+        None for ``nonspinning`` (the fixed rr.D); otherwise the full-model D(Omega) of
+        spinning_modal_damping on ``grid``, projected (Phi0^T D Phi0) and interpolated linearly
+        in Omega.
+    """
+    from .smart_beam import spinning_modal_damping
+
+    model = FULL_EQUIVALENT.get(damping_model, damping_model)
+    if model == "nonspinning":
+        return None
+    if model not in ("complex_full", "complex_rate_full"):
+        raise ValueError(f"damping model {damping_model!r}: allowed nonspinning, {', '.join(FULL_EQUIVALENT)}, "
+                         f"{', '.join(FULL_EQUIVALENT.values())}")
+    Ds = np.array([rr.Phi0.T @ spinning_modal_damping(mats, Om, zeta, n_match, rate=model == "complex_rate_full")[0]
+                   @ rr.Phi0 for Om in grid])
+    return DampingSchedule(grid, Ds)
+
+
+def patch_influence(sb, rr: RealReduced, actuators, sensors, Ta, Ts):
+    """(Ba, Cs): the PPF pairs' patches in the real basis, Ba = Phi0^T chi_a^T Ta (n_r, n_f) and
+    Cs = Ts gamma^-1 chi_s Phi0 (n_f, n_r) (Eq 2.78, 2.86; ``Ta``, ``Ts`` of control.ppf.ppf_maps),
+    the ``Ba``, ``Cs`` arguments of :func:`simulate_ramp`.  ``sb`` a structures.smart_beam.SmartBeam,
+    ``actuators``, ``sensors`` its patch names in filter order."""
+    ia, isn = sb.rows("actuator", actuators), sb.rows("sensor", sensors)
+    Ba = rr.Phi0.T @ sb.chi[ia].T @ Ta
+    Cs = Ts @ (sb.chi[isn] / sb.gamma[isn, None]) @ rr.Phi0
+    return Ba, Cs
+
+
 def static_tip_shape(mats, tip_dof, value):
     """Static deflection under a tip load in the direction of tip_dof, scaled to ``value`` there."""
     import scipy.sparse.linalg as spla
@@ -180,7 +237,7 @@ def simulate_ramp(rr: RealReduced, Om, dOm, q0, t_eval, Ba=None, Cs=None, ppf=No
     ``backend`` (module docstring): "reference", "fast" (raises ValueError unless Om, dOm are
     those of :func:`ramp`, ``ppf`` is None or a :class:`PPFSchedule` and ``damping`` None or a
     :class:`DampingSchedule`) or "auto" (fast when possible).  A failed integration raises
-    :class:`~flexsc.fe.errors.NumericalFailure`.  Returns (q (len(t), N) physical DOFs, voltages
+    :class:`~flexsc.core.errors.NumericalFailure`.  Returns (q (len(t), N) physical DOFs, voltages
     G xi (len(t), n_f) or None)."""
     n = rr.n
     eta0 = np.linalg.lstsq(rr.Phi0, q0, rcond=None)[0]

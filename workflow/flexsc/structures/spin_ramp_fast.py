@@ -11,8 +11,8 @@ linearly on their spin grids by the formulas of ``spin_ramp.DampingSchedule`` an
 ``spin_ramp.PPFSchedule`` (a grid of one point: a fixed matrix / an invariable law).  The
 state is y = [eta; eta'; xi; xi'].  Two integrators:
 
-- :func:`rk45`: scipy's RK45 (Dormand-Prince 5(4), the coefficients of
-  ``scipy.integrate._ivp.rk.RK45``) rewritten step for step: the same initial-step selection,
+- :func:`rk45`: scipy's RK45 (Dormand-Prince 5(4), scipy's coefficients, kept in
+  :mod:`flexsc.core.tableaus`) rewritten step for step: the same initial-step selection,
   error norm, step-size control (safety 0.9, factors 0.2 ... 10) and 4th-order dense output at
   the requested times, so that a run differs from ``solve_ivp(..., method="RK45", t_eval=...)``
   only by floating-point rounding.  A step below 10 ulp of t, or a NaN step, returns status -1
@@ -31,16 +31,16 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from scipy.integrate._ivp.rk import RK45 as _RK45
 
-from ..fe.ode import rms, step_factor
+from ..core import tableaus as _tb
+from ..core.ode import rms, step_factor
 
-_NS = _RK45.n_stages                                  # 6
-_A = np.ascontiguousarray(_RK45.A, dtype=float)       # (6, 5)
-_B = np.ascontiguousarray(_RK45.B, dtype=float)
-_C = np.ascontiguousarray(_RK45.C, dtype=float)
-_E = np.ascontiguousarray(_RK45.E, dtype=float)       # (7,)
-_P = np.ascontiguousarray(_RK45.P, dtype=float)       # (7, 4)
+_NS = _tb.RK45_N_STAGES                               # 6
+_A = np.ascontiguousarray(_tb.RK45_A, dtype=float)    # (6, 5)
+_B = np.ascontiguousarray(_tb.RK45_B, dtype=float)
+_C = np.ascontiguousarray(_tb.RK45_C, dtype=float)
+_E = np.ascontiguousarray(_tb.RK45_E, dtype=float)    # (7,)
+_P = np.ascontiguousarray(_tb.RK45_P, dtype=float)    # (7, 4)
 
 ERR_EXP = -1.0 / 5.0                                  # -1 / (error estimator order 4 + 1)
 

@@ -18,7 +18,7 @@ ideal simulation sampled by the controller.
   (the serial port), saturation +-``torque_limit``, first-order torque lag ``time_constant``
   (in the twin's linear ZOH step), momentum limit ``h_max``.
 * :class:`Amplifier` (E-500 piezo driver): D/A quantisation, gain ``gain`` V/V, output clipped to
-  ``v_limits`` (the MFC range [-500, 1500] V of L2841).
+  ``v_limits`` (the MFC range [-500, 1500] V of 6.4.3).
 """
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Open-loop maneuvers of the testbed experiment 7.3: the bang-bang torque and a
 variable-amplitude (VA) shaped torque for the same slew (book 7.3.1, Fig 7.4).
 
-Bang-bang (L3016): +tau_b on [t0, t_s), -tau_b on [t_s, t_e), zero elsewhere.
+Bang-bang (7.3.1, Fig 7.4a): +tau_b on [t0, t_s), -tau_b on [t_s, t_e), zero elsewhere.
 
 Shaped torque [invented design; the book gives none]: the chapter 5 VA shaper
 (:func:`flexsc.shaping.shapers.solve_va_shaper`, Eq 5.16-5.31: piecewise-constant acceleration
@@ -29,6 +29,7 @@ import numpy as np
 import scipy.linalg as la
 
 from ..shaping import shapers as sh
+from ..spacecraft.kinematics import axis_angle_to_quat
 
 __all__ = ["bang_bang", "free_hub_modes", "VATorque", "design_va_torque", "bang_bang_angle"]
 
@@ -83,7 +84,7 @@ def design_va_torque(plant, angle: float, t0: float, duration: float, n_interval
     raises ValueError if the optimiser misses its tolerances or the torque exceeds tau_max."""
     nu = free_hub_modes(plant)[:n_modes]
     e = np.ones(3) / np.sqrt(3.0)
-    q = np.r_[e * np.sin(angle / 2), np.cos(angle / 2)]             # scalar last
+    q = axis_angle_to_quat(e, angle)
     a0 = sh.eigenaxis_bang_bang(q, duration)
     coupling = np.ones((3, n_modes))
     prob = sh.VAProblem(duration=duration, n_intervals=n_intervals, a0=a0, q_target=q,

@@ -28,7 +28,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass, field, replace
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 import scipy.linalg as la
@@ -166,7 +166,8 @@ def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
     rs, tip = plant.root_strain, plant.tip
     keep = np.arange(0, nt, setup.record_every)
     nk = keep.size
-    rec = {k: np.empty(nk) for k in ("theta", "omega", "theta_meas", "rate_raw", "rate_filt", "strain",
+    # histories (arrays) and, at the end, the times "t" and the wall-clock seconds "wall_s" (a float)
+    rec: dict[str, Any] = {k: np.empty(nk) for k in ("theta", "omega", "theta_meas", "rate_raw", "rate_filt", "strain",
                                       "strain_raw", "strain_filt", "tau_cmd", "tau_wheel", "h_wheel", "s", "tip")}
     rec["V"] = np.empty((nk, nch))
     rec["eta"] = np.empty((nk, n))

@@ -1,6 +1,7 @@
 """Error norm and step-size control of scipy's explicit Runge-Kutta integrators (``scipy.integrate._ivp.rk``),
 compiled: shared by the project's compiled DOP853 (flexsc.spacecraft.fast) and RK45
-(flexsc.structures.spin_ramp_fast), which take scipy's steps to rounding."""
+(flexsc.structures.spin_ramp_fast), which take scipy's steps to rounding; their Butcher tableaus
+are in :mod:`flexsc.core.tableaus`."""
 from __future__ import annotations
 
 import numpy as np

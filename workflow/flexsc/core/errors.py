@@ -1,5 +1,6 @@
-"""The numerics' failure type, in the lowest numerics layer (``fe``) so that every numerics module
-may raise it (the layering, tests/test_architecture.py, lets numerics import ``fe`` but not ``io``).
+"""The numerics' failure type, in the bottom layer (``core``) so that every numerics module may
+raise it (the layering, tests/test_architecture.py, lets every layer import ``core``, and the
+numerics not ``io``).
 
 * :class:`NumericalFailure` (a ``RuntimeError``): an integrator, eigen-solver, Riccati/Lyapunov
   solve, optimiser or calibration missed its stated tolerance or stopped at a bound.  The numerics
