@@ -545,14 +545,26 @@ coupling:
       - {x0: 0.005, y_c: -0.05, face: 1}
       - {x0: 0.005, y_c: 0.05, face: 1}
       - {x0: 0.005, y_c: 0.15, face: 1}
-  ppf: {xi_c: 0.4,             # 1, compensator damping (L2861)
-        kappa: 0.8}            # 1, gain rule: fraction of the 6.62 stability limit (invented; 20 % margin)
+  ppf:                         # PPF of Eq 6.59-6.60, Omega_c = Omega (L2861); gains designed (docs/coupling_testbed.md, PPF design)
+    xi_c: 0.4                  # 1, compensator damping (L2861)
+    rule: designed             # designed: per-filter gains maximising the slowest 6.61 decay rate; equal_share: kappa / n_c each
+    kappa: 0.8                 # 1, equal_share rule only: static softening kappa_s (fraction of the 6.62 limit)
+    kappa_grid: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]   # 1, designed rule: static softening kappa_s scanned (trade-off figure)
+    kappa_max: 0.5             # 1, bound on kappa_s: a quasi-static load along B_a deflects the plate at most 1/(1-0.5) = 2x more
+    voltage_margin: 0.95       # 1, the design slew's voltage must stay inside 0.95 x each voltage limit (never touching it)
+    n_steps: 10                # simplex grid of the per-filter split: step kappa_s / n_steps
+    design_case: slew_10deg_ppf   # case whose slew sets the voltage bound (the largest voltages of the 6.4 cases)
+    design_t_end: 15.0         # s, length of the design slew simulated for the voltage bound (the reaching phase and first swings)
   voltage_limits: [-500.0, 1500.0]   # V, L2841 (Table 6.3's [-1000, 1000] selectable)
   solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
   metrics: {trend_window: 2.0, reached_frac: 0.01}   # s, moving-average trend of rate_jitter; 1 % band of attitude_reached_s
   cases:                       # theta0: initial attitude error (deg), slewed to 0
-    slew_10deg:     {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: false, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
-    slew_10deg_ppf: {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: true, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
+    # 6.4.3 (L2860): lambda = 0.2 with the printed k = 1, Phi = 0.001 (the reading the section's statements support,
+    # docs/coupling_testbed.md, 6.4.3 attitude law); the printed lambda = 1 stays as the *_printed study cases
+    slew_10deg:     {theta0_deg: 10.0, lam: 0.2, k: 1.0, phi: 0.001, ppf: false, t_end: 40.0, during: [0.0, 25.0], after: [26.0, 40.0]}
+    slew_10deg_ppf: {theta0_deg: 10.0, lam: 0.2, k: 1.0, phi: 0.001, ppf: true, t_end: 40.0, during: [0.0, 25.0], after: [26.0, 40.0]}
+    slew_10deg_printed:     {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: false, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
+    slew_10deg_printed_ppf: {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: true, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
     slew_60deg:     {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: false, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
     slew_60deg_ppf: {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: true, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
 
@@ -573,7 +585,6 @@ testbed:
     lpf_strain: {order: 2, cutoff_hz: 20.0, enabled: true}
     wheel: {torque_limit: 0.1, h_max: 4.0, time_constant: 0.05, delay_steps: 10, enabled: true}   # lag s, delay samples (10 ms serial port)
     amplifier: {gain: 200.0, v_limits: [-500.0, 1500.0], dac_bits: 16, dac_full_scale_V: 10.0, enabled: true}
-  ppf: {xi_c: 0.4, kappa: 0.8, n_c: 4}
   bang_bang: {t0: 5.0, t_switch: 14.5, t_end: 24.0, level: 0.08}   # s, s, s, N m (L3016)
   shaped: {t0: 5.0, duration: 22.0, n_intervals: 88, n_modes: 2, order: 1, formulation: exact, tol: 1.0e-12,
            maxiter: 300, max_residual: 1.0e-8}   # invented VA design (chapter 5 solver), |tau| <= the wheel limit

@@ -64,3 +64,29 @@ def test_ppf_damps_the_plate_and_keeps_the_slew(plant):
     late = off["t"] > 10
     assert np.abs(on["tip"][late]).max() < 0.5 * np.abs(off["tip"][late]).max()
     assert abs(on["theta"][-1]) < math.radians(0.1) and abs(off["theta"][-1]) < math.radians(0.1)
+
+
+def test_designed_ppf_softening_and_metrics():
+    """The designed split keeps the requested static softening, is stable (6.62 margin = 1 - kappa_s
+    for the collocated pair) and damps mode 1 more than the equal share at the same softening;
+    the oscillation metrics drop a quasi-static offset and read a sinusoid's peak-to-peak."""
+    import math
+    import numpy as np
+    from flexsc.control import coupling_ppf as cp
+    from flexsc.control import metrics as mt
+    from flexsc.structures.piezo_plate import PiezoHubPlate
+    om = 2 * np.pi * np.array([0.52, 3.27, 9.18])
+    rs = np.array([1.4e-3, -8.1e-3, 2.1e-2])
+    plant = PiezoHubPlate(J_total=10.0, omega=om, D=np.array([1.57, -0.37, 0.17]), tip=np.ones(3), root_strain=rs,
+                          B_a=(3e-2 * rs)[:, None], zeta=0.01, patch_mass=0.0, omega_bare=om)
+    p = cp.design_ppf_decay(plant, 0.4, 0.5, n_steps=10)
+    assert math.isclose(cp.static_softening(plant, p), 0.5, rel_tol=1e-9)
+    assert math.isclose(cp.stability_margin_662(plant, p), 0.5, rel_tol=1e-6)
+    eq = cp.design_ppf(plant, 0.4, 0.5)
+    assert cp.slowest_decay_rate(plant, p) >= cp.slowest_decay_rate(plant, eq) - 1e-12
+    assert cp.clamped_closed_loop(plant, p).real.max() < 0
+    t = np.arange(0, 20, 0.01)
+    y = 3.0 + 0.5 * np.sin(2 * np.pi * t / 2.0)
+    assert abs(mt.vibration_amplitude(t, y, 2.0) - 1.0) < 0.01
+    assert abs(mt.oscillation_p2p_in_window(t, y, 5, 15, 2.0) - 1.0) < 0.01
+    assert abs(mt.peak_to_peak_in_window(t, y, 5, 15) - 1.0) < 0.01

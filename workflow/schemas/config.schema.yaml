@@ -80,14 +80,21 @@ properties:
                 y_c: {type: number, description: "m, patch centre from the plate mid-line"}
                 face: {enum: [1, -1], description: "+1: +z face, -1: -z face"}
                 channel: {enum: [0], description: "voltage channel (one)"}
-      ppf: &ppf_cfg
+      ppf:
         type: object
         additionalProperties: false
-        required: [xi_c, kappa]
+        required: [xi_c, rule, kappa, kappa_grid, kappa_max, voltage_margin, n_steps, design_case, design_t_end]
         properties:
           xi_c: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "compensator damping, (0, 1)"}
-          kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "fraction of the 6.62 limit, (0, 1)"}
-          n_c: {type: integer, minimum: 1, maximum: 20, description: "compensators (first n_c modes)"}
+          rule: {enum: [designed, equal_share], description: "designed: per-filter gains maximising the slowest 6.61 decay rate under the softening and voltage bounds; equal_share: kappa / n_c per filter"}
+          kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "equal_share rule: static softening kappa_s (fraction of the 6.62 limit), (0, 1)"}
+          kappa_grid: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, description: "designed rule: static softening values scanned, each in (0, 1)"}
+          kappa_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "designed rule: bound on the static softening kappa_s, (0, 1)"}
+          voltage_margin: {type: number, exclusiveMinimum: 0, maximum: 1, description: "designed rule: the design slew's voltage inside this fraction of each limit, (0, 1]"}
+          n_steps: {type: integer, minimum: 1, maximum: 40, description: "designed rule: simplex grid of the per-filter split, step kappa_s / n_steps, 1..40"}
+          design_case: {type: string, description: "designed rule: the coupling case (with ppf) whose slew bounds the voltage"}
+          design_t_end: {type: number, exclusiveMinimum: 0, maximum: 600, description: "s, designed rule: simulated length of the design slew, (0, 600]"}
+          n_c: {type: integer, minimum: 1, maximum: 20, description: "compensators (first n_c modes), 1..20; default all retained modes"}
       voltage_limits: &vlim
         type: array
         minItems: 2
@@ -130,7 +137,7 @@ properties:
   testbed:
     type: object
     additionalProperties: false
-    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, ppf, bang_bang, shaped, ideal_solver,
+    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, ideal_solver,
                trend_window, reached_frac, cases]
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, description: "Hz, controller rate, [10, 20000]"}
@@ -201,7 +208,6 @@ properties:
               dac_bits: {type: integer, minimum: 4, maximum: 32}
               dac_full_scale_V: {type: number, exclusiveMinimum: 0, maximum: 100}
               enabled: {type: boolean}
-      ppf: *ppf_cfg
       bang_bang:
         type: object
         additionalProperties: false

@@ -13,8 +13,17 @@ def main(smk):
         pm = stage.plate_modes_from_artefact(load(smk.input.system), cfg["patches"]["n_basis"], cfg["zeta"],
                                             thickness=smk.params.plate_thickness)
         plant = stage.build_plant(cfg, pm)
-        ppf = stage.design_ppf(plant, cfg["ppf"])
+        if cfg["ppf"]["rule"] == "designed":
+            ppf, tradeoff = stage.choose_ppf(cfg, plant)
+        else:
+            ppf, tradeoff = stage.design_ppf(plant, cfg["ppf"]), None
         data = {"plant": stage.plant_data(plant), "ppf": stage.ppf_data(plant, ppf, cfg["cases"])}
+        if tradeoff is not None:
+            data["ppf_tradeoff"] = tradeoff
+            log.info("PPF trade-off: kappa %s, decay %s 1/s, V %s .. %s, chosen %d",
+                     tradeoff["kappa"].value, tradeoff["decay_rate"].value.round(3),
+                     tradeoff["voltage_min"].value.round(0), tradeoff["voltage_max"].value.round(0),
+                     int(tradeoff["chosen"].value))
         log.info("patched frequencies %s Hz (bare %s), B_a %s, G %s, 6.62 margin %.4f",
                  plant.omega / 6.283185307179586, plant.omega_bare / 6.283185307179586, plant.B_a.ravel(),
                  ppf.G.ravel(), data["ppf"]["margin_6_62"].value)

@@ -25,10 +25,23 @@ eigenvalue of the symmetric part of Omega^-1 S Omega^-1 (> 0: the condition hold
 closed-loop eigenvalues of Eq 6.61 (hub clamped) and of 6.65 (hub free, linearised attitude
 law) are computed by :func:`clamped_closed_loop` and :func:`coupled_closed_loop`.
 
-Gain rule (invented, documented): G_j = kappa / (n_c Omega_cj^2 b), b = B_s^T Omega^-2 B_a
-(one channel).  Then G Omega_c^2 1 = kappa / b and, for a collocated pair, S > 0 iff
-kappa < 1: ``kappa`` is the fraction of the 6.62 stability limit used, shared equally by the
-compensators.
+Static softening.  At zero frequency every compensator passes the sensor signal (eps_j = y),
+so the loop adds the static stiffness -B_a (sum_j g_j) B_s^T, g_j = G_j Omega_cj^2 (V per unit
+strain).  For one channel its size relative to the 6.62 limit is
+
+    kappa_s = (sum_j g_j) b,   b = B_s^T Omega^-2 B_a,
+
+and a collocated pair is stable iff kappa_s < 1 (``static_softening``).  kappa_s is the fraction
+of the plate's static stiffness along B_a that the PPF removes: a quasi-static load along B_a
+deflects the plate by 1 / (1 - kappa_s) times more.
+
+Gain rules.  ``design_ppf`` (equal share): G_j = kappa / (n_c Omega_cj^2 b), each filter takes
+kappa / n_c of the softening.  ``design_ppf_decay`` (designed per-mode gains): the split
+kappa_j = g_j b >= 0, sum_j kappa_j = kappa, that maximises the slowest decay rate
+min(-Re lambda) of the hub-clamped closed loop 6.61, searched on the simplex grid of step
+kappa / n_steps (deterministic; every grid point evaluated).  The size kappa itself is chosen
+by the stage from the bound on kappa_s and on the peak voltage of a design slew
+(``flexsc.stages.coupling.choose_ppf``).
 """
 from __future__ import annotations
 
@@ -38,7 +51,8 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["PPF", "design_ppf", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
+__all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_decay_rate", "modal_damping_6_61",
+           "design_ppf_decay", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
            "second_order_matrices", "simulate_coupled", "smc_law_single_axis", "slew_mrp"]
 
 
@@ -72,6 +86,79 @@ def design_ppf(plant, xi_c: float, kappa: float, n_c: int | None = None, B_s=Non
     wc = plant.omega[:n_c].copy()
     G = (kappa / (n_c * wc**2 * b))[None, :]
     return PPF(omega_c=wc, xi_c=float(xi_c), G=G, B_s=B_s, kappa=float(kappa))
+
+
+def ppf_from_gains(plant, xi_c: float, gains, B_s=None) -> PPF:
+    """PPF with Omega_c = the first n_c = len(gains) plate frequencies and per-filter gains
+    g_j = G_j Omega_cj^2 (V per unit sensor strain; V = sum_j g_j eps_j)."""
+    g = np.asarray(gains, float).ravel()
+    if np.any(g < 0):
+        raise ValueError(f"PPF gains must be >= 0 (collocated positive feedback), got {g}")
+    B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
+    wc = plant.omega[:g.size].copy()
+    ppf = PPF(omega_c=wc, xi_c=float(xi_c), G=(g / wc**2)[None, :], B_s=B_s)
+    return PPF(omega_c=wc, xi_c=float(xi_c), G=ppf.G, B_s=B_s, kappa=static_softening(plant, ppf))
+
+
+def static_softening(plant, ppf: PPF) -> float:
+    """kappa_s = (sum_j G_j Omega_cj^2) B_s^T Omega^-2 B_a: the fraction of the static stiffness
+    along B_a removed by the PPF loop (one channel; < 1 for stability of a collocated pair)."""
+    if plant.B_a.shape[1] != 1:
+        raise ValueError("static softening is defined here for one patch channel")
+    b = float(ppf.B_s @ (plant.B_a[:, 0] / plant.omega**2))
+    return float((ppf.G * ppf.omega_c**2).sum() * b)
+
+
+def slowest_decay_rate(plant, ppf: PPF) -> float:
+    """min(-Re lambda) over the eigenvalues of the hub-clamped closed loop 6.61 (1/s)."""
+    return float((-clamped_closed_loop(plant, ppf).real).min())
+
+
+def modal_damping_6_61(plant, ppf: PPF | None) -> np.ndarray:
+    """Damping ratio of the closed-loop (6.61, hub clamped) eigenvalue nearest each open-loop
+    plate mode j (by |lambda| and the mode-shape share of the eigenvector on eta_j)."""
+    if ppf is None:
+        return np.full(plant.n, float(plant.zeta))
+    M, C, K = second_order_matrices(plant, ppf)
+    keep = np.arange(1, M.shape[0])
+    A = _first_order(M[np.ix_(keep, keep)], C[np.ix_(keep, keep)], K[np.ix_(keep, keep)])
+    ev, vec = np.linalg.eig(A)
+    up = ev.imag > 0
+    ev, vec = ev[up], vec[:, up]
+    n = plant.n
+    share = np.abs(vec[:n, :])                      # modal displacement part of each eigenvector
+    share = share / np.abs(vec[:keep.size, :]).max(axis=0)
+    out = np.empty(n)
+    for j in range(n):
+        i = int(np.argmax(share[j]))
+        out[j] = -ev[i].real / abs(ev[i])
+    return out
+
+
+def design_ppf_decay(plant, xi_c: float, kappa: float, n_c: int | None = None, n_steps: int = 20,
+                     B_s=None) -> PPF:
+    """Per-filter gains that maximise :func:`slowest_decay_rate` for a total static softening
+    kappa (0 < kappa < 1): kappa_j = g_j b on the simplex grid of step kappa / n_steps."""
+    import itertools
+
+    if not 0 < kappa < 1:
+        raise ValueError(f"kappa = {kappa}: the static softening must lie in (0, 1)")
+    n_c = plant.n if n_c is None else int(n_c)
+    B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
+    b = float(B_s @ (plant.B_a[:, 0] / plant.omega**2))
+    if b <= 0:
+        raise ValueError("B_s^T Omega^-2 B_a <= 0: sensor and actuator not collocated on the retained modes")
+    best, best_rate = None, -np.inf
+    for head in itertools.product(range(n_steps + 1), repeat=n_c - 1):
+        rest = n_steps - sum(head)
+        if rest < 0:
+            continue
+        share = np.array((rest,) + head, float) / n_steps       # mode-1 filter first
+        ppf = ppf_from_gains(plant, xi_c, share * kappa / b, B_s)
+        rate = slowest_decay_rate(plant, ppf)
+        if rate > best_rate + 1e-12:
+            best, best_rate = ppf, rate
+    return best
 
 
 def stability_margin_662(plant, ppf: PPF) -> float:

@@ -14,7 +14,8 @@ from typing import Mapping
 import numpy as np
 
 __all__ = ["settling_time", "boundary_layer_entry", "final_value", "peak_abs", "amplitude_in_window",
-           "amplitude_at", "rate_jitter", "reached_time", "metric_rows"]
+           "amplitude_at", "rate_jitter", "reached_time", "metric_rows", "moving_average", "peak_to_peak_in_window",
+           "vibration_amplitude", "oscillation_p2p_in_window", "rate_jitter_p2p"]
 
 
 def _arrays(t, y):
@@ -73,18 +74,58 @@ def amplitude_at(t, y, t_c: float, period: float) -> float:
     return amplitude_in_window(t, y, t_c - 0.5 * period, t_c + 0.5 * period)
 
 
-def rate_jitter(t, y, t0: float, t1: float, trend_window: float) -> float:
-    """Half peak-to-peak on [t0, t1] of y minus its slow trend (centred moving average over
-    ``trend_window`` seconds): the oscillation of a measured rate about its drift."""
+def moving_average(t, y, window: float) -> np.ndarray:
+    """Centred moving average of y over ``window`` seconds (an odd number of samples; the ends
+    padded with the end values): the slow trend of a record."""
     t, y = _arrays(t, y)
     dt = float(np.median(np.diff(t)))
-    n = max(int(round(trend_window / dt)), 1)
+    n = max(int(round(window / dt)), 1)
     if n % 2 == 0:
         n += 1
     pad = n // 2
     yp = np.pad(y, pad, mode="edge")
-    trend = np.convolve(yp, np.ones(n) / n, mode="valid")
-    return amplitude_in_window(t, y - trend, t0, t1)
+    return np.convolve(yp, np.ones(n) / n, mode="valid")
+
+
+def peak_to_peak_in_window(t, y, t0: float, t1: float) -> float:
+    """max(y) - min(y) on [t0, t1]; NaN if the window holds fewer than two samples."""
+    return 2.0 * amplitude_in_window(t, y, t0, t1)
+
+
+def rate_jitter(t, y, t0: float, t1: float, trend_window: float) -> float:
+    """Half peak-to-peak on [t0, t1] of y minus its slow trend (centred moving average over
+    ``trend_window`` seconds): the oscillation of a measured rate about its drift."""
+    t, y = _arrays(t, y)
+    return amplitude_in_window(t, y - moving_average(t, y, trend_window), t0, t1)
+
+
+def rate_jitter_p2p(t, y, t0: float, t1: float, trend_window: float) -> float:
+    """Peak-to-peak on [t0, t1] of y minus its centred moving average over ``trend_window``
+    seconds (twice :func:`rate_jitter`)."""
+    t, y = _arrays(t, y)
+    return peak_to_peak_in_window(t, y - moving_average(t, y, trend_window), t0, t1)
+
+
+def oscillation_p2p_in_window(t, y, t0: float, t1: float, period: float) -> float:
+    """Peak-to-peak on [t0, t1] of the oscillation of y: y minus its centred moving average over
+    one ``period`` (the average over one period of a sinusoid of that period is zero, so the
+    trend keeps the quasi-static part and drops the vibration)."""
+    t, y = _arrays(t, y)
+    return peak_to_peak_in_window(t, y - moving_average(t, y, period), t0, t1)
+
+
+def vibration_amplitude(t, y, period: float) -> float:
+    """The vibration amplitude excited by the maneuver: the largest peak-to-peak, over any
+    window of one ``period`` in the record, of the oscillation of y (y minus its centred moving
+    average over one period).  NaN if the record is shorter than one period."""
+    t, y = _arrays(t, y)
+    r = y - moving_average(t, y, period)
+    dt = float(np.median(np.diff(t)))
+    n = int(round(period / dt)) + 1
+    if n > r.size or n < 2:
+        return math.nan
+    w = np.lib.stride_tricks.sliding_window_view(r, n)
+    return float((w.max(axis=1) - w.min(axis=1)).max())
 
 
 def reached_time(t, angle, target: float, frac: float = 0.01, start: float = 0.0) -> float:

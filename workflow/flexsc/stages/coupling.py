@@ -16,7 +16,7 @@ from ..structures import piezo_plate as pp
 
 __all__ = ["check_coupling", "check_mfc_and_sites", "plate_modes_from_artefact", "mfc_from_config",
            "sites_from_config", "build_plant", "plant_data", "plant_from_data", "ppf_from_data", "design_ppf",
-           "ppf_data", "run_case", "sim_data", "slew_metrics", "case_metrics", "METRICS"]
+           "ppf_data", "ppf_tradeoff", "choose_ppf", "design_slew_voltage", "run_case", "sim_data", "slew_metrics", "case_metrics", "METRICS"]
 
 NDOF = 6
 THICKNESS_KEYS = ("plate_thickness", "plate/thickness", "spec/thickness", "mesh/thickness", "thickness")
@@ -26,6 +26,10 @@ METRICS = {  # metric -> unit (every case gets every metric; NaN where it does n
     "boundary_layer_entry_s": "s", "rate_jitter_after_dps": "deg/s", "final_attitude_deg": "deg",
     "root_strain_amplitude_during_microstrain": "1e-6", "root_strain_amplitude_after_microstrain": "1e-6",
     "peak_wheel_torque_Nm": "N m",
+    # the book's "vibration amplitude" read as a peak-to-peak excursion (docs/coupling_testbed.md, Amplitude)
+    "tip_vibration_amplitude_mm": "mm", "tip_p2p_at_10s_mm": "mm", "tip_p2p_at_15s_mm": "mm",
+    "root_strain_oscillation_during_microstrain": "1e-6", "rate_jitter_p2p_after_dps": "deg/s",
+    "root_strain_p2p_after_microstrain": "1e-6", "torque_jitter_p2p_during_Nm": "N m",
 }
 
 
@@ -60,6 +64,12 @@ def check_coupling(cfg: dict) -> None:
     k = cfg["ppf"]["kappa"]
     if not 0 < k < 1:
         _err("coupling.ppf.kappa", k, "(0, 1): the fraction of the 6.62 stability limit (>= 1 is unstable)")
+    d = cfg["ppf"]
+    if d["rule"] == "designed":
+        if d["design_case"] not in cfg["cases"] or not cfg["cases"][d["design_case"]]["ppf"]:
+            _err("coupling.ppf.design_case", d["design_case"], f"a case with ppf: true of {list(cfg['cases'])}")
+        if not d["kappa_max"] >= min(d["kappa_grid"]):
+            _err("coupling.ppf.kappa_max", d["kappa_max"], f">= the smallest of coupling.ppf.kappa_grid {d['kappa_grid']}")
     if not 0 < cfg["ppf"]["xi_c"] < 1:
         _err("coupling.ppf.xi_c", cfg["ppf"]["xi_c"], "(0, 1)")
     if cfg["patches"]["n_basis"] < cfg["n_modes"]:
@@ -140,7 +150,63 @@ def plant_from_data(d) -> pp.PiezoHubPlate:
 
 
 def design_ppf(plant, ppf_cfg: dict) -> cp.PPF:
+    """The equal-share rule at ``ppf.kappa`` (kept for comparison; the default is :func:`choose_ppf`)."""
     return cp.design_ppf(plant, xi_c=ppf_cfg["xi_c"], kappa=ppf_cfg["kappa"])
+
+
+def design_slew_voltage(cfg: dict, plant, ppf: cp.PPF) -> tuple[float, float]:
+    """(min V, max V) of the design slew (``ppf.design_case``, first ``ppf.design_t_end`` s)."""
+    d = cfg["ppf"]
+    c = cfg["cases"][d["design_case"]]
+    s = cfg["solver"]
+    law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
+    sim = cp.simulate_coupled(plant, law, ppf, math.radians(c["theta0_deg"]), d["design_t_end"],
+                              v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
+                              rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"])
+    return float(sim["V"].min()), float(sim["V"].max())
+
+
+def ppf_tradeoff(cfg: dict, plant) -> dict:
+    """The gain scan behind the design: for every kappa of ``ppf.kappa_grid`` the per-mode split of
+    ``design_ppf_decay``, its slowest decay rate (6.61), the damping of each plate mode, the static
+    softening, the 6.62 margin and the voltage range of the design slew.  The chosen kappa is the
+    one with the largest decay rate among those with kappa_s <= ``ppf.kappa_max`` and the design
+    slew's voltage inside ``ppf.voltage_margin`` x each limit (never touching the limits)."""
+    d = cfg["ppf"]
+    lo, hi = cfg["voltage_limits"]
+    rows = []
+    for kap in d["kappa_grid"]:
+        p = cp.design_ppf_decay(plant, d["xi_c"], float(kap), n_c=d.get("n_c"), n_steps=d["n_steps"])
+        vmin, vmax = design_slew_voltage(cfg, plant, p)
+        ok = (cp.static_softening(plant, p) <= d["kappa_max"] + 1e-12
+              and vmin >= d["voltage_margin"] * lo and vmax <= d["voltage_margin"] * hi)
+        rows.append({"kappa": float(kap), "gains": (p.G * p.omega_c**2).ravel(),
+                     "decay": cp.slowest_decay_rate(plant, p), "zeta": cp.modal_damping_6_61(plant, p),
+                     "softening": cp.static_softening(plant, p), "margin": cp.stability_margin_662(plant, p),
+                     "vmin": vmin, "vmax": vmax, "feasible": ok, "ppf": p})
+    feas = [r for r in rows if r["feasible"]]
+    if not feas:
+        raise RuntimeError(f"no PPF gain in coupling.ppf.kappa_grid {d['kappa_grid']} meets kappa_s <= "
+                           f"{d['kappa_max']} and the voltage {d['voltage_margin']} x {cfg['voltage_limits']} V")
+    best = max(feas, key=lambda r: r["decay"])
+    return {"rows": rows, "chosen": rows.index(best), "ppf": best["ppf"]}
+
+
+def choose_ppf(cfg: dict, plant) -> tuple[cp.PPF, dict]:
+    """The designed PPF (:func:`ppf_tradeoff`) and the scan as datasets."""
+    tr = ppf_tradeoff(cfg, plant)
+    R = tr["rows"]
+    data = {"kappa": Q(np.array([r["kappa"] for r in R]), "1", "total static softening kappa_s of the scan"),
+            "gains": Q(np.array([r["gains"] for r in R]), "V", "per-filter gain g_j = G_j Omega_cj^2 per unit strain"),
+            "decay_rate": Q(np.array([r["decay"] for r in R]), "1/s", "slowest decay rate min(-Re) of 6.61"),
+            "zeta_modes": Q(np.array([r["zeta"] for r in R]), "1", "closed-loop damping of each plate mode (6.61)"),
+            "margin_6_62": Q(np.array([r["margin"] for r in R]), "1", "Eq 6.62 margin"),
+            "voltage_min": Q(np.array([r["vmin"] for r in R]), "V", "design slew: lowest voltage"),
+            "voltage_max": Q(np.array([r["vmax"] for r in R]), "V", "design slew: highest voltage"),
+            "feasible": Q(np.array([r["feasible"] for r in R], dtype=np.int8), "1",
+                          "1: kappa_s <= kappa_max and voltage inside the margin"),
+            "chosen": Q(np.int64(tr["chosen"]), "1", "index of the chosen design")}
+    return tr["ppf"], data
 
 
 def ppf_from_data(d) -> cp.PPF:
@@ -154,11 +220,15 @@ def ppf_data(plant, ppf: cp.PPF, cases: dict) -> dict:
     ev_c = cp.clamped_closed_loop(plant, ppf)
     if margin <= 0 or ev_c.real.max() >= 0:
         raise RuntimeError(f"PPF design unstable: 6.62 margin {margin:.3g}, max Re(eig 6.61) {ev_c.real.max():.3g}; "
-                           f"lower 'ppf.kappa' = {ppf.kappa}")
+                           f"lower 'ppf.kappa_max' (kappa_s = {ppf.kappa})")
     d = {"omega_c": Q(ppf.omega_c, "rad/s", "compensator frequencies (Omega_c = Omega)"),
-         "xi_c": Q(ppf.xi_c, "1"), "kappa": Q(ppf.kappa, "1", "fraction of the 6.62 stability limit"),
+         "xi_c": Q(ppf.xi_c, "1"), "kappa": Q(ppf.kappa, "1", "static softening kappa_s (fraction of the 6.62 limit)"),
          "G": Q(ppf.G, "V", "PPF gain per unit sensor strain (Eq 6.60)"),
          "B_s": Q(ppf.B_s, "1", "sensor row: root strain per unit modal coordinate"),
+         "static_softening": Q(cp.static_softening(plant, ppf), "1",
+                               "kappa_s = (sum_j G_j Omega_cj^2) B_s^T Omega^-2 B_a: static stiffness lost along B_a"),
+         "decay_rate": Q(cp.slowest_decay_rate(plant, ppf), "1/s", "slowest decay rate of 6.61"),
+         "zeta_modes": Q(cp.modal_damping_6_61(plant, ppf), "1", "closed-loop damping of each plate mode (6.61)"),
          "margin_6_62": Q(margin, "1", "min eig sym(Omega^-1 (Omega^2 - B_a G Omega_c^2 1 B_s^T) Omega^-1)"),
          "eig_6_61": Q(np.column_stack([ev_c.real, ev_c.imag]), "1/s", "closed-loop eigenvalues, hub clamped (re, im)")}
     for name, c in cases.items():
@@ -208,6 +278,13 @@ def slew_metrics(t, *, angle, target, s, phi, tip, V, strain, rate, torque, duri
         "root_strain_amplitude_during_microstrain": mt.amplitude_in_window(t, ue, during[0], during[1]),
         "root_strain_amplitude_after_microstrain": mt.amplitude_in_window(t, ue, after[0], after[1]),
         "peak_wheel_torque_Nm": mt.peak_abs(torque),
+        "tip_vibration_amplitude_mm": mt.vibration_amplitude(t, tip_mm, period),
+        "tip_p2p_at_10s_mm": mt.peak_to_peak_in_window(t, tip_mm, 10.0 - 0.5 * period, 10.0 + 0.5 * period),
+        "tip_p2p_at_15s_mm": mt.peak_to_peak_in_window(t, tip_mm, 15.0 - 0.5 * period, 15.0 + 0.5 * period),
+        "root_strain_oscillation_during_microstrain": mt.oscillation_p2p_in_window(t, ue, during[0], during[1], period),
+        "rate_jitter_p2p_after_dps": mt.rate_jitter_p2p(t, np.degrees(rate), after[0], after[1], trend_window),
+        "root_strain_p2p_after_microstrain": mt.peak_to_peak_in_window(t, ue, after[0], after[1]),
+        "torque_jitter_p2p_during_Nm": mt.oscillation_p2p_in_window(t, torque, during[0], during[1], period),
     }
     return {k: (v[k], METRICS[k]) for k in METRICS}
 

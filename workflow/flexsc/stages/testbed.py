@@ -36,8 +36,6 @@ def check_testbed(cfg: dict) -> None:
     lo, hi = cfg["instruments"]["amplifier"]["v_limits"]
     if not lo < 0 < hi:
         _err("testbed.instruments.amplifier.v_limits", [lo, hi], "[lo, hi] with lo < 0 < hi (V)")
-    if not 0 < cfg["ppf"]["kappa"] < 1:
-        _err("testbed.ppf.kappa", cfg["ppf"]["kappa"], "(0, 1): fraction of the 6.62 stability limit")
     bb = cfg["bang_bang"]
     if not bb["t0"] < bb["t_switch"] < bb["t_end"]:
         _err("testbed.bang_bang", bb, "t0 < t_switch < t_end")
@@ -99,8 +97,10 @@ def torque_profile(cfg: dict, plant, kind: str):
     return shaped_torque(cfg, plant)
 
 
-def run_case(cfg: dict, plant, case: str) -> dict:
-    """One case: the twin (instruments on) or, for ``ideal: true``, the continuous ideal simulation."""
+def run_case(cfg: dict, plant, case: str, ppf_design: cp.PPF | None = None) -> dict:
+    """One case: the twin (instruments on) or, for ``ideal: true``, the continuous ideal simulation.
+    ``ppf_design``: the PPF of the coupling stage (results/coupling/plant.h5), used by every case
+    with ``ppf: true`` (the twin uses the simulation's design)."""
     c = cfg["cases"][case]
     plant = plant.with_damping(cfg["zeta"])
     setup = setup_for(cfg, case)
@@ -109,8 +109,9 @@ def run_case(cfg: dict, plant, case: str) -> dict:
         ppf = None
     else:
         law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
-        ppf = (cp.design_ppf(plant, cfg["ppf"]["xi_c"], cfg["ppf"]["kappa"], n_c=cfg["ppf"]["n_c"])
-               if c["ppf"] else None)
+        if c["ppf"] and ppf_design is None:
+            raise ValueError(f"testbed case {case} has ppf: true but no PPF design was given")
+        ppf = ppf_design if c["ppf"] else None
         if c.get("ideal", False):
             s = cfg["ideal_solver"]
             sim = cp.simulate_coupled(plant, law, ppf, setup.theta0, setup.t_end,
