@@ -558,6 +558,9 @@ coupling:
   voltage_limits: [-500.0, 1500.0]   # V, L2841 (Table 6.3's [-1000, 1000] selectable)
   solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
   metrics: {trend_window: 2.0, reached_frac: 0.01}   # s, moving-average trend of rate_jitter; 1 % band of attitude_reached_s
+  attitude_law_study:          # 6.4.3 readings of the attitude law: name -> [case without PPF, case with PPF]
+    lambda_0.2_k1_phi0.001: [slew_10deg, slew_10deg_ppf]                 # the default (docs: 6.4.3 attitude law)
+    printed_lambda_1: [slew_10deg_printed, slew_10deg_printed_ppf]       # lambda = 1, k = 1, Phi = 0.001 as printed (L2860)
   cases:                       # theta0: initial attitude error (deg), slewed to 0
     # 6.4.3 (L2860): lambda = 0.2 with the printed k = 1, Phi = 0.001 (the reading the section's statements support,
     # docs/coupling_testbed.md, 6.4.3 attitude law); the printed lambda = 1 stays as the *_printed study cases

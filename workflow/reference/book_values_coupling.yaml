@@ -4,5 +4,7 @@
 # and the time to reach the target are held out for validation: computed, not listed here.
 slew_60deg:
   tip_amplitude_at_10s_mm: 1.73      # L2873: "when the PPF controller is not used ... 1.73 mm"
+  tip_p2p_at_10s_mm: 1.73            # the same number under the peak-to-peak reading (docs/coupling_testbed.md, Amplitude)
 slew_60deg_ppf:
   tip_amplitude_at_10s_mm: 0.14      # L2873: "the vibration amplitude with the PPF controller is 0.14 mm"
+  tip_p2p_at_10s_mm: 0.14            # the same number under the peak-to-peak reading

@@ -437,16 +437,16 @@ entries:
     book: book
   - section: "6.4.3"
     table: coupling_metrics
-    where: "case in ['slew_10deg', 'slew_10deg_ppf'] and metric == 'tip_amplitude_at_10s_mm'"
-    label: "10 deg slew, {case}: plate-tip vibration amplitude (half peak-to-peak over one period at 10 s)"
+    where: "case in ['slew_10deg', 'slew_10deg_ppf'] and metric == 'tip_vibration_amplitude_mm'"
+    label: "10 deg slew, {case}: vibration amplitude excited by the maneuver (largest peak-to-peak of the tip oscillation over one mode-1 period)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
     book: book
   - section: "6.4.3"
     table: coupling_metrics
-    where: "case == 'slew_10deg_ppf' and metric == 'tip_amplitude_at_15s_mm'"
-    label: "10 deg slew with PPF: vibration amplitude 15 s after the start"
+    where: "case == 'slew_10deg_ppf' and metric == 'tip_p2p_at_15s_mm'"
+    label: "10 deg slew with PPF: vibration amplitude 15 s after the start (peak-to-peak over one mode-1 period)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
@@ -461,20 +461,22 @@ entries:
     book: book
   - section: "6.4.4"
     table: coupling_metrics
-    where: "case in ['slew_60deg', 'slew_60deg_ppf'] and metric == 'tip_amplitude_at_10s_mm'"
-    label: "60 deg slew, {case}: plate-tip vibration amplitude at t = 10 s"
+    where: "case in ['slew_60deg', 'slew_60deg_ppf'] and metric == 'tip_p2p_at_10s_mm'"
+    label: "60 deg slew, {case}: plate-tip vibration amplitude at t = 10 s (peak-to-peak over one mode-1 period)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
     book: book
     tolerance: 0.05
     evidence: >-
-      without PPF the amplitude depends only on the hub-plate (Table 6.1 lost; plate and root offset
-      reconstructed from chapter 7, docs/attitude.md Hub-plate); with PPF it matches
+      amplitude read as peak-to-peak, as 6.3.2.1's 4.2 mm (4.17 mm peak-to-peak) supports; without PPF
+      the amplitude depends only on the hub-plate (Table 6.1 lost; plate and root offset reconstructed
+      from chapter 7, docs/attitude.md Hub-plate); with PPF it depends on the designed gain
+      (docs/coupling_testbed.md, PPF design)
   # ---------------------------------------------------------------- chapter 7: testbed twin
   - section: "7.3"
     table: testbed_metrics
-    where: "case in ['bang_bang', 'shaped'] and metric == 'rate_jitter_after_dps'"
+    where: "case in ['bang_bang', 'shaped'] and metric == 'rate_jitter_p2p_after_dps'"
     label: "{case} torque: jitter of the measured rate after the maneuver"
     quantity: "rate jitter"
     unit: "deg/s"
@@ -490,7 +492,7 @@ entries:
     book: book
   - section: "7.3"
     table: testbed_metrics
-    where: "case in ['bang_bang', 'shaped'] and metric == 'root_strain_amplitude_after_microstrain'"
+    where: "case in ['bang_bang', 'shaped'] and metric == 'root_strain_p2p_after_microstrain'"
     label: "{case} torque: root-strain vibration amplitude after the maneuver"
     quantity: "strain amplitude"
     unit: "1e-6"

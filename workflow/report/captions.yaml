@@ -235,6 +235,10 @@ fig_6_20.png: {chapter: 6, section: "6.3 Sliding-mode control", label: "Fig 6.20
   caption: "Fig 6.20: spacecraft SMC, wing-tip displacements (the book's axis label '(m)' read as mm)."}
 coupling_metrics.csv: {chapter: 6, section: "6.4 Coupling control", label: "coupling metrics",
   caption: "Settling times, peak tip vibration and peak voltages of the coupling-control slews (10 and 60 deg, with and without PPF)."}
+fig_coupling_ppf_tradeoff.png: {chapter: 6, section: "6.4 Coupling control", label: "PPF trade-off",
+  caption: "PPF gain design: slowest decay rate and mode damping of the hub-clamped loop (Eq 6.61), static softening along B_a and the Eq 6.62 margin, and the design slew's voltage range over the static softening kappa_s; the chosen design marked."}
+coupling_attitude_law_study.csv: {chapter: 6, section: "6.4 Coupling control", label: "6.4.3 attitude-law study",
+  caption: "6.4.3 attitude-law readings with and without PPF: time to target, vibration amplitude (peak-to-peak), voltage range, torque and rate jitter, and the section's three statements tested."}
 fig_6_22.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.22",
   caption: "Fig 6.22: piezoelectric actuation voltage of the 10 deg coupling-control slew."}
 fig_6_23.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.23",

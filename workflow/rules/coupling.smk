@@ -99,4 +99,32 @@ rule coupling_figures:
         "../scripts/case_figures.py"
 
 
-TARGETS["coupling"] = ["results/tables/coupling_metrics.csv"] + [f"results/figures/fig_6_{n}.png" for n in range(22, 33)]
+rule coupling_study:
+    input:
+        plant=COUPLING_PLANT,
+        metrics="results/tables/coupling_metrics.csv",
+    output:
+        figure=report_file("results/figures/fig_coupling_ppf_tradeoff.png"),
+        table=report_file("results/tables/coupling_attitude_law_study.csv"),
+    params:
+        caption=report_caption(["results/figures/fig_coupling_ppf_tradeoff.png",
+                                "results/tables/coupling_attitude_law_study.csv"]),
+        ppf=COUPLING["ppf"],
+        limits=COUPLING["voltage_limits"],
+        readings=COUPLING["attitude_law_study"],
+    log:
+        "logs/coupling/study.log",
+    benchmark:
+        "benchmarks/coupling/study.tsv"
+    resources:
+        mem_mb=500,
+        runtime=2,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/coupling_study.py"
+
+
+TARGETS["coupling"] = ["results/tables/coupling_metrics.csv", "results/figures/fig_coupling_ppf_tradeoff.png",
+                       "results/tables/coupling_attitude_law_study.csv"] + [f"results/figures/fig_6_{n}.png" for n in range(22, 33)]

@@ -117,6 +117,11 @@ properties:
         properties:
           trend_window: {type: number, exclusiveMinimum: 0, maximum: 60, description: "s"}
           reached_frac: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+      attitude_law_study:
+        type: object
+        minProperties: 1
+        description: "6.4.3 attitude-law readings: name -> [case without PPF, case with PPF] (coupling case names)"
+        additionalProperties: {type: array, minItems: 2, maxItems: 2, items: {type: string}}
       cases:
         type: object
         minProperties: 1

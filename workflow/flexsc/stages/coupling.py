@@ -70,6 +70,10 @@ def check_coupling(cfg: dict) -> None:
             _err("coupling.ppf.design_case", d["design_case"], f"a case with ppf: true of {list(cfg['cases'])}")
         if not d["kappa_max"] >= min(d["kappa_grid"]):
             _err("coupling.ppf.kappa_max", d["kappa_max"], f">= the smallest of coupling.ppf.kappa_grid {d['kappa_grid']}")
+    for name, pair in cfg.get("attitude_law_study", {}).items():
+        for c in pair:
+            if c not in cfg["cases"]:
+                _err(f"coupling.attitude_law_study.{name}", pair, f"case names of coupling.cases {list(cfg['cases'])}")
     if not 0 < cfg["ppf"]["xi_c"] < 1:
         _err("coupling.ppf.xi_c", cfg["ppf"]["xi_c"], "(0, 1)")
     if cfg["patches"]["n_basis"] < cfg["n_modes"]:
