@@ -3,7 +3,7 @@
 smc_hub_plate:                     # 6.3.2.1, L2545, L2580
   boundary_layer_entry_s: 19.8     # "about 19.8 s after the start the state enters the boundary layer"
   settling_time_s: 40.0            # "at about 40 s the angular velocity tends to zero, the hub at the target"
-  initial_tip_amplitude_mm: 4.2    # "the plate tip vibrates with 4.2 mm at the beginning"
+  tip_vibration_amplitude_mm: 4.2  # "the plate tip vibrates with 4.2 mm at the beginning" (read as peak-to-peak)
 smc_spacecraft:                    # 6.3.2.2, L2633
   settling_time_s: 100.0           # "after about 100 s the MRP and Euler angles reach the target"
 # Eq 6.57 (L2633): J_nom = J(gamma = 45 deg), kg m^2

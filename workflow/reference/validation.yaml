@@ -407,16 +407,18 @@ entries:
     tolerance: 0.15     # "about 40 s"
   - section: "6.3.2.1"
     table: attitude_metrics
-    where: "case == 'smc_hub_plate' and metric == 'initial_tip_amplitude_mm'"
-    label: "hub-plate 60 deg slew: plate-tip vibration amplitude at the beginning (half peak-to-peak, first 10 s)"
+    where: "case == 'smc_hub_plate' and metric == 'tip_vibration_amplitude_mm'"
+    label: "hub-plate 60 deg slew: plate-tip vibration amplitude at the beginning (peak-to-peak, tip_vibration_amplitude_mm)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
     book: book
     tolerance: 0.1
     evidence: >-
-      half peak-to-peak over the first 10 s; twice it (the peak-to-peak) is within 1 % of the book's 4.2 mm,
-      so the book probably quotes the peak-to-peak excursion (docs/attitude.md, Sliding mode on MRPs)
+      the one reading of "vibration amplitude" used for 6.3, 6.4 and 7 (flexsc.control.metrics.vibration_amplitude:
+      the largest peak-to-peak, over any one-period window, of the tip minus its one-period moving average);
+      the 60 deg slew's largest swing is its first one, so it is the amplitude "at the beginning"
+      (docs/coupling_testbed.md, Amplitude reading)
   - section: "6.3.2.2"
     table: attitude_metrics
     where: "case == 'smc_spacecraft' and metric == 'settling_time_s'"

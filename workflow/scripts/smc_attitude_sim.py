@@ -2,6 +2,8 @@
 (hub-plate, single axis) and 6.3.2.2 (spacecraft with rotating wings, three axes) ->
 results/sim/smc_<case>.h5, results/attitude/metrics/smc_<case>.csv (and Table 6.2)."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
+import math
+
 import yaml
 
 from flexsc.io.artefacts import load, write_h5, write_table
@@ -18,7 +20,7 @@ def main(smk):
             from flexsc.structures.hub_plate import hub_plate_from_artefact
             plant, run = stage.run_hub_plate(hub_plate_from_artefact(load(smk.input.system)), cfg)
             data = stage.hub_plate_h5(plant, run, cfg)
-            table = stage.hub_plate_metrics(run, cfg, book)
+            table = stage.hub_plate_metrics(run, cfg, book, 2 * math.pi / float(plant.omega[0]))
         else:
             from flexsc.stages.spacecraft import model_from_artefact
             J_nom, q0, q_d, run = stage.run_spacecraft(model_from_artefact(load(smk.input.system)), cfg)

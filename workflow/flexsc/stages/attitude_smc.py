@@ -168,7 +168,10 @@ def spacecraft_h5(J_nom, q0, q_d, run, cfg: dict) -> dict:
 
 
 # ------------------------------------------------------------------ metrics
-def hub_plate_metrics(run, cfg: dict, book: dict) -> pd.DataFrame:
+def hub_plate_metrics(run, cfg: dict, book: dict, period: float) -> pd.DataFrame:
+    """The 6.3.2.1 metrics; ``period`` (s) the plate's first period, the window of the vibration
+    amplitude reading shared with 6.4 and 7 (``tip_vibration_amplitude_mm``: the largest
+    peak-to-peak of the tip minus its one-period moving average)."""
     import pandas as pd
 
     c = cfg["hub_plate"]
@@ -184,6 +187,7 @@ def hub_plate_metrics(run, cfg: dict, book: dict) -> pd.DataFrame:
             "peak_torque_Nm": (mt.peak_abs(d["tau"]), "N m"),
             "max_tip_displacement_mm": (1e3 * mt.peak_abs(d["tip"]), "mm"),
             "initial_tip_amplitude_mm": (1e3 * mt.amplitude_in_window(t, d["tip"], 0.0, cfg["tip_window_s"]), "mm"),
+            "tip_vibration_amplitude_mm": (mt.vibration_amplitude(t, 1e3 * np.asarray(d["tip"]), float(period)), "mm"),
             "tau_d_hat_Nm": (float(td.max()), "N m"),
             "robustness_margin_Nm": (float(margin.min()), "N m")}
     return pd.DataFrame(mt.metric_rows("smc_hub_plate", vals, book.get("smc_hub_plate", {})))
