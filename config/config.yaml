@@ -590,13 +590,20 @@ testbed:
     amplifier: {gain: 200.0, v_limits: [-500.0, 1500.0], dac_bits: 16, dac_full_scale_V: 10.0, enabled: true}
   bang_bang: {t0: 5.0, t_switch: 14.5, t_end: 24.0, level: 0.08}   # s, s, s, N m (L3016)
   shaped: {t0: 5.0, duration: 22.0, n_intervals: 88, n_modes: 2, order: 1, formulation: exact, tol: 1.0e-12,
-           maxiter: 300, max_residual: 1.0e-8}   # invented VA design (chapter 5 solver), |tau| <= the wheel limit
+           maxiter: 300, max_residual: 1.0e-8,   # invented VA design (chapter 5 solver), |tau| <= the wheel limit
+           robust_order: 2, robust_mode: 1}      # VA torque convolved with a ZVD (order 2; 0 none, 1 ZV, 3 ZVDD) on free-hub mode 1
+  sensitivity:                 # 7.3 comparison on off-design plates (torques designed on the nominal plate)
+    cases: [bang_bang, shaped, shaped_nominal]
+    frequency_scale: {min: 0.95, max: 1.05, n: 11}   # 1, every plate frequency times the scale
+    damping: [0.002, 0.005, 0.01]                    # 1, plate modal damping of the simulated plate
+  oscillation_windows: {cases: [smc, smc_ppf], window: 5.0, t_end: 40.0}   # s, s: 7.4 strain oscillation per window
   ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}
   trend_window: 2.0            # s
   reached_frac: 0.01           # 1
   cases:
     bang_bang:     {kind: bang_bang, t_end: 35.0, during: [5.0, 24.0], after: [25.0, 35.0]}   # after: from trend_window/2 past the maneuver
-    shaped:        {kind: shaped, t_end: 35.0, during: [5.0, 27.0], after: [28.0, 35.0]}
+    shaped:        {kind: shaped, t_end: 35.0, during: [5.0, 28.7], after: [29.7, 35.0]}   # VA 22 s + ZVD 1.66 s
+    shaped_nominal: {kind: shaped, robust_order: 0, t_end: 35.0, during: [5.0, 27.0], after: [28.0, 35.0]}   # VA alone
     smc:           {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: false, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
     smc_ppf:       {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
     lambda_0.2:    {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0], seed_offset: 1}

@@ -163,3 +163,94 @@ def test_config_checks_name_the_key():
         node[path[-1]] = value
         with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
             check(c)
+
+
+def _residual_p2p(plant, tau, t_after, t_end):
+    """Peak-to-peak root strain after t_after of the free hub-plate driven by tau(t) (linear model)."""
+    import scipy.signal as ss
+    A, B = plant.state_space()
+    n = plant.n
+    t = np.arange(0.0, t_end, 0.002)
+    C = np.zeros((1, A.shape[0]))
+    C[0, 1:n + 1] = plant.root_strain
+    _, y, _ = ss.lsim(ss.StateSpace(A, B[:, :1], C, np.zeros((1, 1))), np.array([tau(x) for x in t]), t)
+    return float(np.ptp(y[t >= t_after]))
+
+
+def test_robust_torque_keeps_peak_and_angle_and_is_insensitive_to_frequency(plant):
+    from flexsc.testbed import maneuvers as mv
+    nu = mv.free_hub_modes(plant)
+    T1 = 2 * math.pi / nu[0]
+    levels = np.r_[np.full(8, 0.08), np.full(8, -0.08)]          # a bang-bang staircase, 0.3 T1 per step
+    base = mv.VATorque(t0=0.5, duration=16 * 0.3 * T1, levels=levels, nu=nu[:1], result=None)
+    rob = mv.robust_torque(base, plant, 2, 1)
+    assert mv.robust_torque(base, plant, 0) is base
+    assert rob.duration == pytest.approx(base.duration + T1 / math.sqrt(1 - plant.zeta**2), rel=1e-9)
+    t = np.arange(0.0, rob.t0 + rob.duration + 1.0, 1e-3)
+    tr, tb = np.array([rob(x) for x in t]), np.array([base(x) for x in t])
+    assert np.abs(tr).max() <= np.abs(tb).max() + 1e-12
+    # the same rigid angle (double integral of the torque) and zero net impulse
+    ang = lambda u: np.sum(np.cumsum(u) * 1e-3) * 1e-3  # noqa: E731
+    assert ang(tr) == pytest.approx(ang(tb), rel=1e-3)
+    end = rob.t0 + rob.duration
+    for scale in (0.95, 1.05):
+        p = plant.with_frequency_scale(scale).truncated(1)
+        r_base = _residual_p2p(p, base, end, end + 3 * T1)
+        r_rob = _residual_p2p(p, rob, end, end + 3 * T1)
+        assert r_rob < 0.05 * r_base, scale
+    with pytest.raises(ValueError, match="order"):
+        mv.robust_torque(base, plant, 4)
+
+
+def test_frequency_scale_scales_only_frequencies(plant):
+    p = plant.with_frequency_scale(1.03)
+    np.testing.assert_allclose(p.omega, 1.03 * plant.omega, rtol=1e-15)
+    np.testing.assert_array_equal(p.D, plant.D)
+    np.testing.assert_array_equal(p.B_a, plant.B_a)
+    with pytest.raises(ValueError):
+        plant.with_frequency_scale(0.0)
+
+
+def test_oscillation_windows_and_sensitivity_summary():
+    import pandas as pd
+
+    from flexsc.reports import testbed as rep
+    P = 2.0
+    t = np.arange(0.0, 20.0, 0.01)
+    a = {"t": t, "strain_filt": 1e-6 * (3.0 * t + np.sin(2 * np.pi * t / P))}          # trend + 2 ue p2p
+    b = {"t": t, "strain_filt": 1e-6 * np.where(t < 7.5, 1.0, 0.25) * np.sin(2 * np.pi * t / P)}
+    w = rep.oscillation_windows({"a": a, "b": b}, P, 5.0, 20.0)
+    va = w[(w["case"] == "a")]["value"].to_numpy()
+    assert va[1:3] == pytest.approx(2.0, rel=0.02)          # the trend removed (end windows padded)
+    ratio = w[w["case"] == "b/a"]["value"].to_numpy()
+    assert ratio[2] == pytest.approx(0.25, rel=0.03) and ratio[1] > 0.9
+    grid = pd.DataFrame([{"case": c, "frequency_scale": f, "zeta": z, "metric": rep.RESIDUAL, "value": v,
+                          "unit": "1e-6"}
+                         for c, vals in (("bang_bang", (9.0, 5.0)), ("shaped", (0.3, 0.9)))
+                         for z in (0.002, 0.01) for f, v in zip((0.95, 1.05), vals if z == 0.01 else np.array(vals) / 2)])
+    tab = rep.sensitivity_table(grid)
+    summ = tab[tab["frequency_scale"].isna()]
+    worst = summ[(summ["metric"] == f"worst_{rep.RESIDUAL}") & summ["zeta"].isna()].set_index("case")["value"]
+    assert worst["bang_bang"] == 9.0 and worst["shaped"] == 0.9
+    r = summ[(summ["metric"] == f"worst_{rep.RESIDUAL}_ratio_to_bang_bang") & (summ["zeta"] == 0.002)]
+    assert r.set_index("case")["value"]["shaped"] == pytest.approx(0.45 / 4.5)
+
+
+def test_sensitivity_config_checks_name_the_key():
+    import copy
+
+    import yaml
+    from pathlib import Path
+
+    from flexsc.io.config import ConfigError
+    from flexsc.stages import testbed as stt
+    cfg = yaml.safe_load(open(Path(__file__).resolve().parents[1] / "config" / "config.yaml"))["testbed"]
+    for mutate, key in [(lambda c: c["sensitivity"].update(cases=["smc"]), "testbed.sensitivity.cases"),
+                        (lambda c: c["sensitivity"]["frequency_scale"].update(min=1.0),
+                         "testbed.sensitivity.frequency_scale"),
+                        (lambda c: c["oscillation_windows"].update(cases=["bang_bang"]),
+                         "testbed.oscillation_windows.cases")]:
+        c = copy.deepcopy(cfg)
+        mutate(c)
+        with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
+            stt.check_testbed(c)

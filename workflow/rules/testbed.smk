@@ -79,5 +79,81 @@ rule testbed_figures:
         "../scripts/case_figures.py"
 
 
-TARGETS["testbed"] = (["results/tables/testbed_metrics.csv", "results/figures/fig_7_1.png"]
+TESTBED_SENS = TESTBED["sensitivity"]
+
+
+rule testbed_sensitivity_case:
+    input:
+        plant="results/coupling/plant.h5",
+    output:
+        "results/testbed/sensitivity/{sens_case}.csv",
+    wildcard_constraints:
+        sens_case="|".join(TESTBED_SENS["cases"]),
+    params:
+        cfg=lambda w: {**{k: v for k, v in TESTBED.items() if k != "cases"},
+                       "cases": {w.sens_case: TESTBED["cases"][w.sens_case]}},
+    log:
+        "logs/testbed/sensitivity_{sens_case}.log",
+    benchmark:
+        "benchmarks/testbed/sensitivity_{sens_case}.tsv"
+    resources:
+        mem_mb=500,
+        runtime=15,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/testbed_sensitivity_case.py"
+
+
+rule testbed_sensitivity:
+    input:
+        [f"results/testbed/sensitivity/{c}.csv" for c in TESTBED_SENS["cases"]],
+    output:
+        table=report_file("results/tables/testbed_7_3_sensitivity.csv"),
+        figure=report_file("results/figures/fig_7_3_sensitivity.png"),
+    params:
+        caption=report_caption(["results/tables/testbed_7_3_sensitivity.csv",
+                                "results/figures/fig_7_3_sensitivity.png"]),
+        sensitivity=TESTBED_SENS,
+    log:
+        "logs/tables/testbed_7_3_sensitivity.log",
+    benchmark:
+        "benchmarks/tables/testbed_7_3_sensitivity.tsv"
+    resources:
+        mem_mb=500,
+        runtime=2,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/testbed_sensitivity.py"
+
+
+rule testbed_oscillation_windows:
+    input:
+        plant="results/coupling/plant.h5",
+        sims=[f"results/testbed/sim/{c}.h5" for c in TESTBED["oscillation_windows"]["cases"]],
+    output:
+        report_file("results/tables/testbed_7_4_oscillation_windows.csv"),
+    params:
+        caption=report_caption("results/tables/testbed_7_4_oscillation_windows.csv"),
+        windows=TESTBED["oscillation_windows"],
+    log:
+        "logs/tables/testbed_7_4_oscillation_windows.log",
+    benchmark:
+        "benchmarks/tables/testbed_7_4_oscillation_windows.tsv"
+    resources:
+        mem_mb=500,
+        runtime=2,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/testbed_oscillation_windows.py"
+
+
+TARGETS["testbed"] = (["results/tables/testbed_metrics.csv", "results/figures/fig_7_1.png",
+                       "results/tables/testbed_7_3_sensitivity.csv", "results/figures/fig_7_3_sensitivity.png",
+                       "results/tables/testbed_7_4_oscillation_windows.csv"]
                       + [f"results/figures/fig_7_{n}.png" for n in range(4, 29)])

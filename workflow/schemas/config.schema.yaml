@@ -142,8 +142,8 @@ properties:
   testbed:
     type: object
     additionalProperties: false
-    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, ideal_solver,
-               trend_window, reached_frac, cases]
+    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, sensitivity,
+               oscillation_windows, ideal_solver, trend_window, reached_frac, cases]
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, description: "Hz, controller rate, [10, 20000]"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, description: "s, stored history step"}
@@ -225,7 +225,8 @@ properties:
       shaped:
         type: object
         additionalProperties: false
-        required: [t0, duration, n_intervals, n_modes, order, formulation, tol, maxiter, max_residual]
+        required: [t0, duration, n_intervals, n_modes, order, formulation, tol, maxiter, max_residual, robust_order,
+                   robust_mode]
         properties:
           t0: {type: number, minimum: 0}
           duration: {type: number, exclusiveMinimum: 0, maximum: 300}
@@ -236,6 +237,32 @@ properties:
           tol: {type: number, exclusiveMinimum: 0}
           maxiter: {type: integer, minimum: 1}
           max_residual: {type: number, exclusiveMinimum: 0}
+          robust_order: {enum: [0, 1, 2, 3], description: "classic shaper convolved with the VA torque: 0 none, 1 ZV, 2 ZVD, 3 ZVDD"}
+          robust_mode: {type: integer, minimum: 1, maximum: 20, description: "1-based free-hub mode of the robust shaper"}
+      sensitivity:
+        type: object
+        additionalProperties: false
+        required: [cases, frequency_scale, damping]
+        properties:
+          cases: {type: array, minItems: 1, items: {type: string}, description: "open-loop cases of testbed.cases"}
+          frequency_scale:
+            type: object
+            additionalProperties: false
+            required: [min, max, n]
+            properties:
+              min: {type: number, minimum: 0.5, maximum: 1, description: "1, lowest plate-frequency scale, [0.5, 1]"}
+              max: {type: number, minimum: 1, maximum: 2, description: "1, highest plate-frequency scale, [1, 2]"}
+              n: {type: integer, minimum: 3, maximum: 101, description: "number of scales, [3, 101]"}
+          damping: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 0.2},
+                    description: "1, plate modal damping ratios of the simulated plate, [0, 0.2]"}
+      oscillation_windows:
+        type: object
+        additionalProperties: false
+        required: [cases, window, t_end]
+        properties:
+          cases: {type: array, minItems: 1, maxItems: 2, items: {type: string}, description: "twin cases (reference first)"}
+          window: {type: number, exclusiveMinimum: 0, maximum: 60, description: "s, window length, (0, 60]"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 600, description: "s, end of the last window, (0, 600]"}
       ideal_solver:
         type: object
         additionalProperties: false
@@ -262,6 +289,7 @@ properties:
             ppf: {type: boolean}
             ideal: {type: boolean}
             seed_offset: {type: integer, minimum: 0}
+            robust_order: {enum: [0, 1, 2, 3], description: "shaped cases: overrides shaped.robust_order"}
             t_end: {type: number, exclusiveMinimum: 0, maximum: 600}
             during: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}
             after: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}}

@@ -7,7 +7,7 @@ import numpy as np
 from ..io.figures import plt, save_figure
 from .coupling import overlay
 
-__all__ = ["block_diagram", "figures"]
+__all__ = ["block_diagram", "figures", "sensitivity_table", "sensitivity_figure", "oscillation_windows"]
 
 R2D = 180 / np.pi
 
@@ -142,3 +142,74 @@ def figures(sims: dict, out: dict, config=None, inputs=None) -> None:
     th0 = {c: np.radians(config["cases"][c]["theta0_deg"]) for c in iv}
     mrp = [(t(c), np.tan((th0[c] - g(c, "angle_meas")) / 4), lb, st) for c, lb, st in zip(iv, lab, ("-", "--"))]
     overlay(out["fig_7_28"], mrp, "MRP", "Fig 7.28 MRP of the attitude error", **kw)
+
+
+RESIDUAL = "root_strain_p2p_after_microstrain"
+
+
+def sensitivity_table(grid, reference: str = "bang_bang"):
+    """The grid rows of the 7.3 sensitivity runs plus summary rows (``frequency_scale`` NaN): per
+    case and damping (and over every damping, ``zeta`` NaN) the worst residual strain over the
+    frequency range, and its ratio to the ``reference`` case's worst over the same plants."""
+    import pandas as pd
+
+    res = grid[grid["metric"] == RESIDUAL]
+    rows = []
+    for z in [*sorted(res["zeta"].unique()), None]:
+        sub = res if z is None else res[res["zeta"] == z]
+        worst = sub.groupby("case")["value"].max()
+        for case, w in worst.items():
+            base = {"case": case, "frequency_scale": float("nan"), "zeta": float("nan") if z is None else z}
+            rows.append({**base, "metric": f"worst_{RESIDUAL}", "value": w, "unit": "1e-6"})
+            if reference in worst:
+                rows.append({**base, "metric": f"worst_{RESIDUAL}_ratio_to_{reference}", "value": w / worst[reference],
+                             "unit": "1"})
+    return pd.concat([grid, pd.DataFrame(rows)], ignore_index=True)
+
+
+def sensitivity_figure(grid, path, config=None, inputs=None) -> None:
+    """Residual root strain over the plate-frequency scale, one panel per damping ratio."""
+    res = grid[grid["metric"] == RESIDUAL]
+    zetas = sorted(res["zeta"].unique())
+    fig, axes = plt.subplots(1, len(zetas), figsize=(3.4 * len(zetas), 3.3), sharey=True, squeeze=False)
+    styles = {"bang_bang": ("o-", "bang-bang"), "shaped": ("s-", "shaped (VA + ZVD, default)"),
+              "shaped_nominal": ("^--", "shaped (VA only)")}
+    for ax, z in zip(axes[0], zetas):
+        for case, d in res[res["zeta"] == z].groupby("case"):
+            d = d.sort_values("frequency_scale")
+            st, lab = styles.get(case, (".-", case))
+            ax.semilogy(d["frequency_scale"], d["value"], st, ms=3.5, lw=1.0, label=lab)
+        ax.axvline(1.0, color="0.6", lw=0.8)
+        ax.set_xlabel("plate frequency / design frequency")
+        ax.set_title(f"plate damping {z:g}", fontsize=9)
+        ax.grid(alpha=0.3, which="both")
+    axes[0, 0].set_ylabel("residual root strain p2p (micro strain)")
+    axes[0, 0].legend(fontsize=7)
+    fig.suptitle("7.3 torques on off-design plates (designed on scale 1)", fontsize=10)
+    fig.tight_layout()
+    save_figure(fig, path, config=config, inputs=inputs)
+
+
+def oscillation_windows(sims: dict, period: float, window: float, t_end: float):
+    """Root-strain oscillation (``root_strain_oscillation_during_microstrain``'s reading: filtered
+    strain minus its one-period moving average, peak-to-peak) in consecutive windows of
+    ``window`` s from 0 to ``t_end``, per case of ``sims`` ({case: data with t, strain_filt})."""
+    import pandas as pd
+
+    from ..control import metrics as mt
+
+    rows = []
+    for case, d in sims.items():
+        t, ue = np.asarray(d["t"]), 1e6 * np.asarray(d["strain_filt"])
+        for a in np.arange(0.0, t_end - 1e-9, window):
+            b = min(a + window, t_end)
+            rows.append({"case": case, "t0_s": a, "t1_s": b, "metric": "root_strain_oscillation_microstrain",
+                         "value": mt.oscillation_p2p_in_window(t, ue, a, b, period), "unit": "1e-6"})
+    table = pd.DataFrame(rows)
+    cases = list(sims)
+    if len(cases) == 2:
+        a, b = (table[table["case"] == c].reset_index(drop=True) for c in cases)
+        ratio = a[["t0_s", "t1_s"]].assign(case=f"{cases[1]}/{cases[0]}", metric="root_strain_oscillation_ratio",
+                                           value=b["value"] / a["value"], unit="1")
+        table = pd.concat([table, ratio[table.columns]], ignore_index=True)
+    return table

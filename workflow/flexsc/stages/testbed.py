@@ -17,7 +17,7 @@ from ..testbed import twin as tw
 from . import coupling as stc
 
 __all__ = ["check_testbed", "instruments_from_config", "setup_for", "shaped_torque", "torque_profile", "run_case",
-           "run_data", "case_metrics"]
+           "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -57,6 +57,18 @@ def check_testbed(cfg: dict) -> None:
                     _err(f"testbed.cases.{name}.{key}", c[key], "> 0")
         if c["kind"] == "shaped" and cfg["shaped"]["t0"] + cfg["shaped"]["duration"] > c["t_end"]:
             _err("testbed.shaped.duration", cfg["shaped"]["duration"], f"<= t_end - t0 of case {name}")
+        if "robust_order" in c and c["kind"] != "shaped":
+            _err(f"testbed.cases.{name}.robust_order", c["robust_order"], "only on a case of kind shaped")
+    sens = cfg["sensitivity"]
+    for name in sens["cases"]:
+        if name not in cfg["cases"] or cfg["cases"][name]["kind"] == "smc":
+            _err("testbed.sensitivity.cases", name, "open-loop cases (kind bang_bang or shaped) of testbed.cases")
+    for name in cfg["oscillation_windows"]["cases"]:
+        if name not in cfg["cases"] or cfg["cases"][name]["kind"] != "smc":
+            _err("testbed.oscillation_windows.cases", name, "closed-loop cases (kind smc) of testbed.cases")
+    fr = sens["frequency_scale"]
+    if not fr["min"] < 1.0 < fr["max"]:
+        _err("testbed.sensitivity.frequency_scale", fr, "min < 1 < max (the design plant inside the range)")
 
 
 def instruments_from_config(c: dict) -> tw.Instruments:
@@ -82,30 +94,44 @@ def slew_angle(cfg: dict, plant) -> float:
     return mv.bang_bang_angle(plant.J_total, b["t0"], b["t_switch"], b["t_end"], b["level"])
 
 
-def shaped_torque(cfg: dict, plant) -> mv.VATorque:
+def shaped_torque(cfg: dict, plant, robust_order: int | None = None):
+    """The VA torque (chapter 5 solver) designed on ``plant``, convolved with the classic shaper of
+    ``robust_order`` (default ``shaped.robust_order``; 0: the VA torque alone) on free-hub mode
+    ``shaped.robust_mode``."""
     s = cfg["shaped"]
-    return mv.design_va_torque(plant, slew_angle(cfg, plant), s["t0"], s["duration"], s["n_intervals"], s["n_modes"],
-                               order=s["order"], tau_max=cfg["instruments"]["wheel"]["torque_limit"],
-                               formulation=s["formulation"], tol=s["tol"], maxiter=s["maxiter"],
-                               max_residual=s["max_residual"])
+    va = mv.design_va_torque(plant, slew_angle(cfg, plant), s["t0"], s["duration"], s["n_intervals"], s["n_modes"],
+                             order=s["order"], tau_max=cfg["instruments"]["wheel"]["torque_limit"],
+                             formulation=s["formulation"], tol=s["tol"], maxiter=s["maxiter"],
+                             max_residual=s["max_residual"])
+    order = int(s["robust_order"] if robust_order is None else robust_order)
+    return mv.robust_torque(va, plant, order, int(s["robust_mode"]))
 
 
-def torque_profile(cfg: dict, plant, kind: str):
+def torque_profile(cfg: dict, plant, kind: str, robust_order: int | None = None):
     if kind == "bang_bang":
         b = cfg["bang_bang"]
         return mv.bang_bang(b["t0"], b["t_switch"], b["t_end"], b["level"])
-    return shaped_torque(cfg, plant)
+    return shaped_torque(cfg, plant, robust_order)
 
 
-def run_case(cfg: dict, plant, case: str, ppf_design: cp.PPF | None = None) -> dict:
+def run_case(cfg: dict, plant, case: str, ppf_design: cp.PPF | None = None, frequency_scale: float = 1.0,
+             zeta: float | None = None) -> dict:
     """One case: the twin (instruments on) or, for ``ideal: true``, the continuous ideal simulation.
     ``ppf_design``: the PPF of the coupling stage (results/coupling/plant.h5), used by every case
-    with ``ppf: true`` (the twin uses the simulation's design)."""
+    with ``ppf: true`` (the twin uses the simulation's design).  ``frequency_scale`` and ``zeta``
+    make the simulated plate differ from the design plant (plate frequencies times the scale,
+    modal damping ``zeta`` instead of ``testbed.zeta``); the torques are designed on the design
+    plant (the 7.3 sensitivity study)."""
     c = cfg["cases"][case]
-    plant = plant.with_damping(cfg["zeta"])
+    design = plant.with_damping(cfg["zeta"])
+    plant = design.with_frequency_scale(frequency_scale).with_damping(cfg["zeta"] if zeta is None else zeta)
     setup = setup_for(cfg, case)
     if c["kind"] != "smc":
-        ctl = tw.OpenLoopTorque(torque_profile(cfg, plant, c["kind"]))
+        torque = torque_profile(cfg, design, c["kind"], c.get("robust_order"))
+        if c["kind"] == "shaped" and torque.t0 + torque.duration > c["after"][0]:
+            raise ValueError(f"testbed case {case}: the shaped torque ends at {torque.t0 + torque.duration:.2f} s, "
+                             f"after the start {c['after'][0]} s of its 'after' window")
+        ctl = tw.OpenLoopTorque(torque)
         ppf = None
     else:
         law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
@@ -170,3 +196,30 @@ def case_metrics(cfg: dict, case: str, run: dict, plant, book: dict) -> list[dic
                             trend_window=cfg["trend_window"], reached_frac=cfg["reached_frac"],
                             has_ppf=bool(c.get("ppf", False)))
     return mt.metric_rows(case, vals, book.get(case, {}))
+
+
+SENSITIVITY_METRICS = ("root_strain_p2p_after_microstrain", "root_strain_amplitude_after_microstrain",
+                       "root_strain_oscillation_during_microstrain", "rate_jitter_p2p_after_dps",
+                       "final_attitude_deg", "peak_wheel_torque_Nm")
+
+
+def sensitivity_grid(sens: dict) -> tuple[np.ndarray, np.ndarray]:
+    """(frequency scales, damping ratios) of config ``testbed.sensitivity``."""
+    f = sens["frequency_scale"]
+    return np.linspace(f["min"], f["max"], int(f["n"])), np.asarray(sens["damping"], float)
+
+
+def sensitivity_rows(cfg: dict, plant, case: str) -> list[dict]:
+    """The 7.3 metrics of one open-loop case on every off-design plant of ``testbed.sensitivity``
+    (torque designed on the design plant, twin with its instruments and noise)."""
+    scales, zetas = sensitivity_grid(cfg["sensitivity"])
+    rows = []
+    for z in zetas:
+        for f in scales:
+            run = run_case(cfg, plant, case, frequency_scale=float(f), zeta=float(z))
+            sim_plant = plant.with_frequency_scale(float(f))
+            vals = {r["metric"]: r for r in case_metrics(cfg, case, run, sim_plant, {})}
+            for m in SENSITIVITY_METRICS:
+                rows.append({"case": case, "frequency_scale": float(f), "zeta": float(z), "metric": m,
+                             "value": vals[m]["value"], "unit": vals[m]["unit"]})
+    return rows

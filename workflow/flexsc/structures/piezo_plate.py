@@ -148,6 +148,14 @@ class PiezoHubPlate:
     def with_damping(self, zeta: float) -> "PiezoHubPlate":
         return replace(self, zeta=float(zeta))
 
+    def with_frequency_scale(self, scale: float) -> "PiezoHubPlate":
+        """Every plate frequency times ``scale`` (a stiffness error E -> scale^2 E; mode shapes,
+        D and B_a unchanged): the off-design plants of the 7.3 sensitivity study."""
+        if not scale > 0:
+            raise ValueError(f"frequency scale must be > 0, got {scale}")
+        return replace(self, omega=self.omega * float(scale),
+                       omega_bare=None if self.omega_bare is None else self.omega_bare * float(scale))
+
     def mass_matrix(self) -> np.ndarray:
         n = self.n
         M = np.eye(n + 1)

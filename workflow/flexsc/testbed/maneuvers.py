@@ -15,6 +15,15 @@ free-hub frequencies nu_j and the modal damping, and the torque is tau = J_total
 "mean" angle (J theta + D^T eta)/J follows tau/J exactly, and eta = 0 after the slew, so the
 final angle is the rigid one).
 
+Robust shaped torque [invented design]: the VA profile is zero-vibration only at the design
+frequencies; its residual grows fast with a frequency error (a long staircase has large
+higher moments int F t^2 e^{-s t}).  :func:`robust_torque` convolves it with a classic ZV/ZVD/ZVDD
+shaper (Eq 5.32-5.41 binomial impulses, amplitudes > 0 summing to 1) on one free-hub mode: the
+residual of the convolution is the product of the two residual functions, so the ZVD's flat
+zero at the design frequency makes the product small over a band; the peak torque cannot grow
+(a convex combination of shifted copies), the final angle is unchanged, and the profile is
+longer by the shaper's duration (one damped period for the ZVD).
+
 The chapter 5 solver is three-axis (quaternion end state).  An axis with a0_i = 0 gives a zero
 rate-constraint row that its normalisation divides by zero (NaN), so the single-axis slew is
 posed as the same rotation about the eigen-axis e = (1, 1, 1)/sqrt 3 of a body with equal axes
@@ -30,7 +39,8 @@ import scipy.linalg as la
 
 from ..shaping import shapers as sh
 
-__all__ = ["bang_bang", "free_hub_modes", "VATorque", "design_va_torque", "bang_bang_angle"]
+__all__ = ["bang_bang", "free_hub_modes", "VATorque", "design_va_torque", "bang_bang_angle", "RobustTorque",
+           "robust_torque"]
 
 
 def bang_bang(t0: float, t_switch: float, t_end: float, level: float):
@@ -100,3 +110,40 @@ def design_va_torque(plant, angle: float, t0: float, duration: float, n_interval
         raise ValueError(f"VA torque peak {np.abs(levels).max():.4f} N m exceeds the wheel's {tau_max} N m; "
                          f"lengthen the duration or use more intervals")
     return VATorque(t0=t0, duration=duration, levels=levels, nu=nu, result=res)
+
+
+@dataclass(frozen=True)
+class RobustTorque:
+    """A torque profile convolved with an impulse shaper: tau(t) = sum_i A_i base(t - t_i)."""
+    base: VATorque
+    shaper: sh.Shaper
+    mode: int                    # 1-based free-hub mode the shaper is designed on
+
+    @property
+    def t0(self) -> float:
+        return self.base.t0
+
+    @property
+    def duration(self) -> float:
+        return self.base.duration + self.shaper.duration
+
+    @property
+    def levels(self) -> np.ndarray:
+        """The VA base levels (N m per interval, before the convolution)."""
+        return self.base.levels
+
+    def __call__(self, t: float) -> float:
+        return float(sum(a * self.base(t - ti) for a, ti in zip(self.shaper.amplitudes, self.shaper.times)))
+
+
+def robust_torque(base: VATorque, plant, order: int, mode: int = 1) -> RobustTorque | VATorque:
+    """``base`` convolved with the classic shaper of ``order`` (1 ZV, 2 ZVD, 3 ZVDD; 0: ``base``
+    itself) on free-hub mode ``mode`` (1-based) with the plant's modal damping."""
+    if order == 0:
+        return base
+    if order not in (1, 2, 3):
+        raise ValueError(f"robust shaper order must be 0, 1, 2 or 3, got {order}")
+    nu = free_hub_modes(plant)
+    if not 1 <= mode <= nu.size:
+        raise ValueError(f"robust shaper mode must be in [1, {nu.size}], got {mode}")
+    return RobustTorque(base=base, shaper=sh.classic_shaper(order, float(nu[mode - 1]), float(plant.zeta)), mode=mode)
