@@ -487,7 +487,7 @@ entries:
   - section: "7.3"
     table: testbed_metrics
     where: "case == 'bang_bang' and metric == 'final_attitude_deg'"
-    label: "hub attitude after the maneuver (bang-bang; the shaped run ends within 0.2 deg of it)"
+    label: "hub attitude after the maneuver (bang-bang; the shaped run ends within 0.3 deg of it)"
     quantity: "angle"
     unit: "deg"
     computed: value
