@@ -422,16 +422,18 @@ entries:
     tolerance: 0.15     # "about 40 s"
   - section: "6.3.2.1"
     table: attitude_metrics
-    where: "case == 'smc_hub_plate' and metric == 'initial_tip_amplitude_mm'"
-    label: "hub-plate 60 deg slew: plate-tip vibration amplitude at the beginning (half peak-to-peak, first 10 s)"
+    where: "case == 'smc_hub_plate' and metric == 'tip_vibration_amplitude_mm'"
+    label: "hub-plate 60 deg slew: plate-tip vibration amplitude at the beginning (peak-to-peak, tip_vibration_amplitude_mm)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
     book: book
     tolerance: 0.1
     evidence: >-
-      half peak-to-peak over the first 10 s; twice it (the peak-to-peak) is within 1 % of the book's 4.2 mm,
-      so the book probably quotes the peak-to-peak excursion (docs/attitude.md, Sliding mode on MRPs)
+      the one reading of "vibration amplitude" used for 6.3, 6.4 and 7 (flexsc.control.metrics.vibration_amplitude:
+      the largest peak-to-peak, over any one-period window, of the tip minus its one-period moving average);
+      the 60 deg slew's largest swing is its first one, so it is the amplitude "at the beginning"
+      (docs/coupling_testbed.md, Amplitude reading)
   - section: "6.3.2.2"
     table: attitude_metrics
     where: "case == 'smc_spacecraft' and metric == 'settling_time_s'"
@@ -452,16 +454,16 @@ entries:
     book: book
   - section: "6.4.3"
     table: coupling_metrics
-    where: "case in ['slew_10deg', 'slew_10deg_ppf'] and metric == 'tip_amplitude_at_10s_mm'"
-    label: "10 deg slew, {case}: plate-tip vibration amplitude (half peak-to-peak over one period at 10 s)"
+    where: "case in ['slew_10deg', 'slew_10deg_ppf'] and metric == 'tip_vibration_amplitude_mm'"
+    label: "10 deg slew, {case}: vibration amplitude excited by the maneuver (largest peak-to-peak of the tip oscillation over one mode-1 period)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
     book: book
   - section: "6.4.3"
     table: coupling_metrics
-    where: "case == 'slew_10deg_ppf' and metric == 'tip_amplitude_at_15s_mm'"
-    label: "10 deg slew with PPF: vibration amplitude 15 s after the start"
+    where: "case == 'slew_10deg_ppf' and metric == 'tip_p2p_at_15s_mm'"
+    label: "10 deg slew with PPF: vibration amplitude 15 s after the start (peak-to-peak over one mode-1 period)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
@@ -476,20 +478,22 @@ entries:
     book: book
   - section: "6.4.4"
     table: coupling_metrics
-    where: "case in ['slew_60deg', 'slew_60deg_ppf'] and metric == 'tip_amplitude_at_10s_mm'"
-    label: "60 deg slew, {case}: plate-tip vibration amplitude at t = 10 s"
+    where: "case in ['slew_60deg', 'slew_60deg_ppf'] and metric == 'tip_p2p_at_10s_mm'"
+    label: "60 deg slew, {case}: plate-tip vibration amplitude at t = 10 s (peak-to-peak over one mode-1 period)"
     quantity: "amplitude"
     unit: "mm"
     computed: value
     book: book
     tolerance: 0.05
     evidence: >-
-      without PPF the amplitude depends only on the hub-plate (Table 6.1 lost; plate and root offset
-      reconstructed from chapter 7, docs/attitude.md Hub-plate); with PPF it matches
+      amplitude read as peak-to-peak, as 6.3.2.1's 4.2 mm (4.17 mm peak-to-peak) supports; without PPF
+      the amplitude depends only on the hub-plate (Table 6.1 lost; plate and root offset reconstructed
+      from chapter 7, docs/attitude.md Hub-plate); with PPF it depends on the designed gain
+      (docs/coupling_testbed.md, PPF design)
   # ---------------------------------------------------------------- chapter 7: testbed twin
   - section: "7.3"
     table: testbed_metrics
-    where: "case in ['bang_bang', 'shaped'] and metric == 'rate_jitter_after_dps'"
+    where: "case in ['bang_bang', 'shaped'] and metric == 'rate_jitter_p2p_after_dps'"
     label: "{case} torque: jitter of the measured rate after the maneuver"
     quantity: "rate jitter"
     unit: "deg/s"
@@ -498,14 +502,14 @@ entries:
   - section: "7.3"
     table: testbed_metrics
     where: "case == 'bang_bang' and metric == 'final_attitude_deg'"
-    label: "hub attitude after the maneuver (bang-bang; the shaped run ends within 0.2 deg of it)"
+    label: "hub attitude after the maneuver (bang-bang; the shaped run ends within 0.3 deg of it)"
     quantity: "angle"
     unit: "deg"
     computed: value
     book: book
   - section: "7.3"
     table: testbed_metrics
-    where: "case in ['bang_bang', 'shaped'] and metric == 'root_strain_amplitude_after_microstrain'"
+    where: "case in ['bang_bang', 'shaped'] and metric == 'root_strain_p2p_after_microstrain'"
     label: "{case} torque: root-strain vibration amplitude after the maneuver"
     quantity: "strain amplitude"
     unit: "1e-6"

@@ -235,6 +235,10 @@ fig_6_20.png: {chapter: 6, section: "6.3 Sliding-mode control", label: "Fig 6.20
   caption: "Fig 6.20: spacecraft SMC, wing-tip displacements (the book's axis label '(m)' read as mm)."}
 coupling_metrics.csv: {chapter: 6, section: "6.4 Coupling control", label: "coupling metrics",
   caption: "Settling times, peak tip vibration and peak voltages of the coupling-control slews (10 and 60 deg, with and without PPF)."}
+fig_coupling_ppf_tradeoff.png: {chapter: 6, section: "6.4 Coupling control", label: "PPF trade-off",
+  caption: "PPF gain design: slowest decay rate and mode damping of the hub-clamped loop (Eq 6.61), static softening along B_a and the Eq 6.62 margin, and the design slew's voltage range over the static softening kappa_s; the chosen design marked."}
+coupling_attitude_law_study.csv: {chapter: 6, section: "6.4 Coupling control", label: "6.4.3 attitude-law study",
+  caption: "6.4.3 attitude-law readings with and without PPF: time to target, vibration amplitude (peak-to-peak), voltage range, torque and rate jitter, and the section's three statements tested."}
 fig_6_22.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.22",
   caption: "Fig 6.22: piezoelectric actuation voltage of the 10 deg coupling-control slew."}
 fig_6_23.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.23",
@@ -261,6 +265,12 @@ fig_6_32.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.32",
 # --- Chapter 7: the air-bearing testbed (digital twin) --------------------------------------
 testbed_metrics.csv: {chapter: 7, section: "7 Testbed twin", label: "testbed metrics",
   caption: "Settling times, peak strains and voltages of the testbed twin's runs (the numbers of 7.3 and 7.4)."}
+testbed_7_3_sensitivity.csv: {chapter: 7, section: "7.3 Attitude maneuver", label: "7.3 sensitivity",
+  caption: "7.3 comparison on off-design plates: residual root strain, strain oscillation, rate jitter and final angle of the bang-bang, the robust shaped (VA + ZVD) and the VA-only torques over plate-frequency scales and damping ratios (torques designed on the nominal plate), and the worst residual within the frequency range per profile and damping."}
+fig_7_3_sensitivity.png: {chapter: 7, section: "7.3 Attitude maneuver", label: "7.3 sensitivity",
+  caption: "Residual root strain (peak-to-peak after the maneuver) of the 7.3 torques over the plate-frequency scale, one panel per plate damping ratio; the torques are designed on the nominal plate (scale 1)."}
+testbed_7_4_oscillation_windows.csv: {chapter: 7, section: "7.4 Coupling control experiment", label: "7.4 oscillation by window",
+  caption: "Root-strain oscillation of the 60 deg twin slew (filtered strain minus its one-period moving average, peak-to-peak) in consecutive windows, attitude control alone and with PPF, and their ratio: where in the slew the PPF acts."}
 fig_7_1.png: {chapter: 7, section: "7.2 Testbed hardware", label: "Fig 7.1 (twin)",
   caption: "Fig 7.1 (project's own: the book's figure is a photograph/schematic of the hardware): the signal chain of the testbed's digital twin (FOG, strain gauges, wheel, piezo amplifier)."}
 fig_7_4.png: {chapter: 7, section: "7.3 Bang-bang vs shaped slew", label: "Fig 7.4",

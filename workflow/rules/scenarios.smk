@@ -6,17 +6,17 @@
 
 rule scenario_run:
     output:
-        validation="results/scenarios/{scenario}/validation.csv",
-        config="results/scenarios/{scenario}/config.yaml",
+        validation=results("scenarios/{scenario}/validation.csv"),
+        config=results("scenarios/{scenario}/config.yaml"),
     params:
         overlay=lambda w: SCENARIOS[w.scenario],
         config_sha256=SCENARIO_BASE_SHA256,
         workflow_code=WORKFLOW_CODE_SHA256,
         snakefile=checkout_file("Snakefile"),
     log:
-        "logs/scenarios/{scenario}.log",
+        logs("scenarios/{scenario}.log"),
     benchmark:
-        "benchmarks/scenarios/{scenario}.tsv"
+        benchmarks("scenarios/{scenario}.tsv")
     resources:
         mem_mb=4000,
         runtime=60,
@@ -30,16 +30,16 @@ rule scenario_run:
 rule scenario_comparison:
     input:
         book=results("validation/validation.csv"),
-        scenarios=expand("results/scenarios/{scenario}/validation.csv", scenario=list(SCENARIOS)),
+        scenarios=expand(results("scenarios/{scenario}/validation.csv"), scenario=list(SCENARIOS)),
     output:
-        csv="results/scenarios/comparison.csv",
-        figure="results/scenarios/comparison.png",
+        csv=results("scenarios/comparison.csv"),
+        figure=results("scenarios/comparison.png"),
     params:
         scenarios=list(SCENARIOS),
     log:
-        "logs/scenarios/comparison.log",
+        logs("scenarios/comparison.log"),
     benchmark:
-        "benchmarks/scenarios/comparison.tsv"
+        benchmarks("scenarios/comparison.tsv")
     resources:
         mem_mb=500,
         runtime=2,

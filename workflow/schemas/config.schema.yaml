@@ -117,15 +117,22 @@ properties:
                 y_c: {type: number, unit: "m", source: "invented: patch layout (docs/coupling_testbed.md, Invented parts)", description: "patch centre from the plate mid-line"}
                 face: {enum: [1, -1], unit: "-", source: "invented: patch layout (docs/coupling_testbed.md, Invented parts)", description: "+1: +z face, -1: -z face"}
                 channel: {enum: [0], unit: "-", source: "invented: patch layout (docs/coupling_testbed.md, Invented parts)", description: "voltage channel (one channel)"}
-      ppf: &ppf_cfg
+      ppf:
         type: object
         description: "PPF compensators (Eq 6.59-6.62), one per retained mode (Lambda_c = Lambda)"
         additionalProperties: false
-        required: [xi_c, kappa]
+        required: [xi_c, rule, kappa, kappa_grid, kappa_max, voltage_margin, n_steps, design_case, design_t_end]
         properties:
           xi_c: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.4.3, 7.4", description: "compensator damping"}
-          kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: gain rule, 20 % margin (docs/coupling_testbed.md, Invented parts)", description: "fraction of the Eq 6.62 stability limit"}
-          n_c: {type: integer, minimum: 1, maximum: 20, unit: "1", source: "6.4.2 (Lambda_c = Lambda: one per mode)", description: "compensators on the first n_c modes (testbed; the coupling stage puts one on every retained mode)"}
+          rule: {enum: [designed, equal_share], unit: "-", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed: per-filter gains maximising the slowest 6.61 decay rate under the softening and voltage bounds; equal_share: kappa / n_c per filter"}
+          kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: gain rule, 20 % margin (docs/coupling_testbed.md, Invented parts)", description: "equal_share rule: static softening kappa_s (fraction of the 6.62 limit), (0, 1)"}
+          kappa_grid: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: static softening values scanned, each in (0, 1)"}
+          kappa_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: bound on the static softening kappa_s, (0, 1)"}
+          voltage_margin: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: the design slew's voltage inside this fraction of each limit, (0, 1]"}
+          n_steps: {type: integer, minimum: 1, maximum: 40, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: simplex grid of the per-filter split, step kappa_s / n_steps, 1..40"}
+          design_case: {type: string, unit: "-", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: the coupling case (with ppf) whose slew bounds the voltage"}
+          design_t_end: {type: number, exclusiveMinimum: 0, maximum: 600, unit: "s", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: simulated length of the design slew, (0, 600]"}
+          n_c: {type: integer, minimum: 1, maximum: 20, unit: "1", source: "6.4.2 (Lambda_c = Lambda: one per mode)", description: "compensators (first n_c modes), 1..20; default all retained modes"}
       voltage_limits: &vlim
         type: array
         minItems: 2
@@ -150,6 +157,13 @@ properties:
         properties:
           trend_window: {type: number, exclusiveMinimum: 0, maximum: 60, unit: "s", source: "invented: metric definition (docs/coupling_testbed.md, Metric definitions)", description: "moving-average window of the trend of rate_jitter"}
           reached_frac: {type: number, exclusiveMinimum: 0, maximum: 0.5, unit: "1", source: "invented: metric definition (docs/coupling_testbed.md, Metric definitions)", description: "band of attitude_reached_s, a fraction of the slew"}
+      attitude_law_study:
+        type: object
+        minProperties: 1
+        description: "6.4.3 attitude-law readings: name -> [case without PPF, case with PPF] (coupling case names)"
+        unit: "-"
+        source: "6.4.3 (docs/coupling_testbed.md, 6.4.3 attitude law)"
+        additionalProperties: {type: array, minItems: 2, maxItems: 2, items: {type: string}, unit: "-", source: "6.4.3 (docs/coupling_testbed.md, 6.4.3 attitude law)", description: "[case without PPF, case with PPF]"}
       cases:
         type: object
         description: "one simulation per case: theta0_deg is the initial attitude error, slewed to 0"
@@ -172,8 +186,8 @@ properties:
     type: object
     description: "Digital twin of the air-bearing testbed (book chapter 7, Table 7.1; docs/coupling_testbed.md)"
     additionalProperties: false
-    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, ppf, bang_bang, shaped, ideal_solver,
-               trend_window, reached_frac, cases]
+    required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, sensitivity,
+               oscillation_windows, ideal_solver, trend_window, reached_frac, cases]
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
@@ -244,7 +258,6 @@ properties:
               dac_bits: {type: integer, minimum: 4, maximum: 32, unit: "1", source: "invented: DS2103-class D/A", description: "D/A resolution"}
               dac_full_scale_V: {type: number, exclusiveMinimum: 0, maximum: 100, unit: "V", source: "invented: DS2103-class D/A", description: "D/A full scale +-"}
               enabled: {type: boolean, unit: "-", source: "invented: instrument switch", description: "model the D/A and the amplifier"}
-      ppf: *ppf_cfg
       bang_bang:
         type: object
         description: "the bang-bang torque of 7.3"
@@ -259,7 +272,8 @@ properties:
         type: object
         description: "the shaped torque of 7.3: a variable-amplitude design by the chapter 5 solver, |tau| <= the wheel limit"
         additionalProperties: false
-        required: [t0, duration, n_intervals, n_modes, order, formulation, tol, maxiter, max_residual]
+        required: [t0, duration, n_intervals, n_modes, order, formulation, tol, maxiter, max_residual, robust_order,
+                   robust_mode]
         properties:
           t0: {type: number, minimum: 0, unit: "s", source: "7.3 (start at 5 s)", description: "start of the torque"}
           duration: {type: number, exclusiveMinimum: 0, maximum: 300, unit: "s", source: "invented: the 7.3 shaped design is not given (docs/coupling_testbed.md, Invented parts)", description: "duration of the shaped slew"}
@@ -270,6 +284,34 @@ properties:
           tol: {type: number, exclusiveMinimum: 0, unit: "1", source: "invented: numerical setting", description: "SLSQP ftol"}
           maxiter: {type: integer, minimum: 1, unit: "1", source: "invented: numerical setting", description: "SLSQP iterations"}
           max_residual: {type: number, exclusiveMinimum: 0, unit: "1", source: "invented: numerical setting", description: "largest constraint residual of the design"}
+          robust_order: {enum: [0, 1, 2, 3], unit: "-", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "classic shaper convolved with the VA torque: 0 none, 1 ZV, 2 ZVD, 3 ZVDD"}
+          robust_mode: {type: integer, minimum: 1, maximum: 20, unit: "1", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "1-based free-hub mode of the robust shaper"}
+      sensitivity:
+        type: object
+        description: "the 7.3 comparison on off-design plates (torques designed on the nominal plate)"
+        additionalProperties: false
+        required: [cases, frequency_scale, damping]
+        properties:
+          cases: {type: array, minItems: 1, items: {type: string}, unit: "-", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "open-loop cases of testbed.cases"}
+          frequency_scale:
+            type: object
+            additionalProperties: false
+            required: [min, max, n]
+            properties:
+              min: {type: number, minimum: 0.5, maximum: 1, unit: "1", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "lowest plate-frequency scale, [0.5, 1]"}
+              max: {type: number, minimum: 1, maximum: 2, unit: "1", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "highest plate-frequency scale, [1, 2]"}
+              n: {type: integer, minimum: 3, maximum: 101, unit: "1", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "number of scales, [3, 101]"}
+          damping: {type: array, minItems: 1, items: {type: number, minimum: 0, maximum: 0.2}, unit: "1", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)",
+                    description: "plate modal damping ratios of the simulated plate, [0, 0.2]"}
+      oscillation_windows:
+        type: object
+        description: "the 7.4 strain oscillation per window (evidence of the first swing before the PPF acts)"
+        additionalProperties: false
+        required: [cases, window, t_end]
+        properties:
+          cases: {type: array, minItems: 1, maxItems: 2, items: {type: string}, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md)", description: "twin cases (reference first)"}
+          window: {type: number, exclusiveMinimum: 0, maximum: 60, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md)", description: "window length, (0, 60]"}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 600, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md)", description: "end of the last window, (0, 600]"}
       ideal_solver:
         type: object
         additionalProperties: false
@@ -297,6 +339,7 @@ properties:
             ppf: {type: boolean, unit: "-", source: "7.4", description: "with PPF (case 2) or SMC only (case 1)"}
             ideal: {type: boolean, unit: "-", source: "invented: the ideal simulation of 7.4.3", description: "true: every instrument off (Instruments.ideal)"}
             seed_offset: {type: integer, minimum: 0, unit: "-", source: "invented: seed", description: "added to testbed.seed"}
+            robust_order: {enum: [0, 1, 2, 3], unit: "-", source: "invented: 7.3 robust shaped torque (docs/coupling_testbed.md, 7.3 robustness)", description: "shaped cases: overrides shaped.robust_order"}
             t_end: {type: number, exclusiveMinimum: 0, maximum: 600, unit: "s", source: "invented: 7.3 runs 35 s (the book's axes 30 s), 7.4 runs 60 s (docs/coupling_testbed.md)", description: "simulated time"}
             during: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, unit: "s", source: "invented: metric windows (docs/coupling_testbed.md, Metric definitions)", description: "[start, end] of the 'during the maneuver' window"}
             after: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, unit: "s", source: "invented: metric windows (docs/coupling_testbed.md, Metric definitions)", description: "[start, end] of the 'after the maneuver' window; from trend_window/2 past the maneuver"}
