@@ -344,6 +344,8 @@ smart_beam:
     damping_model: complex_rate   # how zeta_structure enters: decay rate 0.005 1/s on every spinning mode
                            # (evidence: results/tables/ppf_damping_models.csv, docs/smart_beam.md, Gaps
                            # closed); nonspinning: modal damping of the non-spinning modes
+    tune_to: bare          # filters K_c = omega_i^2, C_c = 2 zeta_c omega_i from the bare host beam's modes (the
+                           # book's printed K_c at rest are its Table 3.4 row); patched: the beam with its patches
     zeta_c: 0.5            # compensator damping ratio (book: C_c = omega_i)
     q_energy: 1.0          # state weight on 2 x mechanical energy [1/J]
     r_rel: 1.0e-2          # voltage weight r = r_rel / voltage_limit^2 [1/V^2]
@@ -385,6 +387,10 @@ smart_beam:
       zeta_c: [0.5, 0.2]
       t_ramp: [10.0, 25.0, 50.0]   # s, ramp 0 -> ramp.Omega_end
       substeps: 2          # exponential-midpoint steps per ramp.dt_out
+    design_speed:          # 4.3.2: the readings of the beam behind the 1.2 pi rad/s vector, the book's G as a case
+      readings: [bare, patched, printed_mass, patch_mass_only, patch_stiffness_only, patch_offset_2x, I_s_centroid,
+                 e_along_z, swapped_EI, mesh_10, mesh_20]   # flexsc.stages.smart_beam_errata.READINGS
+      gain_scales: [0.001, 0.003, 0.01, 0.03, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]   # common factors on the book's printed G
 
 # === input shaping (book 5.2-5.4; docs/shaping.md) ===
 # Rest-to-rest slews of the spacecraft with rotating wings by variable-amplitude input

@@ -26,11 +26,27 @@ def setup(cfg):
     return _ppf_setup(cfg)
 
 
-def test_compensator_follows_structure_and_speed_below_critical(setup, cfg):
-    sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = setup
+@pytest.mark.parametrize("tune_to", ["patched", "bare"])
+def test_compensator_follows_structure_and_speed_below_critical(cfg, tune_to):
+    """K_c = omega_i^2, C_c = 2 zeta_c omega_i of the modes ``ppf.tune_to`` names: the design model's
+    (patched) or the bare host beam's, the latter checked against a dense eigensolution of the bare
+    beam's quadratic problem at the run speed."""
+    import scipy.linalg as la
+
+    c = {**cfg, "ppf": {**cfg["ppf"], "tune_to": tune_to}}
+    sb, rm, Om, Om_c, replaced, Ta, Ts, Kc, Cc, D, acts, sens = _ppf_setup(c)
     assert Om < Om_c and replaced == (cfg["ppf"]["Omega_book"] >= Om_c)
-    np.testing.assert_allclose(np.sqrt(Kc), rm.frequency[:5])
-    np.testing.assert_allclose(Cc, 2 * cfg["ppf"]["zeta_c"] * rm.frequency[:5])
+    if tune_to == "patched":
+        w = rm.frequency[:5]
+    else:
+        M, G, K = (X.toarray() for X in sb.bare.at_spin(Om, None))
+        n = M.shape[0]
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-la.solve(M, K), -la.solve(M, G)]])
+        lam = la.eigvals(A)
+        w = np.sort(lam.imag[lam.imag > 1e-6])[:5]
+        assert np.abs(w / rm.frequency[:5] - 1).max() > 1e-3     # the patches do move the modes
+    np.testing.assert_allclose(np.sqrt(Kc), w, rtol=1e-8)
+    np.testing.assert_allclose(Cc, 2 * cfg["ppf"]["zeta_c"] * w, rtol=1e-8)
 
 
 def test_ppf_polarity_adds_damping_to_mode_1(setup):
@@ -178,3 +194,20 @@ def test_real_form_only_for_conjugate_structured_models(setup, cfg):
     with pytest.raises(ValueError, match="criterion"):
         optimise_ppf_gains(m, Kc, Cc, Ta, Ts, Qz[:m.A.shape[0], :m.A.shape[0]], r, (-2, 4), seed=0,
                            criterion="bogus")
+
+
+def test_design_speed_readings_critical_speed_and_f1_speed(cfg):
+    """The critical speed depends on K0 and K_Omega only: moving I_s (the inertia) leaves it, moving m
+    does not; the f1 speed is a root of f1(Omega) = target below the critical speed."""
+    from flexsc.stages.smart_beam_errata import design_speed_readings
+    from flexsc.structures.smart_beam import build_smart_beam, spin_frequencies
+
+    f = [0.3143, 1.78, 1.78, 3.04, 7.32]
+    r = {x["reading"]: x for x in design_speed_readings(cfg, ["bare", "I_s_centroid", "printed_mass"], f)}
+    assert abs(r["I_s_centroid"]["Omega_critical"] / r["bare"]["Omega_critical"] - 1) < 1e-7   # rounding of the bracketed root
+    assert abs(r["I_s_centroid"]["f_rest_hz"][1] / r["bare"]["f_rest_hz"][1] - 1) > 1e-2
+    assert r["printed_mass"]["Omega_critical"] < 0.95 * r["bare"]["Omega_critical"]
+    Om1 = r["bare"]["Omega_f1"]
+    assert 0 < Om1 < r["bare"]["Omega_critical"]
+    assert abs(spin_frequencies(build_smart_beam(cfg).bare, Om1, 1)[0] / (2 * np.pi) - f[0]) < 1e-5
+    assert np.all(np.isnan(r["bare"]["f_book_speed_hz"]))       # 1.2 pi is past the bare beam's critical speed

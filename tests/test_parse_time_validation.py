@@ -64,6 +64,8 @@ CASES = {
     "run_named_after_a_book_directory": ({"run": {"name": "tables"}}, ["run.name", "'tables'", "not a directory"]),
     "lqr_speed_past_critical": ({"smart_beam": {"lqr": {"Omega": 3.9}}},
                                 ["smart_beam.lqr.Omega", "3.9", "critical speed"]),
+    "ppf_speed_past_critical_not_substituted": ({"smart_beam": {"ppf": {"Omega_book": 3.9}}},
+                                                ["smart_beam.ppf.Omega_book", "3.9", "critical speed"]),
     # the book set uses the printed J(gamma) of Eq 3.4: a platform it would ignore is refused
     "platform_inertia_ignored_by_the_book_set": ({"spacecraft": {"platform_inertia": [5333.4, 5333.4, 3333.4]}},
                                                  ["spacecraft.platform_inertia", "parameter_set: book", "Eq 3.4"]),

@@ -38,6 +38,7 @@ smart_beam:
     damping_models: [nonspinning, complex_rate]
     random: {seeds: [7, 8], directions: [z, yz]}
     ramp: {zeta_c: [0.5], t_ramp: [10.0]}
+    design_speed: {readings: [bare, patched, printed_mass], gain_scales: [0.1, 1.0]}
 spacecraft:
   gamma_grid_deg: {start: 0.0, stop: 180.0, step: 15.0}
   bode: {f_min_hz: 0.05, f_max_hz: 10.0, n_points: 200}

@@ -304,9 +304,30 @@ entries:
     book: book
     tolerance: 0.05
     evidence: >-
-      the book's G depends on its unprinted sensor/amplifier scaling and patch layout, and the design
-      speed 1.2 pi rad/s is past this model's critical speed (runs at 3.4 rad/s) (docs/smart_beam.md,
-      Deviations 1, 3)
+      filters tuned to the bare host beam (ppf.tune_to: bare, the book's reading: its rest K_c are the
+      Table 3.4 row of Example III); tuned_to, value_bare, value_patched in ppf_gains.csv (docs/smart_beam.md, Deviations 3)
+    overrides:
+      - where: "speed == 'design' and quantity in ['Kc', 'Cc']"
+        status: erratum
+        evidence: >-
+          the book's design-speed K_c, C_c follow its own 1.2 pi rad/s vector (sec_4_3_2_book_rule.csv, within rounding), which
+          is no spectrum of this beam: every reading of sec_4_3_2_readings.csv diverges before 1.2 pi or misses the vector,
+          the critical speed depends only on K0 and K_Omega (docs/smart_beam.md, Deviations 1; docs/errata.md)
+      - where: "quantity == 'G'"
+        status: not_comparable
+        evidence: >-
+          the book's G carry its unprinted sensor/amplifier scaling and layout: G_book / G_model spreads over the filters
+          by 11.8 (design) and 83 (rest), so no common scaling maps one onto the other; the book's printed design-speed
+          compensator run on this model (sec_4_3_2_book_gains.csv) is unstable at its printed G and reaches the book's
+          closed-loop reductions within 5 % only at 0.3-0.5 x G, with 1.3-2.6 kV, over the 1000 V limit (docs/smart_beam.md, Deviations 3)
+  - section: "4.3.2 PPF gains, book rule"
+    table: sec_4_3_2_book_rule
+    label: "the book's rule on its 1.2 pi frequencies: {quantity} of filter {mode} from f = {frequency_hz} Hz"
+    quantity: "PPF parameter"
+    unit: "1"
+    computed: value
+    book: book
+    tolerance: 0.05     # f printed to 0.01 Hz: K_c of filter 1 moves by 3.1 % over the rounding (column rounding)
   - section: "4.3.2.1"
     table: ppf_impulse
     where: "loop == 'open'"
@@ -316,7 +337,10 @@ entries:
     computed: max_deflection_mm
     book: book_max_deflection_mm
     tolerance: 0.05
-    evidence: "impulse normalisation and damping model not printed (docs/smart_beam.md, Deviations 5)"
+    evidence: >-
+      run at 3.4 rad/s (1.2 pi is past critical); at the speed of the book's first filter (2.87 rad/s, sec_4_3_2_speed_cases.csv)
+      the peaks are lower still (2.6 / 25.5 mm): they grow as mode 1 softens toward the critical speed, so the peak at the
+      book's speed (past it) has no counterpart; the impulse normalisation is not printed (docs/smart_beam.md, Deviations 5)
   - section: "4.3.2.1"
     table: ppf_impulse
     label: "{loop} loop, fall of the tip envelope in 50 s, {direction}"
@@ -325,7 +349,9 @@ entries:
     computed: reduction_50s_pct
     book: book_reduction_50s_pct
     tolerance: 0.05
-    evidence: "damping 0.005 on the non-spinning modes gives ~1.1 % on mode 1 at speed (docs/smart_beam.md, Deviations 5)"
+    evidence: >-
+      the open-loop fall is set by how the 0.005 enters (ppf_damping_models.csv: 62.9-67.2 % nonspinning, 23.5-23.9 % as a
+      decay rate, the default) and by the speed (18.6 / 23.8 % at 2.87 rad/s, sec_4_3_2_speed_cases.csv) (docs/smart_beam.md, Deviations 5)
   - section: "4.3.2.2"
     table: ppf_random
     label: "random load, reduction of the peak tip {quantity}"
@@ -334,42 +360,47 @@ entries:
     computed: reduction_pct
     book: book_reduction_pct
     tolerance: 0.1
-    evidence: "white load excites modes the five filters do not control (docs/smart_beam.md, Deviations 6)"
+    evidence: >-
+      no reading of the text reaches "almost 80 %" (ppf_random_readings.csv, filters tuned to the bare beam, default damping:
+      peak reductions for the book's z tip load 49-56 % as mean of seeds 7-9, 38-62 % for single seeds; the bandwidth moves
+      them by < 0.3 points, a y or y+z load gives 40-56 %, the largest of any reading and measure is 58 %); the amplitude
+      reading (peak or standard deviation) cannot enter: the loop is linear, so the reduction is independent of the load scale
+      (docs/smart_beam.md, Deviations 6)
   - section: "4.3.2"
     item: "frequencies at Omega = 1.2 pi rad/s (0.32, 1.78, 1.78, 3.04, 7.32 Hz)"
     quantity: "f1"
     unit: "Hz"
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[0]"
     status: erratum
-    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+    evidence: "erratum: 1.2 pi rad/s is past the critical speed of every reading of the beam that keeps Table 3.4 (3.654 rad/s bare, 3.681 patched), the readings that do not diverge miss the vector (sec_4_3_2_readings.csv; docs/smart_beam.md, Deviations 1)"
   - section: "4.3.2"
     item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
     quantity: "f2"
     unit: "Hz"
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[1]"
     status: erratum
-    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+    evidence: "erratum: 1.2 pi rad/s is past the critical speed of every reading of the beam that keeps Table 3.4 (3.654 rad/s bare, 3.681 patched), the readings that do not diverge miss the vector (sec_4_3_2_readings.csv; docs/smart_beam.md, Deviations 1)"
   - section: "4.3.2"
     item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
     quantity: "f3"
     unit: "Hz"
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[2]"
     status: erratum
-    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+    evidence: "erratum: 1.2 pi rad/s is past the critical speed of every reading of the beam that keeps Table 3.4 (3.654 rad/s bare, 3.681 patched), the readings that do not diverge miss the vector (sec_4_3_2_readings.csv; docs/smart_beam.md, Deviations 1)"
   - section: "4.3.2"
     item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
     quantity: "f4"
     unit: "Hz"
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[3]"
     status: erratum
-    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+    evidence: "erratum: 1.2 pi rad/s is past the critical speed of every reading of the beam that keeps Table 3.4 (3.654 rad/s bare, 3.681 patched), the readings that do not diverge miss the vector (sec_4_3_2_readings.csv; docs/smart_beam.md, Deviations 1)"
   - section: "4.3.2"
     item: "frequencies at Omega = 1.2 pi rad/s, f2 .. f5 (1.78, 1.78, 3.04, 7.32 Hz)"
     quantity: "f5"
     unit: "Hz"
     book_ref: "book_values_smart_beam:ppf.frequencies_hz_at_1_2pi[4]"
     status: erratum
-    evidence: "erratum: 1.2 pi rad/s is past the smart beam's critical speed 3.681 rad/s (docs/smart_beam.md, Deviations 1)"
+    evidence: "erratum: 1.2 pi rad/s is past the critical speed of every reading of the beam that keeps Table 3.4 (3.654 rad/s bare, 3.681 patched), the readings that do not diverge miss the vector (sec_4_3_2_readings.csv; docs/smart_beam.md, Deviations 1)"
   # ---------------------------------------------------------------- chapter 5: input shaping
   - section: "5.3.2"
     table: shaping_residuals

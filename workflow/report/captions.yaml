@@ -113,6 +113,14 @@ ppf_damping_models.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF dam
   caption: "PPF results under alternative structural-damping models (project's study of a gap in the book)."}
 ppf_random_readings.csv: {chapter: 4, section: "4.3 PPF control", label: "PPF random readings",
   caption: "Readings of the random-load PPF reduction under the interpretations of the book's text (project's study of a gap in the book)."}
+sec_4_3_2_readings.csv: {chapter: 4, section: "4.3 PPF control", label: "4.3.2 design-speed readings",
+  caption: "Readings of the Example III beam: critical spin speed, frequencies at 1.2 pi rad/s and at the speed of the book's first filter, against the book's printed vector (evidence of the 4.3.2 erratum)."}
+sec_4_3_2_book_rule.csv: {chapter: 4, section: "4.3 PPF control", label: "4.3.2 book rule",
+  caption: "The book's own filter rule K_c = (2 pi f)^2, C_c = 2 zeta_c 2 pi f on its printed 1.2 pi rad/s frequencies, against its printed K_c, C_c."}
+sec_4_3_2_speed_cases.csv: {chapter: 4, section: "4.3 PPF control", label: "4.3.2 speed cases",
+  caption: "The PPF design and impulse case at the run speed and at the speed where the first mode is the book's first filter frequency."}
+sec_4_3_2_book_gains.csv: {chapter: 4, section: "4.3 PPF control", label: "4.3.2 book gains",
+  caption: "The book's printed design-speed compensator (K_c, C_c, common multiples of G) run on this model, and the ratio of the book's G to this model's gains."}
 spin_ramp_study.csv: {chapter: 4, section: "4.3 PPF control", label: "spin-ramp study",
   caption: "Spin-ramp settling over ramp rates and schedules (project's study of a gap in the book)."}
 fig_4_2.png: {chapter: 4, section: "4.2 Saturated LQR", label: "Fig 4.2",

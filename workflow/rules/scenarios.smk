@@ -20,7 +20,7 @@ rule scenario_run:
     resources:
         mem_mb=4000,
         runtime=60,
-    threads: max(workflow.cores or 1, 1)
+    threads: lambda wildcards: max(int(workflow.cores or 1), 1)   # the nested build takes the cores the run has
     conda:
         ENV
     script:

@@ -370,6 +370,10 @@ TARGETS["gaps_smart_beam"] = [
     results("tables/ppf_damping_models.csv"),
     results("tables/ppf_random_readings.csv"),
     results("tables/spin_ramp_study.csv"),
+    results("tables/sec_4_3_2_readings.csv"),
+    results("tables/sec_4_3_2_book_rule.csv"),
+    results("tables/sec_4_3_2_speed_cases.csv"),
+    results("tables/sec_4_3_2_book_gains.csv"),
 ] if SB["studies"]["enabled"] else []
 
 
@@ -446,3 +450,33 @@ rule spin_ramp_study:
         ENV
     script:
         "../scripts/spin_ramp_study.py"
+
+
+rule ppf_erratum_study:
+    input:
+        book=reference("book_values_smart_beam.yaml"),
+        model=results("modal/smart_beam.h5"),
+    output:
+        readings=report_file(results("tables/sec_4_3_2_readings.csv")),
+        rule=report_file(results("tables/sec_4_3_2_book_rule.csv")),
+        cases=report_file(results("tables/sec_4_3_2_speed_cases.csv")),
+        book_gains=report_file(results("tables/sec_4_3_2_book_gains.csv")),
+    params:
+        caption=report_caption(results("tables/sec_4_3_2_readings.csv"), results("tables/sec_4_3_2_book_rule.csv"),
+                               results("tables/sec_4_3_2_speed_cases.csv"), results("tables/sec_4_3_2_book_gains.csv")),
+        model=SB_MODEL,
+        ppf=SB["ppf"],
+        sim=SB["sim"],
+        study=SB["studies"]["design_speed"],
+    log:
+        logs("tables/ppf_erratum_study.log"),
+    benchmark:
+        benchmarks("tables/ppf_erratum_study.tsv")
+    threads: 1
+    resources:
+        mem_mb=500,
+        runtime=3,
+    conda:
+        ENV
+    script:
+        "../scripts/ppf_erratum_study.py"

@@ -1122,6 +1122,11 @@ properties:
           q_energy: {type: number, exclusiveMinimum: 0, unit: "1/J", source: "Eq 4.60; invented: value", description: "state weight on 2 x the mechanical energy"}
           r_rel: {type: number, exclusiveMinimum: 0, unit: "1", source: "invented: sets the voltage level (docs/smart_beam.md, deviation 4)", description: "voltage weight r = r_rel / voltage_limit^2"}
           log10_gain_bounds: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: -10, maximum: 10}, unit: "1", source: "invented: search range", description: "search range of log10 G_i (G in V/V)"}
+          tune_to:
+            enum: [bare, patched]
+            unit: "-"
+            source: "4.3.2: the printed K_c at rest are omega_i^2 of the bare Example III beam (Table 3.4, Omega* = 0) to 0.03 %"
+            description: "the modes the PPF filters are tuned to (K_c = omega_i^2, C_c = 2 zeta_c omega_i) at every speed: bare: the host beam without its patches (the book's reading); patched: the design model, beam with its patches (also what flexsc.stages.smart_beam uses when the key is absent)"
           damping_model:
             enum: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]
             unit: "-"
@@ -1182,7 +1187,7 @@ properties:
         type: object
         description: "study beyond the book: evidence tables of the 4.3.2 gaps (new outputs only; the defaults above are untouched; docs/smart_beam.md, Gaps closed)"
         additionalProperties: false
-        required: [enabled, damping_models, random, ramp]
+        required: [enabled, damping_models, random, ramp, design_speed]
         properties:
           enabled: {type: boolean, unit: "-", source: "invented: workflow switch", description: "false: not built by `rule all` (e.g. a reduced test config)"}
           damping_models: {type: array, minItems: 1, items: {enum: [nonspinning, complex_reduced, complex_full, complex_rate, complex_rate_full]}, unit: "-", source: "invented: study beyond the book (docs/smart_beam.md, Gaps closed)", description: "damping models of the open-loop decay table (4.3.2.1)"}
@@ -1207,6 +1212,14 @@ properties:
               zeta_c: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "1", source: "invented: study beyond the book (docs/smart_beam.md, Gaps closed)", description: "compensator damping ratios"}
               t_ramp: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, unit: "s", source: "invented: study beyond the book (docs/smart_beam.md, Gaps closed)", description: "ramp durations 0 -> ramp.Omega_end"}
               substeps: {type: integer, minimum: 1, maximum: 100, unit: "1", source: "invented: numerical setting", description: "exponential-midpoint steps per ramp.dt_out"}
+          design_speed:
+            type: object
+            description: "4.3.2: the readings of the beam tried against the book's 1.2 pi rad/s frequency vector, and the book's printed compensator run on this model"
+            additionalProperties: false
+            required: [readings, gain_scales]
+            properties:
+              readings: {type: array, minItems: 1, items: {enum: [bare, patched, printed_mass, patch_mass_only, patch_stiffness_only, patch_offset_2x, I_s_centroid, e_along_z, swapped_EI, mesh_10, mesh_20]}, unit: "-", source: "4.3.2, Table 3.1 Example III; invented: the readings tried (flexsc.stages.smart_beam_errata.READINGS)", description: "readings of the beam whose critical speed and frequencies at 1.2 pi rad/s are tabulated (must include the ppf.tune_to one)"}
+              gain_scales: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1000}, unit: "1", source: "invented: the unprinted sensor/amplifier scaling of the book's G (4.3.2)", description: "common factors applied to the book's printed design-speed G when run on this model"}
   beams:
     type: object
     description: "Spinning beams of book 3.2.1, one entry per beam: Table 3.1's Examples I-III and the symmetric beam of Table 3.2 (Banerjee & Su 2004). The corrected values are the defaults; `printed` holds what the book prints, used instead with `values: printed` (docs/spinning_beam.md, Deviations; docs/errata.md)"

@@ -15,7 +15,8 @@ if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
 
 __all__ = ["ppf_tables", "ppf_gains_table", "fig_ppf_response", "saturated_table", "fig_saturated",
-           "spin_ramp_table", "fig_spin_ramp", "smc_table", "fig_smc_vs_lqr", "ppf_gap_tables", "ramp_gap_table"]
+           "spin_ramp_table", "fig_spin_ramp", "smc_table", "fig_smc_vs_lqr", "ppf_gap_tables", "ramp_gap_table",
+           "ppf_erratum_tables"]
 
 _TIP = (("y deflection (mm)", 1e3), ("z deflection (mm)", 1e3), ("torsion (deg)", 180 / np.pi))
 #: the tip outputs (stages.smart_beam.TIP) in the study tables: scale from SI and units
@@ -63,16 +64,28 @@ def ppf_tables(sims: dict, window: float, book: dict) -> tuple[pd.DataFrame, pd.
 
 
 def ppf_gains_table(ppf, book: dict) -> pd.DataFrame:
-    """PPF filter stiffness Kc, damping Cc and gain G at rest and at the design speed, against the book."""
+    """PPF filter stiffness Kc, damping Cc and gain G at rest and at the design speed, against the book.
+
+    ``tuned_to``: the modes the filters follow (ppf.h5 attribute ``tune_to``, config ``ppf.tune_to``);
+    ``value_bare`` / ``value_patched`` (Kc, Cc rows): the same filter tuned to the bare host beam / to the
+    beam with its patches (omega_i^2 and omega_i scaled from the tuned value), with their ``rel_error_*``
+    against the book, so that the table shows what the patches do to the match."""
     import pandas as pd
 
+    tuned = str(ppf.attrs.get("tune_to", "patched"))
     rows = []
     for label in ("rest", "design"):
+        w = {k: np.asarray(ppf[f"{label}/frequency_{k}"]) for k in ("bare", "patched")}
         for q in ("Kc", "Cc", "G"):
             for i, v in enumerate(np.asarray(ppf[f"{label}/{q}"])):
                 b = book["ppf"][label][q][i]
-                rows.append({"speed": label, "Omega": float(np.asarray(ppf[f"{label}/Omega"])), "quantity": q,
-                             "mode": i + 1, "value": v, "book": b, "rel_error": (v - b) / b})
+                row = {"speed": label, "Omega": float(np.asarray(ppf[f"{label}/Omega"])), "quantity": q,
+                       "mode": i + 1, "value": v, "book": b, "rel_error": (v - b) / b, "tuned_to": tuned}
+                for k in ("bare", "patched"):
+                    other = v * (w[k][i] / w[tuned][i]) ** {"Kc": 2, "Cc": 1}[q] if q != "G" else np.nan
+                    row[f"value_{k}"] = other
+                    row[f"rel_error_{k}"] = (other - b) / b
+                rows.append(row)
     return pd.DataFrame(rows)
 
 
@@ -300,3 +313,83 @@ def ramp_gap_table(cases: list) -> pd.DataFrame:
                 first = np.nan if np.isnan(v) and np.isnan(i) else float(np.isnan(i) or (not np.isnan(v) and v < i))
                 add(model, zc, tr, "variable", f"variable_settles_first_{qn}", first, "1")
     return pd.DataFrame(rows)
+
+
+def ppf_erratum_tables(readings: list, rule: dict, cases: dict, gains: list, ratios: dict,
+                       book: dict) -> dict:
+    """The evidence tables of the 4.3.2 PPF parameters (stages.smart_beam_errata), long form with
+    ``book`` and ``rel_error`` where the book prints the value:
+
+    * ``readings``: per reading of the beam, its critical speed, frequencies at rest, at the book's
+      1.2 pi rad/s (NaN: divergent there) and at the speed where f1 is the book's first filter
+      frequency (sqrt(K_c1) / 2 pi), against the printed vector [0.32, 1.78, 1.78, 3.04, 7.32] Hz;
+    * ``rule``: the book's K_c = (2 pi f)^2, C_c = 2 zeta_c 2 pi f on its printed vector against its
+      printed design K_c, C_c (``rounding``: what +-0.005 Hz of the printed f moves them by);
+    * ``cases``: the PPF design and impulse case at the run speed and at the f1 speed;
+    * ``book_gains``: the book's printed design K_c, C_c and common multiples of its G on this model,
+      and per filter the ratio of the book's G to this model's DE gain (``ratios``: speed -> array)."""
+    import pandas as pd
+
+    p = book["ppf"]
+    fvec = np.asarray(p["frequencies_hz_at_1_2pi"], float)
+    rows = []
+    for r in readings:
+        base = {"reading": r["reading"], "description": r["description"]}
+        rows.append({**base, "quantity": "Omega_critical", "mode": 0, "value": r["Omega_critical"], "unit": "rad/s",
+                     "book": np.nan})
+        rows.append({**base, "quantity": "Omega_critical_over_book_speed", "mode": 0,
+                     "value": r["Omega_critical"] / p["Omega_rad_s"], "unit": "1", "book": np.nan})
+        rows.append({**base, "quantity": "Omega_f1", "mode": 1, "value": r["Omega_f1"], "unit": "rad/s",
+                     "book": np.nan})
+        for q, key in (("f_rest", "f_rest_hz"), ("f_book_speed", "f_book_speed_hz"), ("f_at_f1_speed", "f_at_f1_speed_hz")):
+            for i, v in enumerate(r[key]):
+                rows.append({**base, "quantity": q, "mode": i + 1, "value": v, "unit": "Hz",
+                             "book": fvec[i] if q != "f_rest" else np.nan})
+    rd = pd.DataFrame(rows)
+    rd["rel_error"] = (rd["value"] - rd["book"]) / rd["book"].abs()
+    rows = []
+    for q in ("Kc", "Cc"):
+        for i, v in enumerate(rule[q]):
+            b = p["design"][q][i]
+            rows.append({"speed": "design", "quantity": q, "mode": i + 1, "frequency_hz": fvec[i], "value": v,
+                         "unit": "1/s^2" if q == "Kc" else "1/s", "book": b, "rel_error": (v - b) / b,
+                         "rounding": rule[f"{q}_rounding"][i]})
+    ru = pd.DataFrame(rows)
+    rows = []
+    for name, c in cases.items():
+        base = {"case": name, "Omega": c["Omega"]}
+        speed = "rest" if name == "rest" else "design"
+        for q in ("Kc", "Cc", "G"):
+            for i, v in enumerate(c[q]):
+                b = p[speed][q][i]
+                rows.append({**base, "quantity": q, "mode": i + 1, "value": v, "book": b})
+        for i, v in enumerate(c["frequency_hz"]):
+            rows.append({**base, "quantity": "frequency_hz", "mode": i + 1, "value": v,
+                         "book": fvec[i] if speed == "design" else np.nan})
+        imp = book["impulse"]
+        bk = {"open_max_y_mm": imp["open"]["y"]["max_deflection_mm"], "open_max_z_mm": imp["open"]["z"]["max_deflection_mm"],
+              "open_reduction_y_pct": imp["open"]["y"]["reduction_50s_pct"],
+              "open_reduction_z_pct": imp["open"]["z"]["reduction_50s_pct"],
+              "closed_reduction_y_pct": imp["closed"]["y"]["reduction_50s_pct"],
+              "closed_reduction_z_pct": imp["closed"]["z"]["reduction_50s_pct"]}
+        for q in ("max_real_eig", "peak_voltage_V", *bk):      # the book's impulse case is at the design speed
+            rows.append({**base, "quantity": q, "mode": 0, "value": c[q],
+                         "book": bk.get(q, np.nan) if speed == "design" else np.nan})
+    ca = pd.DataFrame(rows)
+    ca["rel_error"] = (ca["value"] - ca["book"]) / ca["book"].abs()
+    rows = []
+    for g in gains:
+        for q in ("stable", "max_real_eig", "peak_voltage_V", "closed_reduction_y_pct", "closed_reduction_z_pct"):
+            b = {"closed_reduction_y_pct": book["impulse"]["closed"]["y"]["reduction_50s_pct"],
+                 "closed_reduction_z_pct": book["impulse"]["closed"]["z"]["reduction_50s_pct"]}.get(q, np.nan)
+            rows.append({"case": "book_design_set", "scale": g["scale"], "Omega": g["Omega"], "quantity": q, "mode": 0,
+                         "value": float(g.get(q, np.nan)), "book": b})
+    for speed, rat in ratios.items():
+        for i, v in enumerate(rat):
+            rows.append({"case": f"gain_ratio_{speed}", "scale": np.nan, "Omega": np.nan,
+                         "quantity": "G_book_over_G_model", "mode": i + 1, "value": float(v), "book": np.nan})
+        rows.append({"case": f"gain_ratio_{speed}", "scale": np.nan, "Omega": np.nan, "quantity": "ratio_spread_max_over_min",
+                     "mode": 0, "value": float(np.max(rat) / np.min(rat)), "book": np.nan})
+    gb = pd.DataFrame(rows)
+    gb["rel_error"] = (gb["value"] - gb["book"]) / gb["book"].abs()
+    return {"readings": rd, "rule": ru, "cases": ca, "book_gains": gb}

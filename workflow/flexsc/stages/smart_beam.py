@@ -19,10 +19,13 @@ from ..control.lqr import block_swap, complex_lqr, energy_weight
 from ..control.lti_sim import impulse_load, open_closed_responses, random_load, random_tip_load
 from ..control.metrics import settling_time
 from ..control.ppf import optimise_ppf_gains, ppf_closed_loop, ppf_maps
-from ..structures.smart_beam import build_smart_beam, damped_model, modal_damping, reduced_model
+from ..structures.smart_beam import build_smart_beam, damped_model, host_frequencies, modal_damping, reduced_model
 from ..modal.spin_sweep import critical_spin_speed
 
-__all__ = ["SETTLING", "TIP", "model_data", "ppf_speed", "lqr_data", "ppf_data", "ppf_simulations",
+#: the design speed 4.3.2 prints, 1.2 pi rad/s (past this beam's critical speed: docs/errata.md)
+BOOK_DESIGN_SPEED = 1.2 * np.pi
+
+__all__ = ["BOOK_DESIGN_SPEED", "SETTLING", "TIP", "model_data", "ppf_speed", "filter_frequencies", "lqr_data", "ppf_data", "ppf_simulations",
            "SAT_CASES", "saturated_data", "saturated_simulations", "smc_data", "smc_simulations", "ppf_gap_study",
            "check_smart_beam", "check_smart_beam_speeds"]
 
@@ -125,6 +128,18 @@ def _damped_model(sb, Omega: float, n_pairs: int, p: dict, D_nonspinning, acts, 
                         D_nonspinning, acts, sens, n_match=max(n_pairs, p["spillover_pairs"]))
 
 
+def filter_frequencies(sb, model, p: dict) -> np.ndarray:
+    """The frequencies [rad/s] the PPF filters are tuned to (K_c = omega_i^2, C_c = 2 zeta_c omega_i)
+    at the speed of ``model``: ``ppf.tune_to`` ``bare``, the bare host beam's rotating-frame modes
+    (structures.smart_beam.host_frequencies: what the book's printed K_c at rest follow, the Table 3.4
+    row of Example III); ``patched`` (also when the key is absent), the modes of the design model
+    itself (beam with its patches)."""
+    nf = p["n_filters"]
+    if p.get("tune_to", "patched") == "bare":
+        return host_frequencies(sb, model.Omega, nf)
+    return model.frequency[:nf]
+
+
 def _ppf_setup(cfg: dict, n_pairs=None, beam=None):
     """``beam``: :func:`_ppf_beam` of the same model config (and ppf.zeta_structure), if at hand."""
     p = cfg["ppf"]
@@ -133,7 +148,7 @@ def _ppf_setup(cfg: dict, n_pairs=None, beam=None):
     nf = p["n_filters"]
     Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])   # len(pairs) == n_filters: checked at parse time
     rm = _damped_model(sb, Om, n_pairs or p["n_pairs"], p, D, acts, sens)
-    w = rm.frequency[:nf]
+    w = filter_frequencies(sb, rm, p)
     return sb, rm, Om, Om_c, replaced, Ta, Ts, w ** 2, 2 * p["zeta_c"] * w, D, acts, sens
 
 
@@ -149,7 +164,7 @@ def ppf_data(cfg: dict):
     r = p["r_rel"] / cfg["voltage_limit"] ** 2
     for label, Omega in (("design", Om), ("rest", 0.0)):
         m = rm if label == "design" else _damped_model(sb, 0.0, p["n_pairs"], p, D, acts, sens)
-        w = m.frequency[: p["n_filters"]]
+        w = filter_frequencies(sb, m, p)
         kc, cc = w ** 2, 2 * p["zeta_c"] * w
         Qw = p["q_energy"] * energy_weight(m, sb.mats)
         de = p["de"]
@@ -162,6 +177,10 @@ def ppf_data(cfg: dict):
         A_big, _, _ = ppf_closed_loop(big, kc, cc, res["G"], Ta, Ts)
         out[label] = {"Omega": Q(Omega, "rad/s"), "Kc": Q(kc, "1/s^2", "compensator stiffness diag"),
                       "Cc": Q(cc, "1/s", "compensator damping diag"), "G": Q(res["G"], "1/s^2", "PPF gains"),
+                      "frequency_patched": Q(m.frequency[: p["n_filters"]], "rad/s",
+                                             "rotating-frame frequencies of the beam with its patches"),
+                      "frequency_bare": Q(host_frequencies(sb, Omega, p["n_filters"]), "rad/s",
+                                          "rotating-frame frequencies of the bare host beam"),
                       "J": Q(res["J"], "1", "trace(P)/dim, Eq 4.60"), "P": Q(res["P"], "1"),
                       "closed_loop_eig": Q(res["eig"], "1/s"), "open_loop_eig": Q(m.lam, "1/s"),
                       "lyapunov_residual": Q(res["lyapunov_residual"], "1"),
@@ -174,7 +193,7 @@ def ppf_data(cfg: dict):
     out["Ts"] = Q(Ts, "1", "sensor j -> filter j, with the PPF polarity")
     out["pairs"] = Q([f"{a}:{s_}" for a, s_ in zip(acts, sens)], "1", "actuator:sensor of filter j")
     attrs.update(Omega_run_rad_s=Om, Omega_book_rad_s=p["Omega_book"], critical_Omega_rad_s=Om_c,
-                 speed_replaced=replaced)
+                 speed_replaced=replaced, tune_to=p.get("tune_to", "patched"))
     return out, attrs
 
 
@@ -462,6 +481,12 @@ def check_smart_beam_speeds(cfg: dict) -> float:
     with threadpool_limits(limits=1, user_api="blas"):
         Om_c = critical_spin_speed(sb.mats)
     p = cfg["ppf"]
+    # only the book's printed 1.2 pi rad/s, past this beam's critical speed (an erratum: docs/errata.md),
+    # is replaced by ppf.Omega_if_divergent; any other speed past it is refused, never substituted
+    if p["Omega_book"] >= Om_c and abs(p["Omega_book"] - BOOK_DESIGN_SPEED) > 1e-6:
+        raise ConfigError(f"config key 'smart_beam.ppf.Omega_book': {p['Omega_book']} rad/s not allowed; allowed: < the "
+                          f"smart beam's critical speed {Om_c:.6g} rad/s (only the book's printed 1.2 pi = "
+                          f"{BOOK_DESIGN_SPEED:.7g} rad/s, an erratum, is replaced by ppf.Omega_if_divergent)")
     if p["Omega_book"] >= Om_c and p["Omega_if_divergent"] >= Om_c:
         raise ConfigError(f"config key 'smart_beam.ppf.Omega_if_divergent': {p['Omega_if_divergent']} rad/s not "
                           f"allowed (ppf.Omega_book {p['Omega_book']} is past the critical speed); allowed: < the "
@@ -476,6 +501,15 @@ def check_smart_beam_speeds(cfg: dict) -> float:
         raise ConfigError(f"config key 'smart_beam.ramp.Omega_end': {cfg['ramp']['Omega_end']} rad/s not allowed; "
                           f"allowed: < the smart beam's critical speed {Om_c:.6g} rad/s")
     top = max(cfg["ramp"]["schedule_Omega"])
+    if p.get("tune_to", "patched") == "bare":        # the filters follow the bare beam's modes
+        with threadpool_limits(limits=1, user_api="blas"):
+            Om_b = critical_spin_speed(sb.bare)
+        run = p["Omega_book"] if p["Omega_book"] < Om_c else p["Omega_if_divergent"]
+        for key, val in (("ppf.Omega_if_divergent" if p["Omega_book"] >= Om_c else "ppf.Omega_book", run),
+                         ("ramp.schedule_Omega", top)):
+            if val >= Om_b:
+                raise ConfigError(f"config key 'smart_beam.{key}': {val} rad/s not allowed with ppf.tune_to: bare; "
+                                  f"allowed: < the bare host beam's critical speed {Om_b:.6g} rad/s")
     if top >= Om_c:
         raise ConfigError(f"config key 'smart_beam.ramp.schedule_Omega': {top} rad/s not allowed; allowed: all < "
                           f"the smart beam's critical speed {Om_c:.6g} rad/s")

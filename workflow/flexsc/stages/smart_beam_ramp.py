@@ -17,7 +17,7 @@ from ..control.ppf import optimise_ppf_gains, ppf_maps
 from ..structures.smart_beam import build_smart_beam, modal_damping
 from ..structures.spin_ramp import PPFSchedule, ramp_damping_schedule
 from ..modal.spin_sweep import critical_spin_speed
-from .smart_beam import SETTLING, TIP, _damped_model
+from .smart_beam import SETTLING, TIP, _damped_model, filter_frequencies
 
 __all__ = ["ppf_schedule_data", "ramp_simulations", "ramp_backend_check", "ramp_gap_study"]
 
@@ -49,7 +49,7 @@ def _schedule_designs(cfg: dict, sb, D, models=None):
         models = [_damped_model(sb, Om, p["n_pairs"], p, D, acts, sens) for Om in grid]
     W, G, eig_max, at_bound = [], [], [], []
     for m in models:
-        w = m.frequency[: p["n_filters"]]
+        w = filter_frequencies(sb, m, p)
         de = p["de"]
         with threadpool_limits(limits=1, user_api="blas"):
             res = optimise_ppf_gains(m, w**2, 2 * p["zeta_c"] * w, Ta, Ts, p["q_energy"] * energy_weight(m, sb.mats),
@@ -167,7 +167,8 @@ def ramp_gap_study(cfg: dict, schedule: dict) -> list:
     ramp durations, compensator damping ratios and damping models (``studies.ramp``): settling
     times (:data:`~flexsc.stages.smart_beam.SETTLING`, ``ramp.settle_fraction``) of y, z and torsion.
     Also checks of the scheduled design: the filter frequencies against the damped model's own
-    frequencies at the grid midpoints (tracking: the error of the linear interpolation).
+    frequencies at the grid midpoints (tracking: the error of the linear interpolation; the frequencies
+    of ``ppf.tune_to``, stages.smart_beam.filter_frequencies).
     ``schedule`` is the default design (ppf_schedule.h5), reused for the default case.
     The runs use the exponential-midpoint integrator (simulate_ramp method="magnus"; ``ramp.backend``
     as in :func:`ramp_simulations`: compiled by default, the exponential's action by its Taylor
@@ -190,9 +191,9 @@ def ramp_gap_study(cfg: dict, schedule: dict) -> list:
         pm = {**p, "damping_model": model}
         with threadpool_limits(limits=1, user_api="blas"):
             damping = _ramp_damping(sb, rr, pm, grid)
-        # tracking: the damped model's frequencies at the grid midpoints vs the interpolated tuning
+        # tracking: the tuning frequencies (ppf.tune_to) at the grid midpoints vs the interpolated tuning
         mid = 0.5 * (grid[1:] + grid[:-1])
-        w_mid = np.array([_damped_model(sb, Om, p["n_pairs"], pm, D0, acts, sens).frequency[: p["n_filters"]]
+        w_mid = np.array([filter_frequencies(sb, _damped_model(sb, Om, p["n_pairs"], pm, D0, acts, sens), pm)
                           for Om in mid])
         grid_models = None                   # the damped models on the grid, shared by the zeta_c designs
         for zc in st["zeta_c"]:

@@ -44,7 +44,7 @@ from ..fe.beam import (NDOF, BeamMatrices, BeamSection, add_bending, add_inertia
                       build_mesh)
 from ..modal.complex_modes import complex_modes, first_order_matrices
 
-__all__ = ["Patch", "SmartBeam", "ReducedModel", "build_smart_beam",
+__all__ = ["Patch", "SmartBeam", "ReducedModel", "build_smart_beam", "host_frequencies", "spin_frequencies",
            "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs",
            "DAMPING_MODELS", "complex_modal_damping", "spinning_modal_damping", "damping_ratios", "damped_model"]
 
@@ -266,6 +266,29 @@ def _reduced_model(sb: SmartBeam, Omega: float, n_pairs: int, zeta: float = 0.0,
     return ReducedModel(Omega=float(Omega), lam=lam, A=np.diag(lam), B=B, Bd=Bd, C=Cs, Ctip=Ctip, Phi=Phi,
                         Psi=Psi, biorth_error=err, actuators=names_a,
                         sensors=[sb.patches[i].name for i in isn])
+
+
+def spin_frequencies(mats: BeamMatrices, Omega: float, n: int) -> np.ndarray:
+    """First ``n`` rotating-frame frequencies [rad/s] of the undamped beam ``mats`` at spin rate
+    Omega (complex modes, Eq 2.50-2.66).  Raises ValueError past the beam's critical speed (a real
+    eigenvalue pair among the first ``n``)."""
+    with threadpool_limits(limits=1, user_api="blas"):
+        M, C, K = mats.at_spin(Omega, None)
+        w1 = np.sqrt(la.eigh(mats.K0.toarray(), mats.M.toarray(), eigvals_only=True, subset_by_index=[0, 0])[0])
+        lam = complex_modes(M, C, K, n, sigma=-0.5 * w1, tol=1e-10).lam[:n]
+    if np.any(np.abs(lam.imag) <= 1e-9 * np.abs(lam)):
+        raise ValueError(f"beam at Omega = {Omega:.6g} rad/s has a divergent mode: past its critical spin speed")
+    return np.abs(lam.imag)
+
+
+def host_frequencies(sb: SmartBeam, Omega: float, n: int) -> np.ndarray:
+    """First ``n`` rotating-frame frequencies [rad/s] of the bare host beam (``sb.bare``: the beam
+    without its patches, same mesh) at spin rate Omega, undamped (:func:`spin_frequencies`).
+
+    The book's compensators of 4.3.2 follow K_c = omega_i^2 of the Example III beam itself (its
+    Table 3.4 row at Omega* = 0), so the filters can be tuned to these instead of the patched
+    beam's modes.  Raises ValueError past the bare beam's critical speed."""
+    return spin_frequencies(sb.bare, Omega, n)
 
 
 def damping_ratios(lam) -> np.ndarray:
