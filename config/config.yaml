@@ -330,7 +330,7 @@ smart_beam:
     t_end: 20.0            # s
   ppf:                     # gain-scheduled PPF (4.3)
     Omega_book: 3.7699112  # rad/s, 1.2 pi, the book's case
-    Omega_if_divergent: 3.4  # rad/s, used when Omega_book is past the critical speed
+    Omega_if_divergent: 3.4  # rad/s, used instead of the printed 1.2 pi (past the critical speed: erratum); any other speed past it is refused
     n_filters: 5           # controlled modes (one filter each)
     pairs:                 # [actuator, sensor] of filter j (tuned to mode j)
       - [a_root_z, s_root_z]
@@ -448,8 +448,7 @@ attitude_smc:
   # from the H-infinity rules, attitude_hinf.smk; drop a case here if its rules are not in the workflow)
   metrics_cases: [hinf_hub_plate, hinf_spacecraft, hinf_spacecraft_tv, smc_hub_plate, smc_spacecraft]
   hub_plate:                   # 6.3.2.1: plant results/system/hub_plate.h5
-    n_modes: 4                 # out-of-plane bending modes kept
-    zeta: 0.01                 # 1, modal damping ratio
+    n_modes: 4                 # out-of-plane bending modes kept (damping: hub_plate.damping_ratio)
     theta0_deg: 60.0           # deg, initial hub angle (sigma = tan 15 deg = 0.2680)
     theta_target_deg: 0.0      # deg
     rate0_dps: 0.0             # deg/s, initial hub rate (not stated; 0)
@@ -499,7 +498,7 @@ hub_plate:
   n_modes: 4                   # out-of-plane bending modes kept (6.3.2.1: four modes)
   n_eig: 14                    # eigenpairs computed (torsion modes interleave; >= 2 n_modes)
   eig_residual_tol: 1.0e-6     # 1, max relative eigen-residual ||K phi - lam M phi|| / ||K phi||
-  damping_ratio: 0.01          # 1, modal damping (6.3.2.1)
+  damping_ratio: 0.01          # 1, the plate's modal damping (6.3.2.1, 6.4.3): the one key of every stage that simulates the plate (attitude_smc, attitude_hinf, coupling; testbed.zeta: null)
   gauge_x: 0.03                # m, root strain-gauge position from the root, mid-width (7.2: "at the root")
   convergence_meshes: [[10, 4], [20, 4], [30, 8], [60, 8]]   # (n_length, n_width) of the mesh-convergence table
 
@@ -512,8 +511,7 @@ attitude_hinf:
   agreement_rtol: 1.0e-6       # 1, own DGKF vs SLICOT SB10FD closed-loop norm at the same level
   tolerances: {rtol: 1.0e-5, atol: 1.0e-8}   # solve_ivp (DOP853) tolerances of the closed-loop simulations (metrics unchanged to 5 digits at 1e-6)
   hub_plate:                   # plant results/system/hub_plate.h5
-    n_modes: 4                 # bending modes in design and plant
-    damping_ratio: 0.01        # 1 (6.3.2.1)
+    n_modes: 4                 # bending modes in design and plant (damping: hub_plate.damping_ratio)
     weights:                   # z = [theta theta; rate theta'; tip tip; torque tau], w = [disturbance tau_d; noise]
       theta: 2.5               # 1/rad
       rate: 0.0                # s/rad
@@ -530,9 +528,9 @@ attitude_hinf:
     hinfsyn_initial_level: 1.0e+4   # SLICOT check of the optimal level: SB10FD level search below this (null: control.hinfsyn as shipped, 4-20 s)
   spacecraft:                  # plant: results/system/spacecraft_<spacecraft.parameter_set>.h5
     gamma_nominal_deg: 45.0    # deg, nominal wing angle (as J_nom of Eq 6.57)
-    wing_rate_deg_s: 2.0       # deg/s (6.3.2.2)
+    wing_rate_dps: 2.0         # deg/s (6.3.2.2)
     gamma0_deg: 0.0            # deg, wing angle at t = 0 of the time-varying case
-    damping_ratio: 0.005       # 1, structural damping of plant and design (book set 0; with 0 the frozen-gamma check fails, docs/attitude.md)
+    damping_ratio: 0.005       # 1, structural damping of plant and design, its own key (not spacecraft.damping_ratio: the book's 6.2.2 is lost, its set 0 fails the frozen-gamma check; docs/attitude.md)
     weights:
       theta: 11.46             # 1/rad: 1/(5 deg)
       rate: 0.0                # s/rad
@@ -552,8 +550,7 @@ attitude_hinf:
 
 # === coupling control with piezo patches (book 6.4; docs/coupling_testbed.md) ===
 coupling:
-  n_modes: 4                   # plate bending modes kept (6.4.3)
-  zeta: 0.01                   # 1, modal damping ratio (6.4.3; the same section also says damping is "ignored": contradiction, 0.01 kept)
+  n_modes: 4                   # plate bending modes kept (6.4.3); damping: hub_plate.damping_ratio (6.4.3 also says damping is "ignored": contradiction, 0.01 kept)
   patches:                     # MFC M-8514-P1 (Table 6.3) bonded at the plate root (6.4.3)
     n_basis: 4                 # bare-plate modes of results/system/hub_plate.h5 in the Rayleigh-Ritz basis
     mfc: {length: 0.085, width: 0.014, thickness: 3.0e-4, E: 30.336e+9, nu: 0.31, rho: 5440.0,
@@ -565,7 +562,7 @@ coupling:
       - {x0: 0.005, y_c: 0.05, face: 1}
       - {x0: 0.005, y_c: 0.15, face: 1}
   ppf:                         # PPF of Eq 6.59-6.60, Omega_c = Omega (6.4.3); gains designed (docs/coupling_testbed.md, PPF design)
-    xi_c: 0.4                  # 1, compensator damping (6.4.3)
+    zeta_c: 0.4                # 1, compensator damping ratio (the book's xi_c, Eq 6.59; 6.4.3)
     rule: designed             # designed: per-filter gains maximising the slowest 6.61 decay rate; equal_share: kappa / n_c each
     kappa: 0.8                 # 1, equal_share rule only: static softening kappa_s (fraction of the 6.62 limit)
     kappa_grid: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]   # 1, designed rule: static softening kappa_s scanned (trade-off figure)
@@ -595,7 +592,7 @@ testbed:
   sample_rate_hz: 1000.0       # Hz, controller rate (dSPACE; not in the book)
   record_step: 0.01            # s, stored history step
   seed: 20180393               # numpy default_rng seed of the sensor noise (per case + seed_offset)
-  zeta: 0.01                   # 1, plate modal damping of the testbed plant
+  zeta: null                   # 1, plate modal damping of the twin's plant; null: the plate's (hub_plate.damping_ratio). Own key: 7.4.3 finds the experiment decaying more slowly than the simulation
   drag: {viscous: 0.03,        # N m s/rad, air drag on the hub (invented: gives the negative rate after the 7.3 slew)
          quadratic: 0.0}       # N m s^2/rad^2 (off)
   instruments:

@@ -59,6 +59,22 @@ def test_unknown_key(cfg, schema):
         validate_config(bad, schema)
 
 
+@pytest.mark.parametrize("path", [("coupling", "zeta"), ("attitude_smc", "hub_plate", "zeta"),
+                                  ("attitude_hinf", "hub_plate", "damping_ratio"),
+                                  ("attitude_hinf", "spacecraft", "wing_rate_deg_s"), ("coupling", "ppf", "xi_c")])
+def test_one_home_per_quantity(cfg, schema, path):
+    """The plate's damping is hub_plate.damping_ratio only (testbed.zeta: null follows it), a wing
+    rate is wing_rate_dps, a compensator damping zeta_c: a copy or another spelling is refused by name."""
+    bad = copy.deepcopy(cfg)
+    node = bad
+    for part in path[:-1]:
+        node = node[part]
+    node[path[-1]] = 0.01
+    with pytest.raises(ConfigError, match=rf"{'.'.join(path[:-1])}.*'{path[-1]}' was unexpected"):
+        validate_config(bad, schema)
+    assert cfg["testbed"]["zeta"] is None and cfg["hub_plate"]["damping_ratio"] == 0.01
+
+
 def test_printed_values_are_selectable(cfg):
     beam = copy.deepcopy(cfg["beams"]["example_3"])
     assert beam_properties(beam)["m"] == pytest.approx(0.1134)

@@ -18,7 +18,7 @@ KEYS = ["hub_plate.hub_inertia", "hub_plate.target_total_inertia", "hub_plate.pl
         "hub_plate.plate.length", "hub_plate.plate.E", "hub_plate.n_modes", "smart_beam.lqr.Omega",
         "smart_beam.saturated.Omega", "smart_beam.ppf.Omega_book", "spacecraft.damping_ratio",
         "shaping.maneuver.duration", "testbed.sample_rate_hz", "solar_wing.geometry.panel_length",
-        "attitude_smc.hub_plate.lam", "coupling.zeta", "attitude_hinf.level_factor"]
+        "attitude_smc.hub_plate.lam", "hub_plate.damping_ratio", "attitude_hinf.level_factor"]
 
 
 def _schema_node(schema, key):

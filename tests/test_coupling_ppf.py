@@ -19,7 +19,7 @@ def test_condition_6_62_agrees_with_the_eigenvalues(plant, kappa, stable):
     exactly when every closed-loop eigenvalue of 6.61 (hub clamped) and of 6.65 (hub free, the
     attitude law linearised in the boundary layer) has a negative real part."""
     # exactly collocated sensor: B_s proportional to B_a
-    ppf = cp.design_ppf(plant, xi_c=0.4, kappa=kappa, B_s=plant.B_a[:, 0] * 30.0)
+    ppf = cp.design_ppf(plant, zeta_c=0.4, kappa=kappa, B_s=plant.B_a[:, 0] * 30.0)
     margin = cp.stability_margin_662(plant, ppf)
     clamped = cp.clamped_closed_loop(plant, ppf).real.max()
     coupled = cp.coupled_closed_loop(plant, ppf, lam=0.2, k=0.1, phi=0.002, J_nom=plant.J_total).real.max()
@@ -31,7 +31,7 @@ def test_condition_6_62_agrees_with_the_eigenvalues(plant, kappa, stable):
 
 def test_gain_rule_with_the_root_gauge(plant):
     """With the real (nearly collocated) root gauge the rule keeps its meaning: kappa 0.5 stable."""
-    ppf = cp.design_ppf(plant, xi_c=0.4, kappa=0.5)
+    ppf = cp.design_ppf(plant, zeta_c=0.4, kappa=0.5)
     assert ppf.G.shape == (1, 4) and np.all(ppf.G > 0)
     assert cp.stability_margin_662(plant, ppf) > 0
     assert cp.clamped_closed_loop(plant, ppf).real.max() < 0
@@ -50,7 +50,7 @@ def test_law_is_the_attitude_smc_code(plant):
 
 
 def test_voltages_never_exceed_the_limits(plant):
-    ppf = cp.design_ppf(plant, xi_c=0.4, kappa=0.9)
+    ppf = cp.design_ppf(plant, zeta_c=0.4, kappa=0.9)
     law = cp.smc_law_single_axis(1.0, 1.0, 0.001, plant.J_total)
     run = cp.simulate_coupled(plant, law, ppf, math.radians(10), 6.0, v_limits=(-20.0, 30.0), max_step=0.05)
     assert run["V"].min() >= -20.0 and run["V"].max() <= 30.0

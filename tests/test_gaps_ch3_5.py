@@ -172,12 +172,11 @@ def test_ramp_gap_study_table(cfg):
 
 # --- item 6: Table 3.9 and Eq 3.4's constant part -------------------------------------------
 def test_table_3_9_variants_book_set(default_config):
-    from flexsc.spacecraft.model import book_model
     from flexsc.stages import spacecraft as sc_stage
 
     cfg = default_config["spacecraft"]
     assert sc_stage.consistent_inertia_gap(cfg) == pytest.approx(892.6, abs=1e-9)
-    df = sc_stage.table_3_9_variants({"book": book_model(cfg)}, cfg, [0.0, 90.0], 6,
+    df = sc_stage.table_3_9_variants({"book": sc_stage.book_model_from_config(cfg)}, cfg, [0.0, 90.0], 6,
                                      book_fem={1: {"0": 0.5}})
     assert set(df.variant) == {"book", "book_Jzz_consistent", "book_Jyy_consistent"}
     z = df[df.variant == "book_Jzz_consistent"].iloc[0]
@@ -212,10 +211,10 @@ def test_linearised_tradeoff_small_problem():
 def test_restrict_modes_and_ordering(default_config):
     import pandas as pd
 
-    from flexsc.spacecraft.model import book_model
     from flexsc.stages import shaping as sh_stage
+    from flexsc.stages.spacecraft import book_model_from_config
 
-    m = book_model(default_config["spacecraft"])
+    m = book_model_from_config(default_config["spacecraft"])
     m3 = sh_stage.restrict_modes(m, 3)
     assert m3.N == 3 and np.array_equal(m3.omega, m.omega[:3])
     np.testing.assert_array_equal(m3.coefficients(0.3, derivatives=False)["D"],

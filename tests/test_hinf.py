@@ -6,11 +6,11 @@ import copy
 import numpy as np
 import pytest
 
-from flexsc import spacecraft as sc
 from flexsc.control import hinf as H
 from flexsc.io.config import ConfigError
 from flexsc.stages import attitude_hinf as st
 from flexsc.stages import hub_plate as hstage
+from flexsc.stages.spacecraft import book_model_from_config
 
 
 @pytest.fixture(scope="module")
@@ -28,13 +28,13 @@ def hub(default_config):
 @pytest.fixture(scope="module")
 def hub_design(hub, cfg):
     c = cfg["hub_plate"]
-    P0 = st._plant(hub.J_total, hub.D, hub.omega, c["damping_ratio"], c["weights"], tip=hub.tip[None])
+    P0 = st._plant(hub.J_total, hub.D, hub.omega, hub.zeta, c["weights"], tip=hub.tip[None])
     return st.design_constant(P0, cfg, c["hinfsyn_initial_level"])
 
 
 @pytest.fixture(scope="module")
 def model(default_config):
-    m = sc.book_model(default_config["spacecraft"])
+    m = book_model_from_config(default_config["spacecraft"])
     return m
 
 
@@ -89,7 +89,7 @@ def test_python_control_hinfsyn_agrees(hub, cfg):
     equals the own DGKF bisection, and its closed-loop norm is below its level."""
     c = cfg["hub_plate"]
     h2 = hub.truncated(2)
-    P = H.regularise(st._plant(h2.J_total, h2.D, h2.omega, c["damping_ratio"], c["weights"]), cfg["epsilon"])
+    P = H.regularise(st._plant(h2.J_total, h2.D, h2.omega, h2.zeta, c["weights"]), cfg["epsilon"])
     g_own = H.bisect_gamma(lambda g: H.dgkf(P, g) is not None, 1e-4, 1e4, 1e-5)
     K, g = H.hinfsyn_design(P)
     assert g == pytest.approx(g_own, rel=1e-3)
@@ -209,7 +209,7 @@ def test_unreachable_level_refused(hub_design):
 
 def test_unreachable_bracket_names_the_key(hub, cfg):
     c = cfg["hub_plate"]
-    P0 = st._plant(hub.J_total, hub.D, hub.omega, c["damping_ratio"], c["weights"])
+    P0 = st._plant(hub.J_total, hub.D, hub.omega, hub.zeta, c["weights"])
     bad = copy.deepcopy(cfg)
     bad["gamma_bracket"] = [1e-6, 1e-3]
     with pytest.raises(ConfigError, match="attitude_hinf.gamma_bracket"):

@@ -115,8 +115,9 @@ def test_patches_on_the_hub_plate_fe_artefact_layout():
     hp, d = H.build_hub_plate(spec, 16, 4, J_hub=7.33, J_yoke=0.0, J_target=10.0, n_modes=4, n_eig=12)
     art = Artefact(data={"mesh": {"xyz": d["mesh"].xyz}, "modes": {"Phi": d["Phi_all"][:, d["keep"]]},
                          "omega": hp.omega, "D": hp.D, "tip": hp.tip, "root_strain": hp.root_strain,
-                         "r0": d["r0"], "J_total": hp.J_total}, attrs={})
-    pm = stc.plate_modes_from_artefact(art, 4, 0.01, thickness=1.4e-3)
+                         "r0": d["r0"], "J_total": hp.J_total, "zeta": hp.zeta}, attrs={})
+    pm = stc.plate_modes_from_artefact(art, 4, thickness=1.4e-3)
+    assert pm.zeta == hp.zeta                  # the plate's damping is the artefact's (hub_plate.damping_ratio)
     sites = [pp.PatchSite(x0=0.005, y_c=yc) for yc in (-0.15, -0.05, 0.05, 0.15)]
     plant = pp.add_patches(pm, pp.MFC(), sites, 4)
     assert np.all(np.sign(plant.B_a[:, 0]) == np.sign(plant.root_strain))

@@ -119,16 +119,16 @@ def test_design_damping_follows_the_plant_unless_set(default_config):
     import copy
     from dataclasses import replace
 
-    from flexsc.spacecraft.model import book_model
-    from flexsc.stages.shaping import design_damping
+    from flexsc.stages.shaping import design_damping, design_from_config
+    from flexsc.stages.spacecraft import book_model_from_config
 
-    design = copy.deepcopy(default_config["shaping"]["design"])
-    assert design["zeta"] is None                       # default: the plant's damping
-    model = book_model(default_config["spacecraft"])
+    design = design_from_config(copy.deepcopy(default_config["shaping"]))
+    assert design.zeta is None                       # default: the plant's damping
+    model = book_model_from_config(default_config["spacecraft"])
     assert design_damping(model, design) == 0.0
     damped = replace(model, zeta=np.full(model.N, 0.01))     # spacecraft.damping_ratio: 0.01
     assert design_damping(damped, design) == 0.01
-    assert design_damping(damped, {**design, "zeta": 0.0}) == 0.0   # a key that says otherwise
+    assert design_damping(damped, replace(design, zeta=0.0)) == 0.0   # a key that says otherwise
 
 
 def test_restrict_modes_of_the_two_wing_fe_model_keeps_each_wings_shaped_modes(default_config):
@@ -136,11 +136,12 @@ def test_restrict_modes_of_the_two_wing_fe_model_keeps_each_wings_shaped_modes(d
     restricted plant keeps the first n modes of each wing and both wings' rigid bodies."""
     from flexsc import spacecraft as sc
     from flexsc.stages.shaping import restrict_modes
+    from flexsc.stages.spacecraft import fe_model_from_config
     from spacecraft_fixtures import _DictArt, synthetic_wing
 
     w = synthetic_wing(np.random.default_rng(7), nx=5, ny=3)
     blocks, omega, desc = sc.wing_from_artefact(_DictArt(w), 5)
-    fe = sc.fe_model(default_config["spacecraft"], blocks, omega, desc)
+    fe = fe_model_from_config(default_config["spacecraft"], blocks, omega, desc)
     r = restrict_modes(fe, 3)
     assert [p.n for p in r.parts] == [3, 3] and r.N == 6
     np.testing.assert_array_equal(r.omega, np.concatenate([fe.omega[:3], fe.omega[5:8]]))

@@ -10,7 +10,7 @@ from flexsc.shaping import shapers as sh
 from flexsc.stages import shaping as st
 from flexsc.shaping import slew
 from flexsc.io.config import ConfigError
-from flexsc.spacecraft import book_model
+from flexsc.stages.spacecraft import book_model_from_config
 
 
 @pytest.fixture(scope="module")
@@ -21,12 +21,12 @@ def setup(root):
     sc["design"].update(n_intervals=40)
     sc["solver"].update(rtol=1e-8, atol=1e-10, output_step=0.05)
     sc["tradeoff"]["durations"] = [10.0]
-    return book_model(cfg["spacecraft"]), sc
+    return book_model_from_config(cfg["spacecraft"]), sc
 
 
 def test_rigid_bang_bang_reaches_the_target_at_rest(setup):
     model, sc = setup
-    man = slew.maneuver_from_config(sc)
+    man = st.maneuver_from_config(sc)
     chi = slew.bang_bang_chi(man.n_intervals)
     w, a = slew.rigid_rates(chi, man, np.array([0.0, man.duration / 2, man.duration]))
     assert np.allclose(w[0], 0) and np.allclose(w[2], 0, atol=1e-15)
@@ -39,7 +39,7 @@ def test_rigid_bang_bang_reaches_the_target_at_rest(setup):
 
 def test_flexible_inverse_dynamics_makes_the_platform_follow_the_design(setup):
     model, sc = setup
-    man = slew.maneuver_from_config(sc)
+    man = st.maneuver_from_config(sc)
     chi = slew.bang_bang_chi(man.n_intervals)
     table = slew.flexible_torque_table(model, chi, man, 1e-9, 1e-11)
     sim = slew.simulate_slew(model, slew.chebyshev_torque(table, man), man, 2.0, 1e-9, 1e-11, 0.05)

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from flexsc import spacecraft as sc
-from flexsc.stages.spacecraft import check_spacecraft
+from flexsc.stages.spacecraft import book_model_from_config, check_spacecraft, fe_model_from_config
 from spacecraft_fixtures import _DictArt, synthetic_wing
 from flexsc.io.artefacts import Q, load, write_h5
 from flexsc.io.config import ConfigError, validate_config
@@ -23,7 +23,7 @@ CFG = CONFIG["spacecraft"]
 
 @pytest.fixture(scope="module")
 def book():
-    return sc.book_model(CFG)
+    return book_model_from_config(CFG)
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +48,7 @@ def fe(synth, tmp_path_factory):
             "hinge_inertia_kg_m2": Q(w["hinge_inertia_kg_m2"], "kg m^2")}
     write_h5(path, data, config={})
     blocks, omega, desc = sc.wing_from_artefact(load(path), 5)
-    return sc.fe_model(CFG, blocks, omega, desc)
+    return fe_model_from_config(CFG, blocks, omega, desc)
 
 
 def _brute(model, w, g, gd, om, eta, deta):

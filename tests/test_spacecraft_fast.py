@@ -11,6 +11,8 @@ import yaml
 
 from flexsc import spacecraft as sc  # noqa: E402
 from flexsc.shaping import slew  # noqa: E402
+from flexsc.stages.shaping import maneuver_from_config  # noqa: E402
+from flexsc.stages.spacecraft import book_model_from_config, fe_model_from_config  # noqa: E402
 from flexsc.spacecraft.dynamics import integrate_compiled  # noqa: E402
 from spacecraft_fixtures import synthetic_wing  # noqa: E402
 
@@ -21,7 +23,7 @@ CFG = CONFIG["spacecraft"]
 
 @pytest.fixture(scope="module")
 def book():
-    return sc.book_model(CFG)
+    return book_model_from_config(CFG)
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +33,7 @@ def fe():
     from spacecraft_fixtures import _DictArt
     w = synthetic_wing(np.random.default_rng(7), nx=4, ny=3)
     blocks, omega, desc = sc.wing_from_artefact(_DictArt(w), 4)
-    m = sc.fe_model(CFG, blocks, omega, desc)
+    m = fe_model_from_config(CFG, blocks, omega, desc)
     return sc.SpacecraftModel(J_fixed=m.J_fixed, parts=m.parts, omega=m.omega, mode_types=m.mode_types,
                               labels=m.labels, zeta=0.02)
 
@@ -142,7 +144,7 @@ def short_slew(book):
     sh = CONFIG["shaping"]
     cfg = {**sh, "maneuver": {**sh["maneuver"], "duration": 4.0, "settle": 1.0},
            "design": {**sh["design"], "n_intervals": 8}}
-    return slew.maneuver_from_config(cfg), cfg
+    return maneuver_from_config(cfg), cfg
 
 
 def test_slew_and_torque_table_equal_reference(book, short_slew):

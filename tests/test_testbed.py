@@ -103,7 +103,7 @@ def test_saturations_never_exceeded(plant):
     within 4 N m s (up to one sample of torque), the patch voltage within [-500, 1500] V."""
     law = cp.smc_law_single_axis(2.0, 50.0, 0.001, plant.J_total)
     ppf = cp.design_ppf(plant, 0.4, 0.9)
-    ppf = cp.PPF(ppf.omega_c, ppf.xi_c, ppf.G * 1e3, ppf.B_s, ppf.kappa)
+    ppf = cp.PPF(ppf.omega_c, ppf.zeta_c, ppf.G * 1e3, ppf.B_s, ppf.kappa)
     setup = tw.TwinSetup(dt=2e-3, t_end=6.0, theta0=math.radians(60), record_every=1)
     inst = noisy()
     run = tw.run_twin(plant, tw.SmcPpfController(law, ppf, setup.dt), inst, setup)
@@ -254,3 +254,13 @@ def test_sensitivity_config_checks_name_the_key():
         mutate(c)
         with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
             stt.check_testbed(c)
+
+
+def test_twin_damping_is_the_plates_unless_its_key_says_otherwise(plant):
+    """testbed.zeta null (the default): the twin's plate keeps the coupling plant's damping, the
+    plate's hub_plate.damping_ratio; a number is the twin's own (7.4.3: the experiment decays more
+    slowly than the simulation)."""
+    from flexsc.stages import testbed as stt
+    assert stt.twin_plant({"zeta": None}, plant) is plant
+    assert stt.twin_plant({"zeta": 0.002}, plant).zeta == 0.002
+    assert stt.twin_plant({"zeta": 0.002}, plant).omega is plant.omega

@@ -15,7 +15,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc.control import hinf as H  # noqa: E402
-from flexsc.spacecraft.model import book_model  # noqa: E402
+from flexsc.stages.spacecraft import book_model_from_config  # noqa: E402
 from flexsc.stages import attitude_hinf as st  # noqa: E402
 from flexsc.stages import hub_plate as hstage  # noqa: E402
 
@@ -36,7 +36,7 @@ def main() -> None:
     with threadpool_limits(limits=1, user_api="blas"):
         hp, _ = timed("hub-plate FE model (mesh, modes, r0)", lambda: hstage.build(cfg_all["hub_plate"]), rows)
         c = cfg["hub_plate"]
-        hp = hp.truncated(c["n_modes"]).with_damping(c["damping_ratio"])
+        hp = hp.truncated(c["n_modes"])   # the plate's damping: hub_plate.damping_ratio
         P0 = st._plant(hp.J_total, hp.D, hp.omega, hp.zeta, c["weights"], tip=hp.tip[None])
         dh = timed("design hinf_hub_plate (DGKF + SLICOT checks + SF)",
                    lambda: st.design_constant(P0, cfg, c["hinfsyn_initial_level"]), rows)
@@ -47,7 +47,7 @@ def main() -> None:
               lambda: st.simulate_hub_plate(hp, dh["K"], cd, slew_deg=0.0, disturbance=c["disturbance"],
                                             tol=cfg["tolerances"]), rows)
         s = cfg["spacecraft"]
-        model = book_model(cfg_all["spacecraft"])
+        model = book_model_from_config(cfg_all["spacecraft"])
         model.zeta = np.full(model.N, s["damping_ratio"])
         co = model.coefficients(np.radians(s["gamma_nominal_deg"]), False)
         P0s = st._plant(co["J"], co["D"], model.omega, s["damping_ratio"], s["weights"])
@@ -63,9 +63,9 @@ def main() -> None:
         timed("frozen grid, both designs", lambda: [st.frozen_grid(model, K, s, P_of) for K in (dr["K"], ds["K"])],
               rows)
         timed("sim hinf_spacecraft (wings held)",
-              lambda: st.simulate_spacecraft(model, ds["K"], s, rate_deg_s=0.0, gamma0_deg=s["gamma_nominal_deg"],
+              lambda: st.simulate_spacecraft(model, ds["K"], s, wing_rate_dps=0.0, gamma0_deg=s["gamma_nominal_deg"],
                                              tol=cfg["tolerances"]), rows)
-        kw = dict(rate_deg_s=s["wing_rate_deg_s"], gamma0_deg=s["gamma0_deg"], tol=cfg["tolerances"],
+        kw = dict(wing_rate_dps=s["wing_rate_dps"], gamma0_deg=s["gamma0_deg"], tol=cfg["tolerances"],
                   disturbance=s["disturbance"])
         timed("sim hinf_spacecraft_tv (robust design)", lambda: st.simulate_spacecraft(model, dr["K"], s, **kw), rows)
         timed("sim hinf_spacecraft_tv (nominal design)", lambda: st.simulate_spacecraft(model, ds["K"], s, **kw), rows)

@@ -14,7 +14,7 @@ from threadpoolctl import threadpool_limits
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc.spacecraft.model import book_model  # noqa: E402
+from flexsc.stages.spacecraft import book_model_from_config  # noqa: E402
 from flexsc.stages import attitude_smc as stage  # noqa: E402
 from flexsc.structures import hub_plate as H  # noqa: E402
 
@@ -44,7 +44,7 @@ def main() -> None:
         _, run = stage.run_hub_plate(hp, smc)
         print(f"smc_hub_plate ({src}): {time.perf_counter() - t0:6.2f} s total, {run.seconds:6.2f} s integration, "
               f"{run.nfev} evaluations ({run.method})")
-        model = book_model(cfg["spacecraft"])
+        model = book_model_from_config(cfg["spacecraft"])
         for backend in ("reference", "fast"):
             c = dict(smc, spacecraft=dict(smc["spacecraft"], backend=backend))
             t0 = time.perf_counter()

@@ -39,11 +39,12 @@ from threadpoolctl import threadpool_limits
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
-from flexsc import spacecraft as sc  # noqa: E402
 from flexsc.core.errors import check_solve_ivp  # noqa: E402
 from flexsc.shaping import slew  # noqa: E402
 from flexsc.spacecraft import fast  # noqa: E402
 from flexsc.spacecraft.dynamics import integrate_compiled  # noqa: E402
+from flexsc.stages.shaping import design_from_config, maneuver_from_config  # noqa: E402
+from flexsc.stages.spacecraft import book_model_from_config  # noqa: E402
 from flexsc.structures import spin_ramp  # noqa: E402
 from flexsc.structures import spin_ramp_fast as ramp_fast  # noqa: E402
 
@@ -92,11 +93,11 @@ def _row(label, tc, ts, nc, ns, d):
 
 def slews(cfg, repeat):
     """Section 1 (module docstring)."""
-    model = sc.book_model(cfg["spacecraft"])
+    model = book_model_from_config(cfg["spacecraft"])
     sh = cfg["shaping"]
     so = sh["solver"]
     rtol, atol = so["rtol"], so["atol"]
-    man = slew.maneuver_from_config(sh)
+    man = maneuver_from_config(sh)
     settle = sh["maneuver"]["settle"]
     arrs = model.fast_arrays()
     ws = np.empty(fast.work_size(arrs[0], arrs[5]))           # as fast._segment's
@@ -118,7 +119,7 @@ def slews(cfg, repeat):
         return slew._integrate(f, x0, edges, t_out, rtol, atol)
 
     for shaper in sh["shapers"]:
-        chi, _ = slew.design_profile(model, man, shaper, sh["design"])
+        chi, _ = slew.design_profile(model, man, shaper, design_from_config(sh))
         a_tab, _ = slew._accel_table(chi, man)
         table = slew.flexible_torque_table(model, chi, man, rtol, atol, backend="fast")
         cases = (("prescribed", a_tab, fast.PRESCRIBED, np.ascontiguousarray(a_tab[:, None, :]), np.inf,

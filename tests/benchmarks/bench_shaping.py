@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT / "workflow"))
 from flexsc.shaping import shapers as sh  # noqa: E402
 from flexsc.stages import shaping as st  # noqa: E402
 from flexsc.shaping import slew  # noqa: E402
-from flexsc.spacecraft import book_model  # noqa: E402
+from flexsc.stages.spacecraft import book_model_from_config  # noqa: E402
 from flexsc.spacecraft.kinematics import quat_conjugate, quat_multiply  # noqa: E402
 
 
@@ -32,12 +32,13 @@ def main() -> None:
     args = ap.parse_args()
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     sc = cfg["shaping"]
-    model = book_model(cfg["spacecraft"])
-    man = slew.maneuver_from_config(sc)
+    model = book_model_from_config(cfg["spacecraft"])
+    man = st.maneuver_from_config(sc)
+    design = st.design_from_config(sc)
     with threadpool_limits(limits=1, user_api="blas"):
         for shaper in ("zv", "zvd", "zvdd"):
             t = time.perf_counter()
-            chi, res = slew.design_profile(model, man, shaper, sc["design"])
+            chi, res = slew.design_profile(model, man, shaper, design)
             dt = time.perf_counter() - t
             # baseline: same problem, Jacobians by finite differences inside SLSQP
             t = time.perf_counter()
@@ -48,7 +49,7 @@ def main() -> None:
             dtb = time.perf_counter() - t
             print(f"{shaper:5s} design {dt:7.3f} s ({res.iterations} SQP iterations, success {res.success});"
                   f"  finite-difference baseline {dtb:7.3f} s ({base.nit} it.);  ratio {dtb / dt:5.1f} x")
-        chi, _ = slew.design_profile(model, man, "zv", sc["design"])
+        chi, _ = slew.design_profile(model, man, "zv", design)
         t = time.perf_counter()
         table = st.torque_table(model, sc, chi)
         t_tab = time.perf_counter() - t

@@ -37,6 +37,7 @@ from flexsc import spacecraft as sc  # noqa: E402
 from flexsc.io.artefacts import load  # noqa: E402
 from flexsc.shaping import slew  # noqa: E402
 from flexsc.stages import spacecraft as stage  # noqa: E402
+from flexsc.stages.shaping import design_from_config, maneuver_from_config  # noqa: E402
 
 
 def _best(fn, repeat):
@@ -86,7 +87,7 @@ def _state(s):
 
 
 def slews(model, cfg, repeat):
-    man = slew.maneuver_from_config(cfg)
+    man = maneuver_from_config(cfg)
     so = cfg["solver"]
     settle = cfg["maneuver"]["settle"]
     T = man.duration + settle
@@ -95,7 +96,7 @@ def slews(model, cfg, repeat):
     print(HEAD)
     tables = {}
     for shaper in cfg["shapers"]:
-        chi, _ = slew.design_profile(model, man, shaper, cfg["design"])
+        chi, _ = slew.design_profile(model, man, shaper, design_from_config(cfg))
         tables[shaper] = (chi, slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"]))
     for shaper in ("unshaped", "zv"):
         if shaper not in tables:
@@ -154,11 +155,11 @@ def main() -> None:
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     scfg = cfg["spacecraft"]
     sim = scfg["simulation"]
-    models = {"book": sc.book_model(scfg)}
+    models = {"book": stage.book_model_from_config(scfg)}
     wing = Path(args.workdir) / "results" / "modal" / "solar_wing.h5"
     if wing.exists():
         bl, om, desc = sc.wing_from_artefact(load(wing), scfg["fe"]["n_modes"])
-        models["fe"] = sc.fe_model(scfg, bl, om, desc)
+        models["fe"] = stage.fe_model_from_config(scfg, bl, om, desc)
     with threadpool_limits(limits=1, user_api="blas"):
         t = time.perf_counter()
         import flexsc.spacecraft.fast  # noqa: F401

@@ -30,7 +30,7 @@ def plant(cfg):
                               zeta=c["damping_ratio"], x_gauge=c["gauge_x"])
     Phi = d["Phi_all"][:, d["keep"]]
     pm = pp.plate_modes_from_fe(d["mesh"].xyz[:, :2], -Phi[2::6], hp.omega, hp.D, hp.tip, hp.root_strain,
-                                p["thickness"], d["r0"], hp.J_total, cfg["coupling"]["zeta"])
+                                p["thickness"], d["r0"], hp.J_total, hp.zeta)
     return stc.build_plant(cfg["coupling"], pm)
 
 

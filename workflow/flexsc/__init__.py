@@ -54,7 +54,9 @@ API_SECTIONS = (
     ("Spacecraft with rotating wings (book 2.4, 3.3, Eq 2.109-2.135)", {
         "Part": "flexsc.spacecraft.model:Part",
         "SpacecraftModel": "flexsc.spacecraft.model:SpacecraftModel",
+        "BookParams": "flexsc.spacecraft.model:BookParams",
         "book_model": "flexsc.spacecraft.model:book_model",
+        "FeParams": "flexsc.spacecraft.wing_coupling:FeParams",
         "fe_model": "flexsc.spacecraft.wing_coupling:fe_model",
         "SimResult": "flexsc.spacecraft.dynamics:SimResult",
         "simulate": "flexsc.spacecraft.dynamics:simulate",

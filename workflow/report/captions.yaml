@@ -275,7 +275,7 @@ testbed_metrics.csv: {chapter: 7, section: "7 Testbed twin", label: "testbed met
   caption: "Settling times, peak strains and voltages of the testbed twin's runs (the numbers of 7.3 and 7.4)."}
 testbed_7_3_sensitivity.csv: {chapter: 7, section: "7.3 Attitude maneuver", label: "7.3 sensitivity",
   caption: "7.3 comparison on off-design plates: residual root strain, strain oscillation, rate jitter and final angle of the bang-bang, the robust shaped (VA + ZVD) and the VA-only torques over plate-frequency scales and damping ratios (torques designed on the nominal plate), and the worst residual within the frequency range per profile and damping."}
-fig_7_3_sensitivity.png: {chapter: 7, section: "7.3 Attitude maneuver", label: "7.3 sensitivity",
+testbed_7_3_sensitivity.png: {chapter: 7, section: "7.3 Attitude maneuver", label: "7.3 sensitivity",
   caption: "Residual root strain (peak-to-peak after the maneuver) of the 7.3 torques over the plate-frequency scale, one panel per plate damping ratio; the torques are designed on the nominal plate (scale 1)."}
 testbed_7_4_oscillation_windows.csv: {chapter: 7, section: "7.4 Coupling control experiment", label: "7.4 oscillation by window",
   caption: "Root-strain oscillation of the 60 deg twin slew (filtered strain minus its one-period moving average, peak-to-peak) in consecutive windows, attitude control alone and with PPF, and their ratio: where in the slew the PPF acts."}

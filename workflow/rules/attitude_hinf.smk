@@ -4,8 +4,21 @@
 # and their figures) is lost: the scenario and the captions below are this project's.
 # config checks: check_attitude_hinf (flexsc.stages.attitude_hinf) at parse time in common.smk
 AH = config["attitude_hinf"]
-AH_COMMON = {k: AH[k] for k in ("epsilon", "level_factor", "gamma_bracket", "gamma_rtol", "agreement_rtol",
-                                "tolerances")}
+# params: the keys each job reads (a change reruns only the jobs that use it; the plate's damping
+# reaches the hub-plate jobs through results/system/hub_plate.h5, hub_plate.damping_ratio)
+AH_DESIGN = {k: AH[k] for k in ("epsilon", "level_factor", "gamma_bracket", "gamma_rtol", "agreement_rtol")}
+AH_DESIGN_TV = {k: AH[k] for k in ("epsilon", "gamma_bracket")}   # the robust design's own level search
+AH_SIM = {"tolerances": AH["tolerances"]}
+AH_HP, AH_SC = AH["hub_plate"], AH["spacecraft"]
+AH_HP_DESIGN = {k: AH_HP[k] for k in ("n_modes", "weights", "hinfsyn_initial_level")}
+AH_HP_SIM = {k: AH_HP[k] for k in ("n_modes", "torque_limit", "slew_deg", "duration", "output_step", "disturbance")}
+AH_SC_DESIGN = {k: AH_SC[k] for k in ("gamma_nominal_deg", "damping_ratio", "weights", "hinfsyn_initial_level")}
+AH_SC_DESIGN_TV = {k: AH_SC[k] for k in ("gamma_nominal_deg", "damping_ratio", "weights", "uncertainty_radius",
+                                         "frozen_grid_step_deg")}
+AH_SC_SIM = {k: AH_SC[k] for k in ("gamma_nominal_deg", "damping_ratio", "torque_limit", "target_euler321_deg",
+                                   "duration", "output_step")}
+AH_SC_SIM_TV = {k: AH_SC[k] for k in ("wing_rate_dps", "gamma0_deg", "damping_ratio", "torque_limit",
+                                      "target_euler321_deg", "duration", "output_step", "disturbance")}
 # the spacecraft cases' plant: the system artefact of spacecraft.parameter_set (SC_SYSTEM, common.smk)
 AH_SYSTEM = {"hub_plate": results("system/hub_plate.h5"), "spacecraft": SC_SYSTEM, "spacecraft_tv": SC_SYSTEM}
 AH_SUB = {"hub_plate": "hub_plate", "spacecraft": "spacecraft", "spacecraft_tv": "spacecraft"}
@@ -29,7 +42,7 @@ rule hinf_design_hub_plate:
         results("control/hinf_hub_plate.h5"),
     params:
         kind="hub_plate",
-        cfg={**AH_COMMON, "hub_plate": AH["hub_plate"]},
+        cfg={**AH_DESIGN, "hub_plate": AH_HP_DESIGN},
     log:
         logs("control/hinf_hub_plate.log"),
     benchmark:
@@ -51,7 +64,7 @@ rule hinf_design_spacecraft:
         results("control/hinf_spacecraft.h5"),
     params:
         kind="spacecraft",
-        cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
+        cfg={**AH_DESIGN, "spacecraft": AH_SC_DESIGN},
     log:
         logs("control/hinf_spacecraft.log"),
     benchmark:
@@ -74,7 +87,7 @@ rule hinf_design_spacecraft_tv:
         results("control/hinf_spacecraft_tv.h5"),
     params:
         kind="spacecraft_tv",
-        cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
+        cfg={**AH_DESIGN_TV, "spacecraft": AH_SC_DESIGN_TV},
     log:
         logs("control/hinf_spacecraft_tv.log"),
     benchmark:
@@ -98,7 +111,7 @@ rule hinf_sim_hub_plate:
         metrics=results("attitude/metrics/hinf_hub_plate.csv"),
     params:
         kind="hub_plate",
-        cfg={**AH_COMMON, "hub_plate": AH["hub_plate"]},
+        cfg={**AH_SIM, "hub_plate": AH_HP_SIM},
     log:
         logs("sim/hinf_hub_plate.log"),
     benchmark:
@@ -122,7 +135,7 @@ rule hinf_sim_spacecraft:
         metrics=results("attitude/metrics/hinf_spacecraft.csv"),
     params:
         kind="spacecraft",
-        cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
+        cfg={**AH_SIM, "spacecraft": AH_SC_SIM},
     log:
         logs("sim/hinf_spacecraft.log"),
     benchmark:
@@ -147,7 +160,7 @@ rule hinf_sim_spacecraft_tv:
         metrics=results("attitude/metrics/hinf_spacecraft_tv.csv"),
     params:
         kind="spacecraft_tv",
-        cfg={**AH_COMMON, "spacecraft": AH["spacecraft"]},
+        cfg={**AH_SIM, "spacecraft": AH_SC_SIM_TV},
     log:
         logs("sim/hinf_spacecraft_tv.log"),
     benchmark:

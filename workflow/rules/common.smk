@@ -9,8 +9,7 @@ from pathlib import Path
 from flexsc.io.config import (ConfigError, ParseCheckMemo, added_entries, apply_entries, config_differences, config_hash,
                               load_yaml, merge_overlay, validate_config)
 from flexsc.io.provenance import code_hash, frozen_sources, tree_sha256
-from flexsc.stages import SUBSYSTEMS
-from flexsc.stages.checks import check_run
+from flexsc.stages import SUBSYSTEMS, check_run
 
 
 def checkout_file(*parts):

@@ -5,6 +5,17 @@ COUPLING = config["coupling"]
 COUPLING_CASES = list(COUPLING["cases"])
 COUPLING_BOOK = reference("book_values_coupling.yaml")
 COUPLING_PLANT = results("coupling/plant.h5")
+# params of coupling_plant: the keys the plant, the PPF design and its Eq 6.65 eigenvalues read (every
+# case's law and PPF flag; the design case's slew too), not the cases' windows or the metrics; the
+# plate's damping reaches it through results/system/hub_plate.h5 (hub_plate.damping_ratio).  The cases
+# in name order: an overlay that touches one case moves it first in the merged config
+COUPLING_DESIGN_CASE = COUPLING["ppf"]["design_case"]
+COUPLING_PLANT_CFG = {
+    **{k: COUPLING[k] for k in ("n_modes", "patches", "ppf", "voltage_limits", "solver")},
+    "cases": {name: {k: c[k] for k in ("lam", "k", "phi", "ppf")
+                     + (("theta0_deg", "torque_limit") if name == COUPLING_DESIGN_CASE else ()) if k in c}
+              for name, c in sorted(COUPLING["cases"].items())},
+}
 
 
 rule coupling_plant:
@@ -13,7 +24,7 @@ rule coupling_plant:
     output:
         COUPLING_PLANT,
     params:
-        cfg=COUPLING,
+        cfg=COUPLING_PLANT_CFG,
         plate_thickness=config["hub_plate"]["plate"]["thickness"],
     log:
         logs("coupling/plant.log"),
@@ -109,7 +120,6 @@ rule coupling_study:
     params:
         caption=report_caption([results("figures/fig_coupling_ppf_tradeoff.png"),
                                 results("tables/coupling_attitude_law_study.csv")]),
-        ppf=COUPLING["ppf"],
         limits=COUPLING["voltage_limits"],
         readings=COUPLING["attitude_law_study"],
     log:

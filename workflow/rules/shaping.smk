@@ -29,6 +29,12 @@ SHAPING_FIGURES = {
     "fig_5_31": ("tip", [1, 2], [(s, 0.0, _Z_MAX) for s in ("zv", "zvd", "zvdd")], f"Tip deflection, damping {_Z_MAX:g}"),
 }
 SLEWS = expand(results("sim/slew_{shaper}.h5"), shaper=SHAPING["shapers"])
+# the subtrees the rules read (flexsc.stages.shaping: maneuver_spec_from_config, design_from_config):
+# a design does not read the settling time, a slew of a design only its intervals
+_M, _S = SHAPING["maneuver"], SHAPING["solver"]
+SHAPING_DESIGN_MANEUVER = {k: v for k, v in _M.items() if k != "settle"}
+SHAPING_INTERVALS = {"n_intervals": SHAPING["design"]["n_intervals"]}
+SHAPING_TORQUE_SOLVER = {k: v for k, v in _S.items() if k != "output_step"}
 
 TARGETS["shaping"] = (
     [results(f"figures/{f}.png") for f in SHAPING_FIGURES]
@@ -46,7 +52,8 @@ rule shaping_design:
     wildcard_constraints:
         shaper="unshaped|zv|zvd|zvdd",
     params:
-        cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "tradeoff", "solver")},
+        cfg={"maneuver": SHAPING_DESIGN_MANEUVER, "design": SHAPING["design"], "torque": SHAPING["torque"],
+             "tradeoff": {"durations": SHAPING["tradeoff"]["durations"]}, "solver": SHAPING_TORQUE_SOLVER},
     log:
         logs("shaping/{shaper}.log"),
     benchmark:
@@ -70,7 +77,8 @@ rule shaping_simulate:
     wildcard_constraints:
         shaper="unshaped|zv|zvd|zvdd",
     params:
-        cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "robustness", "solver")},
+        cfg={"maneuver": _M, "design": SHAPING_INTERVALS, "torque": SHAPING["torque"],
+             "robustness": SHAPING["robustness"], "solver": _S},
     log:
         logs("sim/slew_{shaper}.log"),
     benchmark:
@@ -94,7 +102,8 @@ rule shaping_sweep_chunk:
     wildcard_constraints:
         chunk=r"\d+",
     params:
-        cfg={k: SHAPING[k] for k in ("maneuver", "design", "torque", "shapers", "sweep", "solver")},
+        cfg={"maneuver": _M, "design": SHAPING_INTERVALS, "shapers": SHAPING["shapers"], "sweep": SHAPING["sweep"],
+             "solver": _S},
     log:
         logs("shaping/sweep_chunk_{chunk}.log"),
     benchmark:
@@ -139,7 +148,7 @@ rule shaping_residuals:
         report_file(results("tables/shaping_residuals.csv")),
     params:
         caption=report_caption(results("tables/shaping_residuals.csv")),
-        cfg={k: SHAPING[k] for k in ("maneuver", "shapers")},
+        cfg={"maneuver": {k: _M[k] for k in ("duration", "settle")}, "shapers": SHAPING["shapers"]},
     log:
         logs("tables/shaping_residuals.log"),
     benchmark:
@@ -162,7 +171,6 @@ rule shaping_sweep:
         figure=report_file(results("figures/shaping_sensitivity.png")),
     params:
         caption=report_caption(results("tables/shaping_sweep.csv"), results("figures/shaping_sensitivity.png")),
-        cfg={k: SHAPING[k] for k in ("sweep",)},
     log:
         logs("tables/shaping_sweep.log"),
     benchmark:
@@ -191,7 +199,7 @@ rule shaping_figures:
                       "series": [list(s) for s in _series], "title": _title}
                for _fig, (_q, _c, _series, _title) in SHAPING_FIGURES.items()},
         shapers=SHAPING["shapers"],
-        cfg={"maneuver": SHAPING["maneuver"]},
+        cfg={"maneuver": {"duration": _M["duration"]}},
     log:
         logs("figures/shaping_figures.log"),
     benchmark:

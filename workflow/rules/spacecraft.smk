@@ -10,7 +10,12 @@
 
 SC = config["spacecraft"]
 SC_SETS = ["book"] + (["fe"] if SC["fe"]["enabled"] else [])
-SC_MODEL_KEYS = ["platform_inertia", "wing", "damping_ratio", "gamma_grid_deg"]
+# what each system rule reads (flexsc.stages.spacecraft.book_params_from_config, fe_params_from_config)
+SC_BOOK_MODEL = {"book": SC["book"], "wing": {"hinge_inertia": SC["wing"]["hinge_inertia"]},
+                 "damping_ratio": SC["damping_ratio"], "gamma_grid_deg": SC["gamma_grid_deg"]}
+SC_FE_MODEL = {"platform_inertia": SC["platform_inertia"], "wing": {"r_os": SC["wing"]["r_os"]},
+               "damping_ratio": SC["damping_ratio"], "fe": {"n_modes": SC["fe"]["n_modes"]},
+               "gamma_grid_deg": SC["gamma_grid_deg"]}
 SC_RATES = [f"{r:g}" for r in SC["simulation"]["wing_rates_dps"]]
 SC_BOOK_VALUES = reference("book_values_spacecraft.yaml")
 SC_FIGS = {}   # rate -> its four figures (Figs 3.21-3.24 for the first rate, 3.25-3.28 the second)
@@ -34,7 +39,7 @@ rule spacecraft_system_book:
         results("system/spacecraft_book.h5"),
     params:
         parameter_set="book",
-        cfg={k: SC[k] for k in SC_MODEL_KEYS + ["book"]},
+        cfg=SC_BOOK_MODEL,
     log:
         logs("system/spacecraft_book.log"),
     benchmark:
@@ -56,7 +61,7 @@ rule spacecraft_system_fe:
         results("system/spacecraft_fe.h5"),
     params:
         parameter_set="fe",
-        cfg={k: SC[k] for k in SC_MODEL_KEYS + ["fe"]},
+        cfg=SC_FE_MODEL,
     log:
         logs("system/spacecraft_fe.log"),
     benchmark:
@@ -355,7 +360,7 @@ rule table_3_9_variants:
     params:
         caption=report_caption(results("tables/table_3_9_fem.csv")),
         sets=SC_SETS,
-        model={k: SC[k] for k in ("platform_inertia", "wing")},
+        model={"platform_inertia": SC["platform_inertia"], "wing": {"hinge_inertia": SC["wing"]["hinge_inertia"]}},
         angles_deg=SC["frequency_angles_deg"],
         n_modes=SC["n_system_modes"],
     log:

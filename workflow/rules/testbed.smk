@@ -4,6 +4,15 @@
 TESTBED = config["testbed"]
 TESTBED_CASES = list(TESTBED["cases"])
 TESTBED_BOOK = reference("book_values_testbed.yaml")
+# params of a twin run: the keys its kind reads (testbed.zeta null: the plate's damping, which reaches the
+# jobs through results/coupling/plant.h5), not the sensitivity grid, the oscillation windows or other cases
+TESTBED_RUN_KEYS = ("sample_rate_hz", "record_step", "seed", "zeta", "drag", "instruments", "trend_window",
+                    "reached_frac")
+TESTBED_KIND_KEYS = {"bang_bang": ("bang_bang",), "shaped": ("bang_bang", "shaped"), "smc": ("ideal_solver",)}
+TESTBED_CASE_CFG = {
+    name: {**{k: TESTBED[k] for k in TESTBED_RUN_KEYS + TESTBED_KIND_KEYS[c["kind"]]}, "cases": {name: c}}
+    for name, c in TESTBED["cases"].items()
+}
 TESTBED_FIG_CASES = ("bang_bang", "shaped", "smc", "smc_ppf", "lambda_0.2", "lambda_0.1", "lambda_0.05",
                      "ideal_smc_ppf")
 
@@ -18,8 +27,7 @@ rule testbed_sim:
     wildcard_constraints:
         testbed_case="|".join(c.replace(".", r"\.") for c in TESTBED_CASES),
     params:
-        cfg=lambda w: {**{k: v for k, v in TESTBED.items() if k != "cases"},
-                       "cases": {w.testbed_case: TESTBED["cases"][w.testbed_case]}},
+        cfg=lambda w: TESTBED_CASE_CFG[w.testbed_case],
     log:
         logs("testbed/sim_{testbed_case}.log"),
     benchmark:
@@ -90,8 +98,8 @@ rule testbed_sensitivity_case:
     wildcard_constraints:
         sens_case="|".join(TESTBED_SENS["cases"]),
     params:
-        cfg=lambda w: {**{k: v for k, v in TESTBED.items() if k != "cases"},
-                       "cases": {w.sens_case: TESTBED["cases"][w.sens_case]}},
+        cfg=lambda w: {**TESTBED_CASE_CFG[w.sens_case],
+                       "sensitivity": {k: TESTBED_SENS[k] for k in ("frequency_scale", "damping")}},
     log:
         logs("testbed/sensitivity_{sens_case}.log"),
     benchmark:
@@ -111,10 +119,10 @@ rule testbed_sensitivity:
         [results(f"testbed/sensitivity/{c}.csv") for c in TESTBED_SENS["cases"]],
     output:
         table=report_file(results("tables/testbed_7_3_sensitivity.csv")),
-        figure=report_file(results("figures/fig_7_3_sensitivity.png")),
+        figure=report_file(results("figures/testbed_7_3_sensitivity.png")),
     params:
         caption=report_caption([results("tables/testbed_7_3_sensitivity.csv"),
-                                results("figures/fig_7_3_sensitivity.png")]),
+                                results("figures/testbed_7_3_sensitivity.png")]),
         sensitivity=TESTBED_SENS,
     log:
         logs("tables/testbed_7_3_sensitivity.log"),
@@ -154,6 +162,6 @@ rule testbed_oscillation_windows:
 
 
 TARGETS["testbed"] = ([results("tables/testbed_metrics.csv"), results("figures/fig_7_1.png"),
-                       results("tables/testbed_7_3_sensitivity.csv"), results("figures/fig_7_3_sensitivity.png"),
+                       results("tables/testbed_7_3_sensitivity.csv"), results("figures/testbed_7_3_sensitivity.png"),
                        results("tables/testbed_7_4_oscillation_windows.csv")]
                       + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)])

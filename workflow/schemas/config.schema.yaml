@@ -80,10 +80,9 @@ properties:
     type: object
     description: "Coupling control with piezo patches: the 6.3 attitude law plus PPF (book 6.4; docs/coupling_testbed.md)"
     additionalProperties: false
-    required: [n_modes, zeta, patches, ppf, voltage_limits, solver, metrics, cases]
+    required: [n_modes, patches, ppf, voltage_limits, solver, metrics, cases]
     properties:
-      n_modes: {type: integer, minimum: 1, maximum: 20, unit: "1", source: "6.4.3", description: "plate bending modes kept"}
-      zeta: {type: number, minimum: 0, maximum: 1, unit: "1", source: "6.4.3 (the same section also says damping 'is ignored'; 0.01 kept, docs/coupling_testbed.md)", description: "modal damping ratio"}
+      n_modes: {type: integer, minimum: 1, maximum: 20, unit: "1", source: "6.4.3", description: "plate bending modes kept (their modal damping: hub_plate.damping_ratio)"}
       patches:
         type: object
         description: "MFC M-8514-P1 patches (Table 6.3) bonded at the plate root (6.4.3)"
@@ -121,9 +120,9 @@ properties:
         type: object
         description: "PPF compensators (Eq 6.59-6.62), one per retained mode (Lambda_c = Lambda)"
         additionalProperties: false
-        required: [xi_c, rule, kappa, kappa_grid, kappa_max, voltage_margin, n_steps, design_case, design_t_end]
+        required: [zeta_c, rule, kappa, kappa_grid, kappa_max, voltage_margin, n_steps, design_case, design_t_end]
         properties:
-          xi_c: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.4.3, 7.4", description: "compensator damping"}
+          zeta_c: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.4.3, 7.4 (xi_c of Eq 6.59)", description: "compensator damping ratio"}
           rule: {enum: [designed, equal_share], unit: "-", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed: per-filter gains maximising the slowest 6.61 decay rate under the softening and voltage bounds; equal_share: kappa / n_c per filter"}
           kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: gain rule, 20 % margin (docs/coupling_testbed.md, Invented parts)", description: "equal_share rule: static softening kappa_s (fraction of the 6.62 limit), (0, 1)"}
           kappa_grid: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: static softening values scanned, each in (0, 1)"}
@@ -192,7 +191,7 @@ properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
       seed: {type: integer, minimum: 0, unit: "-", source: "invented: seed", description: "numpy default_rng seed of the sensor noise (per case + seed_offset)"}
-      zeta: {type: number, minimum: 0, maximum: 1, unit: "1", source: "invented: as the simulation (6.4.3), so that 7.4.3 isolates the instruments", description: "plate modal damping of the testbed plant"}
+      zeta: {anyOf: [{type: number, minimum: 0, exclusiveMaximum: 1}, {type: "null"}], unit: "1", source: "invented: null = the simulation's (hub_plate.damping_ratio, 6.4.3), so that 7.4.3 isolates the instruments; its own key because 7.4.3 finds the experiment decaying more slowly than the simulation", description: "plate modal damping of the twin's plant; null: the plate's, hub_plate.damping_ratio"}
       drag:
         type: object
         additionalProperties: false
@@ -378,7 +377,7 @@ properties:
       n_modes: {type: integer, minimum: 1, maximum: 8, unit: "1", source: "6.3.2.1 (four modes)", description: "out-of-plane bending modes kept"}
       n_eig: {type: integer, minimum: 2, maximum: 60, unit: "1", source: "invented: numerical setting", description: "eigenpairs computed (torsion modes interleave; >= 2 n_modes)"}
       eig_residual_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, unit: "1", source: "invented: numerical setting", description: "largest relative eigen-residual ||K phi - lam M phi|| / ||K phi||"}
-      damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.3.2.1", description: "modal damping ratio"}
+      damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.3.2.1, 6.4.3", description: "modal damping ratio of the plate: the one key of every stage that simulates the hub-plate (attitude_smc, attitude_hinf, coupling; the twin's testbed.zeta when null)"}
       gauge_x: {type: number, minimum: 0, unit: "m", source: "invented: 7.2 says 'at the root'", description: "root strain-gauge position from the root, mid-width (< plate.length)"}
       convergence_meshes:
         type: array
@@ -409,11 +408,10 @@ properties:
         type: object
         description: "the hub-plate case: plant results/system/hub_plate.h5"
         additionalProperties: false
-        required: [n_modes, damping_ratio, weights, torque_limit, slew_deg, duration, output_step, disturbance,
+        required: [n_modes, weights, torque_limit, slew_deg, duration, output_step, disturbance,
                    hinfsyn_initial_level]
         properties:
-          n_modes: {type: integer, minimum: 1, maximum: 8, unit: "1", source: "6.3.2.1 (four modes)", description: "bending modes in the design and the plant"}
-          damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.3.2.1", description: "modal damping of plant and design"}
+          n_modes: {type: integer, minimum: 1, maximum: 8, unit: "1", source: "6.3.2.1 (four modes)", description: "bending modes in the design and the plant (their modal damping: hub_plate.damping_ratio)"}
           weights: &hinf_weights
             type: object
             description: "controlled output z = [theta, rate, tip, torque] weighted, exogenous input w = [disturbance, noise_theta, noise_rate] scaled"
@@ -445,14 +443,14 @@ properties:
         type: object
         description: "the spacecraft cases (wings held, wings turning): plant results/system/spacecraft_book.h5"
         additionalProperties: false
-        required: [gamma_nominal_deg, wing_rate_deg_s, gamma0_deg, damping_ratio, weights, torque_limit,
+        required: [gamma_nominal_deg, wing_rate_dps, gamma0_deg, damping_ratio, weights, torque_limit,
                    target_euler321_deg, duration, output_step, disturbance, uncertainty_radius,
                    frozen_grid_step_deg, hinfsyn_initial_level]
         properties:
           gamma_nominal_deg: {type: number, minimum: 0, maximum: 360, unit: "deg", source: "Eq 6.57 (J_nom at 45 deg)", description: "nominal wing angle of the design"}
-          wing_rate_deg_s: {type: number, minimum: -20, maximum: 20, unit: "deg/s", source: "6.3.2.2", description: "wing rate of the time-varying case"}
+          wing_rate_dps: {type: number, minimum: -20, maximum: 20, unit: "deg/s", source: "6.3.2.2", description: "wing rate of the time-varying case"}
           gamma0_deg: {type: number, minimum: 0, maximum: 360, unit: "deg", source: "6.3.2.2", description: "wing angle at t = 0 of the time-varying case"}
-          damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: with the book's 0 the frozen-gamma check fails (docs/attitude.md, H-infinity)", description: "structural damping of plant and design"}
+          damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: the H-infinity scenario (6.2.2) is lost; with the book set's 0 (spacecraft.damping_ratio, 3.3.1, 6.3.2.2) the frozen-gamma check fails (docs/attitude.md, H-infinity)", description: "structural damping of plant and design of the H-infinity spacecraft cases (their own key, not spacecraft.damping_ratio)"}
           weights: *hinf_weights
           torque_limit: {type: number, exclusiveMinimum: 0, unit: "N m", source: "invented: the SMC case peaks at about 50 N m (Fig 6.15)", description: "torque limit per axis"}
           target_euler321_deg: {type: array, minItems: 3, maxItems: 3, items: {type: number, minimum: -20, maximum: 20}, unit: "deg", source: "invented: a small-angle maneuver, as 6.2.1.1 requires", description: "target roll, pitch, yaw (3-2-1)"}
@@ -489,11 +487,10 @@ properties:
         type: object
         description: "6.3.2.1, single axis: plant results/system/hub_plate.h5"
         additionalProperties: false
-        required: [n_modes, zeta, theta0_deg, theta_target_deg, rate0_dps, lam, k, phi, J_nom, torque_limit,
+        required: [n_modes, theta0_deg, theta_target_deg, rate0_dps, lam, k, phi, J_nom, torque_limit,
                    adaptive, duration, solver]
         properties:
-          n_modes: {type: integer, minimum: 0, maximum: 20, unit: "1", source: "6.3.2.1", description: "out-of-plane bending modes kept"}
-          zeta: {type: number, minimum: 0, maximum: 1, unit: "1", source: "6.3.2.1", description: "modal damping ratio"}
+          n_modes: {type: integer, minimum: 0, maximum: 20, unit: "1", source: "6.3.2.1", description: "out-of-plane bending modes kept (their modal damping: hub_plate.damping_ratio)"}
           theta0_deg: {type: number, minimum: -180, maximum: 180, unit: "deg", source: "6.3.2.1", description: "initial hub angle (sigma = tan 15 deg = 0.2680)"}
           theta_target_deg: {type: number, minimum: -180, maximum: 180, unit: "deg", source: "6.3.2.1", description: "target hub angle"}
           rate0_dps: {type: number, minimum: -90, maximum: 90, unit: "deg/s", source: "invented: not stated in 6.3.2.1 (0)", description: "initial hub rate"}

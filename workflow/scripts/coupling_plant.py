@@ -10,7 +10,7 @@ from flexsc.stages import coupling as stage
 def main(smk):
     with rule_log(smk) as log:
         cfg = dict(smk.params.cfg)
-        pm = stage.plate_modes_from_artefact(load(smk.input.system), cfg["patches"]["n_basis"], cfg["zeta"],
+        pm = stage.plate_modes_from_artefact(load(smk.input.system), cfg["patches"]["n_basis"],
                                             thickness=smk.params.plate_thickness)
         plant = stage.build_plant(cfg, pm)
         if cfg["ppf"]["rule"] == "designed":

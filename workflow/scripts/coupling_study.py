@@ -14,7 +14,7 @@ def main(smk):
     with rule_log(smk) as log:
         art = load(smk.input.plant)
         rep.ppf_tradeoff_figure(art["ppf_tradeoff"], smk.params.limits, smk.output.figure,
-                                config=smk.params.ppf, inputs=[smk.input.plant])
+                                config={"limits": smk.params.limits}, inputs=[smk.input.plant])
         table = pd.read_csv(smk.input.metrics, comment="#")
         study = rep.attitude_law_study(table, dict(smk.params.readings), smk.params.limits)
         log.info("\n%s", study.T.to_string())

@@ -27,8 +27,8 @@ def main(snakemake):
         kind = p.kind
         if kind == "hub_plate":
             c = cfg["hub_plate"]
+            # the plate's modal damping is the artefact's (hub_plate.damping_ratio)
             hp = hub_plate_from_artefact(load(snakemake.input.system)).truncated(int(c["n_modes"]))
-            hp = hp.with_damping(float(c["damping_ratio"]))
             P0 = stage._plant(hp.J_total, hp.D, hp.omega, hp.zeta, c["weights"], tip=hp.tip[None])
         else:
             c = cfg["spacecraft"]

@@ -39,8 +39,8 @@ def main(snakemake):
         data = {}
         if kind == "hub_plate":
             c = cfg["hub_plate"]
+            # the plate's modal damping is the artefact's (hub_plate.damping_ratio)
             hp = hub_plate_from_artefact(load(snakemake.input.system)).truncated(int(c["n_modes"]))
-            hp = hp.with_damping(float(c["damping_ratio"]))
             s = stage.simulate_hub_plate(hp, K, c, slew_deg=float(c["slew_deg"]), tol=tol)
             dist = dict(c["disturbance"])
             cd = {**c, "duration": dist["duration"]}
@@ -55,7 +55,7 @@ def main(snakemake):
             model.zeta = np.full(model.N, float(c["damping_ratio"]))   # the H-infinity cases' damping
             slew = stage.principal_slew_deg(c)
             if kind == "spacecraft":
-                s = stage.simulate_spacecraft(model, K, c, rate_deg_s=0.0, gamma0_deg=float(c["gamma_nominal_deg"]),
+                s = stage.simulate_spacecraft(model, K, c, wing_rate_dps=0.0, gamma0_deg=float(c["gamma_nominal_deg"]),
                                               tol=tol)
                 vals = stage.spacecraft_metrics(s, dsum, slew)
                 data["main"] = stage.sim_h5(s, SIM_KEYS)
@@ -63,7 +63,7 @@ def main(snakemake):
             else:
                 grid = {"norm": np.asarray(design["frozen/robust/norm"]),
                         "abscissa": np.asarray(design["frozen/robust/abscissa"])}
-                kw = dict(rate_deg_s=float(c["wing_rate_deg_s"]), gamma0_deg=float(c["gamma0_deg"]), tol=tol,
+                kw = dict(wing_rate_dps=float(c["wing_rate_dps"]), gamma0_deg=float(c["gamma0_deg"]), tol=tol,
                           disturbance=c["disturbance"])
                 s = stage.simulate_spacecraft(model, K, c, **kw)
                 sn = stage.simulate_spacecraft(model, _controller(load(snakemake.input.nominal)), c, **kw)

@@ -19,7 +19,7 @@ def main(snakemake):
         r = cfg["robustness"]
         cases = list(itertools.product(r["freq_error_pct"], r["damping"]))
         sims = st.simulate_perturbations(model, cfg, table, cases)
-        write_h5(snakemake.output[0], st.sim_data(sims, cfg["design"]["n_modes"]), config=cfg,
+        write_h5(snakemake.output[0], st.sim_data(sims), config=cfg,
                  attrs={"shaper": snakemake.wildcards.shaper, "torque_model": cfg["torque"]})
         log.info("%d simulations, %d RHS evaluations", len(sims), sum(s["nfev"] for s in sims.values()))
 

@@ -14,12 +14,12 @@ def main(snakemake):
         p = snakemake.params
         cfg = dict(p.cfg)
         if p.parameter_set == "book":
-            model = sc.book_model(cfg)
+            model = stage.book_model_from_config(cfg)
         else:
             blocks, omega, desc = sc.wing_from_artefact(load(snakemake.input.wing), cfg["fe"]["n_modes"])
             log.info("wing: mass %.4g kg, hinge inertia diag %s, modes %s Hz", blocks["mass"],
                      np.round(np.diag(blocks["J_h"]), 2), np.round(omega / 2 / np.pi, 4))
-            model = sc.fe_model(cfg, blocks, omega, desc)
+            model = stage.fe_model_from_config(cfg, blocks, omega, desc)
         grid = stage.gamma_grid(cfg["gamma_grid_deg"])
         data = stage.model_to_h5(model, grid)
         # the compiled backend on this model (and its kernels compiled once, before the simulations)

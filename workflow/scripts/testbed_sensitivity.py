@@ -1,6 +1,6 @@
 """Rule testbed_sensitivity: the 7.3 sensitivity table (every case's grid plus the worst residual
 strain per case and damping) and its figure -> results/tables/testbed_7_3_sensitivity.csv,
-results/figures/fig_7_3_sensitivity.png."""
+results/figures/testbed_7_3_sensitivity.png."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
 import pandas as pd

@@ -19,7 +19,7 @@ def main(smk):
         with open(smk.input.book) as f:
             book = yaml.safe_load(f) or {}
         art = load(smk.input.plant)
-        plant = stc.plant_from_data(art["plant"]).with_damping(cfg["zeta"])
+        plant = stage.twin_plant(cfg, stc.plant_from_data(art["plant"]))
         run = stage.run_case(cfg, plant, case, stc.ppf_from_data(art["ppf"]))
         table = pd.DataFrame(stage.case_metrics(cfg, case, run, plant, book))
         log.info("%s: %.2f s wall for %.1f s of testbed time\n%s", case, run["wall_s"], cfg["cases"][case]["t_end"],

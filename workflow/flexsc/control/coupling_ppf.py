@@ -4,9 +4,11 @@
 Plant (Eq 6.58, 6.63 single axis about y, theta the attitude error, omega = theta'):
 
     J theta'' + D^T eta'' = tau
-    D theta'' + eta'' + 2 xi Omega eta' + Omega^2 eta = B_a V
-    eps'' + 2 xi_c Omega_c eps' + Omega_c^2 eps = Omega_c^2 B_s^T eta       (6.59)
+    D theta'' + eta'' + 2 zeta Omega eta' + Omega^2 eta = B_a V
+    eps'' + 2 zeta_c Omega_c eps' + Omega_c^2 eps = Omega_c^2 B_s^T eta     (6.59)
     V = sat(G Omega_c^2 eps)                                                (6.60)
+
+(zeta and zeta_c are the book's xi and xi_c: the plate's and the compensator's damping ratios.)
 
 One compensator per retained mode (Omega_c = Omega, n_c = n, 6.4.3), all fed the same
 collocated sensor signal y = B_s^T eta (the root strain gauge: B_s = the gauge's modal strain
@@ -59,7 +61,7 @@ __all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_d
 @dataclass(frozen=True)
 class PPF:
     omega_c: np.ndarray          # (n_c,) rad/s
-    xi_c: float
+    zeta_c: float
     G: np.ndarray                # (n_ch, n_c) V per unit sensor signal
     B_s: np.ndarray              # (n,) sensor row: y = B_s . eta
     kappa: float = float("nan")  # fraction of the 6.62 limit (design rule)
@@ -73,8 +75,8 @@ class PPF:
         return np.asarray(eps) @ (self.G * self.omega_c**2).T
 
 
-def design_ppf(plant, xi_c: float, kappa: float, n_c: int | None = None, B_s=None) -> PPF:
-    """PPF of Eq 6.59-6.60 with Omega_c = Omega (the first n_c modes), damping xi_c, sensor
+def design_ppf(plant, zeta_c: float, kappa: float, n_c: int | None = None, B_s=None) -> PPF:
+    """PPF of Eq 6.59-6.60 with Omega_c = Omega (the first n_c modes), damping zeta_c, sensor
     row B_s (default: the plant's root-strain gauge), gains by the kappa rule above."""
     n_c = plant.n if n_c is None else int(n_c)
     if plant.B_a.shape[1] != 1:
@@ -85,10 +87,10 @@ def design_ppf(plant, xi_c: float, kappa: float, n_c: int | None = None, B_s=Non
         raise ValueError("sensor and actuator are orthogonal on the retained modes (B_s^T Omega^-2 B_a = 0)")
     wc = plant.omega[:n_c].copy()
     G = (kappa / (n_c * wc**2 * b))[None, :]
-    return PPF(omega_c=wc, xi_c=float(xi_c), G=G, B_s=B_s, kappa=float(kappa))
+    return PPF(omega_c=wc, zeta_c=float(zeta_c), G=G, B_s=B_s, kappa=float(kappa))
 
 
-def ppf_from_gains(plant, xi_c: float, gains, B_s=None) -> PPF:
+def ppf_from_gains(plant, zeta_c: float, gains, B_s=None) -> PPF:
     """PPF with Omega_c = the first n_c = len(gains) plate frequencies and per-filter gains
     g_j = G_j Omega_cj^2 (V per unit sensor strain; V = sum_j g_j eps_j)."""
     g = np.asarray(gains, float).ravel()
@@ -96,8 +98,8 @@ def ppf_from_gains(plant, xi_c: float, gains, B_s=None) -> PPF:
         raise ValueError(f"PPF gains must be >= 0 (collocated positive feedback), got {g}")
     B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
     wc = plant.omega[:g.size].copy()
-    ppf = PPF(omega_c=wc, xi_c=float(xi_c), G=(g / wc**2)[None, :], B_s=B_s)
-    return PPF(omega_c=wc, xi_c=float(xi_c), G=ppf.G, B_s=B_s, kappa=static_softening(plant, ppf))
+    ppf = PPF(omega_c=wc, zeta_c=float(zeta_c), G=(g / wc**2)[None, :], B_s=B_s)
+    return PPF(omega_c=wc, zeta_c=float(zeta_c), G=ppf.G, B_s=B_s, kappa=static_softening(plant, ppf))
 
 
 def static_softening(plant, ppf: PPF) -> float:
@@ -135,7 +137,7 @@ def modal_damping_6_61(plant, ppf: PPF | None) -> np.ndarray:
     return out
 
 
-def design_ppf_decay(plant, xi_c: float, kappa: float, n_c: int | None = None, n_steps: int = 20,
+def design_ppf_decay(plant, zeta_c: float, kappa: float, n_c: int | None = None, n_steps: int = 20,
                      B_s=None) -> PPF:
     """Per-filter gains that maximise :func:`slowest_decay_rate` for a total static softening
     kappa (0 < kappa < 1): kappa_j = g_j b on the simplex grid of step kappa / n_steps."""
@@ -154,7 +156,7 @@ def design_ppf_decay(plant, xi_c: float, kappa: float, n_c: int | None = None, n
         if rest < 0:
             continue
         share = np.array((rest,) + head, float) / n_steps       # mode-1 filter first
-        ppf = ppf_from_gains(plant, xi_c, share * kappa / b, B_s)
+        ppf = ppf_from_gains(plant, zeta_c, share * kappa / b, B_s)
         rate = slowest_decay_rate(plant, ppf)
         if rate > best_rate + 1e-12:
             best, best_rate = ppf, rate
@@ -189,7 +191,7 @@ def second_order_matrices(plant, ppf: PPF | None, k_theta: float = 0.0, c_theta:
     K[1:1 + n, 1:1 + n] = np.diag(plant.omega**2)
     if ppf is not None:
         e = slice(1 + n, N)
-        C[e, e] = np.diag(2 * ppf.xi_c * ppf.omega_c)
+        C[e, e] = np.diag(2 * ppf.zeta_c * ppf.omega_c)
         K[e, e] = np.diag(ppf.omega_c**2)
         K[1:1 + n, e] = -plant.B_a @ (ppf.G * ppf.omega_c**2)
         K[e, 1:1 + n] = -np.outer(ppf.omega_c**2, ppf.B_s)
@@ -278,7 +280,7 @@ def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end
         out[N:N + 1 + n] = acc
         if nc:
             eps, epsd = q[1 + n:], qd[1 + n:]
-            out[N + 1 + n:] = -2 * ppf.xi_c * ppf.omega_c * epsd - ppf.omega_c**2 * (eps - ppf.B_s @ eta)
+            out[N + 1 + n:] = -2 * ppf.zeta_c * ppf.omega_c * epsd - ppf.omega_c**2 * (eps - ppf.B_s @ eta)
         return out
 
     N = 1 + n + nc

@@ -25,7 +25,7 @@ import yaml
 
 __all__ = ["ConfigError", "canonical_json", "config_hash", "validate_config", "check_references",
            "check_finite", "check_yaml_syntax", "load_schema", "load_yaml", "beam_properties",
-           "ParseCheckMemo", "added_entries", "apply_entries"]
+           "ParseCheckMemo", "added_entries", "apply_entries", "dataclass_from_config", "config_subsection"]
 
 
 class ConfigError(ValueError):
@@ -297,3 +297,64 @@ def config_differences(reference: Any, config: Any, path: tuple = ()) -> list[st
                 out += config_differences(reference[key], config[key], path + (key,))
         return out
     return [] if canonical_json(reference) == canonical_json(config) else [".".join(map(str, path))]
+
+
+# ------------------------------------------------------------------ typed parameters from a config section
+def dataclass_from_config(cls, section: Any, key: str, base: Any = None, **given: Any) -> Any:
+    """An instance of the (frozen) dataclass ``cls`` from the config mapping ``section`` at the
+    dotted ``key``: one entry per field, by the field's name (a nested section already built by
+    the caller).  The stages build the typed parameters of the numerics with it, so that every
+    config key of a parameter object is the name of its field.
+
+    Parameters
+    ----------
+    cls : type
+        A dataclass.
+    section : Mapping
+        The config section, one key per field of ``cls`` (fields with a default may be absent).
+    key : str
+        Dotted config key of ``section``, for the error messages (``solar_wing.geometry``).
+    base : cls, optional
+        A field missing from ``section`` comes from ``base``, else from the field's default.
+    **given
+        Fields whose value is kept elsewhere in the config (they must not be in ``section``).
+
+    Returns
+    -------
+    cls
+
+    Raises
+    ------
+    ConfigError
+        Naming ``<key>.<name>`` for a missing or unknown key, or ``key`` when ``section`` is no
+        mapping.
+    """
+    from collections.abc import Mapping
+    from dataclasses import MISSING, fields
+
+    names = [f.name for f in fields(cls)]
+    if not isinstance(section, Mapping):
+        raise ConfigError(f"config key '{key}': value {section!r} not allowed; allowed: a mapping with the keys "
+                          f"{', '.join(n for n in names if n not in given)}")
+    for k in section:
+        if k not in names or k in given:
+            raise ConfigError(f"config key '{key}.{k}': unknown key; allowed: "
+                              f"{', '.join(n for n in names if n not in given)}")
+    values = dict(given)
+    for f in fields(cls):
+        if f.name in values:
+            continue
+        if f.name in section:
+            values[f.name] = section[f.name]
+        elif base is not None:
+            values[f.name] = getattr(base, f.name)
+        elif f.default is MISSING and f.default_factory is MISSING:
+            raise ConfigError(f"config key '{key}.{f.name}': required key is missing")
+    return cls(**values)
+
+
+def config_subsection(section: Any, name: str, key: str) -> Any:
+    """``section[name]``; raises :class:`ConfigError` naming ``<key>.<name>`` when it is missing."""
+    if name not in section:
+        raise ConfigError(f"config key '{key}.{name}': required key is missing")
+    return section[name]

@@ -30,12 +30,118 @@ from ..shaping import shapers as sh
 from ..spacecraft import SpacecraftModel, rhs_factory
 from ..spacecraft.dynamics import BACKENDS, integrate_compiled
 
-__all__ = ["Maneuver", "target_quaternion", "maneuver_from_config", "bang_bang_chi", "design_profile",
+__all__ = ["SlewTarget", "ManeuverSpec", "ShaperDesign", "Maneuver", "maneuver", "bang_bang_chi", "design_profile",
            "rigid_rates", "rigid_torque_law", "chebyshev_table", "chebyshev_torque", "flexible_torque_table",
            "plant", "simulate_slew", "residuals",
            "ORDERS"]
 
 ORDERS = {"unshaped": 0, "zv": 1, "zvd": 2, "zvdd": 3}
+
+
+@dataclass(frozen=True)
+class SlewTarget:
+    """The attitude a slew reaches from the identity (config ``shaping.maneuver.target``).
+
+    Parameters
+    ----------
+    euler_deg : sequence of float, (3,)
+        Euler angles [deg] of ``sequence`` (5.3.2: roll, pitch, yaw).
+    sequence : str
+        scipy Euler sequence (``"xyz"``: extrinsic x, y, z = intrinsic 3-2-1).
+    quaternion : sequence of float, (4,), optional
+        Target quaternion, scalar first (normalised); when given it replaces the Euler angles.
+    """
+
+    euler_deg: tuple[float, ...]
+    sequence: str
+    quaternion: tuple[float, ...] | None = None
+
+    def __post_init__(self):
+        object.__setattr__(self, "euler_deg", tuple(float(v) for v in self.euler_deg))
+        object.__setattr__(self, "sequence", str(self.sequence))
+        if self.quaternion is not None:
+            object.__setattr__(self, "quaternion", tuple(float(v) for v in self.quaternion))
+
+    def as_quaternion(self) -> np.ndarray:
+        """The target attitude as a unit quaternion, scalar first."""
+        if self.quaternion is not None:
+            q = np.asarray(self.quaternion, float)
+            return q / np.linalg.norm(q)
+        from scipy.spatial.transform import Rotation
+
+        return Rotation.from_euler(self.sequence, list(self.euler_deg), degrees=True).as_quat(scalar_first=True)
+
+
+@dataclass(frozen=True)
+class ManeuverSpec:
+    """A rest-to-rest slew as configured (config ``shaping.maneuver``, 5.3.2).
+
+    Parameters
+    ----------
+    duration : float
+        Slew time [s] (bang-bang: accelerate for half of it, decelerate for the other half).
+    target : SlewTarget
+        Attitude to reach.
+    wing_rate_dps : float
+        The wings' rotation rate about x_s [deg/s].
+    gamma0_deg : float
+        Wing angle at t = 0 [deg].
+    settle : float, optional
+        Free motion after the slew [s], over which the residuals are taken; None where no
+        slew is simulated (a shaper design does not read it).
+    """
+
+    duration: float
+    target: SlewTarget
+    wing_rate_dps: float
+    gamma0_deg: float
+    settle: float | None = None
+
+    def __post_init__(self):
+        for name in ("duration", "wing_rate_dps", "gamma0_deg"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+        if self.settle is not None:
+            object.__setattr__(self, "settle", float(self.settle))
+
+
+@dataclass(frozen=True)
+class ShaperDesign:
+    """Settings of the variable-amplitude shaper design (config ``shaping.design``, Eq 5.16-5.47).
+
+    Parameters
+    ----------
+    n_intervals : int
+        Piecewise-constant intervals of the slew (Eq 5.18-5.19).
+    n_modes : int
+        Designed modes: the first ``n_modes`` of the model.
+    formulation : str
+        ``"exact"`` (zero-vibration integrals at each designed pole) or ``"book"`` (Eq 5.17, 5.24).
+    zeta : float or None
+        Damping ratio the design assumes; None: the plant's modal damping.
+    tol : float
+        SLSQP ftol.
+    maxiter : int
+        SLSQP iterations.
+    max_constraint_residual : float
+        Largest constraint residual a design may leave.
+    """
+
+    n_intervals: int
+    n_modes: int
+    formulation: str
+    zeta: float | None
+    tol: float
+    maxiter: int
+    max_constraint_residual: float
+
+    def __post_init__(self):
+        for name in ("n_intervals", "n_modes", "maxiter"):
+            object.__setattr__(self, name, int(getattr(self, name)))
+        for name in ("tol", "max_constraint_residual"):
+            object.__setattr__(self, name, float(getattr(self, name)))
+        object.__setattr__(self, "formulation", str(self.formulation))
+        if self.zeta is not None:
+            object.__setattr__(self, "zeta", float(self.zeta))
 
 
 @dataclass(frozen=True)
@@ -58,22 +164,22 @@ class Maneuver:
         return self.gamma0 + self.wing_rate * t, self.wing_rate, 0.0
 
 
-def target_quaternion(target: dict) -> np.ndarray:
-    """Target attitude (scalar first) from ``{"quaternion": [w, x, y, z]}`` (normalised) or
-    ``{"euler_deg": [...], "sequence": "xyz"}``."""
-    if target.get("quaternion") is not None:
-        q = np.asarray(target["quaternion"], float)
-        return q / np.linalg.norm(q)
-    from scipy.spatial.transform import Rotation
+def maneuver(spec: ManeuverSpec, n_intervals: int) -> Maneuver:
+    """The slew of ``spec`` on ``n_intervals`` piecewise-constant intervals (angles in rad).
 
-    return Rotation.from_euler(target["sequence"], target["euler_deg"], degrees=True).as_quat(scalar_first=True)
+    Parameters
+    ----------
+    spec : ManeuverSpec
+        The configured slew.
+    n_intervals : int
+        Intervals of the acceleration profile (:attr:`ShaperDesign.n_intervals`).
 
-
-def maneuver_from_config(cfg: dict) -> Maneuver:
-    m = cfg["maneuver"]
-    return Maneuver(duration=float(m["duration"]), n_intervals=int(cfg["design"]["n_intervals"]),
-                    q_target=target_quaternion(m["target"]), gamma0=np.radians(m["gamma0_deg"]),
-                    wing_rate=np.radians(m["wing_rate_dps"]))
+    Returns
+    -------
+    Maneuver
+    """
+    return Maneuver(duration=spec.duration, n_intervals=int(n_intervals), q_target=spec.target.as_quaternion(),
+                    gamma0=np.radians(spec.gamma0_deg), wing_rate=np.radians(spec.wing_rate_dps))
 
 
 def bang_bang_chi(n: int) -> np.ndarray:
@@ -81,22 +187,23 @@ def bang_bang_chi(n: int) -> np.ndarray:
     return np.tile(np.r_[np.ones(half), -np.ones(n - half)], (3, 1))
 
 
-def design_profile(model: SpacecraftModel, man: Maneuver, shaper: str, design: dict):
-    """chi (3, n) of a shaper ('unshaped' = rigid bang-bang) and the optimiser's result."""
+def design_profile(model: SpacecraftModel, man: Maneuver, shaper: str, design: ShaperDesign):
+    """chi (3, n) of a shaper ('unshaped' = rigid bang-bang) and the optimiser's result; the
+    design assumes the damping ``design.zeta`` (None: the model's)."""
     if shaper not in ORDERS:
         raise ValueError(f"unknown shaper {shaper!r}; allowed: {sorted(ORDERS)}")
     if ORDERS[shaper] == 0:
         return bang_bang_chi(man.n_intervals), None
-    n = design["n_modes"]
+    n = design.n_modes
     assert model.zeta is not None       # SpacecraftModel.__post_init__ replaces the default None by zeros
     prob = sh.VAProblem(duration=man.duration, n_intervals=man.n_intervals, a0=man.a0, q_target=man.q_target,
                         coupling=lambda t: model.fast_coefficients(man.gamma(t)[0])[1],
                         rate_coupling=lambda t: man.gamma(t)[1] * model.fast_coefficients(man.gamma(t)[0])[5],
                         omegas=model.omega[:n],
-                        zetas=(np.asarray(model.zeta[:n], float) if design["zeta"] is None     # null: the plant's
-                               else np.full(n, float(design["zeta"]))),
-                        order=ORDERS[shaper], formulation=design["formulation"])
-    res = sh.solve_va_shaper(prob, tol=design["tol"], maxiter=design["maxiter"])
+                        zetas=(np.asarray(model.zeta[:n], float) if design.zeta is None     # None: the plant's
+                               else np.full(n, design.zeta)),
+                        order=ORDERS[shaper], formulation=design.formulation)
+    res = sh.solve_va_shaper(prob, tol=design.tol, maxiter=design.maxiter)
     return res.chi, res
 
 

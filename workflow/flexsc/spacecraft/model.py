@@ -269,7 +269,57 @@ class SpacecraftModel:
         return np.asarray(eta)[..., self._slices[part]] @ p.tip.T
 
 # ------------------------------------------------------------------ parameter sets
-def book_model(cfg: dict) -> SpacecraftModel:
+def _frozen_array(values) -> np.ndarray:
+    a = np.array(values, dtype=float)
+    a.flags.writeable = False
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class BookParams:
+    """The data of the ``book`` parameter set as printed (3.3.1-3.3.3; config ``spacecraft.book``,
+    with ``spacecraft.wing.hinge_inertia`` and ``spacecraft.damping_ratio``).
+
+    Parameters
+    ----------
+    J_gamma0 : array_like, (3, 3)
+        Inertia J(gamma = 0) of Eq 3.4 [kg m^2].
+    D_gamma0 : array_like, (3, n)
+        Rotational coupling D(gamma = 0) of Eq 3.5 [kg^0.5 m].
+    frequency_hz : array_like, (n,)
+        Cantilever frequencies of the wing modes, Table 3.8 [Hz].
+    mode_types : sequence of str, (n,)
+        Type of each mode (:data:`MODE_TYPES`).
+    tip_modal_displacement : array_like, (n,)
+        z_s displacement of wing 1's tip per modal coordinate [m kg^-0.5]: an assumption, the
+        printed data carry no mode shapes.
+    hinge_inertia : array_like, (3,)
+        Each wing's inertia about its hinge, wing axes (diagonal) [kg m^2] (3.3.1).
+    tip_modal_displacement_y : array_like, (n,), optional
+        The same for y_s (in-plane modes); zero when not given.
+    damping_ratio : float, optional
+        Modal damping ratio of every mode [1] (the book: zero).
+    """
+
+    J_gamma0: np.ndarray
+    D_gamma0: np.ndarray
+    frequency_hz: np.ndarray
+    mode_types: tuple[str, ...]
+    tip_modal_displacement: np.ndarray
+    hinge_inertia: np.ndarray
+    tip_modal_displacement_y: np.ndarray | None = None
+    damping_ratio: float = 0.0
+
+    def __post_init__(self):
+        for name in ("J_gamma0", "D_gamma0", "frequency_hz", "tip_modal_displacement", "hinge_inertia"):
+            object.__setattr__(self, name, _frozen_array(getattr(self, name)))
+        if self.tip_modal_displacement_y is not None:
+            object.__setattr__(self, "tip_modal_displacement_y", _frozen_array(self.tip_modal_displacement_y))
+        object.__setattr__(self, "mode_types", tuple(str(t) for t in self.mode_types))
+        object.__setattr__(self, "damping_ratio", float(self.damping_ratio))
+
+
+def book_model(p: BookParams) -> SpacecraftModel:
     """The ``book`` set: Eq 3.4 (J) and Eq 3.5 (D) as printed, Table 3.8 frequencies.
 
     J(gamma) = J_fixed + R_x^T J_w R_x with J_w = 2 diag(hinge inertia) and J_fixed = Eq 3.4
@@ -278,21 +328,20 @@ def book_model(cfg: dict) -> SpacecraftModel:
     coordinate, z_s displacement of wing 1's tip) is an assumption of the config: the printed
     data carry no mode shapes; ``tip_modal_displacement_y`` likewise for y_s (in-plane modes).
     """
-    b = cfg["book"]
-    Jw = 2.0 * np.diag(cfg["wing"]["hinge_inertia"])
-    J0 = np.asarray(b["J_gamma0"], float)
-    D0 = np.asarray(b["D_gamma0"], float)
+    Jw = 2.0 * np.diag(p.hinge_inertia)
+    J0 = np.array(p.J_gamma0)
+    D0 = np.array(p.D_gamma0)
     n = D0.shape[1]
     tip = np.zeros((3, n))
-    tip[2] = np.asarray(b["tip_modal_displacement"], float)
-    tip[1] = np.asarray(b.get("tip_modal_displacement_y", np.zeros(n)), float)
+    tip[2] = p.tip_modal_displacement
+    tip[1] = np.zeros(n) if p.tip_modal_displacement_y is None else p.tip_modal_displacement_y
     z = np.zeros((3, n))
     part = Part(P=np.eye(3), r=np.zeros(3), mass=0.0, S=np.zeros(3), J_h=Jw, C=z.copy(), Dh=D0,
                 E=z.copy(), G=np.zeros((n, n)), K_W=np.zeros((n, n)), f_c=np.zeros(n),
                 g10=D0[0].copy(), tip=tip, name="wings (book Eq 3.5)")
     # g10 = e_x . int rho x phi dm = row x of D_h (torsion modes); enters only with gamma''
     return SpacecraftModel(J_fixed=J0 - Jw, parts=[part],
-                           omega=2 * np.pi * np.asarray(b["frequency_hz"], float),
-                           mode_types=list(b["mode_types"]),
+                           omega=2 * np.pi * np.array(p.frequency_hz),
+                           mode_types=list(p.mode_types),
                            labels=[f"{k + 1}" for k in range(n)],
-                           zeta=cfg.get("damping_ratio", 0.0), name="book")
+                           zeta=np.asarray(p.damping_ratio), name="book")

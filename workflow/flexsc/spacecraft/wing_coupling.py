@@ -2,6 +2,7 @@
 modal integrals C_s, D_h, S, J_h, G, K_W, f_c of Eq 2.121-2.127 and the ``fe`` parameter set."""
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
@@ -143,16 +144,43 @@ def wing_from_artefact(art, n_modes: int) -> tuple[dict, np.ndarray, list[str]]:
         bl[name] = float(ref) if name == "mass" else np.asarray(ref, float)
     return bl, 2 * np.pi * f[:n_modes], [str(d) for d in list(desc)[:n_modes]]
 
-def fe_model(cfg: dict, blocks: dict, omega: np.ndarray, descriptions: Sequence[str]) -> SpacecraftModel:
+@dataclass(frozen=True, eq=False)
+class FeParams:
+    """What the ``fe`` set takes besides the wing (3.3.1; config ``spacecraft.platform_inertia``,
+    ``spacecraft.wing.r_os``, ``spacecraft.damping_ratio``).
+
+    Parameters
+    ----------
+    platform_inertia : array_like, (3,)
+        Principal inertia of the rigid platform about o, body axes [kg m^2].
+    r_os : array_like, (3,)
+        Hinge of wing 1 in body axes [m] (wing 2 at -r_os, mirrored).
+    damping_ratio : float, optional
+        Modal damping ratio of every mode [1] (the book: zero).
+    """
+
+    platform_inertia: np.ndarray
+    r_os: np.ndarray
+    damping_ratio: float = 0.0
+
+    def __post_init__(self):
+        for name in ("platform_inertia", "r_os"):
+            a = np.array(getattr(self, name), dtype=float)
+            a.flags.writeable = False
+            object.__setattr__(self, name, a)
+        object.__setattr__(self, "damping_ratio", float(self.damping_ratio))
+
+
+def fe_model(p: FeParams, blocks: dict, omega: np.ndarray, descriptions: Sequence[str]) -> SpacecraftModel:
     """The ``fe`` set: two identical wings (blocks from :func:`wing_blocks`) hinged at
     +r_os (P = I) and -r_os (P = R_z(pi), its mirror image), 2 n modal coordinates."""
-    r = np.asarray(cfg["wing"]["r_os"], float)
+    r = np.array(p.r_os)
     Pz = np.diag([-1.0, -1.0, 1.0])
     parts = [_part_from_blocks(blocks, np.eye(3), r, "wing +x"),
              _part_from_blocks(blocks, Pz, -r, "wing -x")]
     n = len(omega)
     types = [_mode_type(d) for d in descriptions] * 2
     labels = [f"{k + 1}" for k in range(n)] * 2          # the same cantilever mode on either wing
-    return SpacecraftModel(J_fixed=np.diag(np.asarray(cfg["platform_inertia"], float)), parts=parts,
+    return SpacecraftModel(J_fixed=np.diag(p.platform_inertia), parts=parts,
                            omega=np.concatenate([omega, omega]), mode_types=types, labels=labels,
-                           zeta=cfg.get("damping_ratio", 0.0), name="fe")
+                           zeta=np.asarray(p.damping_ratio), name="fe")

@@ -3,13 +3,19 @@ frozen-gamma checks and metrics (the numerics are in :mod:`flexsc.control.hinf`)
 
 Cases (the book's 6.2.2 and Figs 6.2-6.7 are lost; this scenario is invented, see
 docs/attitude.md "H-infinity"):
-- ``hinf_hub_plate``: hub-plate (4 bending modes, zeta 0.01) 10 deg rest-to-rest slew in error
+- ``hinf_hub_plate``: hub-plate (4 bending modes, the plate's damping ``hub_plate.damping_ratio``
+  0.01, carried by results/system/hub_plate.h5) 10 deg rest-to-rest slew in error
   coordinates theta - theta_target, DGKF output feedback on y = [theta; theta'], torque clipped
   at the wheel's 0.1 N m; plus a disturbance-torque pulse case at rest.
 - ``hinf_spacecraft``: book spacecraft, wings held at the nominal angle, small three-axis slew,
   constant-parameter DGKF design at M_s(gamma_nom); plant the nonlinear first-order model.
 - ``hinf_spacecraft_tv``: the same slew with the wings turning at 2 deg/s and the robust
   (small-gain, augmented plant) design; checked on the frozen-gamma grid.
+
+The spacecraft cases' structural damping is their own key, ``attitude_hinf.spacecraft.damping_ratio``
+(0.005), not ``spacecraft.damping_ratio`` (the book set's 0 of 3.3.1 and 6.3.2.2): the H-infinity
+scenario of 6.2.2 is lost, and with zero damping the frozen-gamma check fails (docs/attitude.md,
+H-infinity, Deviations).
 """
 from __future__ import annotations
 
@@ -65,8 +71,6 @@ def check_attitude_hinf(cfg: dict) -> None:
                 pos(f"{sub}.{k}", c[k])
         if "output_step" in c and "duration" in c and c["output_step"] > c["duration"]:
             fail(f"{sub}.output_step", f"{c['output_step']} not allowed; allowed: <= {sub}.duration")
-        if "damping_ratio" in c and not (0 <= c["damping_ratio"] < 1):
-            fail(f"{sub}.damping_ratio", f"{c['damping_ratio']!r} not allowed; allowed: 0 <= zeta < 1")
     if "hub_plate" in cfg:
         c = cfg["hub_plate"]
         if "slew_deg" in c and not (0 < abs(c["slew_deg"]) <= 20):
@@ -75,6 +79,8 @@ def check_attitude_hinf(cfg: dict) -> None:
             fail("hub_plate.n_modes", f"{c['n_modes']!r} not allowed; allowed: 1..8")
     if "spacecraft" in cfg:
         c = cfg["spacecraft"]
+        if "damping_ratio" in c and not (0 <= c["damping_ratio"] < 1):
+            fail("spacecraft.damping_ratio", f"{c['damping_ratio']!r} not allowed; allowed: 0 <= zeta < 1")
         if "target_euler321_deg" in c:
             e = np.asarray(c["target_euler321_deg"], float)
             if e.shape != (3,) or np.abs(e).max() > 20:
@@ -234,7 +240,7 @@ def attitude_error(q, q_t):
     return 2.0 * np.sign(qe[0] if qe[0] != 0 else 1.0) * qe[1:]
 
 
-def simulate_spacecraft(model, K: H.Controller, c: dict, *, rate_deg_s: float, gamma0_deg: float,
+def simulate_spacecraft(model, K: H.Controller, c: dict, *, wing_rate_dps: float, gamma0_deg: float,
                         tol: dict, disturbance=None) -> dict:
     """Closed loop of the nonlinear first-order time-varying model (``rhs_factory``, quaternion
     attitude) and the controller; y = [2 q_e,v; omega]."""
@@ -248,7 +254,7 @@ def simulate_spacecraft(model, K: H.Controller, c: dict, *, rate_deg_s: float, g
         on = disturbance["start"] <= tt < disturbance["stop"]
         return np.asarray(disturbance["torque"], float) * on
 
-    f = rhs_factory(model, np.radians(gamma0_deg), order=1, rate=np.radians(rate_deg_s),
+    f = rhs_factory(model, np.radians(gamma0_deg), order=1, rate=np.radians(wing_rate_dps),
                     torque=lambda tt, x: u_now[0] + tau_d(tt))
 
     def plant(tt, x, u):
@@ -270,7 +276,7 @@ def simulate_spacecraft(model, K: H.Controller, c: dict, *, rate_deg_s: float, g
     tip = np.concatenate([model.tip_displacement(eta, k) for k in range(len(model.parts))], axis=1)
     return {"t": T, "x": X, "torque": U, "q": q, "error": err, "euler": eul, "rate": X[:, 4:7],
             "eta": eta, "tip": tip, "target_euler": np.radians(np.asarray(c["target_euler321_deg"], float)),
-            "gamma": np.radians(gamma0_deg) + np.radians(rate_deg_s) * T, "time_s": time.perf_counter() - t0}
+            "gamma": np.radians(gamma0_deg) + np.radians(wing_rate_dps) * T, "time_s": time.perf_counter() - t0}
 
 
 # ------------------------------------------------------------------ metrics

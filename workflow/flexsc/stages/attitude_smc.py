@@ -67,13 +67,14 @@ def _solver(c):
 
 
 def run_hub_plate(hp, cfg: dict):
-    """The 6.3.2.1 run on the hub-plate ``hp`` (HubPlate) for ``cfg`` = the attitude_smc section."""
+    """The 6.3.2.1 run on the hub-plate ``hp`` (HubPlate of results/system/hub_plate.h5, with the
+    plate's modal damping ``hub_plate.damping_ratio``) for ``cfg`` = the attitude_smc section."""
     c = cfg["hub_plate"]
     n = int(c["n_modes"])
     if n > hp.n:
         raise ConfigError(f"config key 'attitude_smc.hub_plate.n_modes': value {n} not allowed; allowed: "
                           f"0..{hp.n} (the modes of the hub-plate artefact)")
-    plant = hp.truncated(n).with_damping(float(c["zeta"]))
+    plant = hp.truncated(n)
     run = simulate_hub_plate(plant, gains(c, cfg["error"]), theta0=math.radians(c["theta0_deg"]),
                              theta_d=math.radians(c["theta_target_deg"]), rate0=math.radians(c["rate0_dps"]),
                              J_nom=c["J_nom"], duration=float(c["duration"]), **_solver(c))

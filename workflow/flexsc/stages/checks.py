@@ -10,23 +10,9 @@ from __future__ import annotations
 
 from copy import deepcopy
 
-from . import SUBSYSTEMS
+from . import SUBSYSTEMS, check_run
 
-__all__ = ["check_config", "check_run", "BOOK_TREE_DIRECTORIES"]
-
-# the subdirectories of results/ that the default run (the book's tree) writes: no run is named so
-BOOK_TREE_DIRECTORIES = ("attitude", "calibration", "control", "coupling", "figures", "mesh", "modal", "montecarlo",
-                         "scenarios", "shaping", "sim", "studies", "system", "tables", "testbed", "validation")
-
-
-def check_run(run: dict) -> None:
-    """``run.name`` may not be a directory of the book's tree (results/<name>/ would mix the two)."""
-    from ..io.config import ConfigError
-
-    if run.get("name", "") in BOOK_TREE_DIRECTORIES:
-        raise ConfigError(f"config key 'run.name': value {run['name']!r} not allowed; allowed: a name that is not "
-                          f"a directory of the book's results/ tree ({', '.join(BOOK_TREE_DIRECTORIES)})")
-
+__all__ = ["check_config"]
 
 def _checks() -> dict:
     """Subsystem name -> its check of the whole (schema-validated, defaults filled) config."""

@@ -75,8 +75,8 @@ def check_coupling(cfg: dict) -> None:
         for c in pair:
             if c not in cfg["cases"]:
                 _err(f"coupling.attitude_law_study.{name}", pair, f"case names of coupling.cases {list(cfg['cases'])}")
-    if not 0 < cfg["ppf"]["xi_c"] < 1:
-        _err("coupling.ppf.xi_c", cfg["ppf"]["xi_c"], "(0, 1)")
+    if not 0 < cfg["ppf"]["zeta_c"] < 1:
+        _err("coupling.ppf.zeta_c", cfg["ppf"]["zeta_c"], "(0, 1)")
     if cfg["patches"]["n_basis"] < cfg["n_modes"]:
         _err("coupling.patches.n_basis", cfg["patches"]["n_basis"], f">= coupling.n_modes = {cfg['n_modes']}")
     for name, c in cfg["cases"].items():
@@ -90,12 +90,12 @@ def check_coupling(cfg: dict) -> None:
 
 
 # ------------------------------------------------------------------ plant
-def plate_modes_from_artefact(art, n_basis: int, zeta: float,
-                              thickness: float | None = None) -> pp.PlateModes:
+def plate_modes_from_artefact(art, n_basis: int, thickness: float | None = None) -> pp.PlateModes:
     """The bare plate's kept bending modes on the FE grid from results/system/hub_plate.h5:
     ``mesh/xyz`` (n_nodes, 3), ``modes/Phi`` (full 6-DOF nodal layout (u, v, w, tx, ty, tz), or
     free DOFs with ``mesh/dof_map``) whose first columns are the kept modes of ``omega``; the
-    tangential field is u_t = -w (module docstring of flexsc.structures.hub_plate)."""
+    tangential field is u_t = -w (module docstring of flexsc.structures.hub_plate).  The modal
+    damping is the artefact's ``zeta``: the plate's one key, ``hub_plate.damping_ratio`` (6.4.3)."""
     xyz = np.asarray(art["mesh/xyz"], float)
     Phi = np.asarray(art["modes/Phi"], float)
     nn = xyz.shape[0]
@@ -118,7 +118,8 @@ def plate_modes_from_artefact(art, n_basis: int, zeta: float,
         raise ValueError(f"hub_plate artefact: no plate thickness (looked for {THICKNESS_KEYS}) and none given")
     h = float(thickness) if thickness is not None else float(np.asarray(art[keys[0]], float))
     return pp.plate_modes_from_fe(xyz[:, :2], w, omega[:n], g("D"), g("tip"), g("root_strain"), h,
-                                  float(np.asarray(art["r0"], float)), float(np.asarray(art["J_total"], float)), zeta)
+                                  float(np.asarray(art["r0"], float)), float(np.asarray(art["J_total"], float)),
+                                  float(np.asarray(art["zeta"], float)))
 
 
 def mfc_from_config(m: dict) -> pp.MFC:
@@ -131,8 +132,10 @@ def sites_from_config(sites) -> list[pp.PatchSite]:
 
 
 def build_plant(cfg: dict, pm: pp.PlateModes) -> pp.PiezoHubPlate:
+    """The plate ``pm`` with the MFC patches of ``coupling.patches``, ``coupling.n_modes`` modes
+    (the modal damping is the bare plate's, :func:`plate_modes_from_artefact`)."""
     return pp.add_patches(pm, mfc_from_config(cfg["patches"]["mfc"]), sites_from_config(cfg["patches"]["sites"]),
-                          cfg["n_modes"]).with_damping(cfg["zeta"])
+                          cfg["n_modes"])
 
 
 def plant_data(plant: pp.PiezoHubPlate) -> dict:
@@ -156,7 +159,7 @@ def plant_from_data(d) -> pp.PiezoHubPlate:
 
 def design_ppf(plant, ppf_cfg: dict) -> cp.PPF:
     """The equal-share rule at ``ppf.kappa`` (kept for comparison; the default is :func:`choose_ppf`)."""
-    return cp.design_ppf(plant, xi_c=ppf_cfg["xi_c"], kappa=ppf_cfg["kappa"])
+    return cp.design_ppf(plant, zeta_c=ppf_cfg["zeta_c"], kappa=ppf_cfg["kappa"])
 
 
 def design_slew_voltage(cfg: dict, plant, ppf: cp.PPF) -> tuple[float, float]:
@@ -181,7 +184,7 @@ def ppf_tradeoff(cfg: dict, plant) -> dict:
     lo, hi = cfg["voltage_limits"]
     rows = []
     for kap in d["kappa_grid"]:
-        p = cp.design_ppf_decay(plant, d["xi_c"], float(kap), n_c=d.get("n_c"), n_steps=d["n_steps"])
+        p = cp.design_ppf_decay(plant, d["zeta_c"], float(kap), n_c=d.get("n_c"), n_steps=d["n_steps"])
         vmin, vmax = design_slew_voltage(cfg, plant, p)
         ok = (cp.static_softening(plant, p) <= d["kappa_max"] + 1e-12
               and vmin >= d["voltage_margin"] * lo and vmax <= d["voltage_margin"] * hi)
@@ -216,7 +219,7 @@ def choose_ppf(cfg: dict, plant) -> tuple[cp.PPF, dict]:
 
 def ppf_from_data(d) -> cp.PPF:
     g = lambda k: np.asarray(d[k], float)  # noqa: E731
-    return cp.PPF(omega_c=g("omega_c"), xi_c=float(g("xi_c")), G=np.atleast_2d(g("G")), B_s=g("B_s"),
+    return cp.PPF(omega_c=g("omega_c"), zeta_c=float(g("zeta_c")), G=np.atleast_2d(g("G")), B_s=g("B_s"),
                   kappa=float(g("kappa")))
 
 
@@ -227,7 +230,8 @@ def ppf_data(plant, ppf: cp.PPF, cases: dict) -> dict:
         raise RuntimeError(f"PPF design unstable: 6.62 margin {margin:.3g}, max Re(eig 6.61) {ev_c.real.max():.3g}; "
                            f"lower 'ppf.kappa_max' (kappa_s = {ppf.kappa})")
     d = {"omega_c": Q(ppf.omega_c, "rad/s", "compensator frequencies (Omega_c = Omega)"),
-         "xi_c": Q(ppf.xi_c, "1"), "kappa": Q(ppf.kappa, "1", "static softening kappa_s (fraction of the 6.62 limit)"),
+         "zeta_c": Q(ppf.zeta_c, "1", "compensator damping ratio (Eq 6.59)"),
+         "kappa": Q(ppf.kappa, "1", "static softening kappa_s (fraction of the 6.62 limit)"),
          "G": Q(ppf.G, "V", "PPF gain per unit sensor strain (Eq 6.60)"),
          "B_s": Q(ppf.B_s, "1", "sensor row: root strain per unit modal coordinate"),
          "static_softening": Q(cp.static_softening(plant, ppf), "1",

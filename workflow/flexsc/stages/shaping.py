@@ -1,24 +1,86 @@
 """The input-shaping stage of the workflow (book chapter 5): config -> shaper designs ->
-slew simulations -> residual tables, sensitivity maps and the maneuver-time trade-off."""
+slew simulations -> residual tables, sensitivity maps and the maneuver-time trade-off.
+
+The stage is the only reader of the slew's config: :func:`maneuver_spec_from_config` and
+:func:`design_from_config` map ``shaping.maneuver`` and ``shaping.design`` onto the typed
+parameters of :mod:`flexsc.shaping.slew`, with the key names of the dataclass fields, so that a
+missing or unknown key names its dotted config key (``shaping.maneuver.target.euler_deg``).
+"""
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..shaping import slew
 from ..io.artefacts import Q
-from ..io.config import ConfigError
-from ..spacecraft.model import SpacecraftModel, book_model
+from ..io.config import ConfigError, config_subsection, dataclass_from_config
+from ..spacecraft.model import SpacecraftModel
+from .spacecraft import book_model_from_config
 
 if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
 
-__all__ = ["check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
+__all__ = ["maneuver_spec_from_config", "design_from_config", "maneuver_from_config",
+           "check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
            "design_damping", "design", "torque_table", "simulate_perturbations", "residual_table",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
 
 QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
+
+
+def maneuver_spec_from_config(section: dict, key: str = "shaping") -> slew.ManeuverSpec:
+    """The typed slew of (a subtree of) the ``shaping`` config section (its ``maneuver``).
+
+    Parameters
+    ----------
+    section : dict
+        Holds ``maneuver`` (the fields of :class:`~flexsc.shaping.slew.ManeuverSpec`, its
+        ``target`` those of :class:`~flexsc.shaping.slew.SlewTarget`); other keys are not read.
+    key : str, optional
+        Dotted config key of ``section``, for the error messages.
+
+    Returns
+    -------
+    flexsc.shaping.slew.ManeuverSpec
+
+    Raises
+    ------
+    flexsc.io.config.ConfigError
+        For a missing or unknown key, naming it (``shaping.maneuver.duration``).
+    """
+    m = config_subsection(section, "maneuver", key)
+    mkey = f"{key}.maneuver"
+    target = dataclass_from_config(slew.SlewTarget, config_subsection(m, "target", mkey), f"{mkey}.target")
+    return dataclass_from_config(slew.ManeuverSpec, {**m, "target": target}, mkey)
+
+
+def design_from_config(section: dict, key: str = "shaping") -> slew.ShaperDesign:
+    """The typed shaper-design settings of (a subtree of) the ``shaping`` config section (its
+    ``design``: :class:`~flexsc.shaping.slew.ShaperDesign`); raises
+    :class:`~flexsc.io.config.ConfigError` naming a missing or unknown key."""
+    return dataclass_from_config(slew.ShaperDesign, config_subsection(section, "design", key), f"{key}.design")
+
+
+def maneuver_from_config(section: dict, duration: float | None = None, key: str = "shaping") -> slew.Maneuver:
+    """The slew (:class:`~flexsc.shaping.slew.Maneuver`) of (a subtree of) the ``shaping``
+    config section: ``maneuver`` on the ``design.n_intervals`` intervals, its duration replaced
+    by ``duration`` when given (the trade-off over slew times)."""
+    spec = maneuver_spec_from_config(section, key)
+    if duration is not None:
+        spec = replace(spec, duration=float(duration))
+    n = config_subsection(config_subsection(section, "design", key), "n_intervals", f"{key}.design")
+    return slew.maneuver(spec, n)
+
+
+def _settle(section: dict, key: str = "shaping") -> float:
+    """``maneuver.settle``, the free motion simulated after a slew (optional in the typed slew:
+    a design does not read it)."""
+    settle = maneuver_spec_from_config(section, key).settle
+    if settle is None:
+        raise ConfigError(f"config key '{key}.maneuver.settle': required key is missing")
+    return settle
 
 
 def check_config(cfg: dict, model) -> None:
@@ -31,14 +93,14 @@ def check_config(cfg: dict, model) -> None:
 def check_shaping_section(cfg: dict, spacecraft_cfg: dict) -> None:
     """Parse-time checks of the ``shaping`` section (common.smk): the model-free checks, and
     the checks against the plant ``spacecraft.parameter_set``.  The ``book`` model is built
-    here from the config (``spacecraft.model.book_model``, as rule spacecraft_system_book
-    does; ~1 ms).  The ``fe`` model's frequencies come from the wing FE artefact, so for it
+    here from the config (:func:`flexsc.stages.spacecraft.book_model_from_config`, as rule
+    spacecraft_system_book does; ~1 ms).  The ``fe`` model's frequencies come from the wing FE artefact, so for it
     only ``design.n_modes`` against the 2 ``spacecraft.fe.n_modes`` coordinates is checked
     here; rules shaping_design and shaping_tradeoff run :func:`check_shaping` on the FE
     artefact (:func:`check_shaping_fe`)."""
     check_shaping_config(cfg)
     if spacecraft_cfg["parameter_set"] == "book":
-        check_shaping(cfg, book_model(spacecraft_cfg))
+        check_shaping(cfg, book_model_from_config(spacecraft_cfg))
         return
     n, N = cfg["design"]["n_modes"], 2 * spacecraft_cfg["fe"]["n_modes"]
     if n > N:
@@ -55,6 +117,10 @@ def check_shaping_fe(cfg: dict, model: SpacecraftModel) -> None:
 
 def check_shaping_config(cfg: dict) -> None:
     """Checks of the ``shaping`` section that need no model (parts of it may be missing)."""
+    if "maneuver" in cfg:
+        maneuver_spec_from_config(cfg)
+    if "design" in cfg:
+        design_from_config(cfg)
     shapers = cfg.get("shapers")
     if shapers is not None:
         missing = [s for s in ("unshaped", "zv", "zvd", "zvdd") if s not in shapers]
@@ -75,12 +141,12 @@ def check_shaping_config(cfg: dict) -> None:
         raise ConfigError("config key 'shaping.sweep.damping': damping ratios must lie in [0, 1)")
 
 
-def design_damping(model: SpacecraftModel, design_cfg: dict) -> float:
+def design_damping(model: SpacecraftModel, spec: slew.ShaperDesign) -> float:
     """The damping ratio the shaper design assumes: ``shaping.design.zeta``, or, when it is null,
     the plant's (the model's modal damping of the designed modes, ``spacecraft.damping_ratio``)."""
-    if design_cfg["zeta"] is not None:
-        return float(design_cfg["zeta"])
-    z = np.unique(np.asarray(model.zeta, float)[:design_cfg["n_modes"]])
+    if spec.zeta is not None:
+        return spec.zeta
+    z = np.unique(np.asarray(model.zeta, float)[:spec.n_modes])
     if z.size != 1:
         raise ConfigError(f"config key 'shaping.design.zeta': null (the plant's damping) needs one damping ratio of "
                           f"the designed modes, the model has {z.tolist()}; allowed: a number in [0, 1)")
@@ -90,10 +156,11 @@ def design_damping(model: SpacecraftModel, design_cfg: dict) -> float:
 def design(model, cfg: dict, shaper: str, duration: float | None = None):
     """(chi, data, attrs) of one shaper; raises if the optimiser misses its tolerances.  The
     design's damping ratio is :func:`design_damping` (recorded as ``design_damping_ratio``)."""
-    man = slew.maneuver_from_config(_with_duration(cfg, duration))
-    zeta = design_damping(model, cfg["design"])
-    chi, res = slew.design_profile(model, man, shaper, {**cfg["design"], "zeta": zeta})
-    attrs = {"shaper": shaper, "order": slew.ORDERS[shaper], "formulation": cfg["design"]["formulation"],
+    man = maneuver_from_config(cfg, duration)
+    spec = design_from_config(cfg)
+    zeta = design_damping(model, spec)
+    chi, res = slew.design_profile(model, man, shaper, replace(spec, zeta=zeta))
+    attrs = {"shaper": shaper, "order": slew.ORDERS[shaper], "formulation": spec.formulation,
              "duration_s": man.duration, "n_intervals": man.n_intervals, "design_damping_ratio": zeta}
     data = {"chi": Q(chi, "1", "acceleration ratio per axis and interval (Eq 5.18)"),
             "acceleration": Q(chi * man.a0[:, None], "rad/s^2", "body angular acceleration a = chi a0"),
@@ -101,16 +168,16 @@ def design(model, cfg: dict, shaper: str, duration: float | None = None):
             "q_target": Q(man.q_target, "1", "target quaternion, scalar first"),
             "interval_edges": Q(np.arange(man.n_intervals + 1) * man.dt, "s")}
     if res is not None:
-        limit = cfg["design"]["max_constraint_residual"]
+        limit = spec.max_constraint_residual
         worst = max(res.residuals[k] for k in ("vibration", "final_rate", "attitude"))
         if not res.success or worst > limit:
             raise RuntimeError(f"shaper {shaper}: SQP did not meet its tolerances (success={res.success}, "
                                f"message={res.message!r}, iterations={res.iterations}, residuals={res.residuals}, "
                                f"allowed {limit} = config key 'shaping.design.max_constraint_residual'); the "
                                f"constraints may be infeasible for 'shaping.design.n_intervals' = "
-                               f"{cfg['design']['n_intervals']} with 'shaping.design.formulation' = "
-                               f"{cfg['design']['formulation']!r}, or need more 'shaping.design.maxiter' "
-                               f"(= {cfg['design']['maxiter']}); no artefact written")
+                               f"{spec.n_intervals} with 'shaping.design.formulation' = "
+                               f"{spec.formulation!r}, or need more 'shaping.design.maxiter' "
+                               f"(= {spec.maxiter}); no artefact written")
         attrs.update(success=res.success, message=res.message, iterations=res.iterations, objective=res.objective)
         data["residuals"] = {k: Q(v, "1", "largest constraint residual") for k, v in res.residuals.items()}
         if res.intervals_per_period.size:
@@ -119,15 +186,9 @@ def design(model, cfg: dict, shaper: str, duration: float | None = None):
     return chi, data, attrs
 
 
-def _with_duration(cfg, duration):
-    if duration is None:
-        return cfg
-    return {**cfg, "maneuver": {**cfg["maneuver"], "duration": float(duration)}}
-
-
 def torque_table(model, cfg: dict, chi, duration: float | None = None) -> np.ndarray:
     """Chebyshev table of the open-loop torque of a design (config ``shaping.torque``)."""
-    man = slew.maneuver_from_config(_with_duration(cfg, duration))
+    man = maneuver_from_config(cfg, duration)
     if cfg["torque"] == "rigid":
         return slew.chebyshev_table(slew.rigid_torque_law(model, chi, man), man)
     return slew.flexible_torque_table(model, chi, man, cfg["solver"]["rtol"], cfg["solver"]["atol"],
@@ -141,19 +202,19 @@ def case_key(freq_error_pct: float, damping: float) -> str:
 def simulate_perturbations(model, cfg: dict, table, cases, duration: float | None = None) -> dict:
     """Slew simulations of one design's torque (Chebyshev ``table``) on perturbed plants;
     cases = [(freq_error_pct, damping)]."""
-    c = _with_duration(cfg, duration)
-    man = slew.maneuver_from_config(c)
+    man = maneuver_from_config(cfg, duration)
+    settle = _settle(cfg)
     tau = slew.chebyshev_torque(table, man)
     s = cfg["solver"]
     out = {}
     for e, z in cases:
-        out[(e, z)] = slew.simulate_slew(slew.plant(model, e / 100.0, z), tau, man, c["maneuver"]["settle"],
+        out[(e, z)] = slew.simulate_slew(slew.plant(model, e / 100.0, z), tau, man, settle,
                                          s["rtol"], s["atol"], s["output_step"],
                                          backend=s.get("backend", "reference"))
     return out
 
 
-def sim_data(sims: dict, n_modes: int) -> dict:
+def sim_data(sims: dict) -> dict:
     data = {}
     for (e, z), sim in sims.items():
         data[case_key(e, z)] = {
@@ -207,8 +268,7 @@ def sweep_chunk(model, cfg: dict, table_by_shaper: dict, chunk: int) -> pd.DataF
 
     grid = sweep_grid(cfg)
     mine = grid[chunk::cfg["sweep"]["chunks"]]
-    settle = cfg["maneuver"]["settle"]
-    T = cfg["maneuver"]["duration"]
+    T, settle = maneuver_spec_from_config(cfg).duration, _settle(cfg)
     rows = []
     for shaper, table in table_by_shaper.items():
         rows += residual_rows(simulate_perturbations(model, cfg, table, mine), shaper, T, T + settle)
@@ -219,6 +279,7 @@ def tradeoff_table(model, cfg: dict) -> pd.DataFrame:
     """Residual vibration and peak torque against slew duration (unshaped and the chosen shaper)."""
     import pandas as pd
 
+    settle = _settle(cfg)
     rows = []
     for T in cfg["tradeoff"]["durations"]:
         for shaper in dict.fromkeys(["unshaped", cfg["tradeoff"]["shaper"]]):
@@ -226,7 +287,7 @@ def tradeoff_table(model, cfg: dict) -> pd.DataFrame:
             table = torque_table(model, cfg, chi, duration=T)
             sims = simulate_perturbations(model, cfg, table, [(0.0, 0.0)], duration=T)
             sim = sims[(0.0, 0.0)]
-            res = slew.residuals(sim, T, T + cfg["maneuver"]["settle"])
+            res = slew.residuals(sim, T, T + settle)
             rows.append({"duration_s": T, "shaper": shaper, "peak_torque_Nm": float(np.abs(sim["torque"]).max()),
                          "eta1_peak": res["eta1"][0], "tip_z_peak_m": res["tip_z_m"][0],
                          "attitude_error_peak_deg": res["attitude_error_deg"][0]})
@@ -302,7 +363,7 @@ def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers,
         m = restrict_modes(model, cfg["design"]["n_modes"])
     elif variant == "all_modes_shaped":
         c = {**cfg, "design": {**cfg["design"], "n_modes": model.N}}
-    T, settle = c["maneuver"]["duration"], c["maneuver"]["settle"]
+    T, settle = maneuver_spec_from_config(c).duration, _settle(c)
     rows = []
     for shaper in shapers:
         if variant in ("tracking_torque", "book_setting") and chi_by_shaper is not None:

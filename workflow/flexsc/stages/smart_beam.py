@@ -25,9 +25,9 @@ from ..modal.spin_sweep import critical_spin_speed
 #: the design speed 4.3.2 prints, 1.2 pi rad/s (past this beam's critical speed: docs/errata.md)
 BOOK_DESIGN_SPEED = 1.2 * np.pi
 
-__all__ = ["BOOK_DESIGN_SPEED", "SETTLING", "TIP", "model_data", "ppf_speed", "filter_frequencies", "lqr_data", "ppf_data", "ppf_simulations",
-           "SAT_CASES", "saturated_data", "saturated_simulations", "smc_data", "smc_simulations", "ppf_gap_study",
-           "check_smart_beam", "check_smart_beam_speeds"]
+__all__ = ["BOOK_DESIGN_SPEED", "SETTLING", "TIP", "model_data", "ppf_speed", "filter_frequencies", "lqr_data",
+           "ppf_data", "ppf_simulations", "SAT_CASES", "saturated_data", "saturated_simulations", "smc_data",
+           "smc_simulations", "ppf_gap_study", "check_smart_beam", "check_smart_beam_speeds"]
 
 #: the smart-beam settling time (the saturated cases of 4.2.3, the spin ramp of 4.3.2.3, SMC
 #: against LQR of 4.4): control.metrics.settling_time with the band ``settle_fraction`` of the
@@ -145,7 +145,6 @@ def _ppf_setup(cfg: dict, n_pairs=None, beam=None):
     p = cfg["ppf"]
     sb, Om_c, D = _ppf_beam(cfg) if beam is None else beam
     Om, replaced = ppf_speed(cfg, Om_c)
-    nf = p["n_filters"]
     Ta, Ts, acts, sens = ppf_maps(sb, p["pairs"])   # len(pairs) == n_filters: checked at parse time
     rm = _damped_model(sb, Om, n_pairs or p["n_pairs"], p, D, acts, sens)
     w = filter_frequencies(sb, rm, p)

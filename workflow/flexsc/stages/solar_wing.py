@@ -10,8 +10,7 @@ key (``solar_wing.geometry.panel_length``).
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import MISSING, fields, replace
+from dataclasses import fields, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -21,7 +20,7 @@ from ..structures import wing_calibration as wc
 from ..structures.solar_wing import WingGeometry, WingParams
 from ..structures.wing_calibration import CalibrationTargets, FreeParameters
 from ..io.artefacts import Q
-from ..io.config import ConfigError
+from ..io.config import ConfigError, config_subsection, dataclass_from_config
 from ..fe.plate import rigid_body_vectors
 from ..modal.spin_sweep import spin_sweep
 
@@ -33,40 +32,6 @@ __all__ = ["wing_params_from_config", "targets_from_config", "free_parameters_fr
            "spin_table", "tracked", "spin_grid", "check_solar_wing", "calibration_extension"]
 
 _GEOMETRY = fields(WingGeometry)
-
-
-def _from_config(cls, section, key: str, base=None, **given):
-    """An instance of the dataclass ``cls`` from the config mapping ``section`` at the dotted
-    ``key``: one entry per field, by the field's name (a nested section already built by the
-    caller).  A field in ``given`` (a value kept elsewhere in the config) must not be in
-    ``section``; one missing from ``section`` comes from ``base`` (an instance of ``cls``) or
-    the field's default.
-    Raises :class:`ConfigError` naming ``<key>.<name>`` for a missing or unknown key."""
-    names = [f.name for f in fields(cls)]
-    if not isinstance(section, Mapping):
-        raise ConfigError(f"config key '{key}': value {section!r} not allowed; allowed: a mapping with the keys "
-                          f"{', '.join(n for n in names if n not in given)}")
-    for k in section:
-        if k not in names or k in given:
-            raise ConfigError(f"config key '{key}.{k}': unknown key; allowed: "
-                              f"{', '.join(n for n in names if n not in given)}")
-    values = dict(given)
-    for f in fields(cls):
-        if f.name in values:
-            continue
-        if f.name in section:
-            values[f.name] = section[f.name]
-        elif base is not None:
-            values[f.name] = getattr(base, f.name)
-        elif f.default is MISSING and f.default_factory is MISSING:
-            raise ConfigError(f"config key '{key}.{f.name}': required key is missing")
-    return cls(**values)
-
-
-def _subsection(section: Mapping, name: str, key: str):
-    if name not in section:
-        raise ConfigError(f"config key '{key}.{name}': required key is missing")
-    return section[name]
 
 
 def wing_params_from_config(section: dict, geometry: WingGeometry | None = None,
@@ -95,13 +60,16 @@ def wing_params_from_config(section: dict, geometry: WingGeometry | None = None,
         For a missing or unknown key, naming it (``solar_wing.geometry.panel_length``).
     """
     if geometry is None:
-        geometry = _from_config(sw.WingGeometry, _subsection(section, "geometry", key), f"{key}.geometry")
-    mats = _subsection(section, "materials", key)
-    yoke, panel = (_from_config(sw.Material, _subsection(mats, part, f"{key}.materials"), f"{key}.materials.{part}")
+        geometry = dataclass_from_config(sw.WingGeometry, config_subsection(section, "geometry", key),
+                                         f"{key}.geometry")
+    mats = config_subsection(section, "materials", key)
+    yoke, panel = (dataclass_from_config(sw.Material, config_subsection(mats, part, f"{key}.materials"),
+                                         f"{key}.materials.{part}")
                    for part in ("yoke", "panel"))
     extra = {"drilling_factor": section["drilling_factor"]} if "drilling_factor" in section else {}
     return sw.WingParams(geometry=geometry,
-                         mesh=_from_config(sw.WingMeshSpec, _subsection(section, "mesh", key), f"{key}.mesh"),
+                         mesh=dataclass_from_config(sw.WingMeshSpec, config_subsection(section, "mesh", key),
+                                                    f"{key}.mesh"),
                          yoke=yoke, panel=panel, **extra)
 
 
@@ -120,13 +88,13 @@ def targets_from_config(section: dict, key: str = "solar_wing") -> CalibrationTa
     -------
     flexsc.structures.wing_calibration.CalibrationTargets
     """
-    cal = _subsection(section, "calibration", key)
+    cal = config_subsection(section, "calibration", key)
     tkey = f"{key}.calibration.targets"
-    tg = _subsection(cal, "targets", f"{key}.calibration")
-    modes = tuple(_from_config(wc.TargetMode, m, f"{tkey}.modes[{i}]")
-                  for i, m in enumerate(_subsection(tg, "modes", tkey)))
-    tolerances = {k: _subsection(cal, k, f"{key}.calibration") for k in ("tolerance_frequency", "tolerance_mass")}
-    return _from_config(CalibrationTargets, {**tg, "modes": modes}, tkey, **tolerances)
+    tg = config_subsection(cal, "targets", f"{key}.calibration")
+    modes = tuple(dataclass_from_config(wc.TargetMode, m, f"{tkey}.modes[{i}]")
+                  for i, m in enumerate(config_subsection(tg, "modes", tkey)))
+    tolerances = {k: config_subsection(cal, k, f"{key}.calibration") for k in ("tolerance_frequency", "tolerance_mass")}
+    return dataclass_from_config(CalibrationTargets, {**tg, "modes": modes}, tkey, **tolerances)
 
 
 def free_parameters_from_config(section: dict, key: str = "solar_wing") -> FreeParameters:
@@ -149,9 +117,9 @@ def free_parameters_from_config(section: dict, key: str = "solar_wing") -> FreeP
     flexsc.io.config.ConfigError
         For a free parameter that is no geometry key or has no bounds.
     """
-    cal = _subsection(section, "calibration", key)
-    free = list(_subsection(cal, "free", f"{key}.calibration"))
-    bounds = _subsection(cal, "bounds", f"{key}.calibration")
+    cal = config_subsection(section, "calibration", key)
+    free = list(config_subsection(cal, "free", f"{key}.calibration"))
+    bounds = config_subsection(cal, "bounds", f"{key}.calibration")
     names = [f.name for f in _GEOMETRY]
     for k in free:
         if k not in names:
@@ -527,8 +495,8 @@ def calibration_extension(cfg: dict, geometry: WingGeometry, book_modes: list, s
         except ValueError as e:            # an infeasible layout
             if log:
                 log.info("trust %g: geometry infeasible: %s", trust, e)
-    coarse = replace(params, mesh=_from_config(sw.WingMeshSpec, study["mesh"], "solar_wing_study.mesh",
-                                               base=params.mesh))
+    coarse = replace(params, mesh=dataclass_from_config(sw.WingMeshSpec, study["mesh"], "solar_wing_study.mesh",
+                                                        base=params.mesh))
     g10, _, opt = wc.calibrate(coarse, targets, fp, study["max_evaluations"])
     ev10 = wc.evaluate(replace(params, geometry=g10), targets, study["n_modes"])
     add("refit_10", "actual", ev10.residuals, ev10)

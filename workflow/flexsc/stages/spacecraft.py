@@ -1,5 +1,7 @@
-"""Spacecraft stage: checks of the ``spacecraft`` config section, the initial state and gamma
-grid of its simulations, and the model <-> HDF5 artefact mapping."""
+"""Spacecraft stage: the typed parameters of the ``spacecraft`` config section
+(:func:`book_params_from_config`, :func:`fe_params_from_config`, the only readers of its model
+keys: a missing or unknown key names its dotted config key), its checks, the initial state and
+gamma grid of its simulations, and the model <-> HDF5 artefact mapping."""
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
@@ -7,13 +9,69 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..io.artefacts import Q
-from ..io.config import ConfigError
+from ..io.config import ConfigError, config_subsection, dataclass_from_config
 from ..spacecraft.dynamics import static_tip_initial
 from ..spacecraft.linearisation import coefficient_grid
-from ..spacecraft.model import Part, SpacecraftModel
+from ..spacecraft.model import BookParams, Part, SpacecraftModel, book_model
+from ..spacecraft.wing_coupling import FeParams, fe_model
 
 if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
     import pandas as pd
+
+
+# ------------------------------------------------------------------ typed parameters
+def _damping(section: dict) -> dict:
+    return {"damping_ratio": section["damping_ratio"]} if "damping_ratio" in section else {}
+
+
+def book_params_from_config(section: dict, key: str = "spacecraft") -> BookParams:
+    """The typed ``book`` parameter set of (a subtree of) the ``spacecraft`` config section.
+
+    Parameters
+    ----------
+    section : dict
+        Holds ``book`` (the fields of :class:`~flexsc.spacecraft.model.BookParams` but
+        ``hinge_inertia`` and ``damping_ratio``), ``wing.hinge_inertia`` and, optional,
+        ``damping_ratio``; other keys are not read.
+    key : str, optional
+        Dotted config key of ``section``, for the error messages.
+
+    Returns
+    -------
+    flexsc.spacecraft.model.BookParams
+
+    Raises
+    ------
+    flexsc.io.config.ConfigError
+        For a missing or unknown key, naming it (``spacecraft.book.J_gamma0``).
+    """
+    wing = config_subsection(section, "wing", key)
+    return dataclass_from_config(BookParams, config_subsection(section, "book", key), f"{key}.book",
+                                 hinge_inertia=config_subsection(wing, "hinge_inertia", f"{key}.wing"),
+                                 **_damping(section))
+
+
+def fe_params_from_config(section: dict, key: str = "spacecraft") -> FeParams:
+    """The typed platform and hinges of the ``fe`` parameter set from (a subtree of) the
+    ``spacecraft`` config section: ``platform_inertia``, ``wing.r_os`` and, optional,
+    ``damping_ratio`` (:class:`~flexsc.spacecraft.wing_coupling.FeParams`); raises
+    :class:`~flexsc.io.config.ConfigError` naming a missing key."""
+    wing = config_subsection(section, "wing", key)
+    return FeParams(platform_inertia=config_subsection(section, "platform_inertia", key),
+                    r_os=config_subsection(wing, "r_os", f"{key}.wing"), **_damping(section))
+
+
+def book_model_from_config(section: dict) -> SpacecraftModel:
+    """The ``book`` model of (a subtree of) the ``spacecraft`` config section
+    (:func:`book_params_from_config`, :func:`flexsc.spacecraft.model.book_model`)."""
+    return book_model(book_params_from_config(section))
+
+
+def fe_model_from_config(section: dict, blocks: dict, omega: np.ndarray, descriptions) -> SpacecraftModel:
+    """The ``fe`` model of (a subtree of) the ``spacecraft`` config section and the wing of
+    :func:`flexsc.spacecraft.wing_coupling.wing_from_artefact` (:func:`fe_params_from_config`,
+    :func:`flexsc.spacecraft.wing_coupling.fe_model`)."""
+    return fe_model(fe_params_from_config(section), blocks, omega, descriptions)
 
 
 # ------------------------------------------------------------------ config checks
@@ -30,6 +88,11 @@ def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
     def fail(key, msg):
         raise ConfigError(f"config key 'spacecraft.{key}': {msg}")
 
+    if "wing" in cfg:                  # the typed parameters of the sets: missing and unknown keys
+        if "book" in cfg:
+            book_params_from_config(cfg)
+        if "platform_inertia" in cfg:
+            fe_params_from_config(cfg)
     if "parameter_set" in cfg and cfg["parameter_set"] not in ("book", "fe"):
         fail("parameter_set", f"{cfg['parameter_set']!r} not allowed; allowed: one of ['book', 'fe']")
     if "fe" in cfg:

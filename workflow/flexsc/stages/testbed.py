@@ -16,7 +16,7 @@ from ..testbed import maneuvers as mv
 from ..testbed import twin as tw
 from . import coupling as stc
 
-__all__ = ["check_testbed", "instruments_from_config", "setup_for", "shaped_torque", "torque_profile", "run_case",
+__all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
            "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS"]
 
 KINDS = ("bang_bang", "shaped", "smc")
@@ -79,6 +79,14 @@ def instruments_from_config(c: dict) -> tw.Instruments:
                           amplifier=ins.Amplifier(**{**i["amplifier"], "v_limits": tuple(i["amplifier"]["v_limits"])}))
 
 
+def twin_plant(cfg: dict, plant):
+    """The coupling plant (results/coupling/plant.h5) with the twin's plate damping: ``testbed.zeta``,
+    or, when it is null (the default), the plant's own, the plate's ``hub_plate.damping_ratio``.
+    The twin has its own key because the experiment of 7.4.3 decays more slowly than the
+    simulation; the default keeps them equal, so that 7.4.3 isolates the instruments."""
+    return plant if cfg["zeta"] is None else plant.with_damping(cfg["zeta"])
+
+
 def setup_for(cfg: dict, case: str) -> tw.TwinSetup:
     c = cfg["cases"][case]
     dt = 1.0 / cfg["sample_rate_hz"]
@@ -120,11 +128,11 @@ def run_case(cfg: dict, plant, case: str, ppf_design: cp.PPF | None = None, freq
     ``ppf_design``: the PPF of the coupling stage (results/coupling/plant.h5), used by every case
     with ``ppf: true`` (the twin uses the simulation's design).  ``frequency_scale`` and ``zeta``
     make the simulated plate differ from the design plant (plate frequencies times the scale,
-    modal damping ``zeta`` instead of ``testbed.zeta``); the torques are designed on the design
-    plant (the 7.3 sensitivity study)."""
+    modal damping ``zeta`` instead of the twin's, :func:`twin_plant`); the torques are designed on
+    the design plant (the 7.3 sensitivity study)."""
     c = cfg["cases"][case]
-    design = plant.with_damping(cfg["zeta"])
-    plant = design.with_frequency_scale(frequency_scale).with_damping(cfg["zeta"] if zeta is None else zeta)
+    design = twin_plant(cfg, plant)
+    plant = design.with_frequency_scale(frequency_scale).with_damping(design.zeta if zeta is None else zeta)
     setup = setup_for(cfg, case)
     if c["kind"] != "smc":
         torque = torque_profile(cfg, design, c["kind"], c.get("robust_order"))

@@ -83,10 +83,10 @@ class OpenLoopTorque:
         return float(self.torque(t)), np.zeros(self.nch), np.nan
 
 
-def discrete_ppf(omega_c: np.ndarray, xi_c: float, dt: float):
+def discrete_ppf(omega_c: np.ndarray, zeta_c: float, dt: float):
     """(Ad, Bd) of the compensators 6.59 on e = [eps; eps'] with input y held over dt (ZOH)."""
     nc = omega_c.size
-    A = np.block([[np.zeros((nc, nc)), np.eye(nc)], [-np.diag(omega_c**2), -np.diag(2 * xi_c * omega_c)]])
+    A = np.block([[np.zeros((nc, nc)), np.eye(nc)], [-np.diag(omega_c**2), -np.diag(2 * zeta_c * omega_c)]])
     B = np.r_[np.zeros(nc), omega_c**2][:, None]
     E = la.expm(np.block([[A, B], [np.zeros((1, 2 * nc + 1))]]) * dt)
     return E[:2 * nc, :2 * nc], E[:2 * nc, 2 * nc]
@@ -100,7 +100,7 @@ class SmcPpfController:
     def __init__(self, law, ppf=None, dt: float = 1e-3, theta_target: float = 0.0, n_channels: int = 1):
         self.law, self.ppf, self.dt, self.target, self.nch = law, ppf, dt, theta_target, n_channels
         if ppf is not None:
-            self.Ad, self.Bd = discrete_ppf(ppf.omega_c, ppf.xi_c, dt)
+            self.Ad, self.Bd = discrete_ppf(ppf.omega_c, ppf.zeta_c, dt)
             self.Cv = ppf.G * ppf.omega_c**2                 # (n_ch, n_c)
         self.reset()
 

@@ -1,0 +1,87 @@
+"""Each rule's params hold the values it reads (chapters 6-7): a config change reruns the jobs
+that use it and those downstream of them, nothing else.  Checked on the DAG that Snakemake
+builds (dry run, no job runs), by the non-derived params of every job with and without an
+overlay; the ``code`` param (the script's code hash) is left out."""
+import json
+import os
+from pathlib import Path
+
+import pytest
+import yaml
+
+TARGETS = ["results/tables/attitude_metrics.csv", "results/figures/fig_6_2.png", "results/tables/coupling_metrics.csv",
+           "results/tables/testbed_metrics.csv", "results/tables/testbed_7_3_sensitivity.csv"]
+
+
+def _jobs(root, workdir, configfile=None) -> dict:
+    """{rule[wildcards]: (params as JSON, upstream job keys)} of the DAG of TARGETS."""
+    from snakemake.api import SnakemakeApi
+    from snakemake.settings.enums import Quietness
+    from snakemake.settings.types import ConfigSettings, DAGSettings, OutputSettings, ResourceSettings
+
+    def key(j):
+        return f"{j.rule.name}[{','.join(f'{k}={v}' for k, v in j.wildcards.items())}]"
+
+    cwd = os.getcwd()
+    try:
+        with SnakemakeApi(OutputSettings(quiet={Quietness.ALL}, dryrun=True)) as api:
+            wf = api.workflow(resource_settings=ResourceSettings(cores=1),
+                              config_settings=ConfigSettings(configfiles=[configfile] if configfile else []),
+                              snakefile=root / "Snakefile", workdir=workdir)._workflow
+            wf.dag_settings = DAGSettings(targets=set(TARGETS))
+            wf._prepare_dag(forceall=True, ignore_incomplete=True, lock_warn_only=True, nolock=True)
+            wf._build_dag()
+            return {key(j): (json.dumps({k: v for k, v in j.params.items() if k != "code"}, default=str),
+                             [key(d) for d in wf.dag.dependencies[j]]) for j in wf.dag.jobs}
+    finally:
+        os.chdir(cwd)
+
+
+def _rerun(base: dict, new: dict) -> set:
+    """Jobs whose params differ, and every job downstream of one."""
+    out = {k for k in new if new[k][0] != base.get(k, (None,))[0]}
+    grown = True
+    while grown:
+        grown = False
+        for k, (_, deps) in new.items():
+            if k not in out and any(d in out for d in deps):
+                out.add(k)
+                grown = True
+    return out
+
+
+@pytest.fixture(scope="module")
+def dags(root, tmp_path_factory):
+    work = tmp_path_factory.mktemp("params")
+    overlays = {"wing_rate": {"attitude_hinf": {"spacecraft": {"wing_rate_dps": 3.0}}},
+                "plate_damping": {"hub_plate": {"damping_ratio": 0.02}},
+                "twin_damping": {"testbed": {"zeta": 0.005}}}
+    out = {"base": _jobs(root, work)}
+    for name, ov in overlays.items():
+        f = work / f"{name}.yaml"
+        f.write_text(yaml.safe_dump(ov))
+        out[name] = _jobs(root, work, Path(f))
+    return out
+
+
+def test_wing_rate_reruns_only_the_turning_wing_simulation(dags):
+    """The H-infinity designs (and the wings-held run) do not read the wing rate of 6.3.2.2."""
+    assert _rerun(dags["base"], dags["wing_rate"]) == {"hinf_sim_spacecraft_tv[]", "hinf_figures[]",
+                                                        "attitude_metrics[]"}
+
+
+def test_plate_damping_reruns_every_plate_simulation_and_no_spacecraft_job(dags):
+    """hub_plate.damping_ratio is the plate's one key: the hub-plate model and everything that
+    simulates the plate rerun (through results/system/hub_plate.h5), the mesh and the spacecraft
+    cases do not."""
+    r = _rerun(dags["base"], dags["plate_damping"])
+    assert {"modal_hub_plate[]", "smc_hub_plate[]", "hinf_design_hub_plate[]", "hinf_sim_hub_plate[]",
+            "coupling_plant[]", "testbed_sim[testbed_case=smc_ppf]"} <= r
+    assert not {k for k in r if k.startswith(("mesh_hub_plate", "hinf_design_spacecraft", "hinf_sim_spacecraft",
+                                              "smc_spacecraft", "spacecraft_"))}
+
+
+def test_twin_damping_reruns_only_the_twin(dags):
+    r = _rerun(dags["base"], dags["twin_damping"])
+    assert r and all(k.startswith("testbed_") for k in r), sorted(r)
+    assert "testbed_sim[testbed_case=bang_bang]" in r
