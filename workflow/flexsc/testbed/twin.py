@@ -63,6 +63,7 @@ class TwinSetup:
     dt: float = 1e-3                     # s, controller sample time
     t_end: float = 60.0                  # s
     theta0: float = 0.0                  # rad, initial hub angle (error coordinate for the SMC runs)
+    omega0: float = 0.0                  # rad/s, initial hub rate (the plate at rest relative to the hub)
     drag_viscous: float = 0.0            # N m s/rad
     drag_quadratic: float = 0.0          # N m s^2/rad^2
     seed: int = 0
@@ -162,6 +163,7 @@ def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
 
     z = np.zeros(nx + 2)
     z[0] = setup.theta0
+    z[n + 1] = setup.omega0
     theta_m = setup.theta0
     rs, tip = plant.root_strain, plant.tip
     keep = np.arange(0, nt, setup.record_every)
