@@ -6,4 +6,5 @@ Snakefile includes them in this order) and an entry of :func:`flexsc.stages.chec
 (the parse-time checks).  Importing this package imports no stage module.
 """
 SUBSYSTEMS = ("spinning_beam", "solar_wing", "spacecraft", "smart_beam", "shaping",      # chapters 3-5
-              "hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbed")     # chapters 6-7
+              "hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbed",     # chapters 6-7
+              "montecarlo")                                                             # beyond the book

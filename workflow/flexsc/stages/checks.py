@@ -34,6 +34,7 @@ def _checks() -> dict:
     from .attitude_smc import check_attitude_smc
     from .coupling import check_coupling
     from .hub_plate import check_hub_plate
+    from .montecarlo import check_montecarlo
     from .shaping import check_shaping_section
     from .smart_beam import check_smart_beam, check_smart_beam_speeds
     from .solar_wing import check_solar_wing
@@ -57,6 +58,7 @@ def _checks() -> dict:
         "attitude_smc": lambda c: check_attitude_smc(c["attitude_smc"]),
         "coupling": lambda c: check_coupling(c["coupling"]),
         "testbed": lambda c: check_testbed(c["testbed"]),
+        "montecarlo": check_montecarlo,
     }
 
 
