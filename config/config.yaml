@@ -629,3 +629,71 @@ testbed:
     lambda_0.1:    {kind: smc, theta0_deg: 60.0, lam: 0.1, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0], seed_offset: 2}
     lambda_0.05:   {kind: smc, theta0_deg: 60.0, lam: 0.05, k: 0.1, phi: 0.05, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0], seed_offset: 3}
     ideal_smc_ppf: {kind: smc, theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.05, ppf: true, ideal: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
+
+# Monte Carlo campaigns beyond the book (docs/montecarlo.md): a twin case of chapter 7 with the
+# plate, the rigid inertia, the instruments and the initial state dispersed (SI units), the
+# controller or torque the nominal design.  Sample i of a campaign draws from numpy
+# default_rng([seed, i]) only: the chunk size does not change any sample.
+montecarlo:
+  confidence: 0.95             # 1, level of the binomial interval on each requirement's share
+  interval: wilson             # wilson or exact (Clopper-Pearson)
+  campaigns:
+    twin_smc:
+      subsystem: testbed
+      case: smc
+      samples: 16
+      chunk: 8
+      seed: 2021071
+      dispersions: &twin_closed_loop
+        plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1 (the 7.3 study's range)
+        plate_damping: {distribution: uniform, min: 0.002, max: 0.02}                 # 1
+        rigid_inertia_offset: {distribution: normal, mean: 0.0, std: 0.2, min: -0.5, max: 0.5}   # kg m^2 (J = 10 kg m^2)
+        fog_bias: {distribution: normal, mean: 8.73e-5, std: 4.4e-5, min: -4.4e-5, max: 2.2e-4}  # rad/s (0.005 deg/s nominal)
+        fog_scale_factor_error: {distribution: normal, mean: 0.001, std: 0.001, min: -0.002, max: 0.004}   # 1 (Table 7.1: 0.1 %)
+        gauge_factor_error: {distribution: uniform, min: -0.01, max: 0.01}           # 1 (Table 7.1: +-1 %)
+        wheel_torque_limit: {distribution: uniform, min: 0.09, max: 0.11}            # N m (0.1 nominal)
+        wheel_time_constant: {distribution: uniform, min: 0.03, max: 0.08}           # s (0.05 nominal)
+        initial_attitude_offset: {distribution: normal, mean: 0.0, std: 0.0087, min: -0.026, max: 0.026}  # rad (0.5 deg std)
+        initial_rate: {distribution: normal, mean: 0.0, std: 1.0e-3, min: -3.0e-3, max: 3.0e-3}           # rad/s
+      requirements:
+        - {metric: attitude_reached_s, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: root_strain_p2p_after_microstrain, comparison: "<=", threshold: 2.0, relative: true}
+        - {metric: rate_jitter_p2p_after_dps, comparison: "<=", threshold: 1.5, relative: true}
+    twin_smc_ppf:
+      subsystem: testbed
+      case: smc_ppf
+      samples: 16
+      chunk: 8
+      seed: 2021072
+      dispersions: *twin_closed_loop
+      requirements:
+        - {metric: attitude_reached_s, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: root_strain_p2p_after_microstrain, comparison: "<=", threshold: 2.0, relative: true}
+        - {metric: rate_jitter_p2p_after_dps, comparison: "<=", threshold: 1.5, relative: true}
+    twin_bang_bang:
+      subsystem: testbed
+      case: bang_bang
+      samples: 16
+      chunk: 8
+      seed: 2021073
+      dispersions: &twin_open_loop
+        plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
+        plate_damping: {distribution: uniform, min: 0.002, max: 0.02}                 # 1
+        rigid_inertia_offset: {distribution: normal, mean: 0.0, std: 0.2, min: -0.5, max: 0.5}   # kg m^2
+        fog_bias: {distribution: normal, mean: 8.73e-5, std: 4.4e-5, min: -4.4e-5, max: 2.2e-4}  # rad/s
+        gauge_factor_error: {distribution: uniform, min: -0.01, max: 0.01}           # 1
+        wheel_time_constant: {distribution: uniform, min: 0.03, max: 0.08}           # s
+        initial_rate: {distribution: normal, mean: 0.0, std: 1.0e-4, min: -3.0e-4, max: 3.0e-4}           # rad/s
+      requirements:
+        - {metric: root_strain_p2p_after_microstrain, comparison: "<=", threshold: 2.0, relative: true}
+        - {metric: final_attitude_deg, comparison: ">=", threshold: 0.98, relative: true}
+    twin_shaped:
+      subsystem: testbed
+      case: shaped
+      samples: 16
+      chunk: 8
+      seed: 2021074
+      dispersions: *twin_open_loop
+      requirements:
+        - {metric: root_strain_p2p_after_microstrain, comparison: "<=", threshold: 2.0, relative: true}
+        - {metric: final_attitude_deg, comparison: ">=", threshold: 0.98, relative: true}

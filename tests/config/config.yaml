@@ -63,3 +63,9 @@ coupling:
   solver: {rtol: 1.0e-7, atol: 1.0e-9, max_step: 0.05, output_step: 0.02}
 testbed:
   record_step: 0.02
+montecarlo:                          # Monte Carlo: 4 samples in chunks of 2 per campaign
+  campaigns:
+    twin_smc: {samples: 4, chunk: 2}
+    twin_smc_ppf: {samples: 4, chunk: 2}
+    twin_bang_bang: {samples: 4, chunk: 2}
+    twin_shaped: {samples: 4, chunk: 2}

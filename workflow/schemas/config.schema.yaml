@@ -61,6 +61,83 @@ $defs:
           e_y: {type: number, unit: "m", source: "Table 3.1 (as printed)", description: "the printed e_y"}
           e_z: {type: number, unit: "m", source: "Table 3.1 (as printed)", description: "the printed e_z"}
           EA: {type: number, unit: "N", source: "Table 3.1 (as printed)", description: "the printed EA"}
+  dispersion_1:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (1): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
+  dispersion_rad_s:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (rad/s): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "rad/s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "rad/s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "rad/s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "rad/s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
+  dispersion_kg_m2:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (kg m^2): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "kg m^2", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "kg m^2", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "kg m^2", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "kg m^2", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
+  dispersion_V:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (V): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "V", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "V", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "V", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "V", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
+  dispersion_N_m:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (N m): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "N m", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "N m", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "N m", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "N m", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
+  dispersion_s:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (s): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "s", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
+  dispersion_rad:
+    type: object
+    additionalProperties: false
+    required: [distribution, min, max]
+    description: "a dispersed parameter (rad): uniform on [min, max] or normal (mean, std) truncated to [min, max]"
+    properties:
+      distribution: {enum: [uniform, normal], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "uniform or normal (truncated to [min, max])"}
+      min: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "rad", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "lower bound, [-1e6, 1e6]"}
+      max: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "rad", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "upper bound (> min), [-1e6, 1e6]"}
+      mean: {type: number, minimum: -1.0e+6, maximum: 1.0e+6, unit: "rad", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "mean of the normal, in [min, max]"}
+      std: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, unit: "rad", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "standard deviation of the normal, > 0"}
 
 properties:
   run:
@@ -76,6 +153,58 @@ properties:
         unit: "-"
         source: "invented: named runs keep an experiment's outputs apart from the book's tree"
         description: "name of the run: '' (the default run, results/) or letters, digits, '_' and '-', at most 64 characters, not a directory of the book's results/ tree"
+  montecarlo:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: "Monte Carlo campaigns: a case of the workflow on dispersed plants and instruments (docs/montecarlo.md)"
+    properties:
+      confidence: {type: number, minimum: 0.5, maximum: 0.9999, default: 0.95, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "confidence level of the binomial interval on each requirement's share, [0.5, 0.9999]"}
+      interval: {enum: [wilson, exact], default: wilson, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "binomial interval: wilson or exact (Clopper-Pearson)"}
+      campaigns:
+        type: object
+        default: {}
+        description: "one campaign per name"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [subsystem, case, samples, chunk, seed, dispersions]
+          properties:
+            subsystem: {enum: [testbed], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin)"}
+            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (the twin's, not ideal)"}
+            samples: {type: integer, minimum: 2, maximum: 10000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "number of samples, [2, 1e7]"}
+            chunk: {type: integer, minimum: 1, maximum: 1000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "samples per job, [1, 1e6]"}
+            seed: {type: integer, minimum: 0, maximum: 4294967295, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "campaign seed: sample i draws from numpy default_rng([seed, i])"}
+            dispersions:
+              type: object
+              additionalProperties: false
+              minProperties: 1
+              description: "the dispersed parameters (SI), applied to the simulated plant, instruments and initial state; the controller stays the nominal design"
+              properties:
+                  plate_frequency_scale: {$ref: "#/$defs/dispersion_1", description: "every plate frequency times this factor"}
+                  plate_damping: {$ref: "#/$defs/dispersion_1", description: "modal damping ratio of every plate mode"}
+                  rigid_inertia_offset: {$ref: "#/$defs/dispersion_kg_m2", description: "added to the rigid inertia J_total"}
+                  fog_bias: {$ref: "#/$defs/dispersion_rad_s", description: "FOG rate bias"}
+                  fog_noise: {$ref: "#/$defs/dispersion_rad_s", description: "FOG white-noise standard deviation per sample"}
+                  fog_scale_factor_error: {$ref: "#/$defs/dispersion_1", description: "relative FOG scale-factor error"}
+                  gauge_factor_error: {$ref: "#/$defs/dispersion_1", description: "relative strain-gauge factor error"}
+                  strain_noise: {$ref: "#/$defs/dispersion_V", description: "strain-amplifier output noise standard deviation per sample"}
+                  wheel_torque_limit: {$ref: "#/$defs/dispersion_N_m", description: "reaction-wheel torque saturation"}
+                  wheel_time_constant: {$ref: "#/$defs/dispersion_s", description: "reaction-wheel torque lag"}
+                  initial_attitude_offset: {$ref: "#/$defs/dispersion_rad", description: "added to the initial hub angle"}
+                  initial_rate: {$ref: "#/$defs/dispersion_rad_s", description: "initial hub rate"}
+            requirements:
+              type: array
+              default: []
+              items:
+                type: object
+                additionalProperties: false
+                required: [metric, comparison, threshold]
+                properties:
+                  metric: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a metric of the case (flexsc.control.metrics via the testbed metrics)"}
+                  comparison: {enum: ["<=", "<", ">=", ">"], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "metric <comparison> limit"}
+                  threshold: {type: number, minimum: -1.0e+9, maximum: 1.0e+9, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the limit, in the metric's unit, or a factor on its nominal value if relative"}
+                  relative: {type: boolean, default: false, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "limit = threshold x the nominal value of the metric"}
   coupling:
     type: object
     description: "Coupling control with piezo patches: the 6.3 attitude law plus PPF (book 6.4; docs/coupling_testbed.md)"
