@@ -339,3 +339,16 @@ index.html: {chapter: Validation, section: "Validation report", label: "validati
   caption: "The validation report: the validation table grouped by chapter, with the share of each status per chapter. Start here."}
 book_vs_computed.png: {chapter: Validation, section: "Validation report", label: "book vs computed",
   caption: "Book against computed values of the validation table (log-log, one colour per chapter)."}
+
+# --- Monte Carlo campaigns (workflow/rules/montecarlo.smk): category "Monte Carlo", one
+# subcategory per campaign (results/montecarlo/<campaign>/); {campaign} is the campaign's name
+montecarlo/samples.csv: {chapter: Monte Carlo, section: "campaign", label: "samples",
+  caption: "Campaign {campaign}: every sample (index, noise seed, CPU seconds), its dispersed values (SI) and every metric of the case (config montecarlo.campaigns.{campaign}; docs/montecarlo.md)."}
+montecarlo/summary.csv: {chapter: Monte Carlo, section: "campaign", label: "summary",
+  caption: "Campaign {campaign}: per metric the nominal value, mean, standard deviation and the 1/5/50/95/99 percentiles over the samples, and per requirement the share of samples meeting it with its binomial confidence interval."}
+montecarlo/correlations.csv: {chapter: Monte Carlo, section: "campaign", label: "rank correlations",
+  caption: "Campaign {campaign}: Spearman rank correlation of every metric with every dispersed parameter (what drives the metric)."}
+montecarlo/cdf.png: {chapter: Monte Carlo, section: "campaign", label: "CDFs",
+  caption: "Campaign {campaign}: empirical CDF of each metric over the samples (one panel per metric), the nominal value (dashed) and the requirement's limit (red) marked."}
+montecarlo/correlations.png: {chapter: Monte Carlo, section: "campaign", label: "rank correlations",
+  caption: "Campaign {campaign}: Spearman rank correlation of each metric with each dispersed parameter, one bar per parameter."}

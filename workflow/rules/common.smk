@@ -159,6 +159,16 @@ REPORT_CAPTION = "../report/caption.rst"  # relative to workflow/rules, the dire
 
 def _report_entry(path):
     name = Path(str(path)).name
+    parts = Path(str(path)).parts
+    if "montecarlo" in parts[:-1]:
+        # a campaign's files (results/montecarlo/<campaign>/<file>): entry "montecarlo/<file>",
+        # its caption and label formatted with the campaign's name, category "Monte Carlo"
+        campaign = parts[parts.index("montecarlo") + 1]
+        entry = REPORT_CATALOGUE.get(f"montecarlo/{name}")
+        if entry is None:
+            raise ValueError(f"{path}: no entry 'montecarlo/{name}' in workflow/report/captions.yaml")
+        return {**entry, "section": campaign, "label": f"{campaign}: {entry['label']}",
+                "caption": entry["caption"].format(campaign=campaign)}
     if name not in REPORT_CATALOGUE:
         raise ValueError(f"{path}: no entry {name!r} in workflow/report/captions.yaml "
                          "(every figure and table of the report needs a caption there)")
@@ -169,8 +179,8 @@ def report_file(path):
     """``path`` flagged for the report: caption template, category, subcategory, labels."""
     entry = _report_entry(path)
     chapter = str(entry["chapter"])
-    category = chapter if chapter == "Validation" else f"Chapter {chapter}"
-    table = str(path).endswith(".csv") and chapter != "Validation"
+    category = chapter if chapter in ("Validation", "Monte Carlo") else f"Chapter {chapter}"
+    table = str(path).endswith(".csv") and chapter not in ("Validation", "Monte Carlo")
     return report(path, caption=REPORT_CAPTION, category=category,
                   subcategory="Tables" if table else entry["section"],
                   labels={"result": entry["label"], "section": entry["section"], "file": Path(str(path)).name})

@@ -1,0 +1,27 @@
+"""Rule montecarlo_chunk: samples [start, stop) of one Monte Carlo campaign (each drawn from the
+campaign seed and its index alone) -> results/montecarlo/<campaign>/chunks/<start>-<stop>.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages import coupling as stc
+from flexsc.stages import montecarlo as stage
+
+
+def main(smk):
+    with rule_log(smk) as log:
+        campaign = dict(smk.params.campaign)
+        start, stop = (int(x) for x in smk.wildcards.chunk.split("-"))
+        art = load(smk.input.plant)
+        table = stage.run_chunk(dict(smk.params.testbed), stc.plant_from_data(art["plant"]),
+                                stc.ppf_from_data(art["ppf"]), campaign, start, stop, log=log)
+        log.info("%s samples %d-%d: %.2f s CPU per sample", smk.wildcards.campaign, start, stop - 1,
+                 table["cpu_s"].mean())
+        write_table(smk.output[0], table, config={"campaign": campaign, "testbed": dict(smk.params.testbed)},
+                    inputs=[smk.input.plant])
+
+
+if __name__ == "__main__":
+    from flexsc.io.debug import run_rule_script
+
+    run_rule_script(main, globals(), __file__)   # under Snakemake or from the command line (--target, --help)
