@@ -143,7 +143,7 @@ def test_each_subsystem_check_runs_once(root, default_config, schema_path, monke
              "spacecraft": ["check_spacecraft"], "smart_beam": ["check_smart_beam", "check_smart_beam_speeds"],
              "shaping": ["check_shaping_section"], "hub_plate": ["check_hub_plate"],
              "attitude_hinf": ["check_attitude_hinf"], "attitude_smc": ["check_attitude_smc"],
-             "coupling": ["check_coupling"], "testbed": ["check_testbed"]}
+             "coupling": ["check_coupling"], "testbed": ["check_testbed"], "montecarlo": ["check_montecarlo"]}
     assert set(names) == set(SUBSYSTEMS)
     for sub, fns in names.items():
         module = importlib.import_module(f"flexsc.stages.{sub}")

@@ -6,7 +6,8 @@ Snakefile includes them in this order) and an entry of :func:`flexsc.stages.chec
 (the parse-time checks).  Importing this package imports no stage module (the parse of a memoised config imports only this).
 """
 SUBSYSTEMS = ("spinning_beam", "solar_wing", "spacecraft", "smart_beam", "shaping",      # chapters 3-5
-              "hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbed")     # chapters 6-7
+              "hub_plate", "attitude_hinf", "attitude_smc", "coupling", "testbed",     # chapters 6-7
+              "montecarlo")                                                             # beyond the book
 
 # the subdirectories of results/ that the default run (the book's tree) writes: no run is named so
 BOOK_TREE_DIRECTORIES = ("attitude", "calibration", "control", "coupling", "figures", "mesh", "modal", "montecarlo",
