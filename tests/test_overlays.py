@@ -14,14 +14,14 @@ pytestmark = pytest.mark.integration
 # name -> (overlay, the table it must change, the table's columns that must move)
 OVERLAYS = {
     "heavier_hub": ({"hub_plate": {"hub_inertia": 8.0, "target_total_inertia": 10.7}},
-                    "tables/hub_plate_parameters.csv", ["computed"]),
+                    "tables/hub_plate_parameters.csv", ["value"]),
     "other_plate_material": ({"hub_plate": {"plate": {"E": 7.2e10, "rho": 2810.0}}},
-                             "tables/hub_plate_parameters.csv", ["computed"]),
+                             "tables/hub_plate_parameters.csv", ["value"]),
     "thicker_plate": ({"hub_plate": {"plate": {"thickness": 1.6e-3}}},
-                      "tables/hub_plate_parameters.csv", ["computed"]),
+                      "tables/hub_plate_parameters.csv", ["value"]),
     "stiffer_example_1": ({"beams": {"example_1": {"EI_y": 7000.0}}}, "tables/table_3_5.csv", ["value"]),
     "hinge_further_out": ({"spacecraft": {"wing": {"r_os": [1.5, 0.0, 0.0]}}},
-                          "tables/spacecraft_parameters.csv", ["value"]),
+                          "tables/spacecraft_parameters.csv", ["fe_set"]),      # the fe set follows the hinge
     "slower_slew": ({"shaping": {"maneuver": {"duration": 10.0}}}, "tables/shaping_residuals.csv", ["peak"]),
     "smc_other_slew": ({"attitude_smc": {"hub_plate": {"theta0_deg": 30.0}}},
                        "attitude/metrics/smc_hub_plate.csv", ["value"]),

@@ -187,7 +187,9 @@ def test_every_results_table_is_checked(built):
                "saturated_cases", "smc_vs_lqr", "spin_ramp_settling", "spin_ramp_study",
                "shaping_residuals", "shaping_sweep", "shaping_tradeoff", "shaping_robustness_variants",
                "shaping_robustness_ordering", "hub_plate_parameters", "hub_plate_calibration",
-               "hub_plate_convergence", "attitude_metrics", "table_6_2", "coupling_metrics", "testbed_metrics"}
+               "hub_plate_convergence", "attitude_metrics", "table_6_2", "coupling_metrics", "testbed_metrics",
+               "sec_4_3_2_readings", "sec_4_3_2_book_rule", "sec_4_3_2_speed_cases", "sec_4_3_2_book_gains",
+               "coupling_attitude_law_study", "testbed_7_3_sensitivity", "testbed_7_4_oscillation_windows"}
     tables = {p.stem for p in (built / "results" / "tables").glob("*.csv")}
     assert tables == checked, (tables - checked, checked - tables)
 
@@ -378,7 +380,8 @@ def _check_twin_metrics(m, cases, cfg_cases, v_limits, torque_limit):
 def test_coupling_metrics(built, cfg):
     c = cfg["coupling"]
     m, _ = _metrics(built, "coupling_metrics")
-    _check_twin_metrics(m, ["slew_10deg", "slew_10deg_ppf", "slew_60deg", "slew_60deg_ppf"], c["cases"],
+    _check_twin_metrics(m, ["slew_10deg", "slew_10deg_ppf", "slew_10deg_printed", "slew_10deg_printed_ppf",
+                            "slew_60deg", "slew_60deg_ppf"], c["cases"],
                         c["voltage_limits"], lambda case: c["cases"][case]["k"])     # |tau| <= k of the SMC law
     # the PPF damps the plate after the fast 10 deg slew (by orders of magnitude; after the slow 60 deg slew
     # the residual strain is tiny either way, 0.02-0.1 microstrain, and not compared)
@@ -389,8 +392,8 @@ def test_coupling_metrics(built, cfg):
 def test_testbed_metrics(built, cfg):
     tb = cfg["testbed"]
     m, _ = _metrics(built, "testbed_metrics")
-    _check_twin_metrics(m, ["bang_bang", "shaped", "smc", "smc_ppf", "lambda_0.2", "lambda_0.1", "lambda_0.05",
-                            "ideal_smc_ppf"], tb["cases"], tb["instruments"]["amplifier"]["v_limits"],
+    _check_twin_metrics(m, ["bang_bang", "shaped", "shaped_nominal", "smc", "smc_ppf", "lambda_0.2", "lambda_0.1",
+                            "lambda_0.05", "ideal_smc_ppf"], tb["cases"], tb["instruments"]["amplifier"]["v_limits"],
                         lambda case: tb["instruments"]["wheel"]["torque_limit"])   # the wheel: 0.1 N m
     assert m["bang_bang"]["peak_wheel_torque_Nm"] == pytest.approx(tb["bang_bang"]["level"], rel=1e-6)
     # the shaped torque leaves far less vibration than bang-bang
@@ -400,8 +403,41 @@ def test_testbed_metrics(built, cfg):
 
 
 def test_validation_report(built):
+    """Statuses from the allowed set, `ok` means within tolerance, and a config that is not the book's
+    setting (the reduced config: fewer modes and elements, shorter runs) makes exactly the numbers
+    that depend on the changed book keys `not_comparable`, naming them; the project's own numerical
+    choices (meshes, tolerances: sources `invented`) leave a number comparable."""
+    from flexsc.reports.validation import STATUSES
+
     val = pd.read_csv(built / "results" / "validation" / "validation.csv")
-    assert len(val) > 50 and set(val.status) <= {"ok", "erratum", "deviation", "held_out", "missing"}
+    assert len(val) > 50 and set(val.status) <= set(STATUSES)
     ok = val[val.status == "ok"]
-    assert len(ok) > 50 and (ok.rel_error.abs() <= ok.tolerance + 1e-12).all()     # "ok" means within tolerance
+    assert len(ok) > 5 and (ok.rel_error.abs() <= ok.tolerance + 1e-12).all()     # "ok" means within tolerance
+    nc = val[val.status == "not_comparable"]
+    assert len(nc) > 0 and nc.evidence.str.startswith("config differs from the book's setting").all()
+    assert not nc.evidence.str.contains("hub_plate.mesh|solver|output_step").any()   # invented keys: comparable
+    chapter = val.section.str.split(".").str[0]
+    assert set(chapter[val.status == "not_comparable"]) <= {"3", "4", "5"}       # 6-7: only invented keys reduced
     assert (built / "results" / "validation" / "book_vs_computed.png").stat().st_size > 5000
+
+
+def test_chapter_4_and_7_studies(built):
+    """The study tables behind the chapter-4 errata and the 7.3 / 7.4 readings (docs/smart_beam.md,
+    docs/coupling_testbed.md): the book's rule reproduces its own printed K_c, C_c to the print's
+    rounding; some reading of the beam diverges before the book's 1.2 pi; the robust shaped torque
+    leaves far less residual strain than bang-bang on every plate within +-5 %."""
+    t = built / "results" / "tables"
+    rule = pd.read_csv(t / "sec_4_3_2_book_rule.csv")
+    assert len(rule) == 10 and (rule.rel_error.abs() <= rule.rounding + 0.01).all()
+    rd = pd.read_csv(t / "sec_4_3_2_readings.csv")
+    crit = rd[rd.quantity == "Omega_critical_over_book_speed"].value
+    assert len(crit) > 3 and (crit < 1).any() and (crit > 0).all()
+    sens = pd.read_csv(t / "testbed_7_3_sensitivity.csv")
+    worst = sens[sens.metric == "root_strain_p2p_after_microstrain"].groupby("case").value.max()
+    assert worst["shaped"] < 0.2 * worst["bang_bang"]
+    win = pd.read_csv(t / "testbed_7_4_oscillation_windows.csv")
+    assert set(win.case) == {"smc", "smc_ppf"} and (win.value > 0).all()
+    law = pd.read_csv(t / "coupling_attitude_law_study.csv")
+    assert len(law) >= 2 and (law.attitude_reached_s > 0).all()
+
+

@@ -6,8 +6,8 @@ from copy import deepcopy
 from pathlib import Path
 
 # Snakefile put the checkout's own flexsc package (workflow/flexsc) first on sys.path
-from flexsc.io.config import (ConfigError, ParseCheckMemo, added_entries, apply_entries, config_differences, config_hash,
-                              load_yaml, merge_overlay, validate_config)
+from flexsc.io.config import (ConfigError, ParseCheckMemo, added_entries, apply_entries, book_setting_differences,
+                              config_differences, config_hash, load_schema, load_yaml, merge_overlay, validate_config)
 from flexsc.io.provenance import code_hash, frozen_sources, tree_sha256
 from flexsc.stages import SUBSYSTEMS, check_run
 

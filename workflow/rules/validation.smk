@@ -8,7 +8,10 @@ VALIDATION_BOOKS = sorted(reference(p.name) for p in (Path(workflow.basedir) / "
 # defaults filled in); the numbers that depend on them are `not_comparable` in the report
 _BOOK_SETTING = load_yaml(DEFAULT_CONFIG)
 validate_config(_BOOK_SETTING, SCHEMA, fill_defaults=True)
-BOOK_SETTING_DIFFERS = [k for k in config_differences(_BOOK_SETTING, config) if k.split(".")[0] != "run"]
+# (only keys whose schema source is the book: a changed mesh, tolerance or study setting leaves a
+# number comparable, its relative error shows the effect)
+BOOK_SETTING_DIFFERS = book_setting_differences(
+    [k for k in config_differences(_BOOK_SETTING, config) if k.split(".")[0] != "run"], load_schema(SCHEMA))
 _BUILT = {t for stage in TARGETS.values() for t in stage}
 VALIDATION_TABLES = sorted(
     {e["table"] for e in load_yaml(VALIDATION_SPEC)["entries"] if "table" in e}

@@ -25,7 +25,8 @@ import yaml
 
 __all__ = ["ConfigError", "canonical_json", "config_hash", "validate_config", "check_references",
            "check_finite", "check_yaml_syntax", "load_schema", "load_yaml", "beam_properties",
-           "ParseCheckMemo", "added_entries", "apply_entries", "dataclass_from_config", "config_subsection"]
+           "ParseCheckMemo", "added_entries", "apply_entries", "dataclass_from_config", "config_subsection",
+           "merge_overlay", "config_differences", "schema_leaf", "book_setting_differences"]
 
 
 class ConfigError(ValueError):
@@ -358,3 +359,48 @@ def config_subsection(section: Any, name: str, key: str) -> Any:
     if name not in section:
         raise ConfigError(f"config key '{key}.{name}': required key is missing")
     return section[name]
+
+
+def schema_leaf(schema: dict, key: str) -> dict | None:
+    """The schema node of the dotted config ``key`` (through ``properties``, ``additionalProperties``
+    and local ``$ref``s; list indices are skipped); None where the schema has no such node."""
+    node: Any = schema
+
+    def resolve(n):
+        while isinstance(n, dict) and "$ref" in n:
+            ref = n["$ref"]
+            if not ref.startswith("#/"):
+                return None
+            n = schema
+            for part in ref[2:].split("/"):
+                n = n.get(part, {}) if isinstance(n, dict) else {}
+        return n
+
+    for part in key.replace("]", "").replace("[", ".").split("."):
+        node = resolve(node)
+        if not isinstance(node, dict) or part.isdigit():
+            continue
+        props = node.get("properties", {})
+        if part in props:
+            node = props[part]
+        elif isinstance(node.get("additionalProperties"), dict):
+            node = node["additionalProperties"]
+        else:
+            return None
+    node = resolve(node)
+    return node if isinstance(node, dict) else None
+
+
+def book_setting_differences(differences, schema: dict) -> list[str]:
+    """The keys of ``differences`` that belong to the book's setting: those whose schema ``source``
+    is the book (a section, equation, table or figure), not ``invented: ...`` (mesh sizes, solver
+    tolerances, output steps, studies beyond the book: the project's choices, whose effect on a
+    number shows in its relative error, not in its comparability).  A key without a source counts
+    as the book's."""
+    out = []
+    for key in differences:
+        leaf = schema_leaf(schema, key)
+        source = str((leaf or {}).get("source", ""))
+        if not source.startswith("invented"):
+            out.append(key)
+    return out

@@ -10,6 +10,7 @@ import numpy as np
 from ..control import coupling_ppf as cp
 from ..control import metrics as mt
 from ..io.artefacts import Q
+from ..core.errors import controlled_by
 from ..io.config import ConfigError
 from ..testbed import instruments as ins
 from ..testbed import maneuvers as mv
@@ -107,10 +108,13 @@ def shaped_torque(cfg: dict, plant, robust_order: int | None = None):
     ``robust_order`` (default ``shaped.robust_order``; 0: the VA torque alone) on free-hub mode
     ``shaped.robust_mode``."""
     s = cfg["shaped"]
-    va = mv.design_va_torque(plant, slew_angle(cfg, plant), s["t0"], s["duration"], s["n_intervals"], s["n_modes"],
-                             order=s["order"], tau_max=cfg["instruments"]["wheel"]["torque_limit"],
-                             formulation=s["formulation"], tol=s["tol"], maxiter=s["maxiter"],
-                             max_residual=s["max_residual"])
+    with controlled_by("testbed.shaped.duration", "testbed.shaped.n_intervals", "testbed.shaped.n_modes",
+                       "testbed.shaped.max_residual", "testbed.instruments.wheel.torque_limit",
+                       "testbed.bang_bang (the slew angle)"):
+        va = mv.design_va_torque(plant, slew_angle(cfg, plant), s["t0"], s["duration"], s["n_intervals"], s["n_modes"],
+                                 order=s["order"], tau_max=cfg["instruments"]["wheel"]["torque_limit"],
+                                 formulation=s["formulation"], tol=s["tol"], maxiter=s["maxiter"],
+                                 max_residual=s["max_residual"])
     order = int(s["robust_order"] if robust_order is None else robust_order)
     return mv.robust_torque(va, plant, order, int(s["robust_mode"]))
 
@@ -137,8 +141,10 @@ def run_case(cfg: dict, plant, case: str, ppf_design: cp.PPF | None = None, freq
     if c["kind"] != "smc":
         torque = torque_profile(cfg, design, c["kind"], c.get("robust_order"))
         if c["kind"] == "shaped" and torque.t0 + torque.duration > c["after"][0]:
-            raise ValueError(f"testbed case {case}: the shaped torque ends at {torque.t0 + torque.duration:.2f} s, "
-                             f"after the start {c['after'][0]} s of its 'after' window")
+            raise ConfigError(f"config key 'testbed.cases.{case}.after': {c['after']} s not allowed; allowed: a window "
+                              f"that starts after the shaped torque ends, at {torque.t0 + torque.duration:.2f} s "
+                              "(testbed.shaped.t0 + duration + the robust shaper's length); move the case's `during`, "
+                              "`after` and `t_end`, or shorten testbed.shaped.duration")
         ctl = tw.OpenLoopTorque(torque)
         ppf = None
     else:

@@ -37,6 +37,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as la
 
+from ..core.errors import NumericalFailure
+
 from ..shaping import shapers as sh
 from ..spacecraft.kinematics import axis_angle_to_quat
 
@@ -103,13 +105,16 @@ def design_va_torque(plant, angle: float, t0: float, duration: float, n_interval
     res = sh.solve_va_shaper(prob, tol=tol, maxiter=maxiter)
     spread = float(np.abs(res.chi - res.chi.mean(axis=0)).max())
     worst = max(res.residuals[k] for k in ("vibration", "final_rate", "attitude"))
+    args = {"duration": duration, "n_intervals": n_intervals, "n_modes": n_modes, "tau_max": tau_max}
     if not res.success or worst > max_residual or spread > 1e-6:
-        raise ValueError(f"VA torque design failed (success {res.success}, {res.message!r}, residuals "
-                         f"{res.residuals}, axis spread {spread:.2e}); change n_intervals / duration / n_modes")
+        raise NumericalFailure(f"VA torque design failed (success {res.success}, {res.message!r}, residuals "
+                               f"{res.residuals}, axis spread {spread:.2e}); change n_intervals / duration / n_modes",
+                               {**args, "max_residual": max_residual})
     levels = plant.J_total * res.chi.mean(axis=0) * np.linalg.norm(a0)
     if np.abs(levels).max() > tau_max * (1 + 1e-9):
-        raise ValueError(f"VA torque peak {np.abs(levels).max():.4f} N m exceeds the wheel's {tau_max} N m; "
-                         f"lengthen the duration or use more intervals")
+        raise NumericalFailure(f"VA torque peak {np.abs(levels).max():.4f} N m exceeds the wheel's {tau_max} N m on this "
+                               f"plant (J_total {plant.J_total:.4g} kg m^2); lengthen the duration or use more intervals",
+                               args)
     return VATorque(t0=t0, duration=duration, levels=levels, nu=nu, result=res)
 
 
