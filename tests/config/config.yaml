@@ -63,9 +63,10 @@ coupling:
   solver: {rtol: 1.0e-7, atol: 1.0e-9, max_step: 0.05, output_step: 0.02}
 testbed:
   record_step: 0.02
-montecarlo:                          # Monte Carlo: 4 samples in chunks of 2 per campaign
+  sensitivity: {frequency_scale: {min: 0.95, max: 1.05, n: 3}, damping: [0.005]}   # 3 plates instead of 33
+montecarlo:                          # Monte Carlo: 2 samples in chunks of 1 per campaign (gathered from 2 jobs)
   campaigns:
-    twin_smc: {samples: 4, chunk: 2}
-    twin_smc_ppf: {samples: 4, chunk: 2}
-    twin_bang_bang: {samples: 4, chunk: 2}
-    twin_shaped: {samples: 4, chunk: 2}
+    twin_smc: {samples: 2, chunk: 1}
+    twin_smc_ppf: {samples: 2, chunk: 1}
+    twin_bang_bang: {samples: 2, chunk: 1}
+    twin_shaped: {samples: 2, chunk: 1}
