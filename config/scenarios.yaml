@@ -10,5 +10,6 @@ thick_hub_plate:             # chapters 6-7: a 1.6 mm hub plate instead of 1.4 m
     shaped: {duration: 24.0}
     cases:
       shaped: {kind: shaped, t_end: 37.0, during: [5.0, 30.7], after: [31.7, 37.0]}
+      shaped_nominal: {kind: shaped, robust_order: 0, t_end: 37.0, during: [5.0, 29.0], after: [30.0, 37.0]}
 slow_slew:                   # chapter 5: the spacecraft slew in 30 s instead of 20 s
   shaping: {maneuver: {duration: 30.0}}
