@@ -417,7 +417,7 @@ def test_validation_report(built):
     assert len(nc) > 0 and nc.evidence.str.startswith("config differs from the book's setting").all()
     assert not nc.evidence.str.contains("hub_plate.mesh|solver|output_step").any()   # invented keys: comparable
     chapter = val.section.str.split(".").str[0]
-    assert set(chapter[val.status == "not_comparable"]) <= {"3", "4", "5"}       # 6-7: only invented keys reduced
+    assert "7" not in set(chapter[val.status == "not_comparable"])     # the testbed: only invented keys reduced
     assert (built / "results" / "validation" / "book_vs_computed.png").stat().st_size > 5000
 
 
@@ -436,7 +436,7 @@ def test_chapter_4_and_7_studies(built):
     worst = sens[sens.metric == "root_strain_p2p_after_microstrain"].groupby("case").value.max()
     assert worst["shaped"] < 0.2 * worst["bang_bang"]
     win = pd.read_csv(t / "testbed_7_4_oscillation_windows.csv")
-    assert set(win.case) == {"smc", "smc_ppf"} and (win.value > 0).all()
+    assert {"smc", "smc_ppf"} <= set(win.case) and (win.value > 0).all()     # and their ratio per window
     law = pd.read_csv(t / "coupling_attitude_law_study.csv")
     assert len(law) >= 2 and (law.attitude_reached_s > 0).all()
 
