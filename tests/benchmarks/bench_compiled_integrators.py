@@ -47,6 +47,7 @@ from flexsc.stages.shaping import design_from_config, maneuver_from_config  # no
 from flexsc.stages.spacecraft import book_model_from_config  # noqa: E402
 from flexsc.structures import spin_ramp  # noqa: E402
 from flexsc.structures import spin_ramp_fast as ramp_fast  # noqa: E402
+from timing import best_of  # noqa: E402  (tests/benchmarks/timing.py, beside this script)
 
 
 @njit
@@ -63,16 +64,6 @@ def _ramp_rhs(t, y, Om_end, t_ramp, Minv, Gm, K0, KO, Dg, Ds, Pg, W, Gt, zc, Ba,
     out = np.empty_like(y)
     ramp_fast._rhs(t, y, out, Om_end, t_ramp, Minv, Gm, K0, KO, Dg, Ds, Pg, W, Gt, zc, Ba, Cs, Ct, Kt, kc, cc, g, f)
     return out
-
-
-def _best(fn, repeat):
-    """(result, best wall seconds) of ``repeat`` calls."""
-    best, out = np.inf, None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t)
-    return out, best
 
 
 def _tol_ratio(Xc, Xs, rtol, atol):
@@ -132,8 +123,8 @@ def slews(cfg, repeat):
             if torque == "chebyshev":
                 kw["torque_end"] = man.duration
             via_solve_ivp(mode, coef, tend, edges, tt[:2])          # compile the wrapper
-            (Xc, _, nc), tc = _best(lambda kw=kw: integrate_compiled(model, **kw), repeat)
-            (Xs, _, ns), tsv = _best(lambda mode=mode, coef=coef, tend=tend, edges=edges, tt=tt:
+            (Xc, _, nc), tc = best_of(lambda kw=kw: integrate_compiled(model, **kw), repeat)
+            (Xs, _, ns), tsv = best_of(lambda mode=mode, coef=coef, tend=tend, edges=edges, tt=tt:
                                       via_solve_ivp(mode, coef, tend, edges, tt), repeat)
             _row(label, tc, tsv, nc, ns, _tol_ratio(Xc, Xs, rtol, atol))
 
@@ -191,8 +182,8 @@ def spin_ramps(cfg, workdir, repeat):
 
         via_solve_ivp(t[:3])
         compiled(t[:3])
-        (Yc, nc), tc = _best(lambda: compiled(t), repeat)
-        (Ys, ns), tsv = _best(lambda: via_solve_ivp(t), repeat)
+        (Yc, nc), tc = best_of(lambda: compiled(t), repeat)
+        (Ys, ns), tsv = best_of(lambda: via_solve_ivp(t), repeat)
         tip_c, tip_s = (Y[:, :n] @ rr.Phi0[tip].T for Y in (Yc, Ys))
         _row(f"spin ramp RK45 ({name}), tip v, w, theta_x", tc, tsv, nc, ns, _tol_ratio(tip_c, tip_s, rtol, atol))
 

@@ -38,16 +38,7 @@ from flexsc.io.artefacts import load  # noqa: E402
 from flexsc.shaping import slew  # noqa: E402
 from flexsc.stages import spacecraft as stage  # noqa: E402
 from flexsc.stages.shaping import design_from_config, maneuver_from_config  # noqa: E402
-
-
-def _best(fn, repeat):
-    """(result, best wall seconds) of ``repeat`` calls."""
-    best, out = np.inf, None
-    for _ in range(repeat):
-        t = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t)
-    return out, best
+from timing import best_of  # noqa: E402  (tests/benchmarks/timing.py, beside this script)
 
 
 def _sdiff(A, B):
@@ -74,8 +65,8 @@ def zero_input(models, sim, repeat):
             for order in (1, 0):
                 kw = dict(rate=np.radians(rate), duration=sim["duration"], order=order, eta0=eta0,
                           output_step=sim["output_step"], method=sim["method"], rtol=sim["rtol"], atol=sim["atol"])
-                r, tr = _best(lambda model=model, kw=kw: sc.simulate(model, **kw), 1)
-                f, tf = _best(lambda model=model, kw=kw: sc.simulate(model, backend="fast", **kw), repeat)
+                r, tr = best_of(lambda model=model, kw=kw: sc.simulate(model, **kw), 1)
+                f, tf = best_of(lambda model=model, kw=kw: sc.simulate(model, backend="fast", **kw), repeat)
                 dr = np.linalg.norm(r.H_inertial - r.H_inertial[0], axis=1).max()
                 df = np.linalg.norm(f.H_inertial - f.H_inertial[0], axis=1).max()
                 _row(f"{name} {rate:g} deg/s {'first' if order else 'zero'}-order {sim['duration']:g} s",
@@ -102,20 +93,20 @@ def slews(model, cfg, repeat):
         if shaper not in tables:
             continue
         chi, ref_tab = tables[shaper]
-        _, tr = _best(lambda chi=chi: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"]), 1)
-        new_tab, tf = _best(lambda chi=chi: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"],
+        _, tr = best_of(lambda chi=chi: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"]), 1)
+        new_tab, tf = best_of(lambda chi=chi: slew.flexible_torque_table(model, chi, man, so["rtol"], so["atol"],
                                                                        backend="fast"), repeat)
         _row(f"{shaper}: nominal torque table", man.duration, tr, tf,
              float(np.abs(new_tab - ref_tab).max() / np.abs(ref_tab).max()), 0)
         tau = slew.chebyshev_torque(ref_tab, man)
         args = (model, tau, man, settle, so["rtol"], so["atol"], so["output_step"])
-        r, tr = _best(lambda args=args: slew.simulate_slew(*args), 1)
-        f, tf = _best(lambda args=args: slew.simulate_slew(*args, backend="fast"), repeat)
+        r, tr = best_of(lambda args=args: slew.simulate_slew(*args), 1)
+        f, tf = best_of(lambda args=args: slew.simulate_slew(*args, backend="fast"), repeat)
 
         # middle option: solve_ivp interval by interval with the compiled right-hand side
         def plain(t, x=None, tau=tau):  # no Chebyshev table attached -> solve_ivp path
             return tau(t)
-        m, tm = _best(lambda plain=plain: slew.simulate_slew(model, plain, man, settle, so["rtol"], so["atol"],
+        m, tm = best_of(lambda plain=plain: slew.simulate_slew(model, plain, man, settle, so["rtol"], so["atol"],
                                                              so["output_step"], backend="fast"), 1)
         _row(f"{shaper}: slew, compiled DOP853", T, tr, tf, _sdiff(_state(r), _state(f)), f["nfev"])
         _row(f"{shaper}: slew, solve_ivp + compiled rhs", T, tr, tm, _sdiff(_state(r), _state(m)), m["nfev"])
@@ -135,8 +126,8 @@ def sweep_point(model, cfg, man, tables, repeat, e=10.0, z=0.01):
     def run(backend):
         return {s: slew.simulate_slew(plant, tau, man, settle, so["rtol"], so["atol"], so["output_step"],
                                       backend=backend) for s, tau in taus.items()}
-    r, tr = _best(lambda: run("reference"), 1)
-    f, tf = _best(lambda: run("fast"), repeat)
+    r, tr = best_of(lambda: run("reference"), 1)
+    f, tf = best_of(lambda: run("fast"), repeat)
     diff = max(_sdiff(_state(r[s]), _state(f[s])) for s in taus)
     res_r = {s: slew.residuals(r[s], man.duration, man.duration + settle) for s in taus}
     res_f = {s: slew.residuals(f[s], man.duration, man.duration + settle) for s in taus}

@@ -1,6 +1,7 @@
 # Shared by every rules file (include it first): the config validation, the values that more
 # than one rules file uses, the small helpers (the other rules files hold no `def`), TARGETS.
 # A rules file uses names of another subsystem's file only through this one.
+import functools
 import os
 from copy import deepcopy
 from pathlib import Path
@@ -89,10 +90,24 @@ def _load_scenarios():
 
 
 SCENARIOS = _load_scenarios()
-SCENARIO_BASE_SHA256 = config_hash(config)
-# the nested build of a scenario depends on the whole workflow's code (it decides itself what to rebuild)
-WORKFLOW_CODE_SHA256 = tree_sha256(workflow.basedir, ["Snakefile", "workflow/rules/*.smk", "workflow/scripts/*.py",
-                                                     "workflow/flexsc/**/*.py", "workflow/schemas/*.yaml"]) if SCENARIOS else ""
+
+
+@functools.lru_cache(maxsize=1)
+def _scenario_hashes():
+    """(config hash, code hash of the whole workflow) of a scenario job: a nested build depends on all
+    of the workflow's code (it decides itself what to rebuild).  Called by the params of
+    scenario_run only when a scenario is in the DAG, not on every parse."""
+    code = tree_sha256(workflow.basedir, ["Snakefile", "workflow/rules/*.smk", "workflow/scripts/*.py",
+                                          "workflow/flexsc/**/*.py", "workflow/schemas/*.yaml"])
+    return config_hash(config), code
+
+
+def scenario_config_sha256(wildcards):
+    return _scenario_hashes()[0]
+
+
+def scenario_workflow_code(wildcards):
+    return _scenario_hashes()[1]
 
 
 def reference(name):

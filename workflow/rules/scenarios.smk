@@ -10,8 +10,8 @@ rule scenario_run:
         config=results("scenarios/{scenario}/config.yaml"),
     params:
         overlay=lambda w: SCENARIOS[w.scenario],
-        config_sha256=SCENARIO_BASE_SHA256,
-        workflow_code=WORKFLOW_CODE_SHA256,
+        config_sha256=scenario_config_sha256,
+        workflow_code=scenario_workflow_code,
         snakefile=checkout_file("Snakefile"),
     log:
         logs("scenarios/{scenario}.log"),
