@@ -216,7 +216,6 @@ spacecraft:
   parameter_set: book        # book | fe: the set the simulations and later stages use
   platform_inertia: [2666.7, 2666.7, 1666.7]   # kg m^2, platform about o, body axes (3.3.1)
   wing:
-    mass: 118.6                                # kg, each wing (3.3.1)
     hinge_inertia: [53.6, 1607.9, 1661.6]      # kg m^2, each wing about its hinge, wing axes
     r_os: [1.0, 0.0, 0.0]                      # m, hinge of wing 1 (wing 2 at -r_os, mirrored)
   damping_ratio: 0.0         # 1, modal damping of the wing modes (book: zero)
@@ -259,21 +258,11 @@ spacecraft:
       angular_velocity: [0.0, 0.0, 0.0]           # rad/s, body axes
 
 # === smart beam and vibration control (book 2.3.2, 4.2-4.4; docs/smart_beam.md) ===
-# Spinning smart beam (book 2.3.2, 4.2-4.4).  The host beam is the Example III beam of
-# Table 3.1 (corrected mass, see beams.example_3), kept as its own block so that this stage
-# and the spinning-beam tables are independent.
+# Spinning smart beam (book 2.3.2, 4.2-4.4).  The host beam is an entry of `beams`: the
+# Example III beam of Table 3.1 (corrected mass), the beam of the spinning-beam tables too.
 smart_beam:
-  beam:
-    EI_y: 185.5            # N m^2
-    EI_z: 1670.0           # N m^2
-    GJ: 0.022              # N m^2
-    EGamma: 0.057          # N m^4
-    I_s: 6.739e-5          # kg m
-    m: 0.1134              # kg/m (printed 0.133: erratum)
-    L: 5.91                # m
-    e_y: 0.0218            # m
-    e_z: 0.0               # m
-  n_elements: 50
+  beam: example_3          # -, name of the host beam in `beams` (its section properties and length)
+  n_elements: 50           # 1, finite elements of the smart beam's mesh (4.2.3.1: fifty)
   patch:                   # PZT, 4.2.3.1 and Table 4.1
     length: 0.054          # m
     width: 0.020           # m
@@ -483,7 +472,10 @@ attitude_smc:
 hub_plate:
   hub_inertia: 7.33            # kg m^2, platform about the vertical axis y (7.2)
   yoke_inertia: 0.0            # kg m^2, yoke (not given; 0: r0 absorbs it)
-  target_total_inertia: 10.00  # kg m^2, hub + yoke + plate (7.2; it also gives the 19.8 s of 6.3.2.1)
+  target_total_inertia: 10.00  # kg m^2, hub + yoke + plate (7.2; it also gives the 19.8 s of 6.3.2.1): the plate-root
+                               # offset r0 is calibrated to it, so a heavier or thicker plate moves its root inward
+  r0: null                     # m, plate-root offset from the hub axis; null: calibrated to target_total_inertia; a
+                               # number: the root there and J_total follows (then target_total_inertia: null)
   r0_bracket: [0.0, 1.0]       # m, brentq bracket of the plate-root offset from the hub axis
   calibration_tol: 1.0e-9      # kg m^2, |J_total - target| after calibration
   plate:                       # aluminium plate "1.5 x 0.4 x 1.4 mm" read as m x m x mm (erratum 10)
@@ -591,6 +583,7 @@ coupling:
 testbed:
   sample_rate_hz: 1000.0       # Hz, controller rate (dSPACE; not in the book)
   record_step: 0.01            # s, stored history step
+  backend: fast                # fast: the compiled sample loop (flexsc.testbed.twin_fast, ~100x faster); reference: the Python loop
   seed: 20180393               # numpy default_rng seed of the sensor noise (per case + seed_offset)
   zeta: null                   # 1, plate modal damping of the twin's plant; null: the plate's (hub_plate.damping_ratio). Own key: 7.4.3 finds the experiment decaying more slowly than the simulation
   drag: {viscous: 0.03,        # N m s/rad, air drag on the hub (invented: gives the negative rate after the 7.3 slew)
@@ -638,8 +631,8 @@ montecarlo:
     twin_smc:
       subsystem: testbed
       case: smc
-      samples: 8                 # a demonstration size within the build budget (docs/montecarlo.md: 1000s on a cluster)
-      chunk: 4
+      samples: 200               # within the build budget with the compiled twin (~25 ms CPU per sample; docs/montecarlo.md: 100 000 on a cluster)
+      chunk: 100
       seed: 2021071
       dispersions: &twin_closed_loop
         plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1 (the 7.3 study's range)
@@ -659,8 +652,8 @@ montecarlo:
     twin_smc_ppf:
       subsystem: testbed
       case: smc_ppf
-      samples: 8
-      chunk: 4
+      samples: 200
+      chunk: 100
       seed: 2021072
       dispersions: *twin_closed_loop
       requirements:
@@ -670,8 +663,8 @@ montecarlo:
     twin_bang_bang:
       subsystem: testbed
       case: bang_bang
-      samples: 8
-      chunk: 4
+      samples: 200
+      chunk: 100
       seed: 2021073
       dispersions: &twin_open_loop
         plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
@@ -687,10 +680,36 @@ montecarlo:
     twin_shaped:
       subsystem: testbed
       case: shaped
-      samples: 8
-      chunk: 4
+      samples: 200
+      chunk: 100
       seed: 2021074
       dispersions: *twin_open_loop
       requirements:
         - {metric: root_strain_p2p_after_microstrain, comparison: "<=", threshold: 2.0, relative: true}
         - {metric: final_attitude_deg, comparison: ">=", threshold: 0.98, relative: true}
+    coupling_slew_10deg:       # 6.4.3 10 deg slew, SMC alone (continuous simulation, ~2 s of CPU per sample)
+      subsystem: coupling
+      case: slew_10deg
+      samples: 16
+      chunk: 8
+      seed: 2021075
+      dispersions: &coupling_plate
+        plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
+        plate_damping: {distribution: uniform, min: 0.002, max: 0.02}                 # 1
+        rigid_inertia_offset: {distribution: normal, mean: 0.0, std: 0.2, min: -0.5, max: 0.5}   # kg m^2
+        initial_attitude_offset: {distribution: normal, mean: 0.0, std: 0.0087, min: -0.026, max: 0.026}  # rad
+      requirements:
+        - {metric: attitude_reached_s, comparison: "<=", threshold: 1.05, relative: true}
+        - {metric: tip_vibration_amplitude_mm, comparison: "<=", threshold: 1.2, relative: true}
+    coupling_slew_10deg_ppf:   # the same with the PPF designed on the nominal plate (6.4.3)
+      subsystem: coupling
+      case: slew_10deg_ppf
+      samples: 16
+      chunk: 8
+      seed: 2021076
+      dispersions: *coupling_plate
+      requirements:
+        - {metric: attitude_reached_s, comparison: "<=", threshold: 1.05, relative: true}
+        - {metric: tip_vibration_amplitude_mm, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: voltage_max_V, comparison: "<=", threshold: 1500.0}                # V, the MFC limit (6.4.3)
+        - {metric: voltage_min_V, comparison: ">=", threshold: -500.0}                # V

@@ -42,7 +42,9 @@ def schema_path(root):
 @pytest.fixture(scope="module")
 def smart_beam_cfg(default_config):
     """The smart-beam config on a 16-element mesh (fast tests)."""
-    c = copy.deepcopy(default_config["smart_beam"])
+    from flexsc.io.config import smart_beam_section
+
+    c = copy.deepcopy(smart_beam_section(default_config))
     c["n_elements"] = 16
     return c
 

@@ -1,5 +1,6 @@
 """Cluster execution (README, "On a cluster"): a slice of the reduced workflow (the spinning-beam tables 3.2
-and 3.4 and the hub-plate chain up to its SMC simulation, 10 jobs) run through the real
+and 3.4, the hub-plate chain up to its SMC simulation and a Monte Carlo campaign of the twin, its two
+chunks each a job, 15 jobs) run through the real
 cluster-generic executor plugin with ``--profile workflow/profiles/local-cluster`` (every job its own
 detached process started from its jobscript) gives the same HDF5 datasets and CSV tables as a local
 run: the jobs share no hidden state.  And ``snakemake -n --profile workflow/profiles/slurm`` parses
@@ -14,9 +15,10 @@ import pandas as pd
 import pytest
 
 SLICE = ["results/tables/table_3_2.csv", "results/tables/table_3_4.csv", "results/tables/hub_plate_parameters.csv",
-         "results/sim/smc_hub_plate.h5"]
+         "results/sim/smc_hub_plate.h5", "results/montecarlo/twin_smc/summary.csv"]
 SLICE_JOBS = {"mesh_beam": 2, "modal_sweep": 2, "table_3_2": 1, "table_3_4": 1, "mesh_hub_plate": 1,
-              "modal_hub_plate": 1, "hub_plate_parameters": 1, "smc_hub_plate": 1}
+              "modal_hub_plate": 1, "hub_plate_parameters": 1, "smc_hub_plate": 1, "coupling_plant": 1,
+              "testbed_sim": 1, "montecarlo_chunk": 2, "montecarlo_gather": 1}
 
 
 def _snakemake(root, workdir, *args, timeout=600):

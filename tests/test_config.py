@@ -1,5 +1,6 @@
 """Bad config is rejected before any work is done, with the key and its allowed range."""
 import copy
+import re
 import subprocess
 import sys
 
@@ -59,20 +60,30 @@ def test_unknown_key(cfg, schema):
         validate_config(bad, schema)
 
 
-@pytest.mark.parametrize("path", [("coupling", "zeta"), ("attitude_smc", "hub_plate", "zeta"),
-                                  ("attitude_hinf", "hub_plate", "damping_ratio"),
-                                  ("attitude_hinf", "spacecraft", "wing_rate_deg_s"), ("coupling", "ppf", "xi_c")])
-def test_one_home_per_quantity(cfg, schema, path):
+@pytest.mark.parametrize("path, home", [
+    (("coupling", "zeta"), "hub_plate.damping_ratio"), (("attitude_smc", "hub_plate", "zeta"), "hub_plate.damping_ratio"),
+    (("attitude_hinf", "hub_plate", "damping_ratio"), "hub_plate.damping_ratio"),
+    (("attitude_hinf", "spacecraft", "wing_rate_deg_s"), "attitude_hinf.spacecraft.wing_rate_dps"),
+    (("coupling", "ppf", "xi_c"), "coupling.ppf.zeta_c"),
+    (("spacecraft", "wing", "mass"), "solar_wing.calibration.targets.mass_kg"),
+    (("smart_beam", "beam"), "beams.<smart_beam.beam>")])
+def test_one_home_per_quantity(cfg, schema, path, home):
     """The plate's damping is hub_plate.damping_ratio only (testbed.zeta: null follows it), a wing
-    rate is wing_rate_dps, a compensator damping zeta_c: a copy or another spelling is refused by name."""
+    rate is wing_rate_dps, a compensator damping zeta_c, the wing mass the calibration target, the
+    smart beam's host an entry of beams: a copy or another spelling is refused naming its home."""
     bad = copy.deepcopy(cfg)
     node = bad
     for part in path[:-1]:
         node = node[part]
-    node[path[-1]] = 0.01
-    with pytest.raises(ConfigError, match=rf"{'.'.join(path[:-1])}.*'{path[-1]}' was unexpected"):
+    key = ".".join(path)
+    if path == ("smart_beam", "beam"):        # the host beam's properties given in place of its name
+        node[path[-1]], key = {"m": 0.2}, "smart_beam.beam.m"
+    else:
+        node[path[-1]] = 0.01
+    with pytest.raises(ConfigError, match=rf"'{re.escape(key)}': moved; set {re.escape(home)}"):
         validate_config(bad, schema)
     assert cfg["testbed"]["zeta"] is None and cfg["hub_plate"]["damping_ratio"] == 0.01
+    assert isinstance(cfg["smart_beam"]["beam"], str) and "mass" not in cfg["spacecraft"]["wing"]
 
 
 def test_printed_values_are_selectable(cfg):

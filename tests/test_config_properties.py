@@ -18,14 +18,15 @@ KEYS = ["hub_plate.hub_inertia", "hub_plate.target_total_inertia", "hub_plate.pl
         "hub_plate.plate.length", "hub_plate.plate.E", "hub_plate.n_modes", "smart_beam.lqr.Omega",
         "smart_beam.saturated.Omega", "smart_beam.ppf.Omega_book", "spacecraft.damping_ratio",
         "shaping.maneuver.duration", "testbed.sample_rate_hz", "solar_wing.geometry.panel_length",
-        "attitude_smc.hub_plate.lam", "hub_plate.damping_ratio", "attitude_hinf.level_factor"]
+        "attitude_smc.hub_plate.lam", "hub_plate.damping_ratio", "attitude_hinf.level_factor", "hub_plate.r0"]
 
 
 def _schema_node(schema, key):
     node = schema
     for part in key.split("."):
         node = node["properties"][part]
-    return node
+    numeric = [b for b in node.get("anyOf", []) if b.get("type") in ("number", "integer")]
+    return {**node, **numeric[0]} if numeric else node      # a number-or-null key: its number branch
 
 
 def _get(cfg, key):
@@ -56,7 +57,7 @@ def ranges(base, schema_path):
     for key in KEYS:
         node, default = _schema_node(schema, key), _get(base, key)
         lo = node.get("minimum", node.get("exclusiveMinimum"))
-        hi = node.get("maximum", node.get("exclusiveMaximum", 10.0 * abs(default) + 1.0))
+        hi = node.get("maximum", node.get("exclusiveMaximum", 10.0 * abs(default or 0.0) + 1.0))
         if node.get("type") == "integer":
             out[key] = st.integers(int(np.ceil(lo)) + ("exclusiveMinimum" in node), int(hi))
         else:

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from flexsc.control.lqr import block_swap, complex_lqr, energy_weight
-from flexsc.structures.smart_beam import build_smart_beam, reduced_model
-from flexsc.stages.smart_beam import lqr_data
+from flexsc.structures.smart_beam import reduced_model
+from flexsc.stages.smart_beam import lqr_data, smart_beam
 
 
 @pytest.fixture(scope="module")
@@ -16,7 +16,7 @@ def cfg(smart_beam_cfg):
 
 @pytest.fixture(scope="module")
 def design(cfg):
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     rm = reduced_model(sb, 3.0, 3, actuators=["a_root_z", "a_root_y"], zeta=0.005)
     Q = 1e4 * energy_weight(rm, sb.mats)
     R = 1e-6 * np.eye(2)

@@ -9,11 +9,12 @@ from flexsc.control.ppf import optimise_ppf_gains, ppf_closed_loop
 from flexsc.reports.smart_beam import ppf_tables
 from flexsc.stages.smart_beam import _ppf_setup, ppf_data, ppf_simulations
 from flexsc.control.lqr import energy_weight
+from flexsc.io.config import smart_beam_section
 
 
 @pytest.fixture(scope="module")
 def cfg(root):
-    c = yaml.safe_load(open(root / "config" / "config.yaml"))["smart_beam"]
+    c = smart_beam_section(yaml.safe_load(open(root / "config" / "config.yaml")))
     c["n_elements"] = 16
     c["ppf"]["de"] = {"seed": 1, "popsize": 6, "maxiter": 200, "tol": 1e-4}
     c["sim"]["t_end"] = 20.0
@@ -200,7 +201,8 @@ def test_design_speed_readings_critical_speed_and_f1_speed(cfg):
     """The critical speed depends on K0 and K_Omega only: moving I_s (the inertia) leaves it, moving m
     does not; the f1 speed is a root of f1(Omega) = target below the critical speed."""
     from flexsc.stages.smart_beam_errata import design_speed_readings
-    from flexsc.structures.smart_beam import build_smart_beam, spin_frequencies
+    from flexsc.stages.smart_beam import smart_beam
+    from flexsc.structures.smart_beam import spin_frequencies
 
     f = [0.3143, 1.78, 1.78, 3.04, 7.32]
     r = {x["reading"]: x for x in design_speed_readings(cfg, ["bare", "I_s_centroid", "printed_mass"], f)}
@@ -209,5 +211,5 @@ def test_design_speed_readings_critical_speed_and_f1_speed(cfg):
     assert r["printed_mass"]["Omega_critical"] < 0.95 * r["bare"]["Omega_critical"]
     Om1 = r["bare"]["Omega_f1"]
     assert 0 < Om1 < r["bare"]["Omega_critical"]
-    assert abs(spin_frequencies(build_smart_beam(cfg).bare, Om1, 1)[0] / (2 * np.pi) - f[0]) < 1e-5
+    assert abs(spin_frequencies(smart_beam(cfg).bare, Om1, 1)[0] / (2 * np.pi) - f[0]) < 1e-5
     assert np.all(np.isnan(r["bare"]["f_book_speed_hz"]))       # 1.2 pi is past the bare beam's critical speed

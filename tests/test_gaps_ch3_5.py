@@ -13,7 +13,7 @@ from flexsc.control.lti_sim import random_tip_load
 from flexsc.reports import smart_beam as rep
 from flexsc.stages import smart_beam as stage
 from flexsc.stages import smart_beam_ramp as ramp_stage
-from flexsc.structures.smart_beam import (DAMPING_MODELS, build_smart_beam, complex_modal_damping, damped_model,
+from flexsc.structures.smart_beam import (DAMPING_MODELS, complex_modal_damping, damped_model,
                                           damping_ratios, modal_damping, reduced_model, spinning_modal_damping)
 from flexsc.structures.spin_ramp import project, ramp, simulate_ramp, static_tip_shape
 
@@ -35,7 +35,7 @@ def cfg(smart_beam_cfg):
 
 @pytest.fixture(scope="module")
 def sb(cfg):
-    return build_smart_beam(cfg)
+    return stage.smart_beam(cfg)
 
 
 def test_complex_modal_damping_sets_ratio_or_rate(sb):

@@ -117,9 +117,9 @@ def test_twin_chunks_are_bit_identical_and_dispersions_reach_the_plant():
         "fog_bias": {"distribution": "normal", "mean": 0.0, "std": 1e-4, "min": -3e-4, "max": 3e-4},
         "initial_rate": {"distribution": "uniform", "min": -1e-3, "max": 1e-3}}}
     plant = synthetic_plant()
-    one = sm.run_chunk(cfg, plant, None, camp, 1, 3).drop(columns="cpu_s")
+    one = sm.run_chunk(cfg, plant, None, camp, 1, 3)
     two = pd.concat([sm.run_chunk(cfg, plant, None, camp, i, i + 1) for i in (1, 2)],
-                    ignore_index=True).drop(columns="cpu_s")
+                    ignore_index=True)
     assert one.to_csv(index=False, float_format="%.17g") == two.to_csv(index=False, float_format="%.17g")
     assert one["final_attitude_deg"].nunique() == 2       # different samples, different runs
     from flexsc.testbed import montecarlo as tmc
@@ -132,3 +132,39 @@ def test_twin_chunks_are_bit_identical_and_dispersions_reach_the_plant():
     assert (s.omega0, s.seed) == (1e-3, 4)
     with pytest.raises(ValueError):
         tmc.dispersed_twin(plant, tw.Instruments(), tw.TwinSetup(), {"hub_mass": 1.0}, 0)
+
+
+def test_coupling_campaign_samples_depend_on_seed_and_index_only():
+    """A 6.4 coupling campaign (continuous simulation of the slew on dispersed plates, the law and
+    the PPF of the nominal plate): the same samples whatever the chunks, different samples differ."""
+    import pandas as pd
+    import yaml
+
+    from flexsc.control import coupling_ppf as cp
+    from flexsc.stages import montecarlo as sm
+    from test_piezo_plate import synthetic_plant
+
+    cfg = yaml.safe_load(open("config/config.yaml"))["coupling"]
+    cfg["cases"] = {"slew": {**cfg["cases"]["slew_10deg_ppf"], "t_end": 3.0, "during": [0.0, 2.0], "after": [2.0, 3.0]}}
+    plant = synthetic_plant()
+    ppf = cp.design_ppf(plant, 0.4, 0.5)
+    camp = {"subsystem": "coupling", "case": "slew", "seed": 11, "dispersions": {
+        "plate_frequency_scale": {"distribution": "uniform", "min": 0.9, "max": 1.1},
+        "initial_attitude_offset": {"distribution": "normal", "mean": 0.0, "std": 0.01, "min": -0.03, "max": 0.03}}}
+    one = sm.run_chunk(cfg, plant, ppf, camp, 0, 2)
+    two = pd.concat([sm.run_chunk(cfg, plant, ppf, camp, i, i + 1) for i in (0, 1)], ignore_index=True)
+    assert one.to_csv(index=False, float_format="%.17g") == two.to_csv(index=False, float_format="%.17g")
+    assert one["tip_vibration_amplitude_mm"].nunique() == 2 and np.isfinite(one["voltage_max_V"]).all()
+
+
+def test_a_coupling_campaign_refuses_an_instrument_dispersion(default_config):
+    import copy
+
+    from flexsc.io.config import ConfigError
+    from flexsc.stages.montecarlo import check_montecarlo
+
+    cfg = copy.deepcopy(default_config)
+    camp = cfg["montecarlo"]["campaigns"]["coupling_slew_10deg_ppf"]
+    camp["dispersions"] = {**camp["dispersions"], "fog_bias": {"distribution": "uniform", "min": 0.0, "max": 1e-4}}
+    with pytest.raises(ConfigError, match=r"montecarlo\.campaigns\.coupling_slew_10deg_ppf\.dispersions\.fog_bias"):
+        check_montecarlo(cfg)

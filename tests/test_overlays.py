@@ -20,11 +20,15 @@ OVERLAYS = {
     "thicker_plate": ({"hub_plate": {"plate": {"thickness": 1.6e-3}}},
                       "tables/hub_plate_parameters.csv", ["value"]),
     "stiffer_example_1": ({"beams": {"example_1": {"EI_y": 7000.0}}}, "tables/table_3_5.csv", ["value"]),
-    "hinge_further_out": ({"spacecraft": {"wing": {"r_os": [1.5, 0.0, 0.0]}}},
+    "hinge_further_out": ({"spacecraft": {"parameter_set": "fe", "wing": {"r_os": [1.5, 0.0, 0.0]}}},
                           "tables/spacecraft_parameters.csv", ["fe_set"]),      # the fe set follows the hinge
     "slower_slew": ({"shaping": {"maneuver": {"duration": 10.0}}}, "tables/shaping_residuals.csv", ["peak"]),
     "smc_other_slew": ({"attitude_smc": {"hub_plate": {"theta0_deg": 30.0}}},
                        "attitude/metrics/smc_hub_plate.csv", ["value"]),
+    "plate_root_given": ({"hub_plate": {"r0": 0.2, "target_total_inertia": None}},
+                         "tables/hub_plate_calibration.csv", ["value"]),      # J_total follows the root
+    "damped_spacecraft": ({"spacecraft": {"damping_ratio": 0.01}}, "tables/shaping_tradeoff.csv",
+                          ["eta1_peak"]),                # the nominal plant (and the design) damped
 }
 
 

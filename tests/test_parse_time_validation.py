@@ -22,8 +22,15 @@ CASES = {
     "beam_negative_EI": ({"beams": {"example_2": {"EI_y": -1.0}}}, ["beams.example_2.EI_y", "-1.0", "> 0"]),
     "wing_thickness_zero": ({"solar_wing": {"geometry": {"panel_thickness": 0.0}}},
                             ["solar_wing.geometry.panel_thickness", "> 0"]),
-    "spacecraft_negative_wing_mass": ({"spacecraft": {"wing": {"mass": -118.6}}},
-                                      ["spacecraft.wing.mass", "-118.6", "> 0"]),
+    "spacecraft_negative_hinge_inertia": ({"spacecraft": {"wing": {"hinge_inertia": [-53.6, 1607.9, 1661.6]}}},
+                                          ["spacecraft.wing.hinge_inertia", "-53.6", "> 0"]),
+    "spacecraft_wing_mass_moved": ({"spacecraft": {"wing": {"mass": 120.0}}},
+                                   ["spacecraft.wing.mass", "moved", "solar_wing.calibration.targets.mass_kg"]),
+    "smart_beam_host_moved": ({"smart_beam": {"beam": {"m": 0.2}}}, ["smart_beam.beam.m", "moved", "beams."]),
+    "plate_modes_fewer_than_its_users": ({"hub_plate": {"n_modes": 2}},
+                                         ["attitude_smc.hub_plate.n_modes", "at most 2", "hub_plate.n_modes"]),
+    "book_set_hinge_position": ({"spacecraft": {"wing": {"r_os": [1.5, 0.0, 0.0]}}},
+                                ["spacecraft.wing.r_os", "parameter_set: book", "parameter_set: fe"]),
     # semantic checks of the stage modules (the other checks are wired the same way, see
     # test_common_smk_runs_each_check_once; their messages are tested in-process elsewhere)
     "smart_beam_overlapping_patch": (lambda d: {"smart_beam": {"patches": _patches_with(d, 3, x_start=1.02)}},

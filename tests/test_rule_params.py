@@ -10,7 +10,9 @@ import pytest
 import yaml
 
 TARGETS = ["results/tables/attitude_metrics.csv", "results/figures/fig_6_2.png", "results/tables/coupling_metrics.csv",
-           "results/tables/testbed_metrics.csv", "results/tables/testbed_7_3_sensitivity.csv"]
+           "results/tables/testbed_metrics.csv", "results/tables/testbed_7_3_sensitivity.csv",
+           "results/tables/ppf_impulse.csv", "results/figures/fig_4_7.png", "results/tables/table_3_4.csv",
+           "results/tables/table_3_5.csv"]
 
 
 def _jobs(root, workdir, configfile=None) -> dict:
@@ -55,7 +57,10 @@ def dags(root, tmp_path_factory):
     work = tmp_path_factory.mktemp("params")
     overlays = {"wing_rate": {"attitude_hinf": {"spacecraft": {"wing_rate_dps": 3.0}}},
                 "plate_damping": {"hub_plate": {"damping_ratio": 0.02}},
-                "twin_damping": {"testbed": {"zeta": 0.005}}}
+                "twin_damping": {"testbed": {"zeta": 0.005}},
+                "ppf_speed": {"smart_beam": {"ppf": {"Omega_book": 3.0}}},
+                "host_beam": {"beams": {"example_3": {"I_s": 7.0e-5}}},
+                "other_beam": {"beams": {"example_1": {"I_s": 1.5}}}}
     out = {"base": _jobs(root, work)}
     for name, ov in overlays.items():
         f = work / f"{name}.yaml"
@@ -85,3 +90,21 @@ def test_twin_damping_reruns_only_the_twin(dags):
     r = _rerun(dags["base"], dags["twin_damping"])
     assert r and all(k.startswith("testbed_") for k in r), sorted(r)
     assert "testbed_sim[testbed_case=bang_bang]" in r
+
+
+def test_ppf_design_speed_reruns_the_fixed_speed_ppf_and_not_the_spin_ramp(dags):
+    """The 4.3.2.3 schedule and ramp design on their own speed grid: the 4.3.2.1 design speed
+    (smart_beam.ppf.Omega_book) reruns the fixed-speed PPF cases only."""
+    r = _rerun(dags["base"], dags["ppf_speed"])
+    assert {"control_ppf[]", "simulate_ppf[]", "ppf_report[]"} <= r
+    assert not {k for k in r if k.startswith(("control_ppf_schedule", "simulate_spin_ramp", "smart_beam_model"))}
+
+
+def test_host_beam_has_one_home(dags):
+    """beams.example_3 is the smart beam's host (smart_beam.beam) and the Example III beam of the
+    spinning-beam tables: changing it reruns both chains; another beam reruns neither."""
+    r = _rerun(dags["base"], dags["host_beam"])
+    assert {"smart_beam_model[]", "control_ppf_schedule[]", "simulate_spin_ramp[]"} <= r
+    assert any("example_3" in k for k in r)
+    other = _rerun(dags["base"], dags["other_beam"])
+    assert other and not {k for k in other if "smart_beam" in k or "ppf" in k or "spin_ramp" in k}

@@ -149,3 +149,22 @@ def test_restrict_modes_of_the_two_wing_fe_model_keeps_each_wings_shaped_modes(d
     c0, c1 = fe.coefficients(0.3, derivatives=False), r.coefficients(0.3, derivatives=False)
     np.testing.assert_allclose(c1["J"], c0["J"], rtol=1e-12)        # the rigid inertia is kept
     np.testing.assert_array_equal(c1["D"], c0["D"][:, [0, 1, 2, 5, 6, 7]])
+
+
+def test_nominal_slews_run_on_the_plants_damping(default_config):
+    """The nominal slews (Figs 5.13-5.18, 5.23-5.25) and the frequency-error cases run on the
+    plant of spacecraft.damping_ratio, not on an undamped one; the robustness list's dampings stay."""
+    from dataclasses import replace
+
+    from flexsc.io.config import ConfigError
+    from flexsc.stages.shaping import nominal_damping, plant_cases
+    from flexsc.stages.spacecraft import book_model_from_config
+
+    model = book_model_from_config(default_config["spacecraft"])
+    rob = {"freq_error_pct": [0.0, 5.0], "damping": [0.0, 0.01]}
+    assert plant_cases(model, rob) == [(0.0, 0.0), (0.0, 0.01), (5.0, 0.0), (5.0, 0.01)]
+    damped = replace(model, zeta=np.full(model.N, 0.02))
+    assert nominal_damping(damped) == 0.02
+    assert (0.0, 0.02) in plant_cases(damped, rob) and (5.0, 0.02) in plant_cases(damped, rob)
+    with pytest.raises(ConfigError, match="spacecraft.damping_ratio"):
+        nominal_damping(replace(model, zeta=np.linspace(0.0, 0.01, model.N)))

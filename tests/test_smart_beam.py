@@ -10,8 +10,8 @@ import yaml
 from flexsc.fe import elements as el
 from flexsc.io.config import ConfigError
 from flexsc.control.lqr import energy_weight
-from flexsc.structures.smart_beam import (_partial_integrals, build_smart_beam, reduced_model)
-from flexsc.stages.smart_beam import check_smart_beam
+from flexsc.structures.smart_beam import _partial_integrals, reduced_model
+from flexsc.stages.smart_beam import check_smart_beam, smart_beam
 from flexsc.control.lti_sim import simulate_lti, zoh
 from flexsc.modal.spin_sweep import critical_spin_speed
 
@@ -23,7 +23,7 @@ def cfg(smart_beam_cfg):
 
 @pytest.fixture(scope="module")
 def sb(cfg):
-    return build_smart_beam(cfg)
+    return smart_beam(cfg)
 
 
 def test_partial_integrals_are_exact_and_additive():
@@ -48,7 +48,7 @@ def test_matrices_symmetric_and_patch_mass(sb, cfg):
     # elements away from the clamped root, where the non-root patches lie
     off_root = copy.deepcopy(cfg)
     off_root["patches"] = [q for q in cfg["patches"] if q["x_start"] > 0.5]
-    sb2 = build_smart_beam(off_root)
+    sb2 = smart_beam(off_root)
     p = cfg["patch"]
     mp = p["rho"] * p["width"] * p["thickness"]
     u = np.zeros(sb2.mesh.n_free)

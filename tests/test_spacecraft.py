@@ -265,7 +265,8 @@ def _bad(path, value, base=None):
 
 
 @pytest.mark.parametrize("path,value,key", [
-    ("spacecraft.wing.mass", -1.0, "spacecraft.wing.mass"),
+    ("spacecraft.wing.hinge_inertia", [-1.0, 1.0, 1.0], "spacecraft.wing.hinge_inertia"),
+    ("spacecraft.wing.mass", 120.0, "spacecraft.wing.mass"),     # moved: refused naming its new home
     ("spacecraft.parameter_set", "mine", "spacecraft.parameter_set"),
     ("spacecraft.simulation.rtol", 0.1, "spacecraft.simulation.rtol"),
     ("spacecraft.platform_inertia", [1.0, 2.0], "spacecraft.platform_inertia"),

@@ -6,15 +6,16 @@ import pytest
 import yaml
 from threadpoolctl import threadpool_limits
 
-from flexsc.structures.smart_beam import build_smart_beam
+from flexsc.io.config import smart_beam_section
+from flexsc.stages.smart_beam import smart_beam
 from flexsc.structures.spin_ramp import project, ramp, simulate_full_fe, simulate_ramp, static_tip_shape
 
 
 @pytest.fixture(scope="module")
 def sb(root):
-    c = copy.deepcopy(yaml.safe_load(open(root / "config" / "config.yaml"))["smart_beam"])
+    c = copy.deepcopy(smart_beam_section(yaml.safe_load(open(root / "config" / "config.yaml"))))
     c["n_elements"] = 8
-    return build_smart_beam(c)
+    return smart_beam(c)
 
 
 def test_reduced_basis_matches_full_fe_on_a_ramp(sb):
@@ -211,7 +212,7 @@ def test_schedule_rule_check_of_the_compiled_ramp_backend(root, monkeypatch):
     ramp with a scheduled law, and a failure when the compiled kernel is fed a wrong table."""
     from flexsc.core.errors import NumericalFailure
     from flexsc.stages import smart_beam_ramp as stage
-    c = copy.deepcopy(yaml.safe_load(open(root / "config" / "config.yaml"))["smart_beam"])
+    c = copy.deepcopy(smart_beam_section(yaml.safe_load(open(root / "config" / "config.yaml"))))
     grid = np.asarray(c["ramp"]["schedule_Omega"], dtype=float)
     nf = c["ppf"]["n_filters"]
     sched = {"Omega": grid, "frequency": np.outer(1 + 0.05 * grid, 40.0 * np.arange(1, nf + 1) ** 2),   # rad/s

@@ -264,3 +264,45 @@ def test_twin_damping_is_the_plates_unless_its_key_says_otherwise(plant):
     assert stt.twin_plant({"zeta": None}, plant) is plant
     assert stt.twin_plant({"zeta": 0.002}, plant).zeta == 0.002
     assert stt.twin_plant({"zeta": 0.002}, plant).omega is plant.omega
+
+
+@pytest.mark.parametrize("kind", ["smc_ppf", "smc", "open_loop"])
+def test_compiled_loop_equals_the_python_loop(plant, kind):
+    """testbed.backend fast (flexsc.testbed.twin_fast) runs the reference loop's arithmetic: every
+    recorded history agrees to rounding, with every instrument on (noise, A/D, filters, delay,
+    wheel lag, D/A), the PPF and the momentum limit."""
+    from flexsc.testbed import maneuvers as mv
+
+    law = cp.smc_law_single_axis(0.2, 0.1, 0.05, plant.J_total)
+    ppf = cp.design_ppf(plant, 0.4, 0.5)
+    ctl = {"smc_ppf": tw.SmcPpfController(law, ppf, 2e-3), "smc": tw.SmcPpfController(law, None, 2e-3),
+           "open_loop": tw.OpenLoopTorque(mv.bang_bang(0.5, 2.0, 3.5, 0.08))}[kind]
+    inst = tw.Instruments(fog=ins.FOG(scale_factor_error=1e-3, bias_dps=0.01, noise_dps=0.05),
+                          strain=ins.StrainChain(gauge_factor_error=0.01, noise_V=2e-3),
+                          wheel=ins.Wheel(h_max=0.3, time_constant=0.05, delay_steps=5))
+    runs = {b: tw.run_twin(plant, ctl, inst, tw.TwinSetup(dt=2e-3, t_end=6.0, seed=5, record_every=3, backend=b,
+                                                          theta0=math.radians(60) if kind != "open_loop" else 0.0))
+            for b in ("reference", "fast")}
+    ref, fast = runs["reference"], runs["fast"]
+    np.testing.assert_array_equal(ref["t"], fast["t"])
+    for k in tw.RECORDED + ("V", "eta"):
+        assert ref[k].shape == fast[k].shape, k
+        if np.isnan(ref[k]).all():                   # s of an open-loop run
+            assert np.isnan(fast[k]).all(), k
+            continue
+        scale = max(float(np.nanmax(np.abs(ref[k]))), 1e-300)
+        np.testing.assert_allclose(fast[k], ref[k], rtol=0, atol=1e-10 * scale, err_msg=k)
+    assert np.abs(ref["V"]).max() > 0 if kind == "smc_ppf" else np.all(ref["V"] == 0)
+
+
+def test_torque_profiles_sample_as_their_scalar_calls(plant):
+    """The open-loop torque sequence of the compiled loop is the profiles' scalar calls, exactly."""
+    from flexsc.testbed import maneuvers as mv
+    from flexsc.shaping import shapers as sh
+
+    t = np.arange(0, 8001) * 1e-3
+    va = mv.VATorque(t0=0.5, duration=4.0, levels=np.linspace(-0.05, 0.08, 16), nu=np.array([3.0]), result=None)
+    rob = mv.RobustTorque(base=va, shaper=sh.classic_shaper(2, 3.0, 0.01), mode=1)
+    for prof in (mv.bang_bang(0.5, 2.0, 3.5, 0.08), va, rob):
+        np.testing.assert_array_equal(prof.sample(t), [prof(x) for x in t])
+        np.testing.assert_array_equal(tw.OpenLoopTorque(prof).sequence(t), [prof(x) for x in t])

@@ -65,9 +65,13 @@ def test_beam_change_reruns_only_that_beam(root, built, tmp_path):
     changed.write_text(cfg.replace("example_3: {n_elements: 12}", "example_3: {n_elements: 12, EI_y: 190.0}"))
     jobs = _planned_jobs(_snakemake(root, built, "-n", "--quiet", "rules", configfile=changed))
     # the errata table reads every Table 3.1 beam, so it depends on this one too; the validation report
-    # (rule validation_report) reads every results table, so also Table 3.4
-    assert jobs == {"mesh_beam": 1, "modal_sweep": 1, "table_3_4": 1, "fig_3_2": 1, "fig_3_3": 1,
-                    "mode_phases_example_3": 1, "errata_table_3_1": 1, "validation_report": 1, "all": 1}
+    # (rule validation_report) reads every results table, so also Table 3.4; Example III is the smart
+    # beam's host (smart_beam.beam), so the chapter-4 chain reruns as well, and nothing else
+    smart_beam_rules = set(re.findall(r"^rule (\w+):", (root / "workflow" / "rules" / "smart_beam.smk").read_text(), re.M))
+    assert {"smart_beam_model", "control_ppf", "simulate_spin_ramp"} <= set(jobs)
+    assert {k: v for k, v in jobs.items() if k not in smart_beam_rules} == {
+        "mesh_beam": 1, "modal_sweep": 1, "table_3_4": 1, "fig_3_2": 1, "fig_3_3": 1, "mode_phases_example_3": 1,
+        "errata_table_3_1": 1, "validation_report": 1, "all": 1}
 
 
 def _tree_bytes(top):

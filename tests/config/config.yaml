@@ -70,3 +70,5 @@ montecarlo:                          # Monte Carlo: 2 samples in chunks of 1 per
     twin_smc_ppf: {samples: 2, chunk: 1}
     twin_bang_bang: {samples: 2, chunk: 1}
     twin_shaped: {samples: 2, chunk: 1}
+    coupling_slew_10deg_ppf: {samples: 2, chunk: 1}
+    coupling_slew_10deg: {samples: 2, chunk: 1}

@@ -48,6 +48,7 @@ API_SECTIONS = (
     ("Smart beam with piezoelectric patches (book 2.3.2, Eq 2.67-2.87)", {
         "SmartBeam": "flexsc.structures.smart_beam:SmartBeam",
         "ReducedModel": "flexsc.structures.smart_beam:ReducedModel",
+        "SmartBeamSpec": "flexsc.structures.smart_beam:SmartBeamSpec",
         "build_smart_beam": "flexsc.structures.smart_beam:build_smart_beam",
         "reduced_model": "flexsc.structures.smart_beam:reduced_model",
     }),

@@ -8,7 +8,8 @@ from pathlib import Path
 
 # Snakefile put the checkout's own flexsc package (workflow/flexsc) first on sys.path
 from flexsc.io.config import (ConfigError, ParseCheckMemo, added_entries, apply_entries, book_setting_differences,
-                              config_differences, config_hash, load_schema, load_yaml, merge_overlay, validate_config)
+                              config_differences, config_hash, load_schema, load_yaml, merge_overlay, smart_beam_section,
+                              validate_config)
 from flexsc.io.provenance import code_hash, frozen_sources, tree_sha256
 from flexsc.stages import SUBSYSTEMS, check_run
 
@@ -121,7 +122,7 @@ def reference(name):
 SC_SYSTEM = results(f"system/spacecraft_{config['spacecraft']['parameter_set']}.h5")
 # the smart-beam model keys (beam, mesh, patches, voltage limit), the one list of them: every
 # smart-beam rule passes them (smart_beam.smk)
-SB_MODEL = {k: config["smart_beam"][k] for k in ("beam", "n_elements", "patch", "patches", "voltage_limit")}
+SB_MODEL = {k: smart_beam_section(config)[k] for k in ("beam", "n_elements", "patch", "patches", "voltage_limit")}
 
 # --- spinning beams: modal-case lookups (spinning_beam.smk)
 CASES = list(config["modal_cases"])

@@ -1,10 +1,10 @@
 # Stage: the hub-plate system (book 6.2.2.1 / 6.3.2.1, testbed 7.2): the clamped
 # aluminium plate meshed with the ACM plate element, its cantilever bending modes, the root offset
-# r0 calibrated to the total inertia 10.00 kg m^2, the hybrid-coordinate model of one axis.
+# r0 calibrated to the total inertia 10.00 kg m^2 (or given: hub_plate.r0), the hybrid-coordinate model of one axis.
 # config checks: check_hub_plate (flexsc.stages.hub_plate) at parse time in common.smk
 HP = config["hub_plate"]
 HP_MESH_KEYS = ["plate", "mesh", "drilling_factor"]
-HP_MODAL_KEYS = HP_MESH_KEYS + ["hub_inertia", "yoke_inertia", "target_total_inertia", "r0_bracket",
+HP_MODAL_KEYS = HP_MESH_KEYS + ["hub_inertia", "yoke_inertia", "target_total_inertia", "r0", "r0_bracket",
                                 "calibration_tol", "n_modes", "n_eig", "eig_residual_tol", "damping_ratio",
                                 "gauge_x"]
 

@@ -17,7 +17,7 @@ rule montecarlo_chunk:
         campaign="|".join(MC_CAMPAIGNS) or "no-campaign",
         chunk=r"\d{7}-\d{7}",
     params:
-        testbed=config["testbed"],
+        cfg=lambda w: config[MC_CAMPAIGNS[w.campaign]["subsystem"]],
         campaign=lambda w: MC_CAMPAIGNS[w.campaign],
     log:
         logs("montecarlo/{campaign}/chunk_{chunk}.log"),
@@ -25,8 +25,9 @@ rule montecarlo_chunk:
         benchmarks("montecarlo/{campaign}/chunk_{chunk}.tsv")
     resources:
         mem_mb=500,
-        # measured: 3-5 s of CPU per 60 s twin sample on the reference machine
-        runtime=lambda w: 2 + int(MC_CAMPAIGNS[w.campaign]["chunk"]) // 6,
+        # measured: ~25 ms of CPU per 60 s twin sample with the compiled loop (tests/benchmarks/bench_testbed.py);
+        # 0.1 s allowed per sample
+        runtime=lambda w: 2 + int(MC_CAMPAIGNS[w.campaign]["chunk"]) // 600,
     threads: 1
     conda:
         ENV
@@ -38,7 +39,7 @@ rule montecarlo_gather:
     input:
         chunks=lambda w: [results(f"montecarlo/{w.campaign}/chunks/{c}.csv")
                           for c in _mc_chunk_names(int(MC_CAMPAIGNS[w.campaign]["samples"]), int(MC_CAMPAIGNS[w.campaign]["chunk"]))],
-        nominal=lambda w: results(f"testbed/metrics/{MC_CAMPAIGNS[w.campaign]['case']}.csv"),
+        nominal=lambda w: results(f"{MC_CAMPAIGNS[w.campaign]['subsystem']}/metrics/{MC_CAMPAIGNS[w.campaign]['case']}.csv"),
     output:
         samples=report_file(results("montecarlo/{campaign}/samples.csv")),
         summary=report_file(results("montecarlo/{campaign}/summary.csv")),

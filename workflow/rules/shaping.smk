@@ -5,27 +5,31 @@
 
 SHAPING = config["shaping"]
 _R = SHAPING["robustness"]
-_E_MAX, _Z_MAX = max(_R["freq_error_pct"]), max(_R["damping"])
+# the nominal plant's damping (flexsc.stages.shaping.nominal_damping): simulated with every frequency
+# error besides the robustness list's dampings (flexsc.stages.shaping.plant_cases)
+_Z0 = float(config["spacecraft"]["damping_ratio"])
+_DAMPINGS = sorted({*map(float, _R["damping"]), _Z0})
+_E_MAX, _Z_MAX = max(_R["freq_error_pct"]), max(_DAMPINGS)
 # figure -> (quantity, components, [(shaper, freq error %, damping)], title)
 SHAPING_FIGURES = {
-    "fig_5_13": ("torque", [0, 1, 2], [("unshaped", 0.0, 0.0), ("zv", 0.0, 0.0)], "Controlled torque"),
-    "fig_5_14": ("omega", [0, 1, 2], [("unshaped", 0.0, 0.0), ("zv", 0.0, 0.0)], "Angular velocities"),
-    "fig_5_15": ("eta", [0, 1, 2], [("unshaped", 0.0, 0.0), ("zv", 0.0, 0.0)], "Modal coordinates of the solar array"),
-    "fig_5_16": ("tip", [1, 2], [("unshaped", 0.0, 0.0), ("zv", 0.0, 0.0)], "Tip displacement of the solar array (floating frame)"),
-    "fig_5_17": ("euler_deg", [0, 1, 2], [("unshaped", 0.0, 0.0), ("zv", 0.0, 0.0)], "Attitude (Euler angles, 3-2-1)"),
-    "fig_5_18": ("attitude_error_deg", [0], [("unshaped", 0.0, 0.0), ("zv", 0.0, 0.0)], "Attitude error from the target"),
-    "fig_5_19": ("eta", [0, 1, 2], [("zv", e, 0.0) for e in _R["freq_error_pct"]], "VA-ZV: modal coordinates with frequency error"),
-    "fig_5_20": ("eta", [0, 1, 2], [("zv", 0.0, z) for z in _R["damping"]], "VA-ZV: modal coordinates with damping"),
+    "fig_5_13": ("torque", [0, 1, 2], [("unshaped", 0.0, _Z0), ("zv", 0.0, _Z0)], "Controlled torque"),
+    "fig_5_14": ("omega", [0, 1, 2], [("unshaped", 0.0, _Z0), ("zv", 0.0, _Z0)], "Angular velocities"),
+    "fig_5_15": ("eta", [0, 1, 2], [("unshaped", 0.0, _Z0), ("zv", 0.0, _Z0)], "Modal coordinates of the solar array"),
+    "fig_5_16": ("tip", [1, 2], [("unshaped", 0.0, _Z0), ("zv", 0.0, _Z0)], "Tip displacement of the solar array (floating frame)"),
+    "fig_5_17": ("euler_deg", [0, 1, 2], [("unshaped", 0.0, _Z0), ("zv", 0.0, _Z0)], "Attitude (Euler angles, 3-2-1)"),
+    "fig_5_18": ("attitude_error_deg", [0], [("unshaped", 0.0, _Z0), ("zv", 0.0, _Z0)], "Attitude error from the target"),
+    "fig_5_19": ("eta", [0, 1, 2], [("zv", e, _Z0) for e in _R["freq_error_pct"]], "VA-ZV: modal coordinates with frequency error"),
+    "fig_5_20": ("eta", [0, 1, 2], [("zv", 0.0, z) for z in _DAMPINGS], "VA-ZV: modal coordinates with damping"),
     "fig_5_21": ("schematic", 2, [], "ZVD input shaper"),
     "fig_5_22": ("schematic", 3, [], "ZVDD input shaper"),
-    "fig_5_23": ("torque", [0, 1, 2], [(s, 0.0, 0.0) for s in ("zv", "zvd", "zvdd")], "Torques of the three shapers"),
-    "fig_5_24": ("omega", [0, 1, 2], [(s, 0.0, 0.0) for s in ("zv", "zvd", "zvdd")], "Angular velocities, three shapers"),
-    "fig_5_25": ("tip", [1, 2], [(s, 0.0, 0.0) for s in ("zv", "zvd", "zvdd")], "Tip deflection, three shapers"),
-    "fig_5_26": ("eta", [0], [("zvd", e, 0.0) for e in _R["freq_error_pct"]], "VA-ZVD: first modal coordinate with frequency error"),
-    "fig_5_27": ("eta", [0], [("zvdd", e, 0.0) for e in _R["freq_error_pct"]], "VA-ZVDD: first modal coordinate with frequency error"),
-    "fig_5_28": ("tip", [1, 2], [(s, _E_MAX, 0.0) for s in ("zv", "zvd", "zvdd")], f"Tip deflection, frequency error {_E_MAX:g} %"),
-    "fig_5_29": ("eta", [0], [("zvd", 0.0, z) for z in _R["damping"]], "VA-ZVD: first modal coordinate with damping"),
-    "fig_5_30": ("eta", [0], [("zvdd", 0.0, z) for z in _R["damping"]], "VA-ZVDD: first modal coordinate with damping"),
+    "fig_5_23": ("torque", [0, 1, 2], [(s, 0.0, _Z0) for s in ("zv", "zvd", "zvdd")], "Torques of the three shapers"),
+    "fig_5_24": ("omega", [0, 1, 2], [(s, 0.0, _Z0) for s in ("zv", "zvd", "zvdd")], "Angular velocities, three shapers"),
+    "fig_5_25": ("tip", [1, 2], [(s, 0.0, _Z0) for s in ("zv", "zvd", "zvdd")], "Tip deflection, three shapers"),
+    "fig_5_26": ("eta", [0], [("zvd", e, _Z0) for e in _R["freq_error_pct"]], "VA-ZVD: first modal coordinate with frequency error"),
+    "fig_5_27": ("eta", [0], [("zvdd", e, _Z0) for e in _R["freq_error_pct"]], "VA-ZVDD: first modal coordinate with frequency error"),
+    "fig_5_28": ("tip", [1, 2], [(s, _E_MAX, _Z0) for s in ("zv", "zvd", "zvdd")], f"Tip deflection, frequency error {_E_MAX:g} %"),
+    "fig_5_29": ("eta", [0], [("zvd", 0.0, z) for z in _DAMPINGS], "VA-ZVD: first modal coordinate with damping"),
+    "fig_5_30": ("eta", [0], [("zvdd", 0.0, z) for z in _DAMPINGS], "VA-ZVDD: first modal coordinate with damping"),
     "fig_5_31": ("tip", [1, 2], [(s, 0.0, _Z_MAX) for s in ("zv", "zvd", "zvdd")], f"Tip deflection, damping {_Z_MAX:g}"),
 }
 SLEWS = expand(results("sim/slew_{shaper}.h5"), shaper=SHAPING["shapers"])
@@ -255,6 +259,7 @@ rule shaping_robustness_variants:
     params:
         caption=report_caption(results("tables/shaping_robustness_variants.csv"), results("tables/shaping_robustness_ordering.csv")),
         study=SHAPING_STUDY,
+        nominal_damping=_Z0,
     log:
         logs("tables/shaping_robustness_variants.log"),
     benchmark:

@@ -4,6 +4,9 @@
 # (common.smk).
 
 SB = config["smart_beam"]
+# the PPF filter-design keys without the fixed design speed of 4.3.2.1-4.3.2.2: the schedule and
+# the spin ramp of 4.3.2.3 design on their own speed grid (ramp.schedule_Omega)
+PPF_FILTER_DESIGN = {k: v for k, v in SB["ppf"].items() if k not in ("Omega_book", "Omega_if_divergent")}
 
 TARGETS["smart_beam"] = [
     results("modal/smart_beam.h5"),
@@ -145,7 +148,7 @@ rule control_ppf_schedule:
         results("control/ppf_schedule.h5"),
     params:
         model=SB_MODEL,
-        ppf=SB["ppf"],
+        ppf=PPF_FILTER_DESIGN,
         ramp=SB["ramp"],
     log:
         logs("control/ppf_schedule.log"),
@@ -242,7 +245,7 @@ rule simulate_spin_ramp:
         results("sim/spin_ramp.h5"),
     params:
         model=SB_MODEL,
-        ppf=SB["ppf"],
+        ppf=PPF_FILTER_DESIGN,
         ramp=SB["ramp"],
     log:
         logs("sim/spin_ramp.log"),

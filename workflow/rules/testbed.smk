@@ -6,7 +6,7 @@ TESTBED_CASES = list(TESTBED["cases"])
 TESTBED_BOOK = reference("book_values_testbed.yaml")
 # params of a twin run: the keys its kind reads (testbed.zeta null: the plate's damping, which reaches the
 # jobs through results/coupling/plant.h5), not the sensitivity grid, the oscillation windows or other cases
-TESTBED_RUN_KEYS = ("sample_rate_hz", "record_step", "seed", "zeta", "drag", "instruments", "trend_window",
+TESTBED_RUN_KEYS = ("sample_rate_hz", "record_step", "backend", "seed", "zeta", "drag", "instruments", "trend_window",
                     "reached_frac")
 TESTBED_KIND_KEYS = {"bang_bang": ("bang_bang",), "shaped": ("bang_bang", "shaped"), "smc": ("ideal_solver",)}
 TESTBED_CASE_CFG = {

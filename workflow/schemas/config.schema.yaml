@@ -3,6 +3,18 @@ description: flexsc workflow configuration (SI units)
 type: object
 additionalProperties: false
 required: [beams, modal_cases, modal_solver, beam_reports]
+# keys of earlier versions of this config, where their values live now ('*': any key below);
+# flexsc.io.config.check_moved_keys refuses each naming its new home
+x-moved-keys:
+  smart_beam.beam.*: "beams.<smart_beam.beam>.* (smart_beam.beam names the host beam in beams, Table 3.1 Example III by default)"
+  solar_wing.calibration.refit: "solar_wing.calibration.mode (verify | refit | none)"
+  attitude_smc.hub_plate.zeta: "hub_plate.damping_ratio (the plate's damping, one key for every stage that simulates the plate)"
+  attitude_hinf.hub_plate.damping_ratio: "hub_plate.damping_ratio (the plate's damping, one key for every stage that simulates the plate)"
+  coupling.zeta: "hub_plate.damping_ratio (the plate's damping, one key for every stage that simulates the plate)"
+  attitude_hinf.spacecraft.wing_rate_deg_s: "attitude_hinf.spacecraft.wing_rate_dps"
+  coupling.ppf.xi_c: "coupling.ppf.zeta_c"
+  testbed.ppf: "coupling.ppf (the twin uses the PPF design of 6.4)"
+  spacecraft.wing.mass: "solar_wing.calibration.targets.mass_kg (the wing mass of 3.3.1: the FE wing of the fe set is calibrated to it; the book set's printed J(gamma), Eq 3.4, holds it)"
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -170,8 +182,8 @@ properties:
           additionalProperties: false
           required: [subsystem, case, samples, chunk, seed, dispersions]
           properties:
-            subsystem: {enum: [testbed], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin)"}
-            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (the twin's, not ideal)"}
+            subsystem: {enum: [testbed, coupling], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin, instruments on) or coupling (the 6.4 slews, no instruments: plant dispersions and the initial attitude only)"}
+            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (for the twin: not ideal)"}
             samples: {type: integer, minimum: 2, maximum: 10000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "number of samples, [2, 1e7]"}
             chunk: {type: integer, minimum: 1, maximum: 1000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "samples per job, [1, 1e6]"}
             seed: {type: integer, minimum: 0, maximum: 4294967295, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "campaign seed: sample i draws from numpy default_rng([seed, i])"}
@@ -319,6 +331,7 @@ properties:
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
+      backend: {type: string, enum: [fast, reference], default: fast, unit: "-", source: "invented: numerical setting", description: "twin sample loop: fast, compiled (flexsc.testbed.twin_fast); reference, the same arithmetic in Python (the histories agree to rounding)"}
       seed: {type: integer, minimum: 0, unit: "-", source: "invented: seed", description: "numpy default_rng seed of the sensor noise (per case + seed_offset)"}
       zeta: {anyOf: [{type: number, minimum: 0, exclusiveMaximum: 1}, {type: "null"}], unit: "1", source: "invented: null = the simulation's (hub_plate.damping_ratio, 6.4.3), so that 7.4.3 isolates the instruments; its own key because 7.4.3 finds the experiment decaying more slowly than the simulation", description: "plate modal damping of the twin's plant; null: the plate's, hub_plate.damping_ratio"}
       drag:
@@ -480,7 +493,17 @@ properties:
     properties:
       hub_inertia: {type: number, exclusiveMinimum: 0, unit: "kg m^2", source: "7.2", description: "platform about the vertical axis y"}
       yoke_inertia: {type: number, minimum: 0, unit: "kg m^2", source: "invented: not given in 7.2 (0: r0 absorbs it)", description: "yoke about the axis"}
-      target_total_inertia: {type: number, exclusiveMinimum: 0, unit: "kg m^2", source: "7.2; it also gives the 19.8 s of 6.3.2.1", description: "hub + yoke + plate (> hub_inertia + yoke_inertia)"}
+      target_total_inertia:
+        anyOf: [{type: number, exclusiveMinimum: 0}, {type: "null"}]
+        unit: "kg m^2"
+        source: "7.2; it also gives the 19.8 s of 6.3.2.1"
+        description: "hub + yoke + plate (> hub_inertia + yoke_inertia), the plate-root offset r0 calibrated to it (a heavier plate moves its root inward); null: r0 given"
+      r0:
+        anyOf: [{type: number, minimum: 0, maximum: 10}, {type: "null"}]
+        default: null
+        unit: "m"
+        source: "7.2 (the root offset is not printed)"
+        description: "plate-root offset from the hub axis: null, calibrated to target_total_inertia; a number in [0, 10], the root there and J_total follows (target_total_inertia: null)"
       r0_bracket: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, unit: "m", source: "invented: numerical setting", description: "brentq bracket [lo, hi] of the plate-root offset from the hub axis, 0 <= lo < hi"}
       calibration_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, unit: "kg m^2", source: "invented: numerical setting", description: "|J_total - target| after the calibration"}
       plate:
@@ -971,9 +994,8 @@ properties:
       wing:
         type: object
         additionalProperties: false
-        required: [mass, hinge_inertia, r_os]
+        required: [hinge_inertia, r_os]
         properties:
-          mass: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, unit: "kg", source: "3.3.1", description: "each wing"}
           hinge_inertia:
             type: array
             minItems: 3
@@ -1124,24 +1146,11 @@ properties:
                 description: "initial angular velocity, body axes"
   smart_beam:
     type: object
-    description: "Spinning smart beam and its vibration control (book 2.3.2, 4.2-4.4). The host beam is the Example III beam of Table 3.1 (corrected mass, see beams.example_3), its own block so that this stage and the spinning-beam tables are independent (docs/smart_beam.md)"
+    description: "Spinning smart beam and its vibration control (book 2.3.2, 4.2-4.4). The host beam is an entry of beams, the Example III beam of Table 3.1 (corrected mass) by default (docs/smart_beam.md)"
     additionalProperties: false
     required: [beam, n_elements, patch, voltage_limit, patches, modal, lqr, saturated, smc, ppf, ramp, sim]
     properties:
-      beam:
-        type: object
-        additionalProperties: false
-        required: [EI_y, EI_z, GJ, EGamma, I_s, m, L, e_y, e_z]
-        properties:
-          EI_y: {type: number, exclusiveMinimum: 0, unit: "N m^2", source: "Table 3.1 (Example III); 4.2.3", description: "bending stiffness for w"}
-          EI_z: {type: number, exclusiveMinimum: 0, unit: "N m^2", source: "Table 3.1 (Example III); 4.2.3", description: "bending stiffness for v"}
-          GJ: {type: number, exclusiveMinimum: 0, unit: "N m^2", source: "Table 3.1 (Example III); 4.2.3", description: "Saint-Venant torsional stiffness"}
-          EGamma: {type: number, minimum: 0, unit: "N m^4", source: "Table 3.1 (Example III); 4.2.3", description: "warping rigidity"}
-          I_s: {type: number, exclusiveMinimum: 0, unit: "kg m", source: "Table 3.1 (Example III); 4.2.3", description: "polar mass moment per length about the shear centre"}
-          m: {type: number, exclusiveMinimum: 0, unit: "kg/m", source: "Table 3.1 (Example III); erratum (printed 0.133): see docs/errata.md", description: "mass per length"}
-          L: {type: number, exclusiveMinimum: 0, unit: "m", source: "Table 3.1 (Example III); 4.2.3", description: "length"}
-          e_y: {type: number, minimum: -10, maximum: 10, unit: "m", source: "Table 3.1 (Example III); 4.2.3", description: "centroid offset from the shear centre along y"}
-          e_z: {type: number, minimum: -10, maximum: 10, unit: "m", source: "Table 3.1 (Example III); 4.2.3", description: "centroid offset along z"}
+      beam: {type: string, unit: "-", source: "4.2.3 (Table 3.1, Example III)", description: "name of the host beam in beams (its section properties and length; torsion must be modelled: GJ and I_s given)"}
       n_elements: {type: integer, minimum: 2, maximum: 500, unit: "1", source: "4.2.3.1 (fifty elements)", description: "finite elements"}
       patch:
         type: object

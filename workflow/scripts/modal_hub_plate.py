@@ -18,15 +18,16 @@ def main(snakemake):
         spec = stage.plate_spec(cfg)
         mesh = hpm.mesh_from_arrays(spec, art["mesh/xyz"], art["mesh/plates"], art["mesh/grid"], art["mesh/dof_map"])
         K, M = art["matrices/K"].tocsc(), art["matrices/M"].tocsc()
-        hp, d = hpm.hub_plate_model(mesh, K, M, J_hub=float(cfg["hub_inertia"]), J_yoke=float(cfg["yoke_inertia"]),
-                                    J_target=float(cfg["target_total_inertia"]),
-                                    r0_bracket=tuple(float(v) for v in cfg["r0_bracket"]),
-                                    n_modes=int(cfg["n_modes"]), n_eig=int(cfg["n_eig"]),
-                                    zeta=float(cfg["damping_ratio"]), x_gauge=float(cfg["gauge_x"]),
-                                    residual_tol=float(cfg["eig_residual_tol"]),
-                                    calib_tol=float(cfg["calibration_tol"]))
-        log.info("r0 = %.6f m (brentq %d iterations, residual %.2e kg m^2); J_plate %.5f, J_total %.6f kg m^2",
-                 d["r0"], d["calibration"]["iterations"], d["calibration"]["residual"], d["J_plate"], hp.J_total)
+        hp, d = hpm.hub_plate_model(mesh, K, M, **stage.model_arguments(cfg))
+        if cfg.get("r0") is None:
+            log.info("r0 = %.6f m calibrated so that J_total = hub_plate.target_total_inertia = %g kg m^2 (brentq %d "
+                     "iterations, residual %.2e kg m^2); J_plate %.5f kg m^2. A heavier plate moves its root inward; "
+                     "set hub_plate.r0 (and target_total_inertia: null) to fix the root instead",
+                     d["r0"], cfg["target_total_inertia"], d["calibration"]["iterations"], d["calibration"]["residual"],
+                     d["J_plate"])
+        else:
+            log.info("r0 = %.6f m given (hub_plate.r0); J_plate %.5f, J_total %.6f kg m^2", d["r0"], d["J_plate"],
+                     hp.J_total)
         log.info("families of the %d lowest modes: %s", len(d["families"]), d["families"].tolist())
         log.info("kept bending modes %s: f = %s Hz, D = %s", d["keep"].tolist(),
                  np.round(hp.omega / 2 / np.pi, 5).tolist(), np.round(hp.D, 5).tolist())

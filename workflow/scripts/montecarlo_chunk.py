@@ -13,11 +13,9 @@ def main(smk):
         campaign = dict(smk.params.campaign)
         start, stop = (int(x) for x in smk.wildcards.chunk.split("-"))
         art = load(smk.input.plant)
-        table = stage.run_chunk(dict(smk.params.testbed), stc.plant_from_data(art["plant"]),
+        table = stage.run_chunk(dict(smk.params.cfg), stc.plant_from_data(art["plant"]),
                                 stc.ppf_from_data(art["ppf"]), campaign, start, stop, log=log)
-        log.info("%s samples %d-%d: %.2f s CPU per sample", smk.wildcards.campaign, start, stop - 1,
-                 table["cpu_s"].mean())
-        write_table(smk.output[0], table, config={"campaign": campaign, "testbed": dict(smk.params.testbed)},
+        write_table(smk.output[0], table, config={"campaign": campaign, campaign["subsystem"]: dict(smk.params.cfg)},
                     inputs=[smk.input.plant])
 
 

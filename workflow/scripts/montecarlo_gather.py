@@ -19,8 +19,7 @@ def main(smk):
         nominal = stage.nominal_metrics(pd.read_csv(smk.input.nominal, comment="#"))
         summary = stage.summary_table(samples, campaign, nominal, float(smk.params.confidence), str(smk.params.interval))
         corr = stage.correlation_table(samples, campaign)
-        log.info("%s: %d samples, %.2f s CPU per sample\n%s", smk.wildcards.campaign, len(samples),
-                 samples["cpu_s"].mean(), summary.to_string())
+        log.info("%s: %d samples\n%s", smk.wildcards.campaign, len(samples), summary.to_string())
         cfg = {"campaign": campaign, "confidence": smk.params.confidence, "interval": smk.params.interval}
         inputs = [*smk.input.chunks, smk.input.nominal]
         write_table(smk.output.samples, samples, config=cfg, inputs=inputs)

@@ -1,8 +1,6 @@
 """Rule shaping_simulate: slews of one design on the nominal and perturbed plants
 -> results/sim/slew_<shaper>.h5."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
-import itertools
-
 import numpy as np
 
 from flexsc.stages import shaping as st
@@ -16,8 +14,7 @@ def main(snakemake):
         cfg = snakemake.params.cfg
         model = model_from_artefact(load(snakemake.input.system))
         table = np.asarray(load(snakemake.input.design)["torque_chebyshev"])
-        r = cfg["robustness"]
-        cases = list(itertools.product(r["freq_error_pct"], r["damping"]))
+        cases = st.plant_cases(model, cfg["robustness"])
         sims = st.simulate_perturbations(model, cfg, table, cases)
         write_h5(snakemake.output[0], st.sim_data(sims), config=cfg,
                  attrs={"shaper": snakemake.wildcards.shaper, "torque_model": cfg["torque"]})

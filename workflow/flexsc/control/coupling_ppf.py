@@ -229,14 +229,23 @@ def smc_law_single_axis(lam: float, k: float, phi: float, J_nom: float, error: s
     """The attitude law 6.67 (= 6.53) for one axis, from :mod:`flexsc.control.attitude_smc`
     (the same code as the 6.3 simulations), on the single-axis MRP sigma = tan(theta/4) of the
     attitude error theta (target 0): (theta, omega) -> (tau, s)."""
-    from .attitude_smc import SmcGains, smc_torque
-    gains = SmcGains(lam=float(lam), k=float(k), phi=float(phi), error=error, torque_limit=torque_limit)
+    from .attitude_smc import SmcGains
+    return SingleAxisSmcLaw(SmcGains(lam=float(lam), k=float(k), phi=float(phi), error=error,
+                                     torque_limit=torque_limit), float(J_nom))
 
-    def law(theta, omega):
-        tau, s, _ = smc_torque(math.tan(theta / 4.0), float(omega), float(J_nom), gains)
+
+@dataclass(frozen=True)
+class SingleAxisSmcLaw:
+    """The single-axis law of :func:`smc_law_single_axis`: ``law(theta, omega) -> (tau, s)``; its
+    gains and nominal inertia are the numbers the twin's compiled loop runs."""
+
+    gains: object              # flexsc.control.attitude_smc.SmcGains
+    J_nom: float               # kg m^2
+
+    def __call__(self, theta, omega):
+        from .attitude_smc import smc_torque
+        tau, s, _ = smc_torque(math.tan(theta / 4.0), float(omega), self.J_nom, self.gains)
         return tau, s
-
-    return law
 
 
 def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end: float,

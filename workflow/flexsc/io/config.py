@@ -24,8 +24,9 @@ from typing import Any
 import yaml
 
 __all__ = ["ConfigError", "canonical_json", "config_hash", "validate_config", "check_references",
-           "check_finite", "check_yaml_syntax", "load_schema", "load_yaml", "beam_properties",
-           "ParseCheckMemo", "added_entries", "apply_entries", "dataclass_from_config", "config_subsection",
+           "check_finite", "check_moved_keys", "check_yaml_syntax", "load_schema", "load_yaml", "beam_properties",
+           "ParseCheckMemo", "BEAM_SECTION_KEYS", "smart_beam_section", "added_entries", "apply_entries",
+           "dataclass_from_config", "config_subsection",
            "merge_overlay", "config_differences", "schema_leaf", "book_setting_differences"]
 
 
@@ -131,12 +132,34 @@ def _strict_validator(schema: dict, fill_defaults: bool = False):
     return jsonschema.validators.extend(base, validators, type_checker=checker)(schema)
 
 
+def check_moved_keys(config: dict, moved: dict) -> None:
+    """Raise :class:`ConfigError` naming every key of ``config`` that an earlier version of the config
+    had and that now lives elsewhere: ``moved`` maps a dotted key (``*``: any key at that level) to
+    its new home (the schema's ``x-moved-keys``)."""
+    def found(node, parts, path):
+        if not parts:
+            yield ".".join(path)
+            return
+        if not isinstance(node, dict):
+            return
+        head, *rest = parts
+        for k in (list(node) if head == "*" else [head] if head in node else []):
+            yield from found(node[k], rest, path + [str(k)])
+
+    lines = [f"config key '{key}': moved; set {new} instead"
+             for pattern, new in moved.items() for key in found(config, pattern.split("."), [])]
+    if lines:
+        raise ConfigError("invalid config:\n  " + "\n  ".join(lines))
+
+
 def validate_config(config: dict, schema: dict | str | Path, fill_defaults: bool = False) -> None:
-    """Raise :class:`ConfigError` naming the first offending key and its allowed range.
-    ``fill_defaults``: also fill the schema's defaults into ``config`` (in place, in the same pass)."""
+    """Raise :class:`ConfigError` naming the first offending key and its allowed range (a key that
+    has moved: its new home, :func:`check_moved_keys`).  ``fill_defaults``: also fill the schema's
+    defaults into ``config`` (in place, in the same pass)."""
     if not isinstance(schema, dict):
         schema = load_schema(schema)
     check_finite(config)
+    check_moved_keys(config, schema.get("x-moved-keys", {}))
     validator = _strict_validator(schema, fill_defaults)
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
@@ -184,6 +207,24 @@ def beam_properties(beam: dict) -> dict:
     if beam.get("values", "corrected") == "printed":
         props.update(beam.get("printed", {}))
     return props
+
+
+#: the section properties of a ``beams`` entry that a model built on it reads (Table 3.1)
+BEAM_SECTION_KEYS = ("EI_y", "EI_z", "GJ", "EGamma", "I_s", "m", "L", "e_y", "e_z", "EA")
+
+
+def smart_beam_section(config: dict) -> dict:
+    """The ``smart_beam`` section with its host beam resolved: ``smart_beam.beam`` names an entry of
+    ``beams`` (the Example III beam of Table 3.1 by default), whose section properties
+    (:func:`beam_properties`, so ``values: printed`` applies too) replace the name.  One home for
+    the host beam: the spinning-beam tables and the smart beam read the same keys."""
+    section = config["smart_beam"]
+    name = section["beam"]
+    beams = config.get("beams", {})
+    if name not in beams:
+        raise ConfigError(f"config key 'smart_beam.beam': unknown beam {name!r}; allowed: one of {sorted(beams)}")
+    props = beam_properties(beams[name])
+    return {**section, "beam": {k: props.get(k) for k in BEAM_SECTION_KEYS}}
 
 
 # --- the parse-time checks, once per (config, schema, code) ------------------------------------

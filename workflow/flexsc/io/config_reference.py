@@ -521,6 +521,13 @@ def render(schema: dict, config: dict) -> str:
                     _cell(_default(leaf, config)), _cell(allowed_range(n, schema)),
                     _text(n.get("source", "")), _text(n.get("description", "")))) + " |")
             lines.append("")
+    moved = schema.get("x-moved-keys", {})
+    if moved:
+        lines += ["## Keys that moved", "",
+                  "Keys of earlier versions of this config. Each is refused at parse time naming its new home.", "",
+                  "| earlier key | now |", "|---|---|"]
+        lines += [f"| `{old}` | {_text(new)} |" for old, new in moved.items()]
+        lines.append("")
     return "\n".join(lines).rstrip("\n") + "\n"
 
 

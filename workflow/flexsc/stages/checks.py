@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from copy import deepcopy
 
+from ..io.config import smart_beam_section
 from . import SUBSYSTEMS, check_run
 
 __all__ = ["check_config"]
@@ -19,7 +20,7 @@ def _checks() -> dict:
     from .attitude_hinf import check_attitude_hinf
     from .attitude_smc import check_attitude_smc
     from .coupling import check_coupling
-    from .hub_plate import check_hub_plate
+    from .hub_plate import check_hub_plate, check_hub_plate_consumers
     from .montecarlo import check_montecarlo
     from .shaping import check_shaping_section
     from .smart_beam import check_smart_beam, check_smart_beam_speeds
@@ -29,8 +30,9 @@ def _checks() -> dict:
     from .testbed import check_testbed
 
     def smart_beam(c):
-        check_smart_beam(c["smart_beam"])
-        check_smart_beam_speeds(deepcopy(c["smart_beam"]))      # builds the model: its critical speed
+        section = smart_beam_section(c)                         # the host beam resolved from beams
+        check_smart_beam(section, c["smart_beam"]["beam"])
+        check_smart_beam_speeds(deepcopy(section))              # builds the model: its critical speed
 
     return {
         "spinning_beam": check_spinning_beam,
@@ -39,7 +41,7 @@ def _checks() -> dict:
         "smart_beam": smart_beam,
         # builds the book-set spacecraft model from the config
         "shaping": lambda c: check_shaping_section(c["shaping"], deepcopy(c["spacecraft"])),
-        "hub_plate": lambda c: check_hub_plate(c["hub_plate"]),
+        "hub_plate": lambda c: (check_hub_plate(c["hub_plate"]), check_hub_plate_consumers(c)),
         "attitude_hinf": lambda c: check_attitude_hinf(c["attitude_hinf"]),
         "attitude_smc": lambda c: check_attitude_smc(c["attitude_smc"]),
         "coupling": lambda c: check_coupling(c["coupling"]),

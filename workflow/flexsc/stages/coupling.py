@@ -247,11 +247,15 @@ def ppf_data(plant, ppf: cp.PPF, cases: dict) -> dict:
     return d
 
 
-def run_case(cfg: dict, plant, ppf, case: str) -> dict:
+def run_case(cfg: dict, plant, ppf, case: str, sim_plant=None, theta0_offset: float = 0.0) -> dict:
+    """The 6.4 slew of ``case``: the law (6.67) on the design inertia of ``plant`` and its PPF,
+    simulated on ``sim_plant`` (default: ``plant``; a Monte Carlo sample's dispersed plant) from
+    theta0 + ``theta0_offset`` rad."""
     c = cfg["cases"][case]
     s = cfg["solver"]
     law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
-    return cp.simulate_coupled(plant, law, ppf if c["ppf"] else None, math.radians(c["theta0_deg"]), c["t_end"],
+    return cp.simulate_coupled(plant if sim_plant is None else sim_plant, law, ppf if c["ppf"] else None,
+                               math.radians(c["theta0_deg"]) + theta0_offset, c["t_end"],
                                v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
                                rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"])
 

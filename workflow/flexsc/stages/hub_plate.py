@@ -19,11 +19,17 @@ def check_hub_plate(cfg: dict) -> None:
         raise ConfigError(f"config key 'hub_plate.{key}': {msg}")
 
     for k in ("hub_inertia", "target_total_inertia"):
-        if k in cfg and not cfg[k] > 0:
+        if cfg.get(k) is not None and not cfg[k] > 0:
             fail(k, f"{cfg[k]!r} not allowed; allowed: > 0 (kg m^2)")
+    if "target_total_inertia" in cfg:                 # r0 is calibrated to the total inertia, or given
+        given, target = cfg.get("r0"), cfg["target_total_inertia"]
+        if (given is None) == (target is None):
+            fail("target_total_inertia", f"{target!r} not allowed with hub_plate.r0: {given!r}; allowed: a number with "
+                 "r0: null (r0 calibrated to the total inertia, 7.2), or null with r0 a number (the root at r0 m, "
+                 "J_total follows)")
     if "yoke_inertia" in cfg and not cfg["yoke_inertia"] >= 0:
         fail("yoke_inertia", f"{cfg['yoke_inertia']!r} not allowed; allowed: >= 0 (kg m^2)")
-    if "hub_inertia" in cfg and "target_total_inertia" in cfg and \
+    if "hub_inertia" in cfg and cfg.get("target_total_inertia") is not None and \
             cfg["hub_inertia"] + cfg.get("yoke_inertia", 0.0) >= cfg["target_total_inertia"]:
         fail("target_total_inertia", f"{cfg['target_total_inertia']} not allowed; allowed: > hub_inertia + "
              f"yoke_inertia = {cfg['hub_inertia'] + cfg.get('yoke_inertia', 0.0)} (the plate adds inertia)")
@@ -53,8 +59,27 @@ def check_hub_plate(cfg: dict) -> None:
             fail("r0_bracket", f"{cfg['r0_bracket']!r} not allowed; allowed: 0 <= lo < hi (m)")
     if "gauge_x" in cfg and "plate" in cfg and not (0 <= cfg["gauge_x"] < cfg["plate"]["length"]):
         fail("gauge_x", f"{cfg['gauge_x']!r} not allowed; allowed: 0 <= x < plate.length (m)")
-    if all(k in cfg for k in ("hub_inertia", "yoke_inertia", "target_total_inertia", "r0_bracket", "plate")):
+    if all(k in cfg for k in ("hub_inertia", "yoke_inertia", "target_total_inertia", "r0_bracket", "plate")) \
+            and cfg["target_total_inertia"] is not None:
         check_target_inertia_reachable(cfg)
+
+
+#: the keys of other stages that count modes of results/system/hub_plate.h5 (hub_plate.n_modes kept)
+PLATE_MODE_CONSUMERS = (("attitude_smc", "hub_plate", "n_modes"), ("attitude_hinf", "hub_plate", "n_modes"),
+                        ("coupling", "patches", "n_basis"))
+
+
+def check_hub_plate_consumers(config: dict) -> None:
+    """The stages that read the hub-plate artefact ask for at most the ``hub_plate.n_modes`` bending
+    modes it keeps (a larger count is refused here, never truncated in a job)."""
+    n = config["hub_plate"]["n_modes"]
+    for path in PLATE_MODE_CONSUMERS:
+        node = config
+        for part in path:
+            node = node.get(part, {}) if isinstance(node, dict) else {}
+        if isinstance(node, int) and node > n:
+            raise ConfigError(f"config key '{'.'.join(path)}': {node} not allowed; allowed: at most {n} (the bending modes "
+                              "of results/system/hub_plate.h5, hub_plate.n_modes)")
 
 
 def rigid_plate_inertia(p: dict, r0: float) -> float:
@@ -78,7 +103,8 @@ def check_target_inertia_reachable(cfg: dict, margin: float = 1e-3) -> None:
             f"config key 'hub_plate.target_total_inertia': value {cfg['target_total_inertia']} not reachable; "
             f"allowed for this plate and r0_bracket {list(cfg['r0_bracket'])} m: "
             f"{base + j_lo:.4g} .. {base + j_hi:.4g} kg m^2 (hub + yoke + plate, the plate's root offset r0 is "
-            f"calibrated to the target, 7.2); or change {keys}")
+            f"calibrated to the target, 7.2); or change {keys}; or give the root offset, hub_plate.r0 "
+            "(with target_total_inertia: null)")
 
 
 def plate_spec(cfg: dict) -> hpm.PlateSpec:
@@ -101,14 +127,23 @@ def build(cfg: dict, mesh: dict | None = None, E_factor: float = 1.0):
                           "hub_plate.r0_bracket or the plate (hub_plate.plate.*)") from None
 
 
+def _optional(value) -> float | None:
+    return None if value is None else float(value)
+
+
+def model_arguments(cfg: dict) -> dict:
+    """The keyword arguments of :func:`flexsc.structures.hub_plate.hub_plate_model` from the
+    ``hub_plate`` section: r0 given (``r0``) or calibrated to ``target_total_inertia`` (7.2)."""
+    return dict(J_hub=float(cfg["hub_inertia"]), J_yoke=float(cfg["yoke_inertia"]), r0=_optional(cfg.get("r0")),
+                J_target=_optional(cfg["target_total_inertia"]), r0_bracket=tuple(float(v) for v in cfg["r0_bracket"]),
+                n_modes=int(cfg["n_modes"]), n_eig=int(cfg["n_eig"]), zeta=float(cfg["damping_ratio"]),
+                x_gauge=float(cfg["gauge_x"]), residual_tol=float(cfg["eig_residual_tol"]),
+                calib_tol=float(cfg["calibration_tol"]))
+
+
 def _build(cfg: dict, spec, m):
-    return hpm.build_hub_plate(spec, int(m["n_length"]), int(m["n_width"]), J_hub=float(cfg["hub_inertia"]),
-                               J_yoke=float(cfg["yoke_inertia"]), J_target=float(cfg["target_total_inertia"]),
-                               r0_bracket=tuple(float(v) for v in cfg["r0_bracket"]),
-                               n_modes=int(cfg["n_modes"]), n_eig=int(cfg["n_eig"]),
-                               zeta=float(cfg["damping_ratio"]), x_gauge=float(cfg["gauge_x"]),
-                               drill=float(cfg["drilling_factor"]), residual_tol=float(cfg["eig_residual_tol"]),
-                               calib_tol=float(cfg["calibration_tol"]))
+    return hpm.build_hub_plate(spec, int(m["n_length"]), int(m["n_width"]), drill=float(cfg["drilling_factor"]),
+                               **model_arguments(cfg))
 
 
 def mesh_to_h5(mesh: hpm.PlateMesh, K, M) -> dict:
@@ -164,10 +199,15 @@ def parameter_rows(hp: hpm.HubPlate, r0: float, plate_mass: float, book: dict) -
 
 
 def calibration_rows(cfg: dict, d: dict, J_total: float) -> list[dict]:
-    return [{"quantity": "r0", "value": d["r0"], "unit": "m", "target": np.nan,
-             "note": f"brentq on {list(cfg['r0_bracket'])} m"},
+    """Rows of results/tables/hub_plate_calibration.csv: the root offset used (calibrated to the
+    total inertia, or given) and the inertias it gives."""
+    target = cfg["target_total_inertia"]
+    r0_note = (f"calibrated: brentq on {list(cfg['r0_bracket'])} m so that J_total = hub_plate.target_total_inertia"
+               if cfg.get("r0") is None else "given: hub_plate.r0")
+    return [{"quantity": "r0", "value": d["r0"], "unit": "m", "target": np.nan, "note": r0_note},
             {"quantity": "J_hub", "value": float(cfg["hub_inertia"]), "unit": "kg m^2", "target": np.nan, "note": "fixed"},
             {"quantity": "J_yoke", "value": float(cfg["yoke_inertia"]), "unit": "kg m^2", "target": np.nan, "note": "fixed"},
             {"quantity": "J_plate", "value": d["J_plate"], "unit": "kg m^2", "target": np.nan, "note": "R^T M R"},
             {"quantity": "J_total", "value": J_total, "unit": "kg m^2",
-             "target": float(cfg["target_total_inertia"]), "note": f"residual {d['calibration']['residual']:.2e}"}]
+             "target": np.nan if target is None else float(target),
+             "note": "follows r0" if target is None else f"residual {d['calibration']['residual']:.2e}"}]

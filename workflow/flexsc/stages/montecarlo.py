@@ -1,6 +1,7 @@
 """The Monte Carlo stage: config ``montecarlo`` -> typed dispersions and requirements, the samples
-of one chunk of a campaign (the twin cases of chapter 7), the gathered summary and the rank
-correlations (numerics: :mod:`flexsc.control.montecarlo`, :mod:`flexsc.testbed.montecarlo`)."""
+of one chunk of a campaign (the twin cases of chapter 7, ``subsystem: testbed``; the coupling
+slews of 6.4, ``subsystem: coupling``), the gathered summary and the rank correlations
+(numerics: :mod:`flexsc.control.montecarlo`, :mod:`flexsc.testbed.montecarlo`)."""
 from __future__ import annotations
 
 import math
@@ -21,7 +22,10 @@ __all__ = ["check_montecarlo", "dispersions_of", "requirements_of", "nominal_met
            "twin_controller", "run_chunk", "summary_table", "correlation_table", "METRIC_UNITS"]
 
 METRIC_UNITS: dict[str, str] = dict(stc.METRICS)
-SAMPLE_COLUMNS = ("index", "noise_seed", "cpu_s")
+SAMPLE_COLUMNS = ("index", "noise_seed")
+#: subsystem -> the dispersions its campaigns may name (the 6.4 simulation has no instruments)
+PARAMETERS = {"testbed": tuple(tmc.TWIN_PARAMETERS),
+              "coupling": tmc.PLANT_PARAMETERS + ("initial_attitude_offset",)}
 
 
 def _err(key, value, allowed):
@@ -34,7 +38,12 @@ def check_montecarlo(config: dict) -> None:
         key = f"montecarlo.campaigns.{name}"
         cases = config[c["subsystem"]]["cases"]
         if c["case"] not in cases or cases[c["case"]].get("ideal", False):
-            _err(f"{key}.case", c["case"], f"a twin case (not ideal) of {c['subsystem']}.cases")
+            _err(f"{key}.case", c["case"], f"a case of {c['subsystem']}.cases" + (" (not ideal)" if c["subsystem"] == "testbed"
+                                                                                 else ""))
+        for p in c["dispersions"]:
+            if p not in PARAMETERS[c["subsystem"]]:
+                _err(f"{key}.dispersions.{p}", p, f"one of {list(PARAMETERS[c['subsystem']])} (what a {c['subsystem']} "
+                     "campaign disperses)")
         if c["chunk"] > c["samples"]:
             _err(f"{key}.chunk", c["chunk"], f"<= samples = {c['samples']}")
         for p, d in c["dispersions"].items():
@@ -87,9 +96,12 @@ def _metrics(cfg: dict, case: str, run: dict, design, sim_plant) -> dict[str, fl
 
 
 def run_chunk(cfg: dict, plant, ppf: cp.PPF | None, campaign: dict, start: int, stop: int, log=None) -> pd.DataFrame:
-    """Samples [start, stop) of a twin campaign: index, noise seed, CPU seconds, the dispersed
-    values (SI) and every metric of the case.  ``cfg``: the config ``testbed``; ``plant``: the
-    coupling plant (results/coupling/plant.h5)."""
+    """Samples [start, stop) of a campaign: index, noise seed, the dispersed values (SI) and
+    every metric of the case (the CPU seconds go to ``log``: the same config gives the same
+    table).  ``cfg``: the config section of the campaign's subsystem (``testbed`` or
+    ``coupling``); ``plant``: the coupling plant (results/coupling/plant.h5)."""
+    if campaign.get("subsystem", "testbed") == "coupling":
+        return _coupling_chunk(cfg, plant, ppf, campaign, start, stop, log)
     case = campaign["case"]
     design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
     ctl = twin_controller(cfg, design, case, ppf)
@@ -97,15 +109,37 @@ def run_chunk(cfg: dict, plant, ppf: cp.PPF | None, campaign: dict, start: int, 
     setup = stb.setup_for(cfg, case)
     disp = dispersions_of(campaign)
     rows = []
+    t_start = time.process_time()
     for i in range(start, stop):
         values, noise_seed = mc.draw_sample(disp, int(campaign["seed"]), i)
         t0 = time.process_time()
         run, sim_plant = tmc.run_dispersed(design, ctl, inst, setup, values, noise_seed)
-        cpu = time.process_time() - t0
-        rows.append({"index": i, "noise_seed": noise_seed, "cpu_s": cpu, **values,
-                     **_metrics(cfg, case, run, design, sim_plant)})
+        rows.append({"index": i, "noise_seed": noise_seed, **values, **_metrics(cfg, case, run, design, sim_plant)})
         if log is not None:
-            log.info("sample %d: %.2f s CPU %s", i, cpu, values)
+            log.debug("sample %d: %.3f s CPU %s", i, time.process_time() - t0, values)
+    if log is not None and stop > start:
+        log.info("%s samples %d-%d: %.3f s CPU per sample (run and metrics)", case, start, stop - 1,
+                 (time.process_time() - t_start) / (stop - start))
+    return pd.DataFrame(rows)
+
+
+def _coupling_chunk(cfg: dict, plant, ppf, campaign: dict, start: int, stop: int, log=None) -> pd.DataFrame:
+    """The coupling slews of 6.4 (continuous simulation, no instruments) on dispersed plates: the
+    law on the design inertia and the PPF designed on the nominal plate, as in the nominal run."""
+    case = campaign["case"]
+    disp = dispersions_of(campaign)
+    rows = []
+    t_start = time.process_time()
+    for i in range(start, stop):
+        values, noise_seed = mc.draw_sample(disp, int(campaign["seed"]), i)
+        sim_plant = tmc.dispersed_plant(plant, values)
+        sim = stc.run_case(cfg, plant, ppf, case, sim_plant=sim_plant,
+                           theta0_offset=values.get("initial_attitude_offset", 0.0))
+        metrics = {r["metric"]: r["value"] for r in stc.case_metrics(cfg, case, sim, sim_plant, {})}
+        rows.append({"index": i, "noise_seed": noise_seed, **values, **metrics})
+    if log is not None and stop > start:
+        log.info("%s samples %d-%d: %.3f s CPU per sample (run and metrics)", case, start, stop - 1,
+                 (time.process_time() - t_start) / (stop - start))
     return pd.DataFrame(rows)
 
 

@@ -24,7 +24,8 @@ if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
 
 __all__ = ["maneuver_spec_from_config", "design_from_config", "maneuver_from_config",
            "check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
-           "design_damping", "design", "torque_table", "simulate_perturbations", "residual_table",
+           "nominal_damping", "plant_cases", "design_damping", "design", "torque_table", "simulate_perturbations",
+           "residual_table",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
 
 QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
@@ -128,9 +129,10 @@ def check_shaping_config(cfg: dict) -> None:
             raise ConfigError(f"config key 'shaping.shapers': {shapers} not allowed; allowed: all of "
                               f"['unshaped', 'zv', 'zvd', 'zvdd'] (Figs 5.13-5.31 draw them; missing {missing})")
     rob = cfg.get("robustness")
-    if rob is not None and (0.0 not in rob["freq_error_pct"] or 0.0 not in rob["damping"]):
-        raise ConfigError("config key 'shaping.robustness': the nominal plant (freq_error_pct 0 and damping 0) "
-                          "must be in the lists; the nominal figures are drawn from it")
+    if rob is not None and 0.0 not in rob["freq_error_pct"]:
+        raise ConfigError(f"config key 'shaping.robustness.freq_error_pct': {rob['freq_error_pct']} not allowed; allowed: "
+                          "a list with 0 (the nominal plant, whose slews Figs 5.13-5.18 and 5.23-5.25 draw; its damping, "
+                          "spacecraft.damping_ratio, is simulated with every frequency error)")
     if "sweep" not in cfg:
         return
     for axis in ("freq_error_pct", "damping"):
@@ -139,6 +141,24 @@ def check_shaping_config(cfg: dict) -> None:
             raise ConfigError(f"config key 'shaping.sweep.{axis}.max': {ax['max']} < min {ax['min']}; allowed: >= min")
     if cfg["sweep"]["damping"]["min"] < 0 or cfg["sweep"]["damping"]["max"] >= 1:
         raise ConfigError("config key 'shaping.sweep.damping': damping ratios must lie in [0, 1)")
+
+
+def nominal_damping(model: SpacecraftModel) -> float:
+    """The nominal plant's modal damping ratio (``spacecraft.damping_ratio``, the same for every
+    mode): the plant of the nominal slews (Figs 5.13-5.18, 5.23-5.25), of the frequency-error cases
+    and of the trade-off."""
+    z = np.unique(np.asarray(model.zeta, float))
+    if z.size != 1:
+        raise ConfigError(f"config key 'spacecraft.damping_ratio': the model's modes have the damping ratios {z.tolist()}; "
+                          "allowed: one ratio for every mode (the nominal shaping plant)")
+    return float(z[0])
+
+
+def plant_cases(model: SpacecraftModel, robustness: dict) -> list[tuple[float, float]]:
+    """The (frequency error %, damping ratio) plants of the slews of one design: every pair of
+    ``shaping.robustness`` and, with each frequency error, the nominal plant's damping."""
+    dampings = sorted({*map(float, robustness["damping"]), nominal_damping(model)})
+    return [(float(e), z) for e in robustness["freq_error_pct"] for z in dampings]
 
 
 def design_damping(model: SpacecraftModel, spec: slew.ShaperDesign) -> float:
@@ -285,8 +305,8 @@ def tradeoff_table(model, cfg: dict) -> pd.DataFrame:
         for shaper in dict.fromkeys(["unshaped", cfg["tradeoff"]["shaper"]]):
             chi, _, _ = design(model, cfg, shaper, duration=T)
             table = torque_table(model, cfg, chi, duration=T)
-            sims = simulate_perturbations(model, cfg, table, [(0.0, 0.0)], duration=T)
-            sim = sims[(0.0, 0.0)]
+            z0 = nominal_damping(model)
+            sim = simulate_perturbations(model, cfg, table, [(0.0, z0)], duration=T)[(0.0, z0)]
             res = slew.residuals(sim, T, T + settle)
             rows.append({"duration_s": T, "shaper": shaper, "peak_torque_Nm": float(np.abs(sim["torque"]).max()),
                          "eta1_peak": res["eta1"][0], "tip_z_peak_m": res["tip_z_m"][0],
@@ -351,7 +371,8 @@ def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers,
     - ``book_setting``: the default workflow's setting (three of six modes shaped, the nominal
       torque on every plant), recomputed.
 
-    Plant frequencies (1 + e) times the design's, no damping.  Returns residual rows (as
+    Plant frequencies (1 + e) times the design's, the nominal plant's damping (:func:`nominal_damping`).
+    Returns residual rows (as
     shaping_residuals.csv, with ``variant``)."""
     import pandas as pd
 
@@ -364,6 +385,7 @@ def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers,
     elif variant == "all_modes_shaped":
         c = {**cfg, "design": {**cfg["design"], "n_modes": model.N}}
     T, settle = maneuver_spec_from_config(c).duration, _settle(c)
+    z0 = nominal_damping(model)
     rows = []
     for shaper in shapers:
         if variant in ("tracking_torque", "book_setting") and chi_by_shaper is not None:
@@ -373,20 +395,21 @@ def robustness_variant(model: SpacecraftModel, cfg: dict, variant: str, shapers,
         tracking = variant in ("tracking_torque", "three_modes_tracking")
         nominal = None if tracking else torque_table(m, c, chi)
         for e in errors_pct:
-            table = torque_table(slew.plant(m, e / 100.0, 0.0), c, chi) if nominal is None else nominal
-            sims = simulate_perturbations(m, c, table, [(float(e), 0.0)])
+            table = torque_table(slew.plant(m, e / 100.0, z0), c, chi) if nominal is None else nominal
+            sims = simulate_perturbations(m, c, table, [(float(e), z0)])
             for r in residual_rows(sims, shaper, T, T + settle):
                 rows.append({"variant": variant, **r})
     return pd.DataFrame(rows)
 
 
-def robustness_ordering(df: pd.DataFrame, quantity: str = "eta1") -> pd.DataFrame:
+def robustness_ordering(df: pd.DataFrame, quantity: str = "eta1", damping: float = 0.0) -> pd.DataFrame:
     """Per variant and frequency error: the shapers ranked by the peak residual of
-    ``quantity`` (most robust first) and whether the book's ZVDD < ZVD < ZV holds."""
+    ``quantity`` (most robust first) on the plants of damping ratio ``damping`` (the nominal
+    plant's), and whether the book's ZVDD < ZVD < ZV holds."""
     import pandas as pd
 
     rows = []
-    sel = df[(df.quantity == quantity) & (df.damping_ratio == 0.0)]
+    sel = df[(df.quantity == quantity) & np.isclose(df.damping_ratio, damping)]
     for (v, e), g in sel.groupby(["variant", "freq_error_pct"], sort=False):
         peak = dict(zip(g.shaper, g.peak))
         order = sorted(peak, key=peak.get)

@@ -13,19 +13,22 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from ..io.artefacts import Q
-from ..io.config import ConfigError
+from ..io.config import ConfigError, config_subsection, dataclass_from_config
 from ..core.errors import controlled_by
 from ..control.lqr import block_swap, complex_lqr, energy_weight
 from ..control.lti_sim import impulse_load, open_closed_responses, random_load, random_tip_load
 from ..control.metrics import settling_time
 from ..control.ppf import optimise_ppf_gains, ppf_closed_loop, ppf_maps
-from ..structures.smart_beam import build_smart_beam, damped_model, host_frequencies, modal_damping, reduced_model
+from ..fe.beam import BeamSection
+from ..structures.smart_beam import (Patch, PatchMaterial, SmartBeamSpec, build_smart_beam, damped_model,
+                                     host_frequencies, modal_damping, reduced_model)
 from ..modal.spin_sweep import critical_spin_speed
 
 #: the design speed 4.3.2 prints, 1.2 pi rad/s (past this beam's critical speed: docs/errata.md)
 BOOK_DESIGN_SPEED = 1.2 * np.pi
 
-__all__ = ["BOOK_DESIGN_SPEED", "SETTLING", "TIP", "model_data", "ppf_speed", "filter_frequencies", "lqr_data",
+__all__ = ["BOOK_DESIGN_SPEED", "SETTLING", "TIP", "smart_beam_spec", "smart_beam", "model_data", "ppf_speed",
+           "filter_frequencies", "lqr_data",
            "ppf_data", "ppf_simulations", "SAT_CASES", "saturated_data", "saturated_simulations", "smc_data",
            "smc_simulations", "ppf_gap_study", "check_smart_beam", "check_smart_beam_speeds"]
 
@@ -36,6 +39,29 @@ SETTLING = {"relative": True, "sample": "last_outside"}
 
 #: the tip outputs of the reduced models (rm.Ctip rows)
 TIP = ("y", "z", "torsion")
+
+
+def smart_beam_spec(cfg: dict) -> SmartBeamSpec:
+    """The typed smart-beam model of the rules' model keys (``SB_MODEL`` of common.smk): the host
+    beam's section properties (``beams.<smart_beam.beam>``, Table 3.1), the mesh, the patch material
+    and the patch layout of ``smart_beam``."""
+    beam = dict(config_subsection(cfg, "beam", "smart_beam"))
+    L = beam.pop("L", None)
+    if L is None:
+        raise ConfigError("config key 'smart_beam.beam': the host beam has no length L")
+    beam["EGamma"] = beam.get("EGamma") or 0.0          # a beam without warping rigidity
+    section = dataclass_from_config(BeamSection, beam, "smart_beam.beam")
+    patch = dataclass_from_config(PatchMaterial, config_subsection(cfg, "patch", "smart_beam"), "smart_beam.patch")
+    patches = tuple(dataclass_from_config(Patch, {**p, "side": int(p.get("side", 1)), "x_start": float(p["x_start"])},
+                                          f"smart_beam.patches[{i}]")
+                    for i, p in enumerate(config_subsection(cfg, "patches", "smart_beam")))
+    return SmartBeamSpec(section=section, L=float(L), n_elements=int(config_subsection(cfg, "n_elements", "smart_beam")),
+                         patch=patch, patches=patches)
+
+
+def smart_beam(cfg: dict):
+    """The FE smart beam (:func:`flexsc.structures.smart_beam.build_smart_beam`) of the model keys."""
+    return build_smart_beam(smart_beam_spec(cfg))
 
 
 def _model_block(rm) -> dict:
@@ -52,7 +78,7 @@ def _model_block(rm) -> dict:
 def model_data(cfg: dict, modal_cfg: dict):
     """Smart-beam FE matrices, coupling, critical speed and reduced models at modal_cfg['Omega'].
     The config is checked at parse time (:func:`check_smart_beam`, :func:`check_smart_beam_speeds`)."""
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         Om_c, Om_bare = critical_spin_speed(sb.mats), critical_spin_speed(sb.bare)
     speeds = {}
@@ -93,7 +119,7 @@ def ppf_speed(cfg: dict, Om_c: float) -> tuple[float, bool]:
 def lqr_data(cfg: dict):
     """Complex-mode LQR of 4.2.1 at lqr.Omega: gains, P, closed-loop eigenvalues, residual."""
     c = cfg["lqr"]
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     rm = reduced_model(sb, c["Omega"], c["n_pairs"], actuators=c["actuators"])
     Qw = c["q_energy"] * energy_weight(rm, sb.mats)
     R = c["r"] * np.eye(len(c["actuators"]))
@@ -112,7 +138,7 @@ def lqr_data(cfg: dict):
 def _ppf_beam(cfg: dict):
     """(beam, its critical speed, the non-spinning modal damping D): what the PPF designs of one
     config share whatever ``ppf.damping_model`` (built once per job by the studies)."""
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         Om_c = critical_spin_speed(sb.mats)
         D = modal_damping(sb.mats, cfg["ppf"]["zeta_structure"])
@@ -230,7 +256,7 @@ def _sat_setup(cfg: dict):
     from ..control.saturated import nested_design
 
     c = cfg["saturated"]
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     rm = reduced_model(sb, c["Omega"], c["n_pairs"], actuators=c["actuators"])
     Q0 = energy_weight(rm, sb.mats)
     Q0 = Q0 / np.abs(Q0).max()
@@ -408,8 +434,18 @@ def ppf_gap_study(cfg: dict) -> dict:
     return {"t": t, "damping": damping, "random": random}
 
 
-def check_smart_beam(cfg: dict) -> None:
-    """Semantic checks of the ``smart_beam`` config section (raise ConfigError naming the key)."""
+def check_smart_beam(cfg: dict, host: str = "example_3") -> None:
+    """Semantic checks of the ``smart_beam`` config section with its host beam resolved
+    (:func:`flexsc.io.config.smart_beam_section`; ``host`` its name in ``beams``); raise ConfigError
+    naming the key."""
+    missing = [k for k in ("GJ", "I_s", "L") if cfg["beam"].get(k) is None]
+    if missing:
+        raise ConfigError(f"config key 'smart_beam.beam': {host!r} not allowed (beams.{host} has no "
+                          f"{', '.join(missing)}); allowed: a beam with torsion modelled (GJ and I_s given), "
+                          "the patches' tip outputs include the twist")
+    if cfg["beam"].get("EA") is not None:
+        raise ConfigError(f"config key 'beams.{host}.EA': {cfg['beam']['EA']} not allowed for the smart beam's host; "
+                          "allowed: null (the smart beam has no axial DOF: the patches act in bending, Eq 2.72-2.78)")
     L = cfg["beam"]["L"]
     lp = cfg["patch"]["length"]
     if cfg["voltage_limit"] <= 0:
@@ -476,7 +512,7 @@ def check_smart_beam_speeds(cfg: dict) -> float:
     """Parse-time checks of the ``smart_beam`` section against the first critical spin speed of
     its FE model (built here: ~0.2 s on 50 elements; the same code and BLAS threads as the
     jobs).  Run after :func:`check_smart_beam`.  Returns the critical speed (rad/s)."""
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         Om_c = critical_spin_speed(sb.mats)
     p = cfg["ppf"]

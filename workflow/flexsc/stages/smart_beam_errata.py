@@ -15,8 +15,8 @@ from threadpoolctl import threadpool_limits
 from ..control.lti_sim import envelope_reduction, impulse_load, open_closed_responses
 from ..control.ppf import ppf_closed_loop
 from ..modal.spin_sweep import critical_spin_speed
-from ..structures.smart_beam import build_smart_beam, spin_frequencies
-from .smart_beam import _design_and_loop, _ppf_setup
+from ..structures.smart_beam import spin_frequencies
+from .smart_beam import _design_and_loop, _ppf_setup, smart_beam
 
 __all__ = ["READINGS", "beam_readings", "design_speed_readings", "book_rule", "f1_speed", "ppf_case_at",
            "book_gains_case", "design_gains"]
@@ -77,7 +77,7 @@ READINGS = {
 def _mats(model_cfg: dict, reading: str):
     _, patched, f = READINGS[reading]
     m = f(copy.deepcopy(model_cfg))
-    sb = build_smart_beam(m)
+    sb = smart_beam(m)
     return sb.mats if patched else sb.bare
 
 

@@ -14,10 +14,10 @@ from ..core.errors import controlled_by
 from ..control.lqr import energy_weight
 from ..control.metrics import settling_time
 from ..control.ppf import optimise_ppf_gains, ppf_maps
-from ..structures.smart_beam import build_smart_beam, modal_damping
+from ..structures.smart_beam import modal_damping
 from ..structures.spin_ramp import PPFSchedule, ramp_damping_schedule
 from ..modal.spin_sweep import critical_spin_speed
-from .smart_beam import SETTLING, TIP, _damped_model, filter_frequencies
+from .smart_beam import SETTLING, TIP, _damped_model, filter_frequencies, smart_beam
 
 __all__ = ["ppf_schedule_data", "ramp_simulations", "ramp_backend_check", "ramp_gap_study"]
 
@@ -27,7 +27,7 @@ __all__ = ["ppf_schedule_data", "ramp_simulations", "ramp_backend_check", "ramp_
 def ppf_schedule_data(cfg: dict):
     """PPF designs (K_c, C_c and DE-optimised G) on the grid ramp.schedule_Omega."""
     p = cfg["ppf"]
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         D = modal_damping(sb.mats, p["zeta_structure"])
         Om_c = critical_spin_speed(sb.mats)
@@ -73,7 +73,7 @@ def _ramp_setup(cfg: dict):
     from ..structures.spin_ramp import patch_influence, project, static_tip_shape
 
     p, rp = cfg["ppf"], cfg["ramp"]
-    sb = build_smart_beam(cfg)
+    sb = smart_beam(cfg)
     with threadpool_limits(limits=1, user_api="blas"):
         D = modal_damping(sb.mats, p["zeta_structure"])
         rr = project(sb.mats, rp["n_basis"], D)

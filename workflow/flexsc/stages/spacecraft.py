@@ -78,6 +78,8 @@ def fe_model_from_config(section: dict, blocks: dict, omega: np.ndarray, descrip
 # kg m^2, the platform about o of 3.3.1: the printed J(gamma) of Eq 3.4 (spacecraft.book.J_gamma0),
 # which the book set uses, holds it (and does not follow spacecraft.platform_inertia)
 BOOK_PLATFORM_INERTIA = (2666.7, 2666.7, 1666.7)
+# m, the hinge of wing 1 of 3.3.1, which the printed J(gamma) and D(gamma) of Eq 3.4-3.5 hold
+BOOK_R_OS = (1.0, 0.0, 0.0)
 
 
 def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
@@ -116,13 +118,16 @@ def check_spacecraft(cfg: dict, solar_wing: dict | None = None) -> None:
                  "or set spacecraft.parameter_set: fe (J(gamma) from the platform and the FE wings)")
     if "wing" in cfg:
         w = cfg["wing"]
-        if not w["mass"] > 0:
-            fail("wing.mass", f"{w['mass']} not allowed; allowed: > 0 (kg)")
         Jh = np.asarray(w["hinge_inertia"], float)
         if Jh.shape != (3,) or np.any(Jh <= 0):
             fail("wing.hinge_inertia", f"{Jh.tolist()} not allowed; allowed: 3 values > 0 (kg m^2)")
         if np.linalg.norm(w["r_os"]) == 0:
             fail("wing.r_os", "must not be zero (the two hinges would coincide)")
+        if cfg.get("parameter_set") == "book" and not np.array_equal(np.asarray(w["r_os"], float), BOOK_R_OS):
+            fail("wing.r_os", f"{list(w['r_os'])} not allowed with spacecraft.parameter_set: book; allowed: "
+                 f"{list(BOOK_R_OS)} (3.3.1). The book set uses the printed J(gamma) and D(gamma) of Eq 3.4-3.5 "
+                 "(spacecraft.book), which hold the hinge position: set spacecraft.parameter_set: fe (the hinges "
+                 "at +-r_os with the FE wings)")
     if "book" in cfg:
         b = cfg["book"]
         J0 = np.asarray(b["J_gamma0"], float)

@@ -95,7 +95,8 @@ def setup_for(cfg: dict, case: str) -> tw.TwinSetup:
                         theta0=math.radians(c.get("theta0_deg", 0.0)) if c["kind"] == "smc" else 0.0,
                         drag_viscous=cfg["drag"]["viscous"], drag_quadratic=cfg["drag"]["quadratic"],
                         seed=int(cfg["seed"]) + int(c.get("seed_offset", 0)),
-                        record_every=max(int(round(cfg["record_step"] * cfg["sample_rate_hz"])), 1))
+                        record_every=max(int(round(cfg["record_step"] * cfg["sample_rate_hz"])), 1),
+                        backend=cfg.get("backend", "fast"))
 
 
 def slew_angle(cfg: dict, plant) -> float:

@@ -44,7 +44,8 @@ from ..fe.beam import (NDOF, BeamMatrices, BeamSection, add_bending, add_inertia
                       build_mesh)
 from ..modal.complex_modes import complex_modes, first_order_matrices
 
-__all__ = ["Patch", "SmartBeam", "ReducedModel", "build_smart_beam", "host_frequencies", "spin_frequencies",
+__all__ = ["Patch", "PatchMaterial", "SmartBeamSpec", "SmartBeam", "ReducedModel", "build_smart_beam", "host_frequencies",
+           "spin_frequencies",
            "modal_damping", "reduced_model", "real_modal_basis", "tip_dofs",
            "DAMPING_MODELS", "complex_modal_damping", "spinning_modal_damping", "damping_ratios", "damped_model"]
 
@@ -73,6 +74,34 @@ class Patch:
     x_start: float     # m, from the root
 
 
+@dataclass(frozen=True)
+class PatchMaterial:
+    """The PZT patches' geometry and material (4.2.3.1, Table 4.1), SI units."""
+
+    length: float            # m, along the beam
+    width: float             # m
+    thickness: float         # m
+    E: float                 # Pa, Young's modulus
+    rho: float               # kg/m^3
+    e31: float               # C/m^2, piezoelectric stress constant (Eq 2.75)
+    eps33: float             # F/m, permittivity (Eq 2.78)
+    surface_distance: float  # m, bending neutral axis to the bonded surface
+    d31: float | None = None       # m/V, not used by the model (Table 4.1)
+    max_field: float | None = None  # V/m, largest field (Table 4.1)
+
+
+@dataclass(frozen=True)
+class SmartBeamSpec:
+    """What the FE model of the smart beam is built from (Eq 2.69-2.81): the host beam's section
+    and length, its mesh, the patch material and the patch layout."""
+
+    section: BeamSection
+    L: float                 # m
+    n_elements: int
+    patch: PatchMaterial
+    patches: tuple[Patch, ...]
+
+
 @dataclass
 class SmartBeam:
     mesh: object
@@ -89,12 +118,6 @@ class SmartBeam:
             order = {n: k for k, n in enumerate(names)}
             idx.sort(key=lambda i: order[self.patches[i].name])
         return np.asarray(idx, dtype=int)
-
-
-def _section(beam: dict) -> BeamSection:
-    return BeamSection(EI_y=beam["EI_y"], EI_z=beam["EI_z"], m=beam["m"], GJ=beam.get("GJ"),
-                       EGamma=beam.get("EGamma") or 0.0, I_s=beam.get("I_s"), e_y=beam.get("e_y", 0.0),
-                       e_z=beam.get("e_z", 0.0), EA=beam.get("EA"))
 
 
 def _hermite(xi, l):
@@ -114,19 +137,17 @@ def _partial_integrals(x0, l, a, b):
             np.einsum("q,qi->i", wx, ddH))
 
 
-def build_smart_beam(cfg: dict) -> SmartBeam:
+def build_smart_beam(spec: SmartBeamSpec) -> SmartBeam:
     """FE matrices of the beam with its patches (Eq 2.69-2.74, 2.80-2.81), chi and gamma (Eq 2.78)."""
-    beam, pc = cfg["beam"], cfg["patch"]
-    section = _section(beam)
-    mesh = build_mesh(section, beam["L"], cfg["n_elements"], root_warping="clamped")
+    section, pc = spec.section, spec.patch
+    mesh = build_mesh(section, spec.L, spec.n_elements, root_warping="clamped")
     bare = assemble(mesh)
-    lp, bw, tp, zs = pc["length"], pc["width"], pc["thickness"], pc["surface_distance"]
-    Ep, rho, e31, eps = pc["E"], pc["rho"], pc["e31"], pc["eps33"]
+    lp, bw, tp, zs = pc.length, pc.width, pc.thickness, pc.surface_distance
+    Ep, rho, e31, eps = pc.E, pc.rho, pc.e31, pc.eps33
     mp = rho * bw * tp
     zbar = zs + tp / 2
     kp = Ep * bw * tp * (zs**2 + zs * tp + tp**2 / 3)
-    patches = [Patch(p["name"], p["role"], p["face"], int(p.get("side", 1)), float(p["x_start"]))
-               for p in cfg["patches"]]
+    patches = list(spec.patches)
     N = mesh.n_free
     trip: dict[str, tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]] = \
         {k: ([], [], []) for k in ("M", "G1", "K0", "K_Omega")}

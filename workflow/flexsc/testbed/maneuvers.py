@@ -42,19 +42,36 @@ from ..core.errors import NumericalFailure
 from ..shaping import shapers as sh
 from ..spacecraft.kinematics import axis_angle_to_quat
 
-__all__ = ["bang_bang", "free_hub_modes", "VATorque", "design_va_torque", "bang_bang_angle", "RobustTorque",
+__all__ = ["BangBang", "bang_bang", "free_hub_modes", "VATorque", "design_va_torque", "bang_bang_angle", "RobustTorque",
            "robust_torque"]
 
 
-def bang_bang(t0: float, t_switch: float, t_end: float, level: float):
-    """tau(t) of the 7.3 bang-bang torque."""
-    def tau(t):
-        if t0 <= t < t_switch:
-            return level
-        if t_switch <= t < t_end:
-            return -level
+@dataclass(frozen=True)
+class BangBang:
+    """tau(t) of the 7.3 bang-bang torque: +level on [t0, t_switch), -level on [t_switch, t_end)."""
+
+    t0: float
+    t_switch: float
+    t_end: float
+    level: float
+
+    def __call__(self, t: float) -> float:
+        if self.t0 <= t < self.t_switch:
+            return self.level
+        if self.t_switch <= t < self.t_end:
+            return -self.level
         return 0.0
-    return tau
+
+    def sample(self, t: np.ndarray) -> np.ndarray:
+        """The torque at the times ``t`` (the scalar call, vectorised)."""
+        t = np.asarray(t, float)
+        return np.where((self.t0 <= t) & (t < self.t_switch), self.level,
+                        np.where((self.t_switch <= t) & (t < self.t_end), -self.level, 0.0))
+
+
+def bang_bang(t0: float, t_switch: float, t_end: float, level: float) -> BangBang:
+    """tau(t) of the 7.3 bang-bang torque."""
+    return BangBang(t0, t_switch, t_end, level)
 
 
 def bang_bang_angle(J: float, t0: float, t_switch: float, t_end: float, level: float) -> float:
@@ -87,6 +104,14 @@ class VATorque:
     def __call__(self, t: float) -> float:
         k = int(np.floor((t - self.t0) / self.dt + 1e-9))
         return float(self.levels[k]) if 0 <= k < self.levels.size else 0.0
+
+    def sample(self, t: np.ndarray) -> np.ndarray:
+        """The torque at the times ``t`` (the scalar call, vectorised)."""
+        k = np.floor((np.asarray(t, float) - self.t0) / self.dt + 1e-9).astype(np.int64)
+        inside = (k >= 0) & (k < self.levels.size)
+        out = np.zeros(k.shape)
+        out[inside] = self.levels[k[inside]]
+        return out
 
 
 def design_va_torque(plant, angle: float, t0: float, duration: float, n_intervals: int, n_modes: int,
@@ -140,6 +165,14 @@ class RobustTorque:
 
     def __call__(self, t: float) -> float:
         return float(sum(a * self.base(t - ti) for a, ti in zip(self.shaper.amplitudes, self.shaper.times)))
+
+    def sample(self, t: np.ndarray) -> np.ndarray:
+        """The torque at the times ``t`` (the scalar call, vectorised, the same order of the sum)."""
+        t = np.asarray(t, float)
+        out = np.zeros(t.shape)
+        for a, ti in zip(self.shaper.amplitudes, self.shaper.times):
+            out = out + a * self.base.sample(t - ti)
+        return out
 
 
 def robust_torque(base: VATorque, plant, order: int, mode: int = 1) -> RobustTorque | VATorque:

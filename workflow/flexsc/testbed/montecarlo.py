@@ -13,7 +13,7 @@ from typing import Mapping
 
 from . import twin as tw
 
-__all__ = ["TWIN_PARAMETERS", "dispersed_twin", "run_dispersed"]
+__all__ = ["TWIN_PARAMETERS", "PLANT_PARAMETERS", "dispersed_plant", "dispersed_twin", "run_dispersed"]
 
 # name -> (unit, what it sets)
 TWIN_PARAMETERS: dict[str, tuple[str, str]] = {
@@ -32,13 +32,13 @@ TWIN_PARAMETERS: dict[str, tuple[str, str]] = {
 }
 
 
-def dispersed_twin(plant, inst: tw.Instruments, setup: tw.TwinSetup, values: Mapping[str, float],
-                   noise_seed: int) -> tuple[object, tw.Instruments, tw.TwinSetup]:
-    """(plant, instruments, setup) of one sample: the nominal ones with ``values`` (names of
-    :data:`TWIN_PARAMETERS`, SI) applied and the sensor noise drawn from ``noise_seed``."""
-    unknown = set(values) - set(TWIN_PARAMETERS)
-    if unknown:
-        raise ValueError(f"unknown twin dispersions {sorted(unknown)}; known: {sorted(TWIN_PARAMETERS)}")
+#: the parameters of :data:`TWIN_PARAMETERS` that set the plant (the hub-plate with its patches)
+PLANT_PARAMETERS = ("plate_frequency_scale", "plate_damping", "rigid_inertia_offset")
+
+
+def dispersed_plant(plant, values: Mapping[str, float]):
+    """The plant (:class:`flexsc.structures.piezo_plate.PiezoHubPlate`) with the values of
+    :data:`PLANT_PARAMETERS` in ``values`` applied (the other names are left to the caller)."""
     v = dict(values)
     if "plate_frequency_scale" in v:
         plant = plant.with_frequency_scale(v["plate_frequency_scale"])
@@ -49,6 +49,18 @@ def dispersed_twin(plant, inst: tw.Instruments, setup: tw.TwinSetup, values: Map
         if not J > 0:
             raise ValueError(f"rigid inertia {J} kg m^2 not > 0")
         plant = replace(plant, J_total=float(J))
+    return plant
+
+
+def dispersed_twin(plant, inst: tw.Instruments, setup: tw.TwinSetup, values: Mapping[str, float],
+                   noise_seed: int) -> tuple[object, tw.Instruments, tw.TwinSetup]:
+    """(plant, instruments, setup) of one sample: the nominal ones with ``values`` (names of
+    :data:`TWIN_PARAMETERS`, SI) applied and the sensor noise drawn from ``noise_seed``."""
+    unknown = set(values) - set(TWIN_PARAMETERS)
+    if unknown:
+        raise ValueError(f"unknown twin dispersions {sorted(unknown)}; known: {sorted(TWIN_PARAMETERS)}")
+    v = dict(values)
+    plant = dispersed_plant(plant, v)
     fog = inst.fog
     if "fog_bias" in v:
         fog = replace(fog, bias_dps=math.degrees(v["fog_bias"]))

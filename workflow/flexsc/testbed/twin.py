@@ -25,6 +25,7 @@ Noise: numpy default_rng(seed), one standard-normal draw per sensor and sample.
 """
 from __future__ import annotations
 
+import math
 import time
 from collections import deque
 from dataclasses import dataclass, field, replace
@@ -68,6 +69,7 @@ class TwinSetup:
     drag_quadratic: float = 0.0          # N m s^2/rad^2
     seed: int = 0
     record_every: int = 10               # store every k-th sample
+    backend: str = "fast"                # fast: the compiled loop (flexsc.testbed.twin_fast); reference: Python
 
 
 class OpenLoopTorque:
@@ -82,6 +84,12 @@ class OpenLoopTorque:
 
     def step(self, t, theta_m, omega_f, eps_f):
         return float(self.torque(t)), np.zeros(self.nch), np.nan
+
+    def sequence(self, t: np.ndarray) -> np.ndarray:
+        """The torque at the sample times ``t`` (the profile's ``sample`` if it has one: the same
+        values as its scalar calls, vectorised)."""
+        f = getattr(self.torque, "sample", None)
+        return np.asarray(f(t), float) if f is not None else np.array([float(self.torque(x)) for x in t])
 
 
 def discrete_ppf(omega_c: np.ndarray, zeta_c: float, dt: float):
@@ -142,8 +150,19 @@ def zoh_matrices(plant, dt: float, drag_viscous: float = 0.0, wheel_lag: float =
     return E[:nz, :nz], E[:nz, nz:]
 
 
+#: the scalar histories of a run, in the order the compiled loop returns them
+RECORDED = ("theta", "omega", "theta_meas", "rate_raw", "rate_filt", "strain", "strain_raw", "strain_filt", "tau_cmd",
+            "tau_wheel", "h_wheel", "s", "tip")
+
+
 def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
-    """One run of the twin; histories sampled every ``setup.record_every`` samples (SI, rad)."""
+    """One run of the twin; histories sampled every ``setup.record_every`` samples (SI, rad).
+    ``setup.backend``: ``fast``, the compiled loop (:func:`flexsc.testbed.twin_fast.twin_loop`);
+    ``reference``, the loop below (the same arithmetic in Python, ~20x slower)."""
+    if setup.backend == "fast":
+        return _run_twin_fast(plant, controller, inst, setup)
+    if setup.backend != "reference":
+        raise ValueError(f"twin backend {setup.backend!r}; allowed: fast, reference")
     t0_wall = time.perf_counter()
     dt = setup.dt
     n = plant.n
@@ -219,5 +238,76 @@ def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
         if inst.fog.enabled:
             theta_m += w_raw * dt
     rec["t"] = keep * dt
+    rec["wall_s"] = time.perf_counter() - t0_wall
+    return rec
+
+
+def _instrument_vectors(inst: Instruments, dt: float) -> dict:
+    """The instruments as the numbers of :func:`flexsc.testbed.twin_fast.twin_loop`."""
+    fs = 1.0 / dt
+    f, st, adc, wh, amp = inst.fog, inst.strain, inst.adc, inst.wheel, inst.amplifier
+
+    def sos(lp):
+        filt = lp.make(fs)
+        return (np.zeros((0, 6)), False) if filt is None else (np.ascontiguousarray(filt.sos), True)
+
+    sos_rate, rate_on = sos(inst.lpf_rate)
+    sos_strain, strain_on = sos(inst.lpf_strain)
+    lag = wh.time_constant if wh.enabled else 0.0
+    return dict(fog=np.array([f.enabled, f.sf, f.scale_factor_error, f.bias_dps, f.noise_dps], float),
+                strain=np.array([st.enabled, st.gauge_factor, st.gauge_factor_error, st.excitation_V,
+                                 st.amplifier_gain, st.noise_V], float),
+                adc=np.array([adc.enabled, adc.full_scale_V, adc.lsb], float),
+                sos_rate=sos_rate, rate_on=rate_on, sos_strain=sos_strain, strain_on=strain_on,
+                wheel=np.array([wh.enabled, wh.torque_limit, wh.h_max, lag, wh.delay_steps if wh.enabled else 0], float),
+                amp=np.array([amp.enabled, amp.gain, amp.dac_full_scale_V, 2.0 * amp.dac_full_scale_V / 2**amp.dac_bits],
+                             float),
+                v_lo=float(amp.v_limits[0]), v_hi=float(amp.v_limits[1]), lag=lag)
+
+
+def _run_twin_fast(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
+    from .twin_fast import twin_loop
+
+    t0_wall = time.perf_counter()
+    dt, n, nch = setup.dt, plant.n, plant.B_a.shape[1]
+    nt = int(round(setup.t_end / dt)) + 1
+    iv = _instrument_vectors(inst, dt)
+    lag = iv.pop("lag")
+    Phi, Gam = zoh_matrices(plant, dt, setup.drag_viscous, lag)
+    noise = np.random.default_rng(setup.seed).standard_normal((nt, 2))
+    z = np.zeros(2 * (n + 1) + 2)
+    z[0] = setup.theta0
+    z[n + 1] = setup.omega0
+    empty2, empty1 = np.zeros((0, 0)), np.zeros(0)
+    if isinstance(controller, OpenLoopTorque):
+        mode, tau_seq, smc, target, Ad, Bd, Cv, nc = 0, controller.sequence(np.arange(nt) * dt), empty1, 0.0, \
+            empty2, empty1, np.zeros((nch, 0)), 0
+    elif isinstance(controller, SmcPpfController) and hasattr(controller.law, "gains"):
+        g, lim = controller.law.gains, controller.law.gains.torque_limit
+        smc = np.array([g.lam, float(np.ravel(g.k)[0]), g.phi, controller.law.J_nom,
+                        math.inf if lim is None else lim], float)
+        if g.error not in ("difference", "composition") or g.adaptive:
+            raise ValueError(f"twin fast backend: law error {g.error!r}, adaptive {g.adaptive}; use backend reference")
+        mode, tau_seq, target = 1, empty1, float(controller.target)
+        if controller.ppf is None:
+            Ad, Bd, Cv, nc = empty2, empty1, np.zeros((nch, 0)), 0
+        else:
+            Ad, Bd, Cv, nc = controller.Ad, controller.Bd, np.ascontiguousarray(controller.Cv), controller.ppf.n_c
+    else:
+        raise ValueError(f"twin fast backend: no compiled form of {type(controller).__name__}; use backend reference")
+    args = (np.ascontiguousarray(Phi), np.ascontiguousarray(Gam), z, nt, dt, int(setup.record_every),
+            np.asarray(plant.root_strain, float), np.asarray(plant.tip, float), n, nch, noise)
+    kw = dict(mode=mode, tau_seq=np.asarray(tau_seq, float), smc=smc, target=target, Ad=np.ascontiguousarray(Ad),
+              Bd=np.asarray(Bd, float), Cv=Cv, nc=int(nc), drag_quadratic=float(setup.drag_quadratic), **iv)
+    if twin_loop.signatures:
+        R, RV, RE = twin_loop(*args, **kw)
+    else:                                  # the first call of this process compiles or loads the cached kernel
+        from ..core.kernel_lock import kernel_compile_lock
+        from . import twin_fast
+        with kernel_compile_lock(twin_fast.__file__):
+            R, RV, RE = twin_loop(*args, **kw)
+    rec: dict[str, Any] = dict(zip(RECORDED, R))
+    rec["V"], rec["eta"] = RV, RE
+    rec["t"] = np.arange(0, nt, setup.record_every) * dt
     rec["wall_s"] = time.perf_counter() - t0_wall
     return rec
