@@ -122,7 +122,8 @@ def reference(name):
 SC_SYSTEM = results(f"system/spacecraft_{config['spacecraft']['parameter_set']}.h5")
 # the smart-beam model keys (beam, mesh, patches, voltage limit), the one list of them: every
 # smart-beam rule passes them (smart_beam.smk)
-SB_MODEL = {k: smart_beam_section(config)[k] for k in ("beam", "n_elements", "patch", "patches", "voltage_limit")}
+_SB_RESOLVED = smart_beam_section(config)
+SB_MODEL = {k: _SB_RESOLVED[k] for k in ("beam", "n_elements", "patch", "patches", "voltage_limit")}
 
 # --- spinning beams: modal-case lookups (spinning_beam.smk)
 CASES = list(config["modal_cases"])

@@ -48,7 +48,7 @@ by the stage from the bound on kappa_s and on the peak voltage of a design slew
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -229,9 +229,9 @@ def smc_law_single_axis(lam: float, k: float, phi: float, J_nom: float, error: s
     """The attitude law 6.67 (= 6.53) for one axis, from :mod:`flexsc.control.attitude_smc`
     (the same code as the 6.3 simulations), on the single-axis MRP sigma = tan(theta/4) of the
     attitude error theta (target 0): (theta, omega) -> (tau, s)."""
-    from .attitude_smc import SmcGains
+    from .attitude_smc import SmcGains, smc_torque
     return SingleAxisSmcLaw(SmcGains(lam=float(lam), k=float(k), phi=float(phi), error=error,
-                                     torque_limit=torque_limit), float(J_nom))
+                                     torque_limit=torque_limit), float(J_nom), smc_torque)
 
 
 @dataclass(frozen=True)
@@ -241,10 +241,10 @@ class SingleAxisSmcLaw:
 
     gains: object              # flexsc.control.attitude_smc.SmcGains
     J_nom: float               # kg m^2
+    torque: Callable = field(repr=False, compare=False)   # attitude_smc.smc_torque (imported where the law is made)
 
     def __call__(self, theta, omega):
-        from .attitude_smc import smc_torque
-        tau, s, _ = smc_torque(math.tan(theta / 4.0), float(omega), self.J_nom, self.gains)
+        tau, s, _ = self.torque(math.tan(theta / 4.0), float(omega), self.J_nom, self.gains)
         return tau, s
 
 

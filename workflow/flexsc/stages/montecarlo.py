@@ -100,43 +100,34 @@ def run_chunk(cfg: dict, plant, ppf: cp.PPF | None, campaign: dict, start: int, 
     every metric of the case (the CPU seconds go to ``log``: the same config gives the same
     table).  ``cfg``: the config section of the campaign's subsystem (``testbed`` or
     ``coupling``); ``plant``: the coupling plant (results/coupling/plant.h5)."""
-    if campaign.get("subsystem", "testbed") == "coupling":
-        return _coupling_chunk(cfg, plant, ppf, campaign, start, stop, log)
     case = campaign["case"]
-    design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
-    ctl = twin_controller(cfg, design, case, ppf)
-    inst = stb.instruments_from_config(cfg)
-    setup = stb.setup_for(cfg, case)
+    if campaign.get("subsystem", "testbed") == "coupling":
+        # the 6.4 slews (continuous simulation, no instruments) on dispersed plates: the law on the
+        # design inertia and the PPF designed on the nominal plate, as in the nominal run
+        def sample(values, noise_seed):
+            sim_plant = tmc.dispersed_plant(plant, values)
+            sim = stc.run_case(cfg, plant, ppf, case, sim_plant=sim_plant,
+                               theta0_offset=values.get("initial_attitude_offset", 0.0))
+            return {r["metric"]: r["value"] for r in stc.case_metrics(cfg, case, sim, sim_plant, {})}
+    else:
+        design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
+        ctl = twin_controller(cfg, design, case, ppf)
+        inst = stb.instruments_from_config(cfg)
+        setup = stb.setup_for(cfg, case)
+
+        def sample(values, noise_seed):
+            run, sim_plant = tmc.run_dispersed(design, ctl, inst, setup, values, noise_seed)
+            return _metrics(cfg, case, run, design, sim_plant)
+
     disp = dispersions_of(campaign)
     rows = []
     t_start = time.process_time()
     for i in range(start, stop):
         values, noise_seed = mc.draw_sample(disp, int(campaign["seed"]), i)
         t0 = time.process_time()
-        run, sim_plant = tmc.run_dispersed(design, ctl, inst, setup, values, noise_seed)
-        rows.append({"index": i, "noise_seed": noise_seed, **values, **_metrics(cfg, case, run, design, sim_plant)})
+        rows.append({"index": i, "noise_seed": noise_seed, **values, **sample(values, noise_seed)})
         if log is not None:
             log.debug("sample %d: %.3f s CPU %s", i, time.process_time() - t0, values)
-    if log is not None and stop > start:
-        log.info("%s samples %d-%d: %.3f s CPU per sample (run and metrics)", case, start, stop - 1,
-                 (time.process_time() - t_start) / (stop - start))
-    return pd.DataFrame(rows)
-
-
-def _coupling_chunk(cfg: dict, plant, ppf, campaign: dict, start: int, stop: int, log=None) -> pd.DataFrame:
-    """The coupling slews of 6.4 (continuous simulation, no instruments) on dispersed plates: the
-    law on the design inertia and the PPF designed on the nominal plate, as in the nominal run."""
-    case = campaign["case"]
-    disp = dispersions_of(campaign)
-    rows = []
-    t_start = time.process_time()
-    for i in range(start, stop):
-        values, noise_seed = mc.draw_sample(disp, int(campaign["seed"]), i)
-        sim_plant = tmc.dispersed_plant(plant, values)
-        sim = stc.run_case(cfg, plant, ppf, case, sim_plant=sim_plant,
-                           theta0_offset=values.get("initial_attitude_offset", 0.0))
-        metrics = {r["metric"]: r["value"] for r in stc.case_metrics(cfg, case, sim, sim_plant, {})}
-        rows.append({"index": i, "noise_seed": noise_seed, **values, **metrics})
     if log is not None and stop > start:
         log.info("%s samples %d-%d: %.3f s CPU per sample (run and metrics)", case, start, stop - 1,
                  (time.process_time() - t_start) / (stop - start))

@@ -167,22 +167,15 @@ def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
     dt = setup.dt
     n = plant.n
     nch = plant.B_a.shape[1]
-    nt = int(round(setup.t_end / dt)) + 1
     wh, amp, adc = inst.wheel, inst.amplifier, inst.adc
-    lag = wh.time_constant if wh.enabled else 0.0
-    Phi, Gam = zoh_matrices(plant, dt, setup.drag_viscous, lag)
+    nt, lag, Phi, Gam, noise, z = _run_setup(plant, inst, setup)
     nx = 2 * (n + 1)
     fs = 1.0 / dt
     f_rate = inst.lpf_rate.make(fs)
     f_strain = inst.lpf_strain.make(fs)
-    rng = np.random.default_rng(setup.seed)
-    noise = rng.standard_normal((nt, 2))
     delay = deque([0.0] * wh.delay_steps) if wh.enabled else None
     controller.reset()
 
-    z = np.zeros(nx + 2)
-    z[0] = setup.theta0
-    z[n + 1] = setup.omega0
     theta_m = setup.theta0
     rs, tip = plant.root_strain, plant.tip
     keep = np.arange(0, nt, setup.record_every)
@@ -242,8 +235,22 @@ def run_twin(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
     return rec
 
 
-def _instrument_vectors(inst: Instruments, dt: float) -> dict:
-    """The instruments as the numbers of :func:`flexsc.testbed.twin_fast.twin_loop`."""
+def _run_setup(plant, inst: Instruments, setup: TwinSetup):
+    """What both loops start from: the sample count, the wheel lag, the exact ZOH step (Phi, Gamma),
+    the seeded sensor noise (nt, 2) and the initial augmented state z."""
+    nt = int(round(setup.t_end / setup.dt)) + 1
+    lag = inst.wheel.time_constant if inst.wheel.enabled else 0.0
+    Phi, Gam = zoh_matrices(plant, setup.dt, setup.drag_viscous, lag)
+    noise = np.random.default_rng(setup.seed).standard_normal((nt, 2))
+    z = np.zeros(2 * (plant.n + 1) + 2)
+    z[0] = setup.theta0
+    z[plant.n + 1] = setup.omega0
+    return nt, lag, Phi, Gam, noise, z
+
+
+def _instrument_vectors(inst: Instruments, dt: float, lag: float) -> dict:
+    """The instruments (``lag``: the wheel lag of :func:`_run_setup`) as the numbers of
+    :func:`flexsc.testbed.twin_fast.twin_loop`."""
     fs = 1.0 / dt
     f, st, adc, wh, amp = inst.fog, inst.strain, inst.adc, inst.wheel, inst.amplifier
 
@@ -253,7 +260,6 @@ def _instrument_vectors(inst: Instruments, dt: float) -> dict:
 
     sos_rate, rate_on = sos(inst.lpf_rate)
     sos_strain, strain_on = sos(inst.lpf_strain)
-    lag = wh.time_constant if wh.enabled else 0.0
     return dict(fog=np.array([f.enabled, f.sf, f.scale_factor_error, f.bias_dps, f.noise_dps], float),
                 strain=np.array([st.enabled, st.gauge_factor, st.gauge_factor_error, st.excitation_V,
                                  st.amplifier_gain, st.noise_V], float),
@@ -262,7 +268,7 @@ def _instrument_vectors(inst: Instruments, dt: float) -> dict:
                 wheel=np.array([wh.enabled, wh.torque_limit, wh.h_max, lag, wh.delay_steps if wh.enabled else 0], float),
                 amp=np.array([amp.enabled, amp.gain, amp.dac_full_scale_V, 2.0 * amp.dac_full_scale_V / 2**amp.dac_bits],
                              float),
-                v_lo=float(amp.v_limits[0]), v_hi=float(amp.v_limits[1]), lag=lag)
+                v_lo=float(amp.v_limits[0]), v_hi=float(amp.v_limits[1]))
 
 
 def _run_twin_fast(plant, controller, inst: Instruments, setup: TwinSetup) -> dict:
@@ -270,14 +276,8 @@ def _run_twin_fast(plant, controller, inst: Instruments, setup: TwinSetup) -> di
 
     t0_wall = time.perf_counter()
     dt, n, nch = setup.dt, plant.n, plant.B_a.shape[1]
-    nt = int(round(setup.t_end / dt)) + 1
-    iv = _instrument_vectors(inst, dt)
-    lag = iv.pop("lag")
-    Phi, Gam = zoh_matrices(plant, dt, setup.drag_viscous, lag)
-    noise = np.random.default_rng(setup.seed).standard_normal((nt, 2))
-    z = np.zeros(2 * (n + 1) + 2)
-    z[0] = setup.theta0
-    z[n + 1] = setup.omega0
+    nt, lag, Phi, Gam, noise, z = _run_setup(plant, inst, setup)
+    iv = _instrument_vectors(inst, dt, lag)
     empty2, empty1 = np.zeros((0, 0)), np.zeros(0)
     if isinstance(controller, OpenLoopTorque):
         mode, tau_seq, smc, target, Ad, Bd, Cv, nc = 0, controller.sequence(np.arange(nt) * dt), empty1, 0.0, \
@@ -286,8 +286,8 @@ def _run_twin_fast(plant, controller, inst: Instruments, setup: TwinSetup) -> di
         g, lim = controller.law.gains, controller.law.gains.torque_limit
         smc = np.array([g.lam, float(np.ravel(g.k)[0]), g.phi, controller.law.J_nom,
                         math.inf if lim is None else lim], float)
-        if g.error not in ("difference", "composition") or g.adaptive:
-            raise ValueError(f"twin fast backend: law error {g.error!r}, adaptive {g.adaptive}; use backend reference")
+        if g.adaptive:
+            raise ValueError("twin fast backend: an adaptive law has no compiled form; use backend reference")
         mode, tau_seq, target = 1, empty1, float(controller.target)
         if controller.ppf is None:
             Ad, Bd, Cv, nc = empty2, empty1, np.zeros((nch, 0)), 0

@@ -6,7 +6,7 @@ The reference loop spends its time in the Python overhead of ~20 small operation
 (60 000 samples for a 60 s run at 1 kHz); the kernel runs the same arithmetic in the same order,
 so the two agree to rounding: the instruments' quantisation (A/D, D/A) can round a value that
 lies within an ulp of a step boundary to the other side, which changes that sample by one LSB
-(``tests/test_testbed.py`` compares the histories; ``tests/benchmarks/bench_twin.py`` times both).
+(``tests/test_testbed.py`` compares the histories; ``tests/benchmarks/bench_testbed.py`` times both).
 
 The controller is one of the twin's two kinds, given as numbers: an open-loop torque sequence
 (bang-bang, shaped: the torque at every sample, :meth:`OpenLoopTorque.sequence`) or the
