@@ -569,6 +569,7 @@ coupling:
   attitude_law_study:          # 6.4.3 readings of the attitude law: name -> [case without PPF, case with PPF]
     lambda_0.2_k1_phi0.001: [slew_10deg, slew_10deg_ppf]                 # the default (docs: 6.4.3 attitude law)
     printed_lambda_1: [slew_10deg_printed, slew_10deg_printed_ppf]       # lambda = 1, k = 1, Phi = 0.001 as printed (6.4.3)
+    hinf_robust: [slew_10deg_hinf, slew_10deg_hinf_ppf]                  # the 6.2 hub-plate H-infinity controller as the "robust control" (6.4.3 title)
   cases:                       # theta0: initial attitude error (deg), slewed to 0
     # 6.4.3: lambda = 0.2 with the printed k = 1, Phi = 0.001 (the reading the section's statements support,
     # docs/coupling_testbed.md, 6.4.3 attitude law); the printed lambda = 1 stays as the *_printed study cases
@@ -576,6 +577,10 @@ coupling:
     slew_10deg_ppf: {theta0_deg: 10.0, lam: 0.2, k: 1.0, phi: 0.001, ppf: true, t_end: 40.0, during: [0.0, 25.0], after: [26.0, 40.0]}
     slew_10deg_printed:     {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: false, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
     slew_10deg_printed_ppf: {theta0_deg: 10.0, lam: 1.0, k: 1.0, phi: 0.001, ppf: true, t_end: 30.0, during: [0.0, 10.0], after: [15.0, 30.0]}
+    # law hinf: the hub-plate H-infinity controller of 6.2 (results/control/hinf_hub_plate.h5, designed on the bare
+    # plate for the 0.1 N m wheel: attitude_hinf.hub_plate.torque_limit), here on the plate with the patches
+    slew_10deg_hinf:     {theta0_deg: 10.0, law: hinf, torque_limit: 0.1, ppf: false, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
+    slew_10deg_hinf_ppf: {theta0_deg: 10.0, law: hinf, torque_limit: 0.1, ppf: true, t_end: 60.0, during: [0.0, 40.0], after: [41.0, 60.0]}
     slew_60deg:     {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: false, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
     slew_60deg_ppf: {theta0_deg: 60.0, lam: 0.2, k: 0.1, phi: 0.002, ppf: true, t_end: 50.0, during: [0.0, 40.0], after: [40.0, 50.0]}
 
@@ -713,3 +718,58 @@ montecarlo:
         - {metric: tip_vibration_amplitude_mm, comparison: "<=", threshold: 1.2, relative: true}
         - {metric: voltage_max_V, comparison: "<=", threshold: 1500.0}                # V, the MFC limit (6.4.3)
         - {metric: voltage_min_V, comparison: ">=", threshold: -500.0}                # V
+    coupling_slew_10deg_hinf:  # 6.4.3 10 deg slew closed by the 6.2 H-infinity controller (law hinf), PPF off
+      subsystem: coupling
+      case: slew_10deg_hinf
+      samples: 16
+      chunk: 8
+      seed: 2021077
+      dispersions: *coupling_plate
+      requirements:
+        - {metric: attitude_reached_s, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: tip_vibration_amplitude_mm, comparison: "<=", threshold: 1.2, relative: true}
+    smc_hub_plate:             # 6.3.2.1: the 60 deg SMC slew of the bare hub-plate (results/system/hub_plate.h5)
+      subsystem: attitude_smc
+      case: hub_plate
+      samples: 16
+      chunk: 8
+      seed: 2021078
+      dispersions: &hub_plate_run
+        plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
+        plate_damping: {distribution: uniform, min: 0.002, max: 0.02}                 # 1
+        rigid_inertia_offset: {distribution: normal, mean: 0.0, std: 0.2, min: -0.5, max: 0.5}   # kg m^2 (J = 10 kg m^2)
+        initial_attitude_offset: {distribution: normal, mean: 0.0, std: 0.0087, min: -0.026, max: 0.026}  # rad
+        initial_rate: {distribution: normal, mean: 0.0, std: 1.0e-3, min: -3.0e-3, max: 3.0e-3}           # rad/s
+      requirements:
+        - {metric: settling_time_s, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: tip_vibration_amplitude_mm, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: robustness_margin_Nm, comparison: ">=", threshold: 0.0}            # N m, Eq 6.56: k >= tau_d + delta
+    hinf_hub_plate:            # 6.2: the 10 deg H-infinity slew and disturbance pulse of the bare hub-plate
+      subsystem: attitude_hinf
+      case: hub_plate
+      samples: 16
+      chunk: 8
+      seed: 2021079
+      dispersions: *hub_plate_run
+      requirements:
+        - {metric: settling_time_s, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: max_tip_displacement_mm, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: disturbance_peak_error_deg, comparison: "<=", threshold: 1.2, relative: true}
+    smc_spacecraft:            # 6.3.2.2: the three-axis SMC slew of the spacecraft with wings turning at 2 deg/s
+      subsystem: attitude_smc
+      case: spacecraft
+      samples: 8
+      chunk: 4
+      seed: 2021080
+      dispersions:
+        platform_inertia_scale: {distribution: uniform, min: 0.95, max: 1.05}        # 1
+        wing_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
+        wing_damping: {distribution: uniform, min: 0.0, max: 0.01}                   # 1 (nominal 0: spacecraft.damping_ratio)
+        wing_rate_scale: {distribution: uniform, min: 0.8, max: 1.2}                 # 1 (2 deg/s nominal)
+        initial_rate_x: {distribution: normal, mean: 0.0, std: 1.75e-4, min: -5.2e-4, max: 5.2e-4}   # rad/s (0.01 deg/s std)
+        initial_rate_y: {distribution: normal, mean: 0.0, std: 1.75e-4, min: -5.2e-4, max: 5.2e-4}   # rad/s
+        initial_rate_z: {distribution: normal, mean: 0.0, std: 1.75e-4, min: -5.2e-4, max: 5.2e-4}   # rad/s
+      requirements:
+        - {metric: settling_time_s, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: max_tip_displacement_mm, comparison: "<=", threshold: 1.2, relative: true}
+        - {metric: robustness_margin_Nm, comparison: ">=", threshold: 0.0}            # N m, Eq 6.56

@@ -90,3 +90,51 @@ def test_designed_ppf_softening_and_metrics():
     assert abs(mt.vibration_amplitude(t, y, 2.0) - 1.0) < 0.01
     assert abs(mt.oscillation_p2p_in_window(t, y, 5, 15, 2.0) - 1.0) < 0.01
     assert abs(mt.peak_to_peak_in_window(t, y, 5, 15) - 1.0) < 0.01
+
+
+def test_linear_law_closed_loop_is_the_linearised_smc(plant):
+    """A static linear law tau = -k_theta theta - c_theta omega (a controller without states)
+    closes 6.65 to the same eigenvalues as the SMC linearised in the boundary layer."""
+    from flexsc.control.hinf import Controller
+    lam, k, phi, J = 0.2, 0.1, 0.002, plant.J_total
+    ppf = cp.design_ppf(plant, zeta_c=0.4, kappa=0.5)
+    K = Controller(np.zeros((0, 0)), np.zeros((0, 2)), np.zeros((1, 0)),
+                   np.array([[-k * lam / phi, -(lam * J + k / phi)]]))
+    lin = np.sort_complex(cp.coupled_closed_loop_linear(plant, ppf, cp.LinearAttitudeLaw(K)))
+    smc = np.sort_complex(cp.coupled_closed_loop(plant, ppf, lam, k, phi, J))
+    np.testing.assert_allclose(lin, smc, rtol=1e-9, atol=1e-9)
+
+
+def test_dynamic_law_simulation_is_the_matrix_exponential(plant):
+    """With a dynamic controller (one lag state), no saturation and the voltage inside its
+    limits, simulate_coupled is the linear closed loop: theta(t) and the root strain equal
+    expm(A_cl t) x0 (A_cl of coupled_closed_loop_linear's construction, checked independently)."""
+    from scipy.linalg import expm
+
+    from flexsc.control.hinf import Controller
+    J = plant.J_total
+    # lead-lag PD: tau = -kp theta - kd omega_f, omega_f' = (omega - omega_f) / T
+    kp, kd, T = 0.05 * J, 0.4 * J, 0.05
+    K = Controller(np.array([[-1.0 / T]]), np.array([[0.0, 1.0 / T]]), np.array([[-kd]]), np.array([[-kp, 0.0]]))
+    law = cp.LinearAttitudeLaw(K)
+    ppf = cp.design_ppf(plant, zeta_c=0.4, kappa=0.5)
+    th0 = math.radians(1.0)
+    run = cp.simulate_coupled(plant, law, ppf, th0, 8.0, v_limits=(-1e9, 1e9), max_step=0.05, output_step=0.5)
+    M, C, Kq = cp.second_order_matrices(plant, ppf)
+    N = M.shape[0]
+    A = np.block([[np.zeros((N, N)), np.eye(N)], [-np.linalg.solve(M, Kq), -np.linalg.solve(M, C)]])
+    b = np.concatenate([np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])])
+    Acl = np.zeros((2 * N + 1, 2 * N + 1))
+    Acl[:2 * N, :2 * N] = A + np.outer(b, [-kp] + [0.0] * (2 * N - 1))
+    Acl[:2 * N, 2 * N] = -kd * b
+    Acl[2 * N, N], Acl[2 * N, 2 * N] = 1.0 / T, -1.0 / T
+    x0 = np.zeros(2 * N + 1)
+    x0[0] = th0
+    X = np.array([expm(Acl * t) @ x0 for t in run["t"]])
+    np.testing.assert_allclose(run["theta"], X[:, 0], atol=1e-9 * th0 + 1e-12)
+    # the strain to the integrator's absolute tolerance on eta (atol 1e-10 against |eta| ~ 1e-5)
+    np.testing.assert_allclose(run["root_strain"], X[:, 1:1 + plant.n] @ plant.root_strain,
+                               atol=1e-5 * np.abs(run["root_strain"]).max())
+    assert np.isnan(run["s"]).all()
+    ev = cp.coupled_closed_loop_linear(plant, ppf, law)
+    np.testing.assert_allclose(np.sort_complex(ev), np.sort_complex(np.linalg.eigvals(Acl)), rtol=1e-9, atol=1e-12)

@@ -81,7 +81,7 @@ def test_summary_table_shares_and_intervals():
     samples = pd.DataFrame({"index": range(10), "attitude_reached_s": [40.0] * 7 + [50.0, 60.0, np.nan]})
     camp = {"dispersions": {}, "requirements": [{"metric": "attitude_reached_s", "comparison": "<=",
                                                   "threshold": 1.2, "relative": True}]}
-    t = sm.summary_table(samples, camp, {"attitude_reached_s": 40.0})
+    t = sm.summary_table(samples, camp, {"attitude_reached_s": 40.0}, {"attitude_reached_s": "s"})
     row = t.iloc[0]
     assert (row["limit"], row["met"], row["share"]) == (48.0, 7, 0.7)
     assert (row["ci_low"], row["ci_high"]) == pytest.approx(_wilson(7, 10, 1.959963984540054))
@@ -167,4 +167,77 @@ def test_a_coupling_campaign_refuses_an_instrument_dispersion(default_config):
     camp = cfg["montecarlo"]["campaigns"]["coupling_slew_10deg_ppf"]
     camp["dispersions"] = {**camp["dispersions"], "fog_bias": {"distribution": "uniform", "min": 0.0, "max": 1e-4}}
     with pytest.raises(ConfigError, match=r"montecarlo\.campaigns\.coupling_slew_10deg_ppf\.dispersions\.fog_bias"):
+        check_montecarlo(cfg)
+
+
+def test_hub_plate_smc_campaign_nominal_sample_is_the_nominal_run():
+    """A 6.3.2.1 campaign (attitude_smc hub_plate): a sample with no dispersed value is the
+    nominal run to the bit; a dispersed plate and initial state reach the run (the law keeps J_nom);
+    the chunks change nothing."""
+    import copy
+
+    import yaml
+
+    from flexsc.stages import attitude_smc as sas
+    from test_attitude_smc import synthetic_hub_plate
+
+    cfg = copy.deepcopy(yaml.safe_load(open("config/config.yaml"))["attitude_smc"])
+    cfg["hub_plate"] = {**cfg["hub_plate"], "duration": 6.0}
+    hp = synthetic_hub_plate()
+    camp = {"subsystem": "attitude_smc", "case": "hub_plate", "seed": 5, "dispersions": {
+        "plate_frequency_scale": {"distribution": "uniform", "min": 0.9, "max": 1.1},
+        "rigid_inertia_offset": {"distribution": "uniform", "min": -0.5, "max": 0.5},
+        "initial_attitude_offset": {"distribution": "uniform", "min": -0.02, "max": 0.02}}}
+    sample = sm._sampler(cfg, hp, None, camp, None, None)
+    plant, run = sas.run_hub_plate(hp, cfg)
+    nominal = sm.nominal_metrics(sas.hub_plate_metrics(run, cfg, {}, 2 * math.pi / plant.omega[0]))
+    got = sample({}, 0)
+    assert got.keys() == nominal.keys()
+    assert all(got[k] == nominal[k] or (math.isnan(got[k]) and math.isnan(nominal[k])) for k in got)
+    moved = sample({"rigid_inertia_offset": 0.5, "initial_attitude_offset": 0.02}, 0)
+    assert moved["max_tip_displacement_mm"] != nominal["max_tip_displacement_mm"]
+    one = sm.run_chunk(cfg, hp, None, camp, 0, 2)
+    two = pd.concat([sm.run_chunk(cfg, hp, None, camp, i, i + 1) for i in (0, 1)], ignore_index=True)
+    assert one.to_csv(index=False, float_format="%.17g") == two.to_csv(index=False, float_format="%.17g")
+    assert one["max_tip_displacement_mm"].notna().all() and one["max_tip_displacement_mm"].nunique() == 2
+
+
+def test_dispersed_spacecraft_model():
+    """The spacecraft dispersions scale the platform inertia and the wing frequencies, set the
+    damping, leave the nominal model alone, and unknown names are refused."""
+    from flexsc.spacecraft import montecarlo as scmc
+    from flexsc.stages.spacecraft import book_model_from_config
+    import yaml
+
+    model = book_model_from_config(yaml.safe_load(open("config/config.yaml"))["spacecraft"])
+    J0, om0 = model.J_fixed.copy(), model.omega.copy()
+    m = scmc.dispersed_model(model, {"platform_inertia_scale": 1.05, "wing_frequency_scale": 0.9,
+                                     "wing_damping": 0.005, "initial_rate_x": 1e-4})
+    np.testing.assert_allclose(m.J_fixed, 1.05 * J0)
+    np.testing.assert_allclose(m.omega, 0.9 * om0)
+    np.testing.assert_allclose(np.diag(m.Lam2), (0.9 * om0) ** 2)
+    assert np.all(m.zeta == 0.005) and np.all(model.J_fixed == J0) and np.all(model.omega == om0)
+    np.testing.assert_array_equal(scmc.initial_rate_offset({"initial_rate_x": 1e-4}), [1e-4, 0.0, 0.0])
+    with pytest.raises(ValueError, match="unknown spacecraft dispersions"):
+        scmc.dispersed_model(model, {"hub_mass": 1.0})
+
+
+@pytest.mark.parametrize("campaign, edit, key", [
+    ("smc_hub_plate", {"dispersions": {"wing_rate_scale": {"distribution": "uniform", "min": 0.9, "max": 1.1}}},
+     r"smc_hub_plate\.dispersions\.wing_rate_scale"),
+    ("smc_spacecraft", {"dispersions": {"plate_damping": {"distribution": "uniform", "min": 0.0, "max": 0.01}}},
+     r"smc_spacecraft\.dispersions\.plate_damping"),
+    ("hinf_hub_plate", {"requirements": [{"metric": "attitude_reached_s", "comparison": "<=", "threshold": 40.0}]},
+     r"hinf_hub_plate\.requirements\[0\]\.metric"),
+    ("hinf_hub_plate", {"case": "spacecraft"}, r"hinf_hub_plate\.case"),
+])
+def test_attitude_campaigns_refuse_what_their_run_does_not_have(default_config, campaign, edit, key):
+    import copy
+
+    from flexsc.io.config import ConfigError
+    from flexsc.stages.montecarlo import check_montecarlo
+
+    cfg = copy.deepcopy(default_config)
+    cfg["montecarlo"]["campaigns"][campaign].update(edit)
+    with pytest.raises(ConfigError, match=key):
         check_montecarlo(cfg)

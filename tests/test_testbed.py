@@ -155,7 +155,11 @@ def test_config_checks_name_the_key():
             ("testbed", stt.check_testbed, ("instruments", "lpf_rate", "cutoff_hz"), 600.0,
              "testbed.instruments.lpf_rate.cutoff_hz"),
             ("testbed", stt.check_testbed, ("bang_bang", "level"), 0.2, "testbed.bang_bang.level"),
-            ("testbed", stt.check_testbed, ("bang_bang", "t_switch"), 15.0, "testbed.bang_bang.t_switch")]:
+            ("testbed", stt.check_testbed, ("bang_bang", "t_switch"), 15.0, "testbed.bang_bang.t_switch"),
+            # the H-infinity law has no sliding-mode gains; the SMC needs them; the PPF design slew is an SMC slew
+            ("coupling", stc.check_coupling, ("cases", "slew_10deg_hinf", "lam"), 0.2, "coupling.cases.slew_10deg_hinf.lam"),
+            ("coupling", stc.check_coupling, ("cases", "slew_10deg", "law"), "hinf", "coupling.cases.slew_10deg.lam"),
+            ("coupling", stc.check_coupling, ("ppf", "design_case"), "slew_10deg_hinf_ppf", "coupling.ppf.design_case")]:
         c = copy.deepcopy(cfg[section])
         node = c
         for k in path[:-1]:

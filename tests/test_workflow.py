@@ -384,9 +384,14 @@ def _check_twin_metrics(m, cases, cfg_cases, v_limits, torque_limit):
 def test_coupling_metrics(built, cfg):
     c = cfg["coupling"]
     m, _ = _metrics(built, "coupling_metrics")
+    # |tau| <= k of the SMC law; the H-infinity cases' torque limit
     _check_twin_metrics(m, ["slew_10deg", "slew_10deg_ppf", "slew_10deg_printed", "slew_10deg_printed_ppf",
-                            "slew_60deg", "slew_60deg_ppf"], c["cases"],
-                        c["voltage_limits"], lambda case: c["cases"][case]["k"])     # |tau| <= k of the SMC law
+                            "slew_10deg_hinf", "slew_10deg_hinf_ppf", "slew_60deg", "slew_60deg_ppf"], c["cases"],
+                        c["voltage_limits"], lambda case: c["cases"][case].get("k", c["cases"][case].get("torque_limit")))
+    # the 6.2 H-infinity law closes a stable loop on the patched plate and its PPF damps the plate after the slew
+    assert m["slew_10deg_hinf_ppf"]["root_strain_amplitude_after_microstrain"] < \
+        0.1 * m["slew_10deg_hinf"]["root_strain_amplitude_after_microstrain"]
+    assert np.isnan(m["slew_10deg_hinf"]["boundary_layer_entry_s"])
     # the PPF damps the plate after the fast 10 deg slew (by orders of magnitude; after the slow 60 deg slew
     # the residual strain is tiny either way, 0.02-0.1 microstrain, and not compared)
     assert m["slew_10deg_ppf"]["root_strain_amplitude_after_microstrain"] < \
@@ -443,5 +448,7 @@ def test_chapter_4_and_7_studies(built):
     assert {"smc", "smc_ppf"} <= set(win.case) and (win.value > 0).all()     # and their ratio per window
     law = pd.read_csv(t / "coupling_attitude_law_study.csv")
     assert len(law) >= 2 and (law.attitude_reached_s > 0).all()
+    hinf = law.set_index("reading").loc["hinf_robust"]          # the "robust control" reading (6.2 H-infinity law)
+    assert hinf.voltage_inside_limits and hinf.time_unchanged_5pc and np.isnan(hinf.voltage_min_V)
 
 

@@ -72,3 +72,7 @@ montecarlo:                          # Monte Carlo: 2 samples in chunks of 1 per
     twin_shaped: {samples: 2, chunk: 1}
     coupling_slew_10deg_ppf: {samples: 2, chunk: 1}
     coupling_slew_10deg: {samples: 2, chunk: 1}
+    coupling_slew_10deg_hinf: {samples: 2, chunk: 1}
+    smc_hub_plate: {samples: 2, chunk: 1}
+    hinf_hub_plate: {samples: 2, chunk: 1}
+    smc_spacecraft: {samples: 2, chunk: 1}

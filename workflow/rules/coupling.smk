@@ -6,15 +6,16 @@ COUPLING_CASES = list(COUPLING["cases"])
 COUPLING_BOOK = reference("book_values_coupling.yaml")
 COUPLING_PLANT = results("coupling/plant.h5")
 # params of coupling_plant: the keys the plant, the PPF design and its Eq 6.65 eigenvalues read (every
-# case's law and PPF flag; the design case's slew too), not the cases' windows or the metrics; the
+# SMC case's law and PPF flag; the design case's slew too; the law: hinf cases' eigenvalues go with their
+# simulations), not the cases' windows or the metrics; the
 # plate's damping reaches it through results/system/hub_plate.h5 (hub_plate.damping_ratio).  The cases
 # in name order: an overlay that touches one case moves it first in the merged config
 COUPLING_DESIGN_CASE = COUPLING["ppf"]["design_case"]
 COUPLING_PLANT_CFG = {
     **{k: COUPLING[k] for k in ("n_modes", "patches", "ppf", "voltage_limits", "solver")},
-    "cases": {name: {k: c[k] for k in ("lam", "k", "phi", "ppf")
+    "cases": {name: {k: c[k] for k in ("law", "lam", "k", "phi", "ppf")
                      + (("theta0_deg", "torque_limit") if name == COUPLING_DESIGN_CASE else ()) if k in c}
-              for name, c in sorted(COUPLING["cases"].items())},
+              for name, c in sorted(COUPLING["cases"].items()) if c.get("law", "smc") == "smc"},
 }
 
 
@@ -44,6 +45,9 @@ rule coupling_sim:
     input:
         plant=COUPLING_PLANT,
         book=COUPLING_BOOK,
+        # the 6.2 H-infinity controller for a law: hinf case (6.4.3's "robust control"), none for the SMC
+        controller=lambda w: (results("control/hinf_hub_plate.h5")
+                              if COUPLING["cases"][w.coupling_case].get("law") == "hinf" else []),
     output:
         sim=results("coupling/sim/{coupling_case}.h5"),
         metrics=results("coupling/metrics/{coupling_case}.csv"),

@@ -6,18 +6,38 @@ from flexsc.control.montecarlo import chunk_names as _mc_chunk_names   # a numer
 
 MONTECARLO = config["montecarlo"]
 MC_CAMPAIGNS = MONTECARLO["campaigns"]
+# per campaign: the artefact its runs start from (the coupling plant for the twin and the 6.4 slews,
+# the bare hub-plate for 6.2 / 6.3.2.1, the spacecraft system for 6.3.2.2), the H-infinity design
+# if its law is one, the nominal run's metrics, and the config its runs read (of an attitude
+# subsystem only the named run's subsection)
+_MC_PLANTS = {("attitude_smc", "spacecraft"): SC_SYSTEM, ("attitude_smc", "hub_plate"): results("system/hub_plate.h5"),
+              ("attitude_hinf", "hub_plate"): results("system/hub_plate.h5")}
+_MC_NOMINAL = {"testbed": "testbed/metrics/{case}.csv", "coupling": "coupling/metrics/{case}.csv",
+               "attitude_smc": "attitude/metrics/smc_{case}.csv", "attitude_hinf": "attitude/metrics/hinf_{case}.csv"}
+_MC_RUN_SECTIONS = ("hub_plate", "spacecraft", "spacecraft_tv", "metrics_cases")
+MC_INPUTS = {
+    name: {"plant": _MC_PLANTS.get((c["subsystem"], c["case"]), COUPLING_PLANT),
+           "controller": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf"
+                          or (c["subsystem"] == "coupling" and config["coupling"]["cases"][c["case"]].get("law") == "hinf")
+                          else []),
+           "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
+           "cfg": (config[c["subsystem"]] if c["subsystem"] in ("testbed", "coupling") else
+                   {k: v for k, v in config[c["subsystem"]].items() if k not in _MC_RUN_SECTIONS or k == c["case"]})}
+    for name, c in MC_CAMPAIGNS.items()
+}
 
 
 rule montecarlo_chunk:
     input:
-        plant=results("coupling/plant.h5"),
+        plant=lambda w: MC_INPUTS[w.campaign]["plant"],
+        controller=lambda w: MC_INPUTS[w.campaign]["controller"],
     output:
         results("montecarlo/{campaign}/chunks/{chunk}.csv"),
     wildcard_constraints:
         campaign="|".join(MC_CAMPAIGNS) or "no-campaign",
         chunk=r"\d{7}-\d{7}",
     params:
-        cfg=lambda w: config[MC_CAMPAIGNS[w.campaign]["subsystem"]],
+        cfg=lambda w: MC_INPUTS[w.campaign]["cfg"],
         campaign=lambda w: MC_CAMPAIGNS[w.campaign],
     log:
         logs("montecarlo/{campaign}/chunk_{chunk}.log"),
@@ -39,7 +59,7 @@ rule montecarlo_gather:
     input:
         chunks=lambda w: [results(f"montecarlo/{w.campaign}/chunks/{c}.csv")
                           for c in _mc_chunk_names(int(MC_CAMPAIGNS[w.campaign]["samples"]), int(MC_CAMPAIGNS[w.campaign]["chunk"]))],
-        nominal=lambda w: results(f"{MC_CAMPAIGNS[w.campaign]['subsystem']}/metrics/{MC_CAMPAIGNS[w.campaign]['case']}.csv"),
+        nominal=lambda w: MC_INPUTS[w.campaign]["nominal"],
     output:
         samples=report_file(results("montecarlo/{campaign}/samples.csv")),
         summary=report_file(results("montecarlo/{campaign}/summary.csv")),

@@ -182,8 +182,8 @@ properties:
           additionalProperties: false
           required: [subsystem, case, samples, chunk, seed, dispersions]
           properties:
-            subsystem: {enum: [testbed, coupling], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin, instruments on) or coupling (the 6.4 slews, no instruments: plant dispersions and the initial attitude only)"}
-            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (for the twin: not ideal)"}
+            subsystem: {enum: [testbed, coupling, attitude_smc, attitude_hinf], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin, instruments on), coupling (the 6.4 slews, no instruments: plant dispersions and the initial attitude only), attitude_smc (the 6.3.2 SMC runs: hub_plate or spacecraft) or attitude_hinf (the 6.2 H-infinity run: hub_plate)"}
+            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (for the twin: not ideal); for attitude_smc hub_plate or spacecraft, for attitude_hinf hub_plate"}
             samples: {type: integer, minimum: 2, maximum: 10000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "number of samples, [2, 1e7]"}
             chunk: {type: integer, minimum: 1, maximum: 1000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "samples per job, [1, 1e6]"}
             seed: {type: integer, minimum: 0, maximum: 4294967295, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "campaign seed: sample i draws from numpy default_rng([seed, i])"}
@@ -205,6 +205,13 @@ properties:
                   wheel_time_constant: {$ref: "#/$defs/dispersion_s", description: "reaction-wheel torque lag"}
                   initial_attitude_offset: {$ref: "#/$defs/dispersion_rad", description: "added to the initial hub angle"}
                   initial_rate: {$ref: "#/$defs/dispersion_rad_s", description: "initial hub rate"}
+                  platform_inertia_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft: the platform inertia times this factor"}
+                  wing_frequency_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft: every wing cantilever frequency times this factor"}
+                  wing_damping: {$ref: "#/$defs/dispersion_1", description: "spacecraft: modal damping ratio of every wing coordinate"}
+                  wing_rate_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft: the wings' rotation rate times this factor"}
+                  initial_rate_x: {$ref: "#/$defs/dispersion_rad_s", description: "spacecraft: added to the initial body rate about x"}
+                  initial_rate_y: {$ref: "#/$defs/dispersion_rad_s", description: "spacecraft: added to the initial body rate about y"}
+                  initial_rate_z: {$ref: "#/$defs/dispersion_rad_s", description: "spacecraft: added to the initial body rate about z"}
             requirements:
               type: array
               default: []
@@ -311,12 +318,13 @@ properties:
         additionalProperties:
           type: object
           additionalProperties: false
-          required: [theta0_deg, lam, k, phi, ppf, t_end, during, after]
+          required: [theta0_deg, ppf, t_end, during, after]
           properties:
             theta0_deg: {type: number, minimum: -180, maximum: 180, unit: "deg", source: "6.4.3 (10 deg), 6.4.4 (60 deg)", description: "initial attitude error"}
-            lam: {type: number, exclusiveMinimum: 0, maximum: 100, unit: "1/s", source: "6.4.3, 6.4.4", description: "sliding-surface gain lambda"}
-            k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, unit: "N m", source: "6.4.3, 6.4.4", description: "switching gain"}
-            phi: {type: number, exclusiveMinimum: 0, maximum: 10, unit: "rad/s", source: "6.4.3, 6.4.4", description: "boundary layer Phi"}
+            law: {type: string, enum: [smc, hinf], default: smc, unit: "-", source: "6.4.3 (\"robust control\"; docs/coupling_testbed.md, 6.4.3 attitude law)", description: "attitude law: smc, the sliding mode of Eq 6.67 (lam, k, phi required); hinf, the hub-plate H-infinity controller of 6.2 (results/control/hinf_hub_plate.h5; lam, k, phi refused)"}
+            lam: {type: number, exclusiveMinimum: 0, maximum: 100, unit: "1/s", source: "6.4.3, 6.4.4", description: "sliding-surface gain lambda (law smc)"}
+            k: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, unit: "N m", source: "6.4.3, 6.4.4", description: "switching gain (law smc)"}
+            phi: {type: number, exclusiveMinimum: 0, maximum: 10, unit: "rad/s", source: "6.4.3, 6.4.4", description: "boundary layer Phi (law smc)"}
             ppf: {type: boolean, unit: "-", source: "6.4.3, 6.4.4", description: "with PPF (coupling control) or the attitude law alone"}
             torque_limit: {anyOf: [{type: number, exclusiveMinimum: 0}, {type: "null"}], unit: "N m", source: "invented: the book's law is unlimited", description: "optional torque limit, > 0, or null: unlimited"}
             t_end: {type: number, exclusiveMinimum: 0, maximum: 600, unit: "s", source: "Figs 6.22-6.32", description: "simulated time"}

@@ -5,7 +5,6 @@ import _checkout  # noqa: F401  (the checkout's flexsc first)
 import numpy as np
 import pandas as pd
 
-from flexsc.control import hinf as H
 from flexsc.control.metrics import metric_rows
 from flexsc.io.artefacts import load, write_h5, write_table
 from flexsc.io.rule_io import rule_log
@@ -17,24 +16,14 @@ SIM_KEYS = ("t", "torque", "error", "rate", "theta", "target", "tip", "strain", 
             "gamma", "target_euler")
 
 
-def _controller(art):
-    return H.Controller(*(np.asarray(art[f"controller/{k}"], float) for k in "ABCD"))
-
-
-def _design_summary(art):
-    return {"gamma": float(art["gamma"]), "gamma_opt": float(art["gamma_opt"]) if "gamma_opt" in art else np.nan,
-            "norm_own": float(art["closed_loop_norm"]),
-            **({"certified_radius": float(art["certified_radius"])} if "certified_radius" in art else {})}
-
-
 def main(snakemake):
     with rule_log(snakemake) as log:
         p = snakemake.params
         cfg = dict(p.cfg)
         kind = p.kind
         design = load(snakemake.input.design)
-        K = _controller(design)
-        dsum = _design_summary(design)
+        K = stage.controller_from_h5(design)
+        dsum = stage.design_summary(design)
         tol = cfg["tolerances"]
         data = {}
         if kind == "hub_plate":
@@ -66,7 +55,7 @@ def main(snakemake):
                 kw = dict(wing_rate_dps=float(c["wing_rate_dps"]), gamma0_deg=float(c["gamma0_deg"]), tol=tol,
                           disturbance=c["disturbance"])
                 s = stage.simulate_spacecraft(model, K, c, **kw)
-                sn = stage.simulate_spacecraft(model, _controller(load(snakemake.input.nominal)), c, **kw)
+                sn = stage.simulate_spacecraft(model, stage.controller_from_h5(load(snakemake.input.nominal)), c, **kw)
                 t_d = float(c["disturbance"]["start"])
                 vals = stage.spacecraft_metrics(s, dsum, slew, grid, disturbance_start=t_d)
                 vn = stage.spacecraft_metrics(sn, dsum, slew, disturbance_start=t_d)

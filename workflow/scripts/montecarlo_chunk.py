@@ -2,9 +2,8 @@
 campaign seed and its index alone) -> results/montecarlo/<campaign>/chunks/<start>-<stop>.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-from flexsc.io.artefacts import load, write_table
+from flexsc.io.artefacts import write_table
 from flexsc.io.rule_io import rule_log
-from flexsc.stages import coupling as stc
 from flexsc.stages import montecarlo as stage
 
 
@@ -12,11 +11,10 @@ def main(smk):
     with rule_log(smk) as log:
         campaign = dict(smk.params.campaign)
         start, stop = (int(x) for x in smk.wildcards.chunk.split("-"))
-        art = load(smk.input.plant)
-        table = stage.run_chunk(dict(smk.params.cfg), stc.plant_from_data(art["plant"]),
-                                stc.ppf_from_data(art["ppf"]), campaign, start, stop, log=log)
+        inputs = stage.load_inputs(campaign, smk.input.plant, smk.input.controller[0] if smk.input.controller else None)
+        table = stage.run_chunk(dict(smk.params.cfg), campaign=campaign, start=start, stop=stop, log=log, **inputs)
         write_table(smk.output[0], table, config={"campaign": campaign, campaign["subsystem"]: dict(smk.params.cfg)},
-                    inputs=[smk.input.plant])
+                    inputs=[smk.input.plant, *smk.input.controller])
 
 
 if __name__ == "__main__":

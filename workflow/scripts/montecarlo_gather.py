@@ -16,9 +16,11 @@ def main(smk):
         samples = samples.sort_values("index", kind="stable").reset_index(drop=True)
         if list(samples["index"]) != list(range(int(campaign["samples"]))):
             raise ValueError(f"chunks of {smk.wildcards.campaign} do not hold samples 0..{campaign['samples'] - 1}")
-        nominal = stage.nominal_metrics(pd.read_csv(smk.input.nominal, comment="#"))
-        summary = stage.summary_table(samples, campaign, nominal, float(smk.params.confidence), str(smk.params.interval))
-        corr = stage.correlation_table(samples, campaign)
+        table = pd.read_csv(smk.input.nominal, comment="#")
+        units = stage.metric_units(table)
+        summary = stage.summary_table(samples, campaign, stage.nominal_metrics(table), units,
+                                      float(smk.params.confidence), str(smk.params.interval))
+        corr = stage.correlation_table(samples, campaign, units)
         log.info("%s: %d samples\n%s", smk.wildcards.campaign, len(samples), summary.to_string())
         cfg = {"campaign": campaign, "confidence": smk.params.confidence, "interval": smk.params.interval}
         inputs = [*smk.input.chunks, smk.input.nominal]

@@ -25,7 +25,9 @@ which is Eq 6.62 with the gain taken as G Omega_c^2 1 (the printed Omega^2 - B_a
 inconsistent dimensions, guide erratum 9).  ``stability_margin_662`` returns the smallest
 eigenvalue of the symmetric part of Omega^-1 S Omega^-1 (> 0: the condition holds); the
 closed-loop eigenvalues of Eq 6.61 (hub clamped) and of 6.65 (hub free, linearised attitude
-law) are computed by :func:`clamped_closed_loop` and :func:`coupled_closed_loop`.
+law) are computed by :func:`clamped_closed_loop` and :func:`coupled_closed_loop`; with a linear
+dynamic attitude law (the H-infinity controller of 6.2 as 6.4.3's "robust control") by
+:func:`coupled_closed_loop_linear`.
 
 Static softening.  At zero frequency every compensator passes the sensor signal (eps_j = y),
 so the loop adds the static stiffness -B_a (sum_j g_j) B_s^T, g_j = G_j Omega_cj^2 (V per unit
@@ -49,13 +51,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from .hinf import Controller
+
 __all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_decay_rate", "modal_damping_6_61",
            "design_ppf_decay", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
-           "second_order_matrices", "simulate_coupled", "smc_law_single_axis", "slew_mrp"]
+           "coupled_closed_loop_linear", "second_order_matrices", "simulate_coupled", "smc_law_single_axis",
+           "LinearAttitudeLaw", "slew_mrp"]
 
 
 @dataclass(frozen=True)
@@ -219,6 +225,42 @@ def coupled_closed_loop(plant, ppf: PPF | None, lam: float, k: float, phi: float
     return np.linalg.eigvals(_first_order(M, C, K))
 
 
+def coupled_closed_loop_linear(plant, ppf: PPF | None, law: "LinearAttitudeLaw") -> np.ndarray:
+    """Eigenvalues of Eq 6.65 closed by a linear dynamic attitude law (``law``: x_K' = A_K x_K +
+    B_K y, tau = C_K x_K + D_K y, y = [theta; theta']), torque unsaturated: the plant, the
+    compensators and the controller states together."""
+    M, C, K = second_order_matrices(plant, ppf)
+    A = _first_order(M, C, K)
+    N = M.shape[0]
+    B = np.concatenate([np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])])[:, None]
+    Cy = np.zeros((2, 2 * N))
+    Cy[0, 0], Cy[1, N] = 1.0, 1.0
+    k = law.controller
+    Acl = np.block([[A + B @ k.D @ Cy, B @ k.C], [k.B @ Cy, k.A]])
+    return np.linalg.eigvals(Acl)
+
+
+@dataclass(frozen=True)
+class LinearAttitudeLaw:
+    """A linear dynamic attitude law on the measured y = [theta; theta'] (attitude error and
+    rate): x_K' = A_K x_K + B_K y, tau = C_K x_K + D_K y, x_K(0) = 0.  ``controller`` is any
+    object with the matrices A, B, C, D (a :class:`flexsc.control.hinf.Controller`)."""
+
+    controller: "Controller"
+
+    @property
+    def n_states(self) -> int:
+        return int(np.shape(self.controller.A)[0])
+
+    def torque(self, xk, theta: float, omega: float) -> float:
+        k = self.controller
+        return float((k.C @ xk + k.D @ np.array([theta, omega]))[0])
+
+    def derivative(self, xk, theta: float, omega: float) -> np.ndarray:
+        k = self.controller
+        return k.A @ xk + k.B @ np.array([theta, omega])
+
+
 def slew_mrp(theta):
     """Single-axis MRP of the attitude error, sigma = tan(theta / 4)."""
     return np.tan(np.asarray(theta) / 4.0)
@@ -248,17 +290,21 @@ class SingleAxisSmcLaw:
         return tau, s
 
 
-def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end: float,
+def simulate_coupled(plant, law, ppf: PPF | None, theta0: float, t_end: float,
                      v_limits=(-500.0, 1500.0), torque_limit: float | None = None, drag: float = 0.0,
                      rtol: float = 1e-8, atol: float = 1e-10, output_step: float = 0.01,
                      max_step: float = 0.01) -> dict:
     """The coupled slew of Eq 6.63 (single axis, error coordinates: theta0 -> 0), the attitude
-    law ``law(theta, omega) -> (tau, s)`` and, if given, the PPF with saturated voltages.
-    Continuous time (the 'ideal' simulation); raises if the integrator fails."""
+    law and, if given, the PPF with saturated voltages.  ``law`` is a static law
+    ``law(theta, omega) -> (tau, s)`` (the SMC of 6.67) or a :class:`LinearAttitudeLaw` (its
+    states integrated with the plant; s is NaN).  Continuous time (the 'ideal' simulation);
+    raises if the integrator fails."""
     from scipy.integrate import solve_ivp
 
     n = plant.n
     nc = 0 if ppf is None else ppf.n_c
+    nk = law.n_states if isinstance(law, LinearAttitudeLaw) else 0
+    N = 1 + n + nc
     Mi = np.linalg.inv(plant.mass_matrix())
     Om2 = plant.omega**2
     c2 = 2 * plant.zeta * plant.omega
@@ -266,7 +312,10 @@ def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end
 
     def inputs(x):
         th, om = x[0], x[1 + n + nc]
-        tau, s = law(th, om)
+        if nk:
+            tau, s = law.torque(x[2 * N:], th, om), math.nan
+        else:
+            tau, s = law(th, om)
         if torque_limit is not None:
             tau = float(np.clip(tau, -torque_limit, torque_limit))
         if ppf is not None:
@@ -276,8 +325,7 @@ def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end
         return tau, s, V
 
     def f(t, x):
-        N = 1 + n + nc
-        q, qd = x[:N], x[N:]
+        q, qd = x[:N], x[N:2 * N]
         eta, etad = q[1:1 + n], qd[1:1 + n]
         tau, _, V = inputs(x)
         rhs = np.empty(1 + n)
@@ -289,11 +337,12 @@ def simulate_coupled(plant, law: Callable, ppf: PPF | None, theta0: float, t_end
         out[N:N + 1 + n] = acc
         if nc:
             eps, epsd = q[1 + n:], qd[1 + n:]
-            out[N + 1 + n:] = -2 * ppf.zeta_c * ppf.omega_c * epsd - ppf.omega_c**2 * (eps - ppf.B_s @ eta)
+            out[N + 1 + n:2 * N] = -2 * ppf.zeta_c * ppf.omega_c * epsd - ppf.omega_c**2 * (eps - ppf.B_s @ eta)
+        if nk:
+            out[2 * N:] = law.derivative(x[2 * N:], q[0], qd[0])
         return out
 
-    N = 1 + n + nc
-    x0 = np.zeros(2 * N)
+    x0 = np.zeros(2 * N + nk)
     x0[0] = theta0
     t_out = np.arange(0.0, t_end + 0.5 * output_step, output_step)
     sol = solve_ivp(f, (0.0, t_end), x0, method="DOP853", t_eval=t_out, rtol=rtol, atol=atol, max_step=max_step)

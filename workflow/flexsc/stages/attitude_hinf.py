@@ -201,12 +201,15 @@ def frozen_grid(model, K: H.Controller, sc_cfg: dict, P_of_gamma) -> dict:
 
 # ------------------------------------------------------------------ simulations
 def simulate_hub_plate(hp: HubPlate, K: H.Controller, c: dict, *, slew_deg: float, disturbance=None,
-                       tol: dict) -> dict:
+                       tol: dict, theta0_offset: float = 0.0, rate0: float = 0.0) -> dict:
     """Closed loop of the hub-plate (hub_plate_rhs) and the controller in error coordinates
-    e = theta - theta_target (exact within the linear model, theta not being in the stiffness)."""
+    e = theta - theta_target (exact within the linear model, theta not being in the stiffness);
+    a Monte Carlo sample adds ``theta0_offset`` (rad) to the initial error and starts at ``rate0``
+    (rad/s)."""
     n = hp.n
     x0 = np.zeros(2 * (n + 1))
-    x0[0] = -np.radians(slew_deg)
+    x0[0] = -np.radians(slew_deg) + theta0_offset
+    x0[n + 1] = rate0
     t = np.arange(0.0, float(c["duration"]) + 1e-9, float(c["output_step"]))
 
     def tau_d(tt):
@@ -280,6 +283,12 @@ def simulate_spacecraft(model, K: H.Controller, c: dict, *, wing_rate_dps: float
 
 
 # ------------------------------------------------------------------ metrics
+#: the metrics of :func:`hub_plate_metrics` (a Monte Carlo campaign's requirements are checked against them)
+HUB_PLATE_METRICS = ("settling_time_s", "final_error_deg", "peak_torque_Nm", "max_tip_displacement_mm",
+                     "initial_tip_amplitude_mm", "max_root_strain_microstrain", "hinf_level", "hinf_optimal_level",
+                     "closed_loop_norm", "disturbance_peak_error_deg", "disturbance_final_error_deg")
+
+
 def hub_plate_metrics(sim: dict, sim_d: dict, design: dict, slew_deg: float) -> dict:
     t = sim["t"]
     tol = 0.01 * np.radians(abs(slew_deg))
@@ -294,6 +303,7 @@ def hub_plate_metrics(sim: dict, sim_d: dict, design: dict, slew_deg: float) -> 
          "closed_loop_norm": (design["norm_own"], "1"),
          "disturbance_peak_error_deg": (np.degrees(mt.peak_abs(sim_d["error"])), "deg"),
          "disturbance_final_error_deg": (np.degrees(mt.final_value(sim_d["t"], sim_d["error"])), "deg")}
+    assert tuple(v) == HUB_PLATE_METRICS
     return v
 
 
@@ -333,6 +343,18 @@ def principal_slew_deg(c: dict) -> float:
 def controller_h5(K: H.Controller) -> dict:
     return {"A": Q(K.A, "1", "controller A_K"), "B": Q(K.B, "1", "controller B_K (input y = [theta; theta'])"),
             "C": Q(K.C, "1", "controller C_K (output torque, N m)"), "D": Q(K.D, "1", "controller D_K")}
+
+
+def controller_from_h5(art) -> H.Controller:
+    """The controller a design artefact stores (:func:`controller_h5`, group ``controller``)."""
+    return H.Controller(*(np.asarray(art[f"controller/{k}"], float) for k in "ABCD"))
+
+
+def design_summary(art) -> dict:
+    """The design's levels and norms a metrics table reports (from a design artefact)."""
+    return {"gamma": float(art["gamma"]), "gamma_opt": float(art["gamma_opt"]) if "gamma_opt" in art else np.nan,
+            "norm_own": float(art["closed_loop_norm"]),
+            **({"certified_radius": float(art["certified_radius"])} if "certified_radius" in art else {})}
 
 
 def design_h5(d: dict, kind: str) -> dict:

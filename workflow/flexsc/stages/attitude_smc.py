@@ -66,18 +66,25 @@ def _solver(c):
                 output_step=float(s["output_step"]))
 
 
-def run_hub_plate(hp, cfg: dict):
+def run_hub_plate(hp, cfg: dict, disperse=None, theta0_offset: float = 0.0, rate0_offset: float = 0.0):
     """The 6.3.2.1 run on the hub-plate ``hp`` (HubPlate of results/system/hub_plate.h5, with the
-    plate's modal damping ``hub_plate.damping_ratio``) for ``cfg`` = the attitude_smc section."""
+    plate's modal damping ``hub_plate.damping_ratio``) for ``cfg`` = the attitude_smc section.
+    A Monte Carlo sample: ``disperse(plant) -> plant`` gives the simulated plant (the law keeps
+    the nominal J_nom) and the offsets (rad, rad/s) move the initial state.  Returns (the
+    simulated plant, the run)."""
     c = cfg["hub_plate"]
     n = int(c["n_modes"])
     if n > hp.n:
         raise ConfigError(f"config key 'attitude_smc.hub_plate.n_modes': value {n} not allowed; allowed: "
                           f"0..{hp.n} (the modes of the hub-plate artefact)")
     plant = hp.truncated(n)
-    run = simulate_hub_plate(plant, gains(c, cfg["error"]), theta0=math.radians(c["theta0_deg"]),
-                             theta_d=math.radians(c["theta_target_deg"]), rate0=math.radians(c["rate0_dps"]),
-                             J_nom=c["J_nom"], duration=float(c["duration"]), **_solver(c))
+    J_nom = plant.J_total if c["J_nom"] is None else c["J_nom"]
+    if disperse is not None:
+        plant = disperse(plant)
+    run = simulate_hub_plate(plant, gains(c, cfg["error"]), theta0=math.radians(c["theta0_deg"]) + theta0_offset,
+                             theta_d=math.radians(c["theta_target_deg"]),
+                             rate0=math.radians(c["rate0_dps"]) + rate0_offset,
+                             J_nom=J_nom, duration=float(c["duration"]), **_solver(c))
     return plant, run
 
 
@@ -89,17 +96,20 @@ def spacecraft_target(c: dict) -> np.ndarray:
     return f(*np.radians(c["euler_target_deg"]))
 
 
-def run_spacecraft(model, cfg: dict):
+def run_spacecraft(model, cfg: dict, sim_model=None, rate0_offset=(0.0, 0.0, 0.0), wing_rate_scale: float = 1.0):
     """The 6.3.2.2 run: J_nom = J(J_nom_gamma_deg) of the model (Eq 6.57), the model itself
-    turning its wings (time-varying plant)."""
+    turning its wings (time-varying plant).  A Monte Carlo sample simulates ``sim_model`` (the
+    law keeps the J_nom of ``model``), the initial rate plus ``rate0_offset`` (rad/s) and the
+    wing rate times ``wing_rate_scale``."""
     c = cfg["spacecraft"]
     J_nom = model.coefficients(math.radians(c["J_nom_gamma_deg"]), derivatives=False)["J"]
     f = kin.euler321_to_quat if c["euler_convention"] == "321" else kin.euler123_to_quat
     q0 = f(*np.radians(c["euler0_deg"]))
     q_d = spacecraft_target(c)
-    run = simulate_spacecraft(model, gains(c, cfg["error"]), J_nom=J_nom, q0=q0, w0=np.radians(c["rate0_dps"]),
+    run = simulate_spacecraft(model if sim_model is None else sim_model, gains(c, cfg["error"]), J_nom=J_nom, q0=q0,
+                              w0=np.radians(c["rate0_dps"]) + np.asarray(rate0_offset, float),
                               q_d=q_d, gamma0=math.radians(c["gamma0_deg"]),
-                              wing_rate=math.radians(c["wing_rate_dps"]), order=int(c["order"]),
+                              wing_rate=math.radians(c["wing_rate_dps"]) * float(wing_rate_scale), order=int(c["order"]),
                               duration=float(c["duration"]), backend=c.get("backend", "reference"), **_solver(c))
     return J_nom, q0, q_d, run
 
@@ -169,6 +179,16 @@ def spacecraft_h5(J_nom, q0, q_d, run, cfg: dict) -> dict:
 
 
 # ------------------------------------------------------------------ metrics
+#: the metrics of :func:`hub_plate_metrics` and :func:`spacecraft_metrics` (a Monte Carlo campaign's
+#: requirements are checked against them at parse time)
+HUB_PLATE_METRICS = ("boundary_layer_entry_s", "settling_time_s", "final_error_deg", "final_rate_dps", "min_rate_dps",
+                     "peak_torque_Nm", "max_tip_displacement_mm", "initial_tip_amplitude_mm",
+                     "tip_vibration_amplitude_mm", "tau_d_hat_Nm", "robustness_margin_Nm")
+SPACECRAFT_METRICS = ("boundary_layer_entry_s", "settling_time_s", "final_error_deg", "slew_angle_deg",
+                      "peak_torque_Nm", "max_tip_displacement_mm", "initial_tip_amplitude_mm", "tau_d_hat_Nm",
+                      "delta_hat_Nm", "robustness_margin_Nm")
+
+
 def hub_plate_metrics(run, cfg: dict, book: dict, period: float) -> pd.DataFrame:
     """The 6.3.2.1 metrics; ``period`` (s) the plate's first period, the window of the vibration
     amplitude reading shared with 6.4 and 7 (``tip_vibration_amplitude_mm``: the largest
@@ -191,6 +211,7 @@ def hub_plate_metrics(run, cfg: dict, book: dict, period: float) -> pd.DataFrame
             "tip_vibration_amplitude_mm": (mt.vibration_amplitude(t, 1e3 * np.asarray(d["tip"]), float(period)), "mm"),
             "tau_d_hat_Nm": (float(td.max()), "N m"),
             "robustness_margin_Nm": (float(margin.min()), "N m")}
+    assert tuple(vals) == HUB_PLATE_METRICS
     return pd.DataFrame(mt.metric_rows("smc_hub_plate", vals, book.get("smc_hub_plate", {})))
 
 
@@ -214,6 +235,7 @@ def spacecraft_metrics(run, q0, q_d, cfg: dict, book: dict) -> pd.DataFrame:
             "tau_d_hat_Nm": (float(td.max()), "N m"),
             "delta_hat_Nm": (float(dl.max()), "N m"),
             "robustness_margin_Nm": (float(margin.min()), "N m")}
+    assert tuple(vals) == SPACECRAFT_METRICS
     return pd.DataFrame(mt.metric_rows("smc_spacecraft", vals, book.get("smc_spacecraft", {})))
 
 

@@ -16,10 +16,11 @@ from ..structures import piezo_plate as pp
 
 __all__ = ["check_coupling", "check_mfc_and_sites", "plate_modes_from_artefact", "mfc_from_config",
            "sites_from_config", "build_plant", "plant_data", "plant_from_data", "ppf_from_data", "design_ppf",
-           "ppf_data", "ppf_tradeoff", "choose_ppf", "design_slew_voltage", "run_case", "sim_data", "slew_metrics",
-           "case_metrics", "METRICS"]
+           "ppf_data", "ppf_tradeoff", "choose_ppf", "design_slew_voltage", "attitude_law", "needs_controller",
+           "controller_eigenvalues", "run_case", "sim_data", "slew_metrics", "case_metrics", "METRICS", "SMC_KEYS"]
 
 NDOF = 6
+SMC_KEYS = ("lam", "k", "phi")   # the attitude law 6.67's gains: given for law smc, absent for law hinf
 THICKNESS_KEYS = ("plate_thickness", "plate/thickness", "spec/thickness", "mesh/thickness", "thickness")
 METRICS = {  # metric -> unit (every case gets every metric; NaN where it does not exist)
     "voltage_min_V": "V", "voltage_max_V": "V", "max_tip_displacement_mm": "mm",
@@ -67,8 +68,10 @@ def check_coupling(cfg: dict) -> None:
         _err("coupling.ppf.kappa", k, "(0, 1): the fraction of the 6.62 stability limit (>= 1 is unstable)")
     d = cfg["ppf"]
     if d["rule"] == "designed":
-        if d["design_case"] not in cfg["cases"] or not cfg["cases"][d["design_case"]]["ppf"]:
-            _err("coupling.ppf.design_case", d["design_case"], f"a case with ppf: true of {list(cfg['cases'])}")
+        dc = cfg["cases"].get(d["design_case"])
+        if dc is None or not dc["ppf"] or needs_controller(dc):
+            _err("coupling.ppf.design_case", d["design_case"],
+                 f"a case with ppf: true and law: smc of {list(cfg['cases'])}")
         if not d["kappa_max"] >= min(d["kappa_grid"]):
             _err("coupling.ppf.kappa_max", d["kappa_max"], f">= the smallest of coupling.ppf.kappa_grid {d['kappa_grid']}")
     for name, pair in cfg.get("attitude_law_study", {}).items():
@@ -80,7 +83,13 @@ def check_coupling(cfg: dict) -> None:
     if cfg["patches"]["n_basis"] < cfg["n_modes"]:
         _err("coupling.patches.n_basis", cfg["patches"]["n_basis"], f">= coupling.n_modes = {cfg['n_modes']}")
     for name, c in cfg["cases"].items():
-        for key in ("lam", "k", "phi", "t_end"):
+        for key in SMC_KEYS:
+            if needs_controller(c) and key in c:
+                _err(f"coupling.cases.{name}.{key}", c[key], "absent for law: hinf (the H-infinity controller of "
+                     "results/control/hinf_hub_plate.h5, attitude_hinf.hub_plate, has no sliding-mode gains)")
+            if not needs_controller(c) and key not in c:
+                _err(f"coupling.cases.{name}.{key}", None, "a number > 0 for law: smc (Eq 6.67)")
+        for key in ("t_end",) if needs_controller(c) else SMC_KEYS + ("t_end",):
             if not c[key] > 0:
                 _err(f"coupling.cases.{name}.{key}", c[key], "> 0")
         for w in ("during", "after"):
@@ -162,12 +171,40 @@ def design_ppf(plant, ppf_cfg: dict) -> cp.PPF:
     return cp.design_ppf(plant, zeta_c=ppf_cfg["zeta_c"], kappa=ppf_cfg["kappa"])
 
 
+def needs_controller(case: dict) -> bool:
+    """True for a case closed by the H-infinity controller (``law: hinf``), whose simulation
+    reads results/control/hinf_hub_plate.h5; False for the SMC of Eq 6.67 (``law: smc``)."""
+    return case.get("law", "smc") == "hinf"
+
+
+def attitude_law(case: dict, J_nom: float, controller=None):
+    """The attitude law of a coupling case: the SMC of Eq 6.67 on the design inertia ``J_nom``
+    (``law: smc``), or the linear H-infinity controller of 6.2 (``law: hinf``: 6.4.3's "robust
+    control"), y = [theta; theta'] as in the 6.2 hub-plate runs."""
+    if needs_controller(case):
+        if controller is None:
+            raise ValueError("a law: hinf case needs the H-infinity controller (results/control/hinf_hub_plate.h5)")
+        return cp.LinearAttitudeLaw(controller)
+    return cp.smc_law_single_axis(case["lam"], case["k"], case["phi"], J_nom)
+
+
+def controller_eigenvalues(plant, ppf: cp.PPF | None, controller) -> dict:
+    """The closed-loop eigenvalues of 6.65 with the H-infinity controller (torque unsaturated);
+    raises if the loop is unstable on this plant."""
+    ev = cp.coupled_closed_loop_linear(plant, ppf, cp.LinearAttitudeLaw(controller))
+    if ev.real.max() >= 0:
+        raise RuntimeError(f"the H-infinity controller does not stabilise the coupling plant: max Re(eig) "
+                           f"{ev.real.max():.3g} 1/s")
+    return {"eig_6_65": Q(np.column_stack([ev.real, ev.imag]), "1/s",
+                          "closed-loop eigenvalues of 6.65 with the H-infinity controller, torque unsaturated")}
+
+
 def design_slew_voltage(cfg: dict, plant, ppf: cp.PPF) -> tuple[float, float]:
     """(min V, max V) of the design slew (``ppf.design_case``, first ``ppf.design_t_end`` s)."""
     d = cfg["ppf"]
     c = cfg["cases"][d["design_case"]]
     s = cfg["solver"]
-    law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
+    law = attitude_law(c, plant.J_total)
     sim = cp.simulate_coupled(plant, law, ppf, math.radians(c["theta0_deg"]), d["design_t_end"],
                               v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
                               rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"])
@@ -241,19 +278,22 @@ def ppf_data(plant, ppf: cp.PPF, cases: dict) -> dict:
          "margin_6_62": Q(margin, "1", "min eig sym(Omega^-1 (Omega^2 - B_a G Omega_c^2 1 B_s^T) Omega^-1)"),
          "eig_6_61": Q(np.column_stack([ev_c.real, ev_c.imag]), "1/s", "closed-loop eigenvalues, hub clamped (re, im)")}
     for name, c in cases.items():
+        if needs_controller(c):
+            continue   # its eigenvalues go with its simulation (controller_eigenvalues)
         ev = cp.coupled_closed_loop(plant, ppf if c["ppf"] else None, c["lam"], c["k"], c["phi"], plant.J_total)
         d[f"eig_6_65_{name}"] = Q(np.column_stack([ev.real, ev.imag]), "1/s",
                                   "closed-loop eigenvalues of 6.65, SMC linearised in the boundary layer")
     return d
 
 
-def run_case(cfg: dict, plant, ppf, case: str, sim_plant=None, theta0_offset: float = 0.0) -> dict:
-    """The 6.4 slew of ``case``: the law (6.67) on the design inertia of ``plant`` and its PPF,
-    simulated on ``sim_plant`` (default: ``plant``; a Monte Carlo sample's dispersed plant) from
-    theta0 + ``theta0_offset`` rad."""
+def run_case(cfg: dict, plant, ppf, case: str, sim_plant=None, theta0_offset: float = 0.0,
+             controller=None) -> dict:
+    """The 6.4 slew of ``case``: its attitude law (:func:`attitude_law`; the SMC on the design
+    inertia of ``plant``, or ``controller``) and its PPF, simulated on ``sim_plant`` (default:
+    ``plant``; a Monte Carlo sample's dispersed plant) from theta0 + ``theta0_offset`` rad."""
     c = cfg["cases"][case]
     s = cfg["solver"]
-    law = cp.smc_law_single_axis(c["lam"], c["k"], c["phi"], plant.J_total)
+    law = attitude_law(c, plant.J_total, controller)
     return cp.simulate_coupled(plant if sim_plant is None else sim_plant, law, ppf if c["ppf"] else None,
                                math.radians(c["theta0_deg"]) + theta0_offset, c["t_end"],
                                v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
@@ -264,7 +304,7 @@ def sim_data(sim: dict, theta0: float) -> dict:
     return {"t": Q(sim["t"], "s"), "theta": Q(sim["theta"], "rad", "attitude error (target 0)"),
             "angle": Q(theta0 - sim["theta"], "rad", "slewed angle theta0 - theta"),
             "omega": Q(sim["omega"], "rad/s", "hub rate"), "sigma": Q(sim["sigma"], "1", "MRP tan(theta/4)"),
-            "s": Q(sim["s"], "rad/s", "sliding variable"), "tau": Q(sim["tau"], "N m", "hub torque"),
+            "s": Q(sim["s"], "rad/s", "sliding variable (NaN: law hinf)"), "tau": Q(sim["tau"], "N m", "hub torque"),
             "V": Q(sim["V"], "V", "patch voltage"), "eta": Q(sim["eta"], "kg^0.5 m", "modal coordinates"),
             "eps": Q(sim["eps"], "1", "PPF compensator states"),
             "tip": Q(sim["tip"], "m", "tangential tip displacement"),
@@ -305,7 +345,8 @@ def slew_metrics(t, *, angle, target, s, phi, tip, V, strain, rate, torque, duri
 def case_metrics(cfg: dict, case: str, sim: dict, plant, book: dict) -> list[dict]:
     c = cfg["cases"][case]
     th0 = math.radians(c["theta0_deg"])
-    vals = slew_metrics(sim["t"], angle=th0 - sim["theta"], target=th0, s=sim["s"], phi=c["phi"], tip=sim["tip"],
+    s = None if needs_controller(c) else sim["s"]
+    vals = slew_metrics(sim["t"], angle=th0 - sim["theta"], target=th0, s=s, phi=c.get("phi"), tip=sim["tip"],
                         V=sim["V"], strain=sim["root_strain"], rate=sim["omega"], torque=sim["tau"],
                         during=c["during"], after=c["after"], period=2 * math.pi / plant.omega[0],
                         trend_window=cfg["metrics"]["trend_window"], reached_frac=cfg["metrics"]["reached_frac"],

@@ -1,7 +1,9 @@
 """The Monte Carlo stage: config ``montecarlo`` -> typed dispersions and requirements, the samples
 of one chunk of a campaign (the twin cases of chapter 7, ``subsystem: testbed``; the coupling
-slews of 6.4, ``subsystem: coupling``), the gathered summary and the rank correlations
-(numerics: :mod:`flexsc.control.montecarlo`, :mod:`flexsc.testbed.montecarlo`)."""
+slews of 6.4, ``coupling``; the hub-plate and spacecraft SMC runs of 6.3.2, ``attitude_smc``; the
+hub-plate H-infinity run of 6.2, ``attitude_hinf``), the gathered summary and the rank
+correlations (numerics: :mod:`flexsc.control.montecarlo`, :mod:`flexsc.testbed.montecarlo`,
+:mod:`flexsc.spacecraft.montecarlo`)."""
 from __future__ import annotations
 
 import math
@@ -13,37 +15,73 @@ import pandas as pd
 from ..control import coupling_ppf as cp
 from ..control import montecarlo as mc
 from ..io.config import ConfigError
+from ..spacecraft import montecarlo as scmc
 from ..testbed import montecarlo as tmc
 from ..testbed import twin as tw
+from . import attitude_hinf as sah
+from . import attitude_smc as sas
 from . import coupling as stc
 from . import testbed as stb
 
-__all__ = ["check_montecarlo", "dispersions_of", "requirements_of", "nominal_metrics",
-           "twin_controller", "run_chunk", "summary_table", "correlation_table", "METRIC_UNITS"]
+__all__ = ["check_montecarlo", "campaign_cases", "parameters_of", "metric_names_of", "dispersions_of",
+           "requirements_of", "nominal_metrics", "twin_controller", "run_chunk", "summary_table", "correlation_table",
+           "PARAMETER_UNITS"]
 
-METRIC_UNITS: dict[str, str] = dict(stc.METRICS)
 SAMPLE_COLUMNS = ("index", "noise_seed")
-#: subsystem -> the dispersions its campaigns may name (the 6.4 simulation has no instruments)
-PARAMETERS = {"testbed": tuple(tmc.TWIN_PARAMETERS),
-              "coupling": tmc.PLANT_PARAMETERS + ("initial_attitude_offset",)}
+#: the hub-plate runs of 6.2 / 6.3.2.1 (no patches, no instruments): the plate and the initial state
+HUB_PLATE_PARAMETERS = tmc.PLANT_PARAMETERS + ("initial_attitude_offset", "initial_rate")
+#: subsystem -> the runs its campaigns may name (None: the section's ``cases``)
+RUNS: dict[str, tuple[str, ...] | None] = {"testbed": None, "coupling": None,
+                                           "attitude_smc": ("hub_plate", "spacecraft"), "attitude_hinf": ("hub_plate",)}
+#: the unit of every dispersed parameter (SI)
+PARAMETER_UNITS: dict[str, str] = {**{k: v[0] for k, v in tmc.TWIN_PARAMETERS.items()},
+                                   **{k: v[0] for k, v in scmc.SPACECRAFT_PARAMETERS.items()}}
 
 
 def _err(key, value, allowed):
     raise ConfigError(f"config key '{key}': {value!r}; allowed: {allowed}")
 
 
+def campaign_cases(config: dict, subsystem: str) -> list[str]:
+    """The cases a campaign of ``subsystem`` may name (the twin's ideal runs are not twin runs)."""
+    if RUNS[subsystem] is None:
+        return [k for k, c in config[subsystem]["cases"].items() if not c.get("ideal", False)]
+    return list(RUNS[subsystem])
+
+
+def parameters_of(subsystem: str, case: str) -> tuple[str, ...]:
+    """The dispersions a campaign of (subsystem, case) may name."""
+    if subsystem == "testbed":
+        return tuple(tmc.TWIN_PARAMETERS)
+    if subsystem == "coupling":
+        return tmc.PLANT_PARAMETERS + ("initial_attitude_offset",)   # the 6.4 simulation has no instruments
+    if subsystem == "attitude_smc" and case == "spacecraft":
+        return tuple(scmc.SPACECRAFT_PARAMETERS)
+    return HUB_PLATE_PARAMETERS
+
+
+def metric_names_of(subsystem: str, case: str) -> tuple[str, ...]:
+    """The metrics of a sample of (subsystem, case): those of the case's nominal metrics table."""
+    if subsystem in ("testbed", "coupling"):
+        return tuple(stc.METRICS)
+    if subsystem == "attitude_smc":
+        return sas.SPACECRAFT_METRICS if case == "spacecraft" else sas.HUB_PLATE_METRICS
+    return sah.HUB_PLATE_METRICS
+
+
 def check_montecarlo(config: dict) -> None:
-    """Parse-time checks: the case exists and is a twin run, bounds ordered, requirements name metrics."""
+    """Parse-time checks: the case exists (a twin run, not ideal), the dispersions are the case's,
+    bounds ordered, requirements name the case's metrics."""
     for name, c in config.get("montecarlo", {}).get("campaigns", {}).items():
         key = f"montecarlo.campaigns.{name}"
-        cases = config[c["subsystem"]]["cases"]
-        if c["case"] not in cases or cases[c["case"]].get("ideal", False):
-            _err(f"{key}.case", c["case"], f"a case of {c['subsystem']}.cases" + (" (not ideal)" if c["subsystem"] == "testbed"
-                                                                                 else ""))
+        sub = c["subsystem"]
+        cases = campaign_cases(config, sub)
+        if c["case"] not in cases:
+            _err(f"{key}.case", c["case"], f"a run of {sub}: {cases}")
+        allowed = parameters_of(sub, c["case"])
         for p in c["dispersions"]:
-            if p not in PARAMETERS[c["subsystem"]]:
-                _err(f"{key}.dispersions.{p}", p, f"one of {list(PARAMETERS[c['subsystem']])} (what a {c['subsystem']} "
-                     "campaign disperses)")
+            if p not in allowed:
+                _err(f"{key}.dispersions.{p}", p, f"one of {list(allowed)} (what a {sub} {c['case']} campaign disperses)")
         if c["chunk"] > c["samples"]:
             _err(f"{key}.chunk", c["chunk"], f"<= samples = {c['samples']}")
         for p, d in c["dispersions"].items():
@@ -51,9 +89,10 @@ def check_montecarlo(config: dict) -> None:
                 mc.Dispersion(p, d["distribution"], d["min"], d["max"], d.get("mean", math.nan), d.get("std", math.nan))
             except ValueError as e:
                 _err(f"{key}.dispersions.{p}", d, str(e))
+        metrics = metric_names_of(sub, c["case"])
         for i, r in enumerate(c.get("requirements", [])):
-            if r["metric"] not in METRIC_UNITS:
-                _err(f"{key}.requirements[{i}].metric", r["metric"], sorted(METRIC_UNITS))
+            if r["metric"] not in metrics:
+                _err(f"{key}.requirements[{i}].metric", r["metric"], sorted(metrics))
 
 
 def dispersions_of(campaign: dict) -> list[mc.Dispersion]:
@@ -68,7 +107,12 @@ def requirements_of(campaign: dict) -> list[mc.Requirement]:
 
 def nominal_metrics(table: pd.DataFrame) -> dict[str, float]:
     """metric -> value of a case's metrics table (results/testbed/metrics/<case>.csv)."""
-    return {str(m): float(v) for m, v in zip(table["metric"], table["value"])}
+    return _table_values(table)
+
+
+def metric_units(table: pd.DataFrame) -> dict[str, str]:
+    """metric -> unit of a case's metrics table, in its row order (the summary's metrics)."""
+    return {str(m): str(u) for m, u in zip(table["metric"], table["unit"])}
 
 
 def twin_controller(cfg: dict, design, case: str, ppf: cp.PPF | None):
@@ -95,30 +139,90 @@ def _metrics(cfg: dict, case: str, run: dict, design, sim_plant) -> dict[str, fl
     return {k: float(v) for k, (v, _) in vals.items()}
 
 
-def run_chunk(cfg: dict, plant, ppf: cp.PPF | None, campaign: dict, start: int, stop: int, log=None) -> pd.DataFrame:
-    """Samples [start, stop) of a campaign: index, noise seed, the dispersed values (SI) and
-    every metric of the case (the CPU seconds go to ``log``: the same config gives the same
-    table).  ``cfg``: the config section of the campaign's subsystem (``testbed`` or
-    ``coupling``); ``plant``: the coupling plant (results/coupling/plant.h5)."""
-    case = campaign["case"]
-    if campaign.get("subsystem", "testbed") == "coupling":
+def load_inputs(campaign: dict, plant_file: str, controller_file: str | None = None) -> dict:
+    """The loaded artefacts of a campaign's chunk: {plant, ppf, controller, design} (the arguments
+    of :func:`run_chunk`)."""
+    from ..io.artefacts import load
+
+    sub, case = campaign["subsystem"], campaign["case"]
+    art = load(plant_file)
+    out: dict = {"ppf": None, "controller": None, "design": None}
+    if sub in ("testbed", "coupling"):
+        out.update(plant=stc.plant_from_data(art["plant"]), ppf=stc.ppf_from_data(art["ppf"]))
+    elif sub == "attitude_smc" and case == "spacecraft":
+        from .spacecraft import model_from_artefact
+        out["plant"] = model_from_artefact(art)
+    else:
+        from ..structures.hub_plate import hub_plate_from_artefact
+        out["plant"] = hub_plate_from_artefact(art)
+    if controller_file is not None:
+        d = load(controller_file)
+        out.update(controller=sah.controller_from_h5(d), design=sah.design_summary(d))
+    return out
+
+
+def _table_values(table: pd.DataFrame) -> dict[str, float]:
+    return {str(m): float(v) for m, v in zip(table["metric"], table["value"])}
+
+
+def _sampler(cfg: dict, plant, ppf, campaign: dict, controller, design):
+    """sample(values, noise_seed) -> {metric: value} of one dispersed run of the campaign's case."""
+    sub, case = campaign.get("subsystem", "testbed"), campaign["case"]
+    if sub == "coupling":
         # the 6.4 slews (continuous simulation, no instruments) on dispersed plates: the law on the
         # design inertia and the PPF designed on the nominal plate, as in the nominal run
         def sample(values, noise_seed):
             sim_plant = tmc.dispersed_plant(plant, values)
             sim = stc.run_case(cfg, plant, ppf, case, sim_plant=sim_plant,
-                               theta0_offset=values.get("initial_attitude_offset", 0.0))
+                               theta0_offset=values.get("initial_attitude_offset", 0.0), controller=controller)
             return {r["metric"]: r["value"] for r in stc.case_metrics(cfg, case, sim, sim_plant, {})}
+    elif sub == "attitude_smc" and case == "hub_plate":
+        def sample(values, noise_seed):
+            sim_plant, run = sas.run_hub_plate(plant, cfg, disperse=lambda p: tmc.dispersed_plant(p, values),
+                                               theta0_offset=values.get("initial_attitude_offset", 0.0),
+                                               rate0_offset=values.get("initial_rate", 0.0))
+            return _table_values(sas.hub_plate_metrics(run, cfg, {}, 2 * math.pi / float(sim_plant.omega[0])))
+    elif sub == "attitude_smc":
+        def sample(values, noise_seed):
+            _, q0, q_d, run = sas.run_spacecraft(plant, cfg, sim_model=scmc.dispersed_model(plant, values),
+                                                 rate0_offset=scmc.initial_rate_offset(values),
+                                                 wing_rate_scale=values.get("wing_rate_scale", 1.0))
+            return _table_values(sas.spacecraft_metrics(run, q0, q_d, cfg, {}))
+    elif sub == "attitude_hinf":
+        c = cfg["hub_plate"]
+        hp = plant.truncated(int(c["n_modes"]))
+        dist = dict(c["disturbance"])
+
+        def sample(values, noise_seed):
+            sim_plant = tmc.dispersed_plant(hp, values)
+            s = sah.simulate_hub_plate(sim_plant, controller, c, slew_deg=float(c["slew_deg"]), tol=cfg["tolerances"],
+                                       theta0_offset=values.get("initial_attitude_offset", 0.0),
+                                       rate0=values.get("initial_rate", 0.0))
+            sd = sah.simulate_hub_plate(sim_plant, controller, {**c, "duration": dist["duration"]}, slew_deg=0.0,
+                                        disturbance=dist, tol=cfg["tolerances"])
+            return {k: float(v) for k, (v, _) in sah.hub_plate_metrics(s, sd, design, float(c["slew_deg"])).items()}
     else:
-        design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
-        ctl = twin_controller(cfg, design, case, ppf)
+        twin_design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
+        ctl = twin_controller(cfg, twin_design, case, ppf)
         inst = stb.instruments_from_config(cfg)
         setup = stb.setup_for(cfg, case)
 
         def sample(values, noise_seed):
-            run, sim_plant = tmc.run_dispersed(design, ctl, inst, setup, values, noise_seed)
-            return _metrics(cfg, case, run, design, sim_plant)
+            run, sim_plant = tmc.run_dispersed(twin_design, ctl, inst, setup, values, noise_seed)
+            return _metrics(cfg, case, run, twin_design, sim_plant)
+    return sample
 
+
+def run_chunk(cfg: dict, plant, ppf: cp.PPF | None, campaign: dict, start: int, stop: int, log=None,
+              controller=None, design: dict | None = None) -> pd.DataFrame:
+    """Samples [start, stop) of a campaign: index, noise seed, the dispersed values (SI) and
+    every metric of the case (the CPU seconds go to ``log``: the same config gives the same
+    table).  ``cfg``: the config section of the campaign's subsystem; ``plant``: the coupling
+    plant (results/coupling/plant.h5) for the testbed and coupling campaigns, the HubPlate of
+    results/system/hub_plate.h5 or the spacecraft model for the attitude ones; ``controller``
+    and ``design`` (its summary): the H-infinity design of an H-infinity run."""
+    case = campaign["case"]
+    sample = _sampler(cfg, plant, ppf, campaign, controller, design)
     disp = dispersions_of(campaign)
     rows = []
     t_start = time.process_time()
@@ -134,14 +238,15 @@ def run_chunk(cfg: dict, plant, ppf: cp.PPF | None, campaign: dict, start: int, 
     return pd.DataFrame(rows)
 
 
-def summary_table(samples: pd.DataFrame, campaign: dict, nominal: dict[str, float], confidence: float = 0.95,
-                  interval: str = "wilson") -> pd.DataFrame:
-    """One row per metric (and per requirement on it): nominal, n, statistics, and for a
-    requirement its limit, the share of samples meeting it and the binomial interval."""
+def summary_table(samples: pd.DataFrame, campaign: dict, nominal: dict[str, float], units: dict[str, str],
+                  confidence: float = 0.95, interval: str = "wilson") -> pd.DataFrame:
+    """One row per metric of ``units`` (metric -> unit, the nominal table's; and per requirement on
+    it): nominal, n, statistics, and for a requirement its limit, the share of samples meeting
+    it and the binomial interval."""
     reqs = requirements_of(campaign)
     n = len(samples)
     rows = []
-    for m, unit in METRIC_UNITS.items():
+    for m, unit in units.items():
         if m not in samples or not np.isfinite(samples[m].to_numpy(float)).any():
             continue
         v = samples[m].to_numpy(float)
@@ -159,15 +264,15 @@ def summary_table(samples: pd.DataFrame, campaign: dict, nominal: dict[str, floa
     return pd.DataFrame(rows)
 
 
-def correlation_table(samples: pd.DataFrame, campaign: dict) -> pd.DataFrame:
-    """Spearman rank correlation of every metric with every dispersed parameter."""
+def correlation_table(samples: pd.DataFrame, campaign: dict, metrics) -> pd.DataFrame:
+    """Spearman rank correlation of every metric of ``metrics`` with every dispersed parameter."""
     params = list(campaign["dispersions"])
     x = samples[params].to_numpy(float)
     rows = []
-    for m in METRIC_UNITS:
+    for m in metrics:
         if m not in samples:
             continue
         rho = mc.rank_correlations(x, samples[m].to_numpy(float))
-        rows += [{"metric": m, "parameter": p, "unit": tmc.TWIN_PARAMETERS[p][0], "spearman": float(r)}
+        rows += [{"metric": m, "parameter": p, "unit": PARAMETER_UNITS[p], "spearman": float(r)}
                  for p, r in zip(params, rho)]
     return pd.DataFrame(rows)

@@ -276,6 +276,13 @@ class HubPlate:
     def with_damping(self, zeta: float) -> "HubPlate":
         return replace(self, zeta=float(zeta))
 
+    def with_frequency_scale(self, scale: float) -> "HubPlate":
+        """Every plate frequency times ``scale`` (a stiffness error E -> scale^2 E; mode shapes
+        and D unchanged): a Monte Carlo sample's off-design plate."""
+        if not scale > 0:
+            raise ValueError(f"frequency scale must be > 0, got {scale}")
+        return replace(self, omega=self.omega * float(scale))
+
     @property
     def residual_inertia(self) -> float:
         """J_total - D^T D (> 0: the inertia the truncated modes leave rigid)."""
