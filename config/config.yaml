@@ -773,3 +773,16 @@ montecarlo:
         - {metric: settling_time_s, comparison: "<=", threshold: 1.2, relative: true}
         - {metric: max_tip_displacement_mm, comparison: "<=", threshold: 1.2, relative: true}
         - {metric: robustness_margin_Nm, comparison: ">=", threshold: 0.0}            # N m, Eq 6.56
+    shaping_zv:                # chapter 5 (5.3.2): the VA-ZV slew of the spacecraft, its torque designed on the nominal model
+      subsystem: shaping
+      case: zv
+      samples: 16
+      chunk: 8
+      seed: 2021081
+      dispersions:
+        platform_inertia_scale: {distribution: uniform, min: 0.95, max: 1.05}        # 1
+        wing_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1 (5.3.3 tries +5 and +10 %)
+        wing_damping: {distribution: uniform, min: 0.0, max: 0.01}                   # 1 (nominal: spacecraft.damping_ratio)
+      requirements:
+        - {metric: residual_tip_z_peak_mm, comparison: "<=", threshold: 2.0, relative: true}
+        - {metric: residual_attitude_error_peak_deg, comparison: "<=", threshold: 1.0}   # deg

@@ -230,6 +230,10 @@ def test_dispersed_spacecraft_model():
     ("hinf_hub_plate", {"requirements": [{"metric": "attitude_reached_s", "comparison": "<=", "threshold": 40.0}]},
      r"hinf_hub_plate\.requirements\[0\]\.metric"),
     ("hinf_hub_plate", {"case": "spacecraft"}, r"hinf_hub_plate\.case"),
+    # the chapter-5 slew starts at rest (no initial-rate dispersion) and names a built design
+    ("shaping_zv", {"dispersions": {"initial_rate_x": {"distribution": "uniform", "min": 0.0, "max": 1e-4}}},
+     r"shaping_zv\.dispersions\.initial_rate_x"),
+    ("shaping_zv", {"case": "zvddd"}, r"shaping_zv\.case"),
 ])
 def test_attitude_campaigns_refuse_what_their_run_does_not_have(default_config, campaign, edit, key):
     import copy

@@ -76,3 +76,4 @@ montecarlo:                          # Monte Carlo: 2 samples in chunks of 1 per
     smc_hub_plate: {samples: 2, chunk: 1}
     hinf_hub_plate: {samples: 2, chunk: 1}
     smc_spacecraft: {samples: 2, chunk: 1}
+    shaping_zv: {samples: 2, chunk: 1}

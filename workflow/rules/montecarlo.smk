@@ -7,19 +7,21 @@ from flexsc.control.montecarlo import chunk_names as _mc_chunk_names   # a numer
 MONTECARLO = config["montecarlo"]
 MC_CAMPAIGNS = MONTECARLO["campaigns"]
 # per campaign: the artefact its runs start from (the coupling plant for the twin and the 6.4 slews,
-# the bare hub-plate for 6.2 / 6.3.2.1, the spacecraft system for 6.3.2.2), the H-infinity design
-# if its law is one, the nominal run's metrics, and the config its runs read (of an attitude
+# the bare hub-plate for 6.2 / 6.3.2.1, the spacecraft system for 6.3.2.2 and chapter 5), the design
+# it runs (the H-infinity controller if its law is one, the shaped torque of a chapter-5 design),
+# the nominal run's metrics, and the config its runs read (of an attitude
 # subsystem only the named run's subsection)
 _MC_PLANTS = {("attitude_smc", "spacecraft"): SC_SYSTEM, ("attitude_smc", "hub_plate"): results("system/hub_plate.h5"),
               ("attitude_hinf", "hub_plate"): results("system/hub_plate.h5")}
 _MC_NOMINAL = {"testbed": "testbed/metrics/{case}.csv", "coupling": "coupling/metrics/{case}.csv",
-               "attitude_smc": "attitude/metrics/smc_{case}.csv", "attitude_hinf": "attitude/metrics/hinf_{case}.csv"}
+               "attitude_smc": "attitude/metrics/smc_{case}.csv", "attitude_hinf": "attitude/metrics/hinf_{case}.csv",
+               "shaping": "shaping/metrics/{case}.csv"}
 _MC_RUN_SECTIONS = ("hub_plate", "spacecraft", "spacecraft_tv", "metrics_cases")
 MC_INPUTS = {
-    name: {"plant": _MC_PLANTS.get((c["subsystem"], c["case"]), COUPLING_PLANT),
-           "controller": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf"
-                          or (c["subsystem"] == "coupling" and config["coupling"]["cases"][c["case"]].get("law") == "hinf")
-                          else []),
+    name: {"plant": SC_SYSTEM if c["subsystem"] == "shaping" else _MC_PLANTS.get((c["subsystem"], c["case"]), COUPLING_PLANT),
+           "design": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf"
+                      or (c["subsystem"] == "coupling" and config["coupling"]["cases"][c["case"]].get("law") == "hinf")
+                      else [results(f"shaping/{c['case']}.h5")] if c["subsystem"] == "shaping" else []),
            "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
            "cfg": (config[c["subsystem"]] if c["subsystem"] in ("testbed", "coupling") else
                    {k: v for k, v in config[c["subsystem"]].items() if k not in _MC_RUN_SECTIONS or k == c["case"]})}
@@ -30,7 +32,7 @@ MC_INPUTS = {
 rule montecarlo_chunk:
     input:
         plant=lambda w: MC_INPUTS[w.campaign]["plant"],
-        controller=lambda w: MC_INPUTS[w.campaign]["controller"],
+        design=lambda w: MC_INPUTS[w.campaign]["design"],
     output:
         results("montecarlo/{campaign}/chunks/{chunk}.csv"),
     wildcard_constraints:

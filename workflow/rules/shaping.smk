@@ -77,7 +77,8 @@ rule shaping_simulate:
         system=SC_SYSTEM,
         design=results("shaping/{shaper}.h5"),
     output:
-        results("sim/slew_{shaper}.h5"),
+        sim=results("sim/slew_{shaper}.h5"),
+        metrics=results("shaping/metrics/{shaper}.csv"),
     wildcard_constraints:
         shaper="unshaped|zv|zvd|zvdd",
     params:

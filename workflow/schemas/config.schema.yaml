@@ -182,8 +182,8 @@ properties:
           additionalProperties: false
           required: [subsystem, case, samples, chunk, seed, dispersions]
           properties:
-            subsystem: {enum: [testbed, coupling, attitude_smc, attitude_hinf], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin, instruments on), coupling (the 6.4 slews, no instruments: plant dispersions and the initial attitude only), attitude_smc (the 6.3.2 SMC runs: hub_plate or spacecraft) or attitude_hinf (the 6.2 H-infinity run: hub_plate)"}
-            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (for the twin: not ideal); for attitude_smc hub_plate or spacecraft, for attitude_hinf hub_plate"}
+            subsystem: {enum: [testbed, coupling, attitude_smc, attitude_hinf, shaping], unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "the subsystem of the case: testbed (chapter 7 twin, instruments on), coupling (the 6.4 slews, no instruments: plant dispersions and the initial attitude only), attitude_smc (the 6.3.2 SMC runs: hub_plate or spacecraft), attitude_hinf (the 6.2 H-infinity run: hub_plate) or shaping (the chapter-5 slew of a design of shaping.shapers, open loop: the model dispersions only)"}
+            case: {type: string, unit: "-", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "a case of <subsystem>.cases (for the twin: not ideal); for attitude_smc hub_plate or spacecraft, for attitude_hinf hub_plate, for shaping a design of shaping.shapers"}
             samples: {type: integer, minimum: 2, maximum: 10000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "number of samples, [2, 1e7]"}
             chunk: {type: integer, minimum: 1, maximum: 1000000, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "samples per job, [1, 1e6]"}
             seed: {type: integer, minimum: 0, maximum: 4294967295, unit: "1", source: "invented: Monte Carlo campaigns beyond the book (docs/montecarlo.md)", description: "campaign seed: sample i draws from numpy default_rng([seed, i])"}
@@ -205,9 +205,9 @@ properties:
                   wheel_time_constant: {$ref: "#/$defs/dispersion_s", description: "reaction-wheel torque lag"}
                   initial_attitude_offset: {$ref: "#/$defs/dispersion_rad", description: "added to the initial hub angle"}
                   initial_rate: {$ref: "#/$defs/dispersion_rad_s", description: "initial hub rate"}
-                  platform_inertia_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft: the platform inertia times this factor"}
-                  wing_frequency_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft: every wing cantilever frequency times this factor"}
-                  wing_damping: {$ref: "#/$defs/dispersion_1", description: "spacecraft: modal damping ratio of every wing coordinate"}
+                  platform_inertia_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft (6.3.2.2, chapter 5): the platform inertia times this factor"}
+                  wing_frequency_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft (6.3.2.2, chapter 5): every wing cantilever frequency times this factor"}
+                  wing_damping: {$ref: "#/$defs/dispersion_1", description: "spacecraft (6.3.2.2, chapter 5): modal damping ratio of every wing coordinate"}
                   wing_rate_scale: {$ref: "#/$defs/dispersion_1", description: "spacecraft: the wings' rotation rate times this factor"}
                   initial_rate_x: {$ref: "#/$defs/dispersion_rad_s", description: "spacecraft: added to the initial body rate about x"}
                   initial_rate_y: {$ref: "#/$defs/dispersion_rad_s", description: "spacecraft: added to the initial body rate about y"}

@@ -11,10 +11,10 @@ def main(smk):
     with rule_log(smk) as log:
         campaign = dict(smk.params.campaign)
         start, stop = (int(x) for x in smk.wildcards.chunk.split("-"))
-        inputs = stage.load_inputs(campaign, smk.input.plant, smk.input.controller[0] if smk.input.controller else None)
+        inputs = stage.load_inputs(campaign, smk.input.plant, smk.input.design[0] if smk.input.design else None)
         table = stage.run_chunk(dict(smk.params.cfg), campaign=campaign, start=start, stop=stop, log=log, **inputs)
         write_table(smk.output[0], table, config={"campaign": campaign, campaign["subsystem"]: dict(smk.params.cfg)},
-                    inputs=[smk.input.plant, *smk.input.controller])
+                    inputs=[smk.input.plant, *smk.input.design])
 
 
 if __name__ == "__main__":

@@ -1,7 +1,8 @@
 """The Monte Carlo stage: config ``montecarlo`` -> typed dispersions and requirements, the samples
 of one chunk of a campaign (the twin cases of chapter 7, ``subsystem: testbed``; the coupling
 slews of 6.4, ``coupling``; the hub-plate and spacecraft SMC runs of 6.3.2, ``attitude_smc``; the
-hub-plate H-infinity run of 6.2, ``attitude_hinf``), the gathered summary and the rank
+hub-plate H-infinity run of 6.2, ``attitude_hinf``; the chapter-5 shaped slews, ``shaping``), the
+gathered summary and the rank
 correlations (numerics: :mod:`flexsc.control.montecarlo`, :mod:`flexsc.testbed.montecarlo`,
 :mod:`flexsc.spacecraft.montecarlo`)."""
 from __future__ import annotations
@@ -21,6 +22,7 @@ from ..testbed import twin as tw
 from . import attitude_hinf as sah
 from . import attitude_smc as sas
 from . import coupling as stc
+from . import shaping as ssh
 from . import testbed as stb
 
 __all__ = ["check_montecarlo", "campaign_cases", "parameters_of", "metric_names_of", "dispersions_of",
@@ -31,7 +33,7 @@ SAMPLE_COLUMNS = ("index", "noise_seed")
 #: the hub-plate runs of 6.2 / 6.3.2.1 (no patches, no instruments): the plate and the initial state
 HUB_PLATE_PARAMETERS = tmc.PLANT_PARAMETERS + ("initial_attitude_offset", "initial_rate")
 #: subsystem -> the runs its campaigns may name (None: the section's ``cases``)
-RUNS: dict[str, tuple[str, ...] | None] = {"testbed": None, "coupling": None,
+RUNS: dict[str, tuple[str, ...] | None] = {"testbed": None, "coupling": None, "shaping": None,
                                            "attitude_smc": ("hub_plate", "spacecraft"), "attitude_hinf": ("hub_plate",)}
 #: the unit of every dispersed parameter (SI)
 PARAMETER_UNITS: dict[str, str] = {**{k: v[0] for k, v in tmc.TWIN_PARAMETERS.items()},
@@ -44,6 +46,8 @@ def _err(key, value, allowed):
 
 def campaign_cases(config: dict, subsystem: str) -> list[str]:
     """The cases a campaign of ``subsystem`` may name (the twin's ideal runs are not twin runs)."""
+    if subsystem == "shaping":
+        return list(config["shaping"]["shapers"])        # the chapter-5 designs the workflow builds
     if RUNS[subsystem] is None:
         return [k for k, c in config[subsystem]["cases"].items() if not c.get("ideal", False)]
     return list(RUNS[subsystem])
@@ -57,6 +61,8 @@ def parameters_of(subsystem: str, case: str) -> tuple[str, ...]:
         return tmc.PLANT_PARAMETERS + ("initial_attitude_offset",)   # the 6.4 simulation has no instruments
     if subsystem == "attitude_smc" and case == "spacecraft":
         return tuple(scmc.SPACECRAFT_PARAMETERS)
+    if subsystem == "shaping":
+        return scmc.MODEL_PARAMETERS             # the open-loop slew starts at rest with its own wing drive
     return HUB_PLATE_PARAMETERS
 
 
@@ -66,6 +72,8 @@ def metric_names_of(subsystem: str, case: str) -> tuple[str, ...]:
         return tuple(stc.METRICS)
     if subsystem == "attitude_smc":
         return sas.SPACECRAFT_METRICS if case == "spacecraft" else sas.HUB_PLATE_METRICS
+    if subsystem == "shaping":
+        return tuple(ssh.SLEW_METRICS)
     return sah.HUB_PLATE_METRICS
 
 
@@ -139,9 +147,10 @@ def _metrics(cfg: dict, case: str, run: dict, design, sim_plant) -> dict[str, fl
     return {k: float(v) for k, (v, _) in vals.items()}
 
 
-def load_inputs(campaign: dict, plant_file: str, controller_file: str | None = None) -> dict:
+def load_inputs(campaign: dict, plant_file: str, design_file: str | None = None) -> dict:
     """The loaded artefacts of a campaign's chunk: {plant, ppf, controller, design} (the arguments
-    of :func:`run_chunk`)."""
+    of :func:`run_chunk`); ``design_file``: the H-infinity design (its controller and summary) or
+    the chapter-5 design (its torque table)."""
     from ..io.artefacts import load
 
     sub, case = campaign["subsystem"], campaign["case"]
@@ -149,15 +158,18 @@ def load_inputs(campaign: dict, plant_file: str, controller_file: str | None = N
     out: dict = {"ppf": None, "controller": None, "design": None}
     if sub in ("testbed", "coupling"):
         out.update(plant=stc.plant_from_data(art["plant"]), ppf=stc.ppf_from_data(art["ppf"]))
-    elif sub == "attitude_smc" and case == "spacecraft":
+    elif sub == "shaping" or (sub == "attitude_smc" and case == "spacecraft"):
         from .spacecraft import model_from_artefact
         out["plant"] = model_from_artefact(art)
     else:
         from ..structures.hub_plate import hub_plate_from_artefact
         out["plant"] = hub_plate_from_artefact(art)
-    if controller_file is not None:
-        d = load(controller_file)
-        out.update(controller=sah.controller_from_h5(d), design=sah.design_summary(d))
+    if design_file is not None:
+        d = load(design_file)
+        if sub == "shaping":
+            out["design"] = np.asarray(d["torque_chebyshev"], float)
+        else:
+            out.update(controller=sah.controller_from_h5(d), design=sah.design_summary(d))
     return out
 
 
@@ -201,6 +213,11 @@ def _sampler(cfg: dict, plant, ppf, campaign: dict, controller, design):
             sd = sah.simulate_hub_plate(sim_plant, controller, {**c, "duration": dist["duration"]}, slew_deg=0.0,
                                         disturbance=dist, tol=cfg["tolerances"])
             return {k: float(v) for k, (v, _) in sah.hub_plate_metrics(s, sd, design, float(c["slew_deg"])).items()}
+    elif sub == "shaping":
+        # the chapter-5 slew: the torque designed on the nominal model (``design``: its Chebyshev
+        # table), flown open loop on the dispersed model
+        def sample(values, noise_seed):
+            return {k: v for k, (v, _) in ssh.dispersed_slew(plant, cfg, design, scmc.dispersed_model(plant, values)).items()}
     else:
         twin_design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
         ctl = twin_controller(cfg, twin_design, case, ppf)

@@ -25,7 +25,7 @@ if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
 __all__ = ["maneuver_spec_from_config", "design_from_config", "maneuver_from_config",
            "check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
            "nominal_damping", "plant_cases", "design_damping", "design", "torque_table", "simulate_perturbations",
-           "residual_table",
+           "residual_table", "slew_metrics", "dispersed_slew", "SLEW_METRICS",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
 
 QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
@@ -248,6 +248,43 @@ def sim_data(sims: dict) -> dict:
             "tip": Q(sim["tip"], "m", "tip displacement of wing 1, wing axes"),
         }
     return data
+
+
+#: the metrics of one slew (:func:`slew_metrics`): the residual vibration after it (peak and RMS
+#: over the settle window, the quantities of :func:`flexsc.shaping.slew.residuals`) -> unit
+SLEW_METRICS = {
+    **{f"residual_eta{k}_{w}": "kg^0.5 m" for k in (1, 2, 3) for w in ("peak", "rms")},
+    **{f"residual_tip_{a}_{w}_mm": "mm" for a in ("y", "z") for w in ("peak", "rms")},
+    "residual_attitude_error_peak_deg": "deg", "residual_attitude_error_rms_deg": "deg",
+    "final_attitude_error_deg": "deg",
+}
+
+
+def slew_metrics(sim: dict, t_from: float, t_to: float) -> dict[str, tuple[float, str]]:
+    """{metric: (value, unit)} of one slew: the residuals over [t_from, t_to] (mm for the tip) and
+    the attitude error at the end of the record."""
+    r = slew.residuals(sim, t_from, t_to)
+    v = {}
+    for k in (1, 2, 3):
+        v[f"residual_eta{k}_peak"], v[f"residual_eta{k}_rms"] = r[f"eta{k}"]
+    for a in ("y", "z"):
+        peak, rms = r[f"tip_{a}_m"]
+        v[f"residual_tip_{a}_peak_mm"], v[f"residual_tip_{a}_rms_mm"] = 1e3 * peak, 1e3 * rms
+    v["residual_attitude_error_peak_deg"], v["residual_attitude_error_rms_deg"] = r["attitude_error_deg"]
+    v["final_attitude_error_deg"] = float(sim["attitude_error_deg"][-1])
+    return {k: (float(v[k]), u) for k, u in SLEW_METRICS.items()}
+
+
+def dispersed_slew(model: SpacecraftModel, cfg: dict, table, sim_model: SpacecraftModel | None = None) -> dict:
+    """{metric: (value, unit)} of one slew of a design's torque (Chebyshev ``table``, designed on
+    ``model``) on the plant ``sim_model`` (a Monte Carlo sample's; default: ``model``, the
+    nominal slew of results/shaping/metrics/<shaper>.csv)."""
+    man = maneuver_from_config(cfg)
+    settle = _settle(cfg)
+    s = cfg["solver"]
+    sim = slew.simulate_slew(model if sim_model is None else sim_model, slew.chebyshev_torque(table, man), man,
+                             settle, s["rtol"], s["atol"], s["output_step"], backend=s.get("backend", "reference"))
+    return slew_metrics(sim, man.duration, man.duration + settle)
 
 
 def residual_rows(sims: dict, shaper: str, t_from: float, t_to: float) -> list[dict]:
