@@ -242,11 +242,11 @@ fig_6_19.png: {chapter: 6, section: "6.3 Sliding-mode control", label: "Fig 6.19
 fig_6_20.png: {chapter: 6, section: "6.3 Sliding-mode control", label: "Fig 6.20",
   caption: "Fig 6.20: spacecraft SMC, wing-tip displacements (the book's axis label '(m)' read as mm)."}
 coupling_metrics.csv: {chapter: 6, section: "6.4 Coupling control", label: "coupling metrics",
-  caption: "Settling times, peak tip vibration and peak voltages of the coupling-control slews (10 and 60 deg, with and without PPF)."}
+  caption: "Settling times, peak tip vibration and peak voltages of the coupling-control slews (10 and 60 deg, SMC or the H-infinity law, with and without PPF)."}
 fig_coupling_ppf_tradeoff.png: {chapter: 6, section: "6.4 Coupling control", label: "PPF trade-off",
   caption: "PPF gain design: slowest decay rate and mode damping of the hub-clamped loop (Eq 6.61), static softening along B_a and the Eq 6.62 margin, and the design slew's voltage range over the static softening kappa_s; the chosen design marked."}
 coupling_attitude_law_study.csv: {chapter: 6, section: "6.4 Coupling control", label: "6.4.3 attitude-law study",
-  caption: "6.4.3 attitude-law readings with and without PPF: time to target, vibration amplitude (peak-to-peak), voltage range, torque and rate jitter, and the section's three statements tested."}
+  caption: "6.4.3 attitude-law readings (the SMC with the printed and with the 6.3.2.1 gains, the 6.2 H-infinity controller as the robust control) with and without PPF: time to target, vibration amplitude (peak-to-peak), voltage range, torque and rate jitter, and the section's three statements tested."}
 fig_6_22.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.22",
   caption: "Fig 6.22: piezoelectric actuation voltage of the 10 deg coupling-control slew."}
 fig_6_23.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.23",
@@ -343,7 +343,7 @@ book_vs_computed.png: {chapter: Validation, section: "Validation report", label:
 # --- Monte Carlo campaigns (workflow/rules/montecarlo.smk): category "Monte Carlo", one
 # subcategory per campaign (results/montecarlo/<campaign>/); {campaign} is the campaign's name
 montecarlo/samples.csv: {chapter: Monte Carlo, section: "campaign", label: "samples",
-  caption: "Campaign {campaign}: every sample (index, noise seed, CPU seconds), its dispersed values (SI) and every metric of the case (config montecarlo.campaigns.{campaign}; docs/montecarlo.md)."}
+  caption: "Campaign {campaign}: every sample (index, noise seed), its dispersed values (SI) and every metric of the case (config montecarlo.campaigns.{campaign}; docs/montecarlo.md)."}
 montecarlo/summary.csv: {chapter: Monte Carlo, section: "campaign", label: "summary",
   caption: "Campaign {campaign}: per metric the nominal value, mean, standard deviation and the 1/5/50/95/99 percentiles over the samples, and per requirement the share of samples meeting it with its binomial confidence interval."}
 montecarlo/correlations.csv: {chapter: Monte Carlo, section: "campaign", label: "rank correlations",

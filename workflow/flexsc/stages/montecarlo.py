@@ -89,7 +89,7 @@ def check_montecarlo(config: dict) -> None:
         allowed = parameters_of(sub, c["case"])
         for p in c["dispersions"]:
             if p not in allowed:
-                _err(f"{key}.dispersions.{p}", p, f"one of {list(allowed)} (what a {sub} {c['case']} campaign disperses)")
+                _err(f"{key}.dispersions.{p}", p, f"one of {list(allowed)} (what a campaign of {sub} {c['case']} disperses)")
         if c["chunk"] > c["samples"]:
             _err(f"{key}.chunk", c["chunk"], f"<= samples = {c['samples']}")
         for p, d in c["dispersions"].items():
