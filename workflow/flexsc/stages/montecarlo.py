@@ -2,9 +2,8 @@
 of one chunk of a campaign (the twin cases of chapter 7, ``subsystem: testbed``; the coupling
 slews of 6.4, ``coupling``; the hub-plate and spacecraft SMC runs of 6.3.2, ``attitude_smc``; the
 hub-plate H-infinity run of 6.2, ``attitude_hinf``; the chapter-5 shaped slews, ``shaping``), the
-gathered summary and the rank
-correlations (numerics: :mod:`flexsc.control.montecarlo`, :mod:`flexsc.testbed.montecarlo`,
-:mod:`flexsc.spacecraft.montecarlo`)."""
+gathered summary and the rank correlations (numerics: :mod:`flexsc.control.montecarlo`,
+:mod:`flexsc.testbed.montecarlo`, :mod:`flexsc.spacecraft.montecarlo`)."""
 from __future__ import annotations
 
 import math
@@ -26,13 +25,13 @@ from . import shaping as ssh
 from . import testbed as stb
 
 __all__ = ["check_montecarlo", "campaign_cases", "parameters_of", "metric_names_of", "dispersions_of",
-           "requirements_of", "nominal_metrics", "twin_controller", "run_chunk", "summary_table", "correlation_table",
-           "PARAMETER_UNITS"]
+           "requirements_of", "nominal_metrics", "metric_units", "twin_controller", "load_inputs", "run_chunk",
+           "summary_table", "correlation_table", "PARAMETER_UNITS"]
 
 SAMPLE_COLUMNS = ("index", "noise_seed")
 #: the hub-plate runs of 6.2 / 6.3.2.1 (no patches, no instruments): the plate and the initial state
 HUB_PLATE_PARAMETERS = tmc.PLANT_PARAMETERS + ("initial_attitude_offset", "initial_rate")
-#: subsystem -> the runs its campaigns may name (None: the section's ``cases``)
+#: subsystem -> the runs its campaigns may name (None: the section's ``cases``; for shaping its ``shapers``)
 RUNS: dict[str, tuple[str, ...] | None] = {"testbed": None, "coupling": None, "shaping": None,
                                            "attitude_smc": ("hub_plate", "spacecraft"), "attitude_hinf": ("hub_plate",)}
 #: the unit of every dispersed parameter (SI)
