@@ -12,7 +12,8 @@ import yaml
 TARGETS = ["results/tables/attitude_metrics.csv", "results/figures/fig_6_2.png", "results/tables/coupling_metrics.csv",
            "results/tables/testbed_metrics.csv", "results/tables/testbed_7_3_sensitivity.csv",
            "results/tables/ppf_impulse.csv", "results/figures/fig_4_7.png", "results/tables/table_3_4.csv",
-           "results/tables/table_3_5.csv"]
+           "results/tables/table_3_5.csv", "results/montecarlo/coupling_slew_10deg/summary.csv",
+           "results/montecarlo/coupling_slew_10deg_hinf/summary.csv", "results/montecarlo/hinf_hub_plate/summary.csv"]
 
 
 def _jobs(root, workdir, configfile=None) -> dict:
@@ -60,7 +61,11 @@ def dags(root, tmp_path_factory):
                 "twin_damping": {"testbed": {"zeta": 0.005}},
                 "ppf_speed": {"smart_beam": {"ppf": {"Omega_book": 3.0}}},
                 "host_beam": {"beams": {"example_3": {"I_s": 7.0e-5}}},
-                "other_beam": {"beams": {"example_1": {"I_s": 1.5}}}}
+                "other_beam": {"beams": {"example_1": {"I_s": 1.5}}},
+                "new_case": {"coupling": {"cases": {"my_hinf_60": {
+                    "theta0_deg": 60.0, "law": "hinf", "torque_limit": 0.1, "ppf": True, "t_end": 80.0,
+                    "during": [0.0, 60.0], "after": [61.0, 80.0]}}}},
+                "hinf_weights": {"attitude_hinf": {"hub_plate": {"weights": {"theta": 3.0}}}}}
     out = {"base": _jobs(root, work)}
     for name, ov in overlays.items():
         f = work / f"{name}.yaml"
@@ -108,3 +113,21 @@ def test_host_beam_has_one_home(dags):
     assert any("example_3" in k for k in r)
     other = _rerun(dags["base"], dags["other_beam"])
     assert other and not {k for k in other if "smart_beam" in k or "ppf" in k or "spin_ramp" in k}
+
+
+def test_a_new_coupling_case_reruns_no_campaign(dags):
+    """A campaign's jobs read only their own case: a user's new 6.4 case adds its simulation and
+    the table, and no Monte Carlo chunk reruns (the merged config puts the touched case first)."""
+    r = _rerun(dags["base"], dags["new_case"])
+    assert "coupling_sim[coupling_case=my_hinf_60]" in r
+    assert not {k for k in r if k.startswith("montecarlo_") or k.startswith("coupling_plant")}, sorted(r)
+
+
+def test_hinf_design_reruns_its_users(dags):
+    """The hub-plate H-infinity weights rerun the design, its 6.2 run, the law: hinf coupling
+    cases and their campaigns, not the SMC coupling cases or their campaign."""
+    r = _rerun(dags["base"], dags["hinf_weights"])
+    assert {"hinf_design_hub_plate[]", "hinf_sim_hub_plate[]", "coupling_sim[coupling_case=slew_10deg_hinf]",
+            "montecarlo_chunk[campaign=coupling_slew_10deg_hinf,chunk=0000000-0000008]",
+            "montecarlo_chunk[campaign=hinf_hub_plate,chunk=0000000-0000008]"} <= r
+    assert not {k for k in r if "coupling_case=slew_10deg]" in k or "campaign=coupling_slew_10deg," in k}, sorted(r)

@@ -9,8 +9,9 @@ MC_CAMPAIGNS = MONTECARLO["campaigns"]
 # per campaign: the artefact its runs start from (the coupling plant for the twin and the 6.4 slews,
 # the bare hub-plate for 6.2 / 6.3.2.1, the spacecraft system for 6.3.2.2 and chapter 5), the design
 # it runs (the H-infinity controller if its law is one, the shaped torque of a chapter-5 design),
-# the nominal run's metrics, and the config its runs read (of an attitude subsystem only the named
-# run's subsection, of chapter 5 the slew, the design intervals and the solver)
+# the nominal run's metrics, and the config its runs read (of the twin and 6.4 only the named case
+# among the cases, of an attitude subsystem only the named run's subsection, of chapter 5 the slew,
+# the design intervals and the solver)
 _MC_PLANTS = {("attitude_smc", "spacecraft"): SC_SYSTEM, ("attitude_smc", "hub_plate"): results("system/hub_plate.h5"),
               ("attitude_hinf", "hub_plate"): results("system/hub_plate.h5")}
 _MC_NOMINAL = {"testbed": "testbed/metrics/{case}.csv", "coupling": "coupling/metrics/{case}.csv",
@@ -23,9 +24,13 @@ MC_INPUTS = {
                       or (c["subsystem"] == "coupling" and config["coupling"]["cases"][c["case"]].get("law") == "hinf")
                       else [results(f"shaping/{c['case']}.h5")] if c["subsystem"] == "shaping" else []),
            "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
-           "cfg": (config[c["subsystem"]] if c["subsystem"] in ("testbed", "coupling") else
-                   {k: config["shaping"][k] for k in ("maneuver", "design", "solver")} if c["subsystem"] == "shaping" else
-                   {k: v for k, v in config[c["subsystem"]].items() if k not in _MC_RUN_SECTIONS or k == c["case"]})}
+           # in key order: an overlay moves the keys it touches first in the merged config
+           "cfg": dict(sorted(({**config[c["subsystem"]], "cases": {c["case"]: config[c["subsystem"]]["cases"][c["case"]]}}
+                               if c["subsystem"] in ("testbed", "coupling") else
+                               {k: config["shaping"][k] for k in ("maneuver", "design", "solver")}
+                               if c["subsystem"] == "shaping" else
+                               {k: v for k, v in config[c["subsystem"]].items()
+                                if k not in _MC_RUN_SECTIONS or k == c["case"]}).items()))}
     for name, c in MC_CAMPAIGNS.items()
 }
 
