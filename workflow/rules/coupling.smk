@@ -5,6 +5,9 @@ COUPLING = config["coupling"]
 COUPLING_CASES = list(COUPLING["cases"])
 COUPLING_BOOK = reference("book_values_coupling.yaml")
 COUPLING_PLANT = results("coupling/plant.h5")
+# case -> the 6.2 H-infinity controller a law: hinf case runs (6.4.3's "robust control"); none for the SMC
+COUPLING_CONTROLLER = {name: [results("control/hinf_hub_plate.h5")] if c.get("law") == "hinf" else []
+                       for name, c in COUPLING["cases"].items()}
 # params of coupling_plant: the keys the plant, the PPF design and its Eq 6.65 eigenvalues read (every
 # SMC case's law and PPF flag; the design case's slew too; the law: hinf cases' eigenvalues go with their
 # simulations), not the cases' windows or the metrics; the
@@ -45,9 +48,7 @@ rule coupling_sim:
     input:
         plant=COUPLING_PLANT,
         book=COUPLING_BOOK,
-        # the 6.2 H-infinity controller for a law: hinf case (6.4.3's "robust control"), none for the SMC
-        controller=lambda w: (results("control/hinf_hub_plate.h5")
-                              if COUPLING["cases"][w.coupling_case].get("law") == "hinf" else []),
+        controller=lambda w: COUPLING_CONTROLLER[w.coupling_case],
     output:
         sim=results("coupling/sim/{coupling_case}.h5"),
         metrics=results("coupling/metrics/{coupling_case}.csv"),

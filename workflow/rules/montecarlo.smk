@@ -20,9 +20,9 @@ _MC_NOMINAL = {"testbed": "testbed/metrics/{case}.csv", "coupling": "coupling/me
 _MC_RUN_SECTIONS = ("hub_plate", "spacecraft", "spacecraft_tv", "metrics_cases")
 MC_INPUTS = {
     name: {"plant": SC_SYSTEM if c["subsystem"] == "shaping" else _MC_PLANTS.get((c["subsystem"], c["case"]), COUPLING_PLANT),
-           "design": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf"
-                      or (c["subsystem"] == "coupling" and config["coupling"]["cases"][c["case"]].get("law") == "hinf")
-                      else [results(f"shaping/{c['case']}.h5")] if c["subsystem"] == "shaping" else []),
+           "design": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf" else
+                      COUPLING_CONTROLLER[c["case"]] if c["subsystem"] == "coupling" else
+                      [results(f"shaping/{c['case']}.h5")] if c["subsystem"] == "shaping" else []),
            "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
            # in key order: an overlay moves the keys it touches first in the merged config
            "cfg": dict(sorted(({**config[c["subsystem"]], "cases": {c["case"]: config[c["subsystem"]]["cases"][c["case"]]}}

@@ -26,8 +26,8 @@ def main(smk):
         inputs = [smk.input.plant]
         controller, extra = None, {}
         if stage.needs_controller(c):
-            controller = attitude_hinf.controller_from_h5(load(smk.input.controller))
-            inputs.append(smk.input.controller)
+            controller = attitude_hinf.controller_from_h5(load(smk.input.controller[0]))
+            inputs += list(smk.input.controller)
             extra = {"closed_loop": stage.controller_eigenvalues(plant, ppf if c["ppf"] else None, controller)}
             log.info("H-infinity law: %d controller states, slowest closed-loop decay %.4f 1/s", controller.A.shape[0],
                      -extra["closed_loop"]["eig_6_65"].value[:, 0].max())

@@ -21,7 +21,7 @@ def main(snakemake):
         write_h5(snakemake.output.sim, st.sim_data(sims), config=cfg,
                  attrs={"shaper": snakemake.wildcards.shaper, "torque_model": cfg["torque"]})
         # the nominal slew's metrics (the reference of a Monte Carlo campaign of this design)
-        rows = metric_rows(snakemake.wildcards.shaper, st.dispersed_slew(model, cfg, table), {})
+        rows = metric_rows(snakemake.wildcards.shaper, st.nominal_slew_metrics(model, cfg, table, sims), {})
         write_table(snakemake.output.metrics, pd.DataFrame(rows), config=cfg, inputs=[snakemake.input.design])
         log.info("%d simulations, %d RHS evaluations", len(sims), sum(s["nfev"] for s in sims.values()))
 

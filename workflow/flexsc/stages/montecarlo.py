@@ -24,56 +24,60 @@ from . import coupling as stc
 from . import shaping as ssh
 from . import testbed as stb
 
-__all__ = ["check_montecarlo", "campaign_cases", "parameters_of", "metric_names_of", "dispersions_of",
+__all__ = ["check_montecarlo", "run_kind", "campaign_cases", "parameters_of", "metric_names_of", "dispersions_of",
            "requirements_of", "nominal_metrics", "metric_units", "twin_controller", "load_inputs", "run_chunk",
            "summary_table", "correlation_table", "PARAMETER_UNITS"]
 
 SAMPLE_COLUMNS = ("index", "noise_seed")
 #: the hub-plate runs of 6.2 / 6.3.2.1 (no patches, no instruments): the plate and the initial state
 HUB_PLATE_PARAMETERS = tmc.PLANT_PARAMETERS + ("initial_attitude_offset", "initial_rate")
-#: subsystem -> the runs its campaigns may name (None: the section's ``cases``; for shaping its ``shapers``)
-RUNS: dict[str, tuple[str, ...] | None] = {"testbed": None, "coupling": None, "shaping": None,
-                                           "attitude_smc": ("hub_plate", "spacecraft"), "attitude_hinf": ("hub_plate",)}
+#: the attitude subsystems' runs a campaign may name (the others: their config's cases or shapers)
+ATTITUDE_RUNS = {"attitude_smc": ("hub_plate", "spacecraft"), "attitude_hinf": ("hub_plate",)}
 #: the unit of every dispersed parameter (SI)
 PARAMETER_UNITS: dict[str, str] = {**{k: v[0] for k, v in tmc.TWIN_PARAMETERS.items()},
                                    **{k: v[0] for k, v in scmc.SPACECRAFT_PARAMETERS.items()}}
+#: run kind -> the dispersions its campaigns may name, and the metrics of one sample
+PARAMETERS = {"twin": tuple(tmc.TWIN_PARAMETERS),
+              "coupling": tmc.PLANT_PARAMETERS + ("initial_attitude_offset",),   # the 6.4 simulation: no instruments
+              "hub_plate_smc": HUB_PLATE_PARAMETERS, "hub_plate_hinf": HUB_PLATE_PARAMETERS,
+              "spacecraft_smc": tuple(scmc.SPACECRAFT_PARAMETERS),
+              "shaped_slew": scmc.MODEL_PARAMETERS}   # the open-loop slew starts at rest with its own wing drive
+METRICS = {"twin": tuple(stc.METRICS), "coupling": tuple(stc.METRICS), "hub_plate_smc": sas.HUB_PLATE_METRICS,
+           "hub_plate_hinf": sah.HUB_PLATE_METRICS, "spacecraft_smc": sas.SPACECRAFT_METRICS,
+           "shaped_slew": tuple(ssh.SLEW_METRICS)}
 
 
 def _err(key, value, allowed):
     raise ConfigError(f"config key '{key}': {value!r}; allowed: {allowed}")
 
 
+def run_kind(subsystem: str, case: str) -> str:
+    """The kind of run a campaign of (subsystem, case) samples: twin, coupling, hub_plate_smc,
+    spacecraft_smc, hub_plate_hinf or shaped_slew (the keys of :data:`PARAMETERS`)."""
+    if subsystem == "attitude_smc":
+        return f"{case}_smc"
+    if subsystem == "attitude_hinf":
+        return f"{case}_hinf"
+    return {"testbed": "twin", "coupling": "coupling", "shaping": "shaped_slew"}[subsystem]
+
+
 def campaign_cases(config: dict, subsystem: str) -> list[str]:
     """The cases a campaign of ``subsystem`` may name (the twin's ideal runs are not twin runs)."""
     if subsystem == "shaping":
         return list(config["shaping"]["shapers"])        # the chapter-5 designs the workflow builds
-    if RUNS[subsystem] is None:
-        return [k for k, c in config[subsystem]["cases"].items() if not c.get("ideal", False)]
-    return list(RUNS[subsystem])
+    if subsystem in ATTITUDE_RUNS:
+        return list(ATTITUDE_RUNS[subsystem])
+    return [k for k, c in config[subsystem]["cases"].items() if not c.get("ideal", False)]
 
 
 def parameters_of(subsystem: str, case: str) -> tuple[str, ...]:
     """The dispersions a campaign of (subsystem, case) may name."""
-    if subsystem == "testbed":
-        return tuple(tmc.TWIN_PARAMETERS)
-    if subsystem == "coupling":
-        return tmc.PLANT_PARAMETERS + ("initial_attitude_offset",)   # the 6.4 simulation has no instruments
-    if subsystem == "attitude_smc" and case == "spacecraft":
-        return tuple(scmc.SPACECRAFT_PARAMETERS)
-    if subsystem == "shaping":
-        return scmc.MODEL_PARAMETERS             # the open-loop slew starts at rest with its own wing drive
-    return HUB_PLATE_PARAMETERS
+    return PARAMETERS[run_kind(subsystem, case)]
 
 
 def metric_names_of(subsystem: str, case: str) -> tuple[str, ...]:
     """The metrics of a sample of (subsystem, case): those of the case's nominal metrics table."""
-    if subsystem in ("testbed", "coupling"):
-        return tuple(stc.METRICS)
-    if subsystem == "attitude_smc":
-        return sas.SPACECRAFT_METRICS if case == "spacecraft" else sas.HUB_PLATE_METRICS
-    if subsystem == "shaping":
-        return tuple(ssh.SLEW_METRICS)
-    return sah.HUB_PLATE_METRICS
+    return METRICS[run_kind(subsystem, case)]
 
 
 def check_montecarlo(config: dict) -> None:
@@ -114,7 +118,7 @@ def requirements_of(campaign: dict) -> list[mc.Requirement]:
 
 def nominal_metrics(table: pd.DataFrame) -> dict[str, float]:
     """metric -> value of a case's metrics table (results/testbed/metrics/<case>.csv)."""
-    return _table_values(table)
+    return {str(m): float(v) for m, v in zip(table["metric"], table["value"])}
 
 
 def metric_units(table: pd.DataFrame) -> dict[str, str]:
@@ -143,7 +147,7 @@ def _metrics(cfg: dict, case: str, run: dict, design, sim_plant) -> dict[str, fl
                             during=c["during"], after=c["after"], period=2 * math.pi / sim_plant.omega[0],
                             trend_window=cfg["trend_window"], reached_frac=cfg["reached_frac"],
                             has_ppf=bool(c.get("ppf", False)))
-    return {k: float(v) for k, (v, _) in vals.items()}
+    return _values(vals)
 
 
 def load_inputs(campaign: dict, plant_file: str, design_file: str | None = None) -> dict:
@@ -152,12 +156,12 @@ def load_inputs(campaign: dict, plant_file: str, design_file: str | None = None)
     the chapter-5 design (its torque table)."""
     from ..io.artefacts import load
 
-    sub, case = campaign["subsystem"], campaign["case"]
+    kind = run_kind(campaign["subsystem"], campaign["case"])
     art = load(plant_file)
     out: dict = {"ppf": None, "controller": None, "design": None}
-    if sub in ("testbed", "coupling"):
+    if kind in ("twin", "coupling"):
         out.update(plant=stc.plant_from_data(art["plant"]), ppf=stc.ppf_from_data(art["ppf"]))
-    elif sub == "shaping" or (sub == "attitude_smc" and case == "spacecraft"):
+    elif kind in ("spacecraft_smc", "shaped_slew"):
         from .spacecraft import model_from_artefact
         out["plant"] = model_from_artefact(art)
     else:
@@ -165,41 +169,43 @@ def load_inputs(campaign: dict, plant_file: str, design_file: str | None = None)
         out["plant"] = hub_plate_from_artefact(art)
     if design_file is not None:
         d = load(design_file)
-        if sub == "shaping":
+        if kind == "shaped_slew":
             out["design"] = np.asarray(d["torque_chebyshev"], float)
         else:
             out.update(controller=sah.controller_from_h5(d), design=sah.design_summary(d))
     return out
 
 
-def _table_values(table: pd.DataFrame) -> dict[str, float]:
-    return {str(m): float(v) for m, v in zip(table["metric"], table["value"])}
+def _values(vals: dict) -> dict[str, float]:
+    """{metric: value} of a {metric: (value, unit)} dict of a stage's metric function."""
+    return {k: float(v) for k, (v, _) in vals.items()}
 
 
 def _sampler(cfg: dict, plant, ppf, campaign: dict, controller, design):
     """sample(values, noise_seed) -> {metric: value} of one dispersed run of the campaign's case."""
-    sub, case = campaign.get("subsystem", "testbed"), campaign["case"]
-    if sub == "coupling":
+    case = campaign["case"]
+    kind = run_kind(campaign.get("subsystem", "testbed"), case)
+    if kind == "coupling":
         # the 6.4 slews (continuous simulation, no instruments) on dispersed plates: the law on the
         # design inertia and the PPF designed on the nominal plate, as in the nominal run
         def sample(values, noise_seed):
             sim_plant = tmc.dispersed_plant(plant, values)
             sim = stc.run_case(cfg, plant, ppf, case, sim_plant=sim_plant,
                                theta0_offset=values.get("initial_attitude_offset", 0.0), controller=controller)
-            return {r["metric"]: r["value"] for r in stc.case_metrics(cfg, case, sim, sim_plant, {})}
-    elif sub == "attitude_smc" and case == "hub_plate":
+            return nominal_metrics(pd.DataFrame(stc.case_metrics(cfg, case, sim, sim_plant, {})))
+    elif kind == "hub_plate_smc":
         def sample(values, noise_seed):
             sim_plant, run = sas.run_hub_plate(plant, cfg, disperse=lambda p: tmc.dispersed_plant(p, values),
                                                theta0_offset=values.get("initial_attitude_offset", 0.0),
                                                rate0_offset=values.get("initial_rate", 0.0))
-            return _table_values(sas.hub_plate_metrics(run, cfg, {}, 2 * math.pi / float(sim_plant.omega[0])))
-    elif sub == "attitude_smc":
+            return nominal_metrics(sas.hub_plate_metrics(run, cfg, {}, 2 * math.pi / float(sim_plant.omega[0])))
+    elif kind == "spacecraft_smc":
         def sample(values, noise_seed):
             _, q0, q_d, run = sas.run_spacecraft(plant, cfg, sim_model=scmc.dispersed_model(plant, values),
                                                  rate0_offset=scmc.initial_rate_offset(values),
                                                  wing_rate_scale=values.get("wing_rate_scale", 1.0))
-            return _table_values(sas.spacecraft_metrics(run, q0, q_d, cfg, {}))
-    elif sub == "attitude_hinf":
+            return nominal_metrics(sas.spacecraft_metrics(run, q0, q_d, cfg, {}))
+    elif kind == "hub_plate_hinf":
         c = cfg["hub_plate"]
         hp = plant.truncated(int(c["n_modes"]))
         dist = dict(c["disturbance"])
@@ -211,12 +217,12 @@ def _sampler(cfg: dict, plant, ppf, campaign: dict, controller, design):
                                        rate0=values.get("initial_rate", 0.0))
             sd = sah.simulate_hub_plate(sim_plant, controller, {**c, "duration": dist["duration"]}, slew_deg=0.0,
                                         disturbance=dist, tol=cfg["tolerances"])
-            return {k: float(v) for k, (v, _) in sah.hub_plate_metrics(s, sd, design, float(c["slew_deg"])).items()}
-    elif sub == "shaping":
+            return _values(sah.hub_plate_metrics(s, sd, design, float(c["slew_deg"])))
+    elif kind == "shaped_slew":
         # the chapter-5 slew: the torque designed on the nominal model (``design``: its Chebyshev
         # table), flown open loop on the dispersed model
         def sample(values, noise_seed):
-            return {k: v for k, (v, _) in ssh.dispersed_slew(plant, cfg, design, scmc.dispersed_model(plant, values)).items()}
+            return _values(ssh.dispersed_slew(plant, cfg, design, scmc.dispersed_model(plant, values)))
     else:
         twin_design = stb.twin_plant(cfg, plant)          # the nominal twin plant (testbed.zeta or the plate's)
         ctl = twin_controller(cfg, twin_design, case, ppf)

@@ -25,7 +25,7 @@ if TYPE_CHECKING:  # imported where used: a rule job imports only what it runs
 __all__ = ["maneuver_spec_from_config", "design_from_config", "maneuver_from_config",
            "check_config", "check_shaping", "check_shaping_config", "check_shaping_section", "check_shaping_fe",
            "nominal_damping", "plant_cases", "design_damping", "design", "torque_table", "simulate_perturbations",
-           "residual_table", "slew_metrics", "dispersed_slew", "SLEW_METRICS",
+           "residual_table", "slew_metrics", "dispersed_slew", "nominal_slew_metrics", "SLEW_METRICS",
            "sweep_grid", "sweep_chunk", "tradeoff_table", "case_key"]
 
 QUANTITIES = ("eta1", "eta2", "eta3", "tip_y_m", "tip_z_m", "attitude_error_deg")
@@ -277,14 +277,25 @@ def slew_metrics(sim: dict, t_from: float, t_to: float) -> dict[str, tuple[float
 
 def dispersed_slew(model: SpacecraftModel, cfg: dict, table, sim_model: SpacecraftModel | None = None) -> dict:
     """{metric: (value, unit)} of one slew of a design's torque (Chebyshev ``table``, designed on
-    ``model``) on the plant ``sim_model`` (a Monte Carlo sample's; default: ``model``, the
-    nominal slew of results/shaping/metrics/<shaper>.csv)."""
+    ``model``) on the plant ``sim_model`` (a Monte Carlo sample's; default: ``model``)."""
     man = maneuver_from_config(cfg)
     settle = _settle(cfg)
     s = cfg["solver"]
     sim = slew.simulate_slew(model if sim_model is None else sim_model, slew.chebyshev_torque(table, man), man,
                              settle, s["rtol"], s["atol"], s["output_step"], backend=s.get("backend", "reference"))
     return slew_metrics(sim, man.duration, man.duration + settle)
+
+
+def nominal_slew_metrics(model: SpacecraftModel, cfg: dict, table, sims: dict) -> dict:
+    """:func:`slew_metrics` of the nominal slew of a design (results/shaping/metrics/<shaper>.csv,
+    a Monte Carlo campaign's reference): the plant without frequency error and with the nominal
+    damping, taken from the slews of :func:`simulate_perturbations` when they hold it (a 0 %
+    frequency error in ``shaping.robustness``), else simulated here."""
+    sim = sims.get((0.0, nominal_damping(model)))
+    if sim is None:
+        return dispersed_slew(model, cfg, table)
+    T = maneuver_from_config(cfg).duration
+    return slew_metrics(sim, T, T + _settle(cfg))
 
 
 def residual_rows(sims: dict, shaper: str, t_from: float, t_to: float) -> list[dict]:

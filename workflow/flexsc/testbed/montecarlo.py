@@ -37,8 +37,10 @@ PLANT_PARAMETERS = ("plate_frequency_scale", "plate_damping", "rigid_inertia_off
 
 
 def dispersed_plant(plant, values: Mapping[str, float]):
-    """The plant (:class:`flexsc.structures.piezo_plate.PiezoHubPlate`) with the values of
-    :data:`PLANT_PARAMETERS` in ``values`` applied (the other names are left to the caller)."""
+    """The plant (:class:`flexsc.structures.piezo_plate.PiezoHubPlate`, or the bare
+    :class:`flexsc.structures.hub_plate.HubPlate` of 6.2 / 6.3.2.1: both have ``J_total``,
+    ``with_frequency_scale`` and ``with_damping``) with the values of :data:`PLANT_PARAMETERS` in
+    ``values`` applied (the other names are left to the caller)."""
     v = dict(values)
     if "plate_frequency_scale" in v:
         plant = plant.with_frequency_scale(v["plate_frequency_scale"])
