@@ -448,6 +448,7 @@ attitude_smc:
     torque_limit: null         # N m, actuator limit (null: unlimited, as the book's law)
     adaptive: {enabled: false, gamma_k: 1.0, k_max: 0.2}   # invented: k' = gamma_k |s| outside the layer (N m s/rad /s), cap N m
     duration: 50.0             # s
+    backend: fast              # fast: the compiled loop (flexsc.control.hub_plate_loop, DOP853 only) | reference: solve_ivp with solver.method
     solver: {method: DOP853, rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
   spacecraft:                  # 6.3.2.2, Table 6.2: plant results/system/spacecraft_<spacecraft.parameter_set>.h5
     euler0_deg: [0.0, 0.0, 0.0]          # deg, roll, pitch, yaw
@@ -517,6 +518,7 @@ attitude_hinf:
     duration: 60.0             # s
     output_step: 0.05          # s
     disturbance: {torque: 0.01, start: 5.0, stop: 10.0, duration: 60.0}   # N m pulse on [start, stop) s at rest
+    backend: fast              # fast: the compiled loop (flexsc.control.hub_plate_loop) | reference: solve_ivp (flexsc.control.hinf.simulate_loop)
     hinfsyn_initial_level: 1.0e+4   # SLICOT check of the optimal level: SB10FD level search below this (null: control.hinfsyn as shipped, 4-20 s)
   spacecraft:                  # plant: results/system/spacecraft_<spacecraft.parameter_set>.h5
     gamma_nominal_deg: 45.0    # deg, nominal wing angle (as J_nom of Eq 6.57)
@@ -564,7 +566,7 @@ coupling:
     design_case: slew_10deg_ppf   # case whose slew sets the voltage bound (the largest voltages of the 6.4 cases)
     design_t_end: 15.0         # s, length of the design slew simulated for the voltage bound (the reaching phase and first swings)
   voltage_limits: [-500.0, 1500.0]   # V, 6.4.3 (Table 6.3's [-1000, 1000] selectable)
-  solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01}
+  solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05, output_step: 0.01, backend: fast}   # DOP853; s; fast: the compiled loop (flexsc.control.hub_plate_loop), reference: solve_ivp
   metrics: {trend_window: 2.0, reached_frac: 0.01}   # s, moving-average trend of rate_jitter; 1 % band of attitude_reached_s
   attitude_law_study:          # 6.4.3 readings of the attitude law: name -> [case without PPF, case with PPF]
     lambda_0.2_k1_phi0.001: [slew_10deg, slew_10deg_ppf]                 # the default (docs: 6.4.3 attitude law)

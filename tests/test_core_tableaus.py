@@ -47,7 +47,7 @@ def test_dop853_orders_and_stages_are_scipys():
 
 def test_the_integrators_read_these_tableaus():
     """The compiled integrators' module-level coefficients are the tableaus of flexsc.core."""
-    from flexsc.spacecraft import fast
+    from flexsc.core import ode as fast
     from flexsc.structures import spin_ramp_fast
 
     ns = tb.DOP853_N_STAGES
@@ -58,7 +58,7 @@ def test_the_integrators_read_these_tableaus():
                          (spin_ramp_fast._C, tb.RK45_C), (spin_ramp_fast._E, tb.RK45_E),
                          (spin_ramp_fast._P, tb.RK45_P)):
         assert _same(ours, theirs)
-    assert fast.ERR_EXP == -1.0 / (tb.DOP853_ERROR_ESTIMATOR_ORDER + 1)
+    assert fast.DOP853_ERR_EXP == -1.0 / (tb.DOP853_ERROR_ESTIMATOR_ORDER + 1)
     assert spin_ramp_fast.ERR_EXP == -1.0 / (tb.RK45_ERROR_ESTIMATOR_ORDER + 1)
 
 

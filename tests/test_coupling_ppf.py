@@ -105,10 +105,12 @@ def test_linear_law_closed_loop_is_the_linearised_smc(plant):
     np.testing.assert_allclose(lin, smc, rtol=1e-9, atol=1e-9)
 
 
-def test_dynamic_law_simulation_is_the_matrix_exponential(plant):
+@pytest.mark.parametrize("backend", ["reference", "fast"])
+def test_dynamic_law_simulation_is_the_matrix_exponential(plant, backend):
     """With a dynamic controller (one lag state), no saturation and the voltage inside its
     limits, simulate_coupled is the linear closed loop: theta(t) and the root strain equal
-    expm(A_cl t) x0 (A_cl of coupled_closed_loop_linear's construction, checked independently)."""
+    expm(A_cl t) x0 (A_cl of coupled_closed_loop_linear's construction, checked independently),
+    on either backend."""
     from scipy.linalg import expm
 
     from flexsc.control.hinf import Controller
@@ -119,7 +121,8 @@ def test_dynamic_law_simulation_is_the_matrix_exponential(plant):
     law = cp.LinearAttitudeLaw(K)
     ppf = cp.design_ppf(plant, zeta_c=0.4, kappa=0.5)
     th0 = math.radians(1.0)
-    run = cp.simulate_coupled(plant, law, ppf, th0, 8.0, v_limits=(-1e9, 1e9), max_step=0.05, output_step=0.5)
+    run = cp.simulate_coupled(plant, law, ppf, th0, 8.0, v_limits=(-1e9, 1e9), max_step=0.05, output_step=0.5,
+                              backend=backend)
     M, C, Kq = cp.second_order_matrices(plant, ppf)
     N = M.shape[0]
     A = np.block([[np.zeros((N, N)), np.eye(N)], [-np.linalg.solve(M, Kq), -np.linalg.solve(M, C)]])

@@ -291,8 +291,9 @@ properties:
       solver:
         type: object
         additionalProperties: false
-        required: [rtol, atol, max_step, output_step]
+        required: [rtol, atol, max_step, output_step, backend]
         properties:
+          backend: &hub_plate_backend {enum: [fast, reference], default: fast, unit: "-", source: "invented: implementation switch", description: "fast: the compiled loop and DOP853 of flexsc.control.hub_plate_loop (scipy's steps); reference: scipy solve_ivp on a Python right-hand side (the two agree to the integration tolerance)"}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, unit: "1", source: "invented: numerical setting", description: "DOP853 relative tolerance of the ideal simulation"}
           atol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3, unit: "-", source: "invented: numerical setting", description: "DOP853 absolute tolerance, in the units of each state component"}
           max_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: numerical setting", description: "largest step"}
@@ -339,7 +340,7 @@ properties:
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
-      backend: {type: string, enum: [fast, reference], default: fast, unit: "-", source: "invented: numerical setting", description: "twin sample loop: fast, compiled (flexsc.testbed.twin_fast); reference, the same arithmetic in Python (the histories agree to rounding)"}
+      backend: {type: string, enum: [fast, reference], default: fast, unit: "-", source: "invented: numerical setting", description: "twin sample loop: fast, compiled (flexsc.testbed.twin_fast); reference, the same arithmetic in Python (the histories agree to rounding). The ideal runs: fast, the compiled loop of flexsc.control.hub_plate_loop; reference, solve_ivp (agreeing to the integration tolerance)"}
       seed: {type: integer, minimum: 0, unit: "-", source: "invented: seed", description: "numpy default_rng seed of the sensor noise (per case + seed_offset)"}
       zeta: {anyOf: [{type: number, minimum: 0, exclusiveMaximum: 1}, {type: "null"}], unit: "1", source: "invented: null = the simulation's (hub_plate.damping_ratio, 6.4.3), so that 7.4.3 isolates the instruments; its own key because 7.4.3 finds the experiment decaying more slowly than the simulation", description: "plate modal damping of the twin's plant; null: the plate's, hub_plate.damping_ratio"}
       drag:
@@ -569,8 +570,9 @@ properties:
         description: "the hub-plate case: plant results/system/hub_plate.h5"
         additionalProperties: false
         required: [n_modes, weights, torque_limit, slew_deg, duration, output_step, disturbance,
-                   hinfsyn_initial_level]
+                   hinfsyn_initial_level, backend]
         properties:
+          backend: *hub_plate_backend
           n_modes: {type: integer, minimum: 1, maximum: 8, unit: "1", source: "6.3.2.1 (four modes)", description: "bending modes in the design and the plant (their modal damping: hub_plate.damping_ratio)"}
           weights: &hinf_weights
             type: object
@@ -648,8 +650,9 @@ properties:
         description: "6.3.2.1, single axis: plant results/system/hub_plate.h5"
         additionalProperties: false
         required: [n_modes, theta0_deg, theta_target_deg, rate0_dps, lam, k, phi, J_nom, torque_limit,
-                   adaptive, duration, solver]
+                   adaptive, duration, backend, solver]
         properties:
+          backend: *hub_plate_backend
           n_modes: {type: integer, minimum: 0, maximum: 20, unit: "1", source: "6.3.2.1", description: "out-of-plane bending modes kept (their modal damping: hub_plate.damping_ratio)"}
           theta0_deg: {type: number, minimum: -180, maximum: 180, unit: "deg", source: "6.3.2.1", description: "initial hub angle (sigma = tan 15 deg = 0.2680)"}
           theta_target_deg: {type: number, minimum: -180, maximum: 180, unit: "deg", source: "6.3.2.1", description: "target hub angle"}

@@ -258,17 +258,24 @@ def _solve(f, x0, duration, output_step, method, rtol, atol, max_step):
 def simulate_hub_plate(hp, gains: SmcGains, *, theta0: float, theta_d: float = 0.0, rate0: float = 0.0,
                        J_nom: float | None = None, duration: float = 50.0, output_step: float = 0.01,
                        method: str = "DOP853", rtol: float = 1e-8, atol: float = 1e-10,
-                       max_step: float = 0.05) -> SmcRun:
+                       max_step: float = 0.05, backend: str = "reference") -> SmcRun:
     """Single-axis SMC of the hub-plate (book 6.3.2.1): plant M q'' + C q' + K q = [tau; 0] of
     ``hp.matrices()`` (q = [theta; eta], the HubPlate interface), law on sigma = tan(theta/4).
     J_nom defaults to hp.J_total.  Histories: theta, rate, sigma, s, tau, tau_bar, eta, tip,
-    k_hat, tau_d (= -D^T eta'', the flexible disturbance), delta (Eq 6.55)."""
+    k_hat, tau_d (= -D^T eta'', the flexible disturbance), delta (Eq 6.55).  ``backend``:
+    ``reference`` (solve_ivp with ``method``) or ``fast`` (DOP853 on the compiled loop of
+    :mod:`flexsc.control.hub_plate_loop`, the same steps)."""
     M, C, K = hp.matrices()
     n = M.shape[0]
     Minv = np.linalg.inv(M)
     Jn = float(hp.J_total if J_nom is None else J_nom)
     sd = math.tan(theta_d / 4.0)
     nk = 1 if gains.adaptive else 0
+    if backend == "fast":
+        return _simulate_hub_plate_fast(hp, gains, M, C, K, Jn, sd, theta0, rate0, duration, output_step, method,
+                                        rtol, atol, max_step)
+    if backend != "reference":
+        raise ValueError(f"backend {backend!r}: fast or reference")
 
     def law(x, khat):
         sig = math.tan(x[0] / 4.0)
@@ -306,13 +313,49 @@ def simulate_hub_plate(hp, gains: SmcGains, *, theta0: float, theta_d: float = 0
         h["theta_ddot"][i] = acc[0]
         h["tau_d"][i] = Jn * acc[0] - tau                 # = -D^T eta'' when J_nom = J_total
         h["delta"][i] = robustness_delta(math.tan(x[0] / 4.0), x[n], hp.J_total, Jn, gains, sigma_d=sd)
+    return _hub_plate_run(hp, gains, n, sol.t, Y, h, sol.nfev, sec, method)
+
+
+def _hub_plate_run(hp, gains: SmcGains, n: int, t, Y, h: dict, nfev: int, sec: float, method: str) -> SmcRun:
+    """The SmcRun of a hub-plate run: states Y (nt, 2 n [+ 1]), n = 1 + the plate modes, and the
+    law's histories h."""
+    nt = Y.shape[0]
     eta = Y[:, 1:n]
     data = dict(theta=Y[:, 0], rate=Y[:, n], sigma=np.tan(Y[:, 0] / 4.0), eta=eta, eta_dot=Y[:, n + 1:2 * n],
                 tip=eta @ np.asarray(hp.tip, float)[: n - 1],
-                k_hat=(Y[:, 2 * n] if nk else np.full(nt, float(np.atleast_1d(gains.k)[0]))), **h)
+                k_hat=(Y[:, 2 * n] if gains.adaptive else np.full(nt, float(np.atleast_1d(gains.k)[0]))), **h)
     if getattr(hp, "root_strain", None) is not None:
         data["root_strain"] = eta @ np.asarray(hp.root_strain, float)[: n - 1]
-    return SmcRun(t=sol.t, data=data, nfev=int(sol.nfev), seconds=sec, method=method)
+    return SmcRun(t=t, data=data, nfev=int(nfev), seconds=sec, method=method)
+
+
+def _simulate_hub_plate_fast(hp, gains: SmcGains, M, C, K, Jn, sd, theta0, rate0, duration, output_step, method,
+                             rtol, atol, max_step) -> SmcRun:
+    """:func:`simulate_hub_plate` on the compiled loop (same histories)."""
+    from . import hub_plate_loop as hl
+
+    if method != "DOP853":
+        raise ValueError(f"method {method!r}: the fast backend integrates with DOP853 (use backend reference)")
+    n = M.shape[0]
+    P = hl.loop_params(M, C, K, law=hl.SMC, torque_limit=gains.torque_limit,
+                       smc=(gains.lam, float(np.atleast_1d(gains.k)[0]), gains.phi, Jn, sd,
+                            gains.error == "composition", gains.torque_limit),
+                       adapt=(gains.gamma_k, gains.k_max) if gains.adaptive else None)
+    x0 = np.zeros(2 * n + (1 if gains.adaptive else 0))
+    x0[0] = theta0
+    x0[n] = rate0
+    if gains.adaptive:
+        x0[2 * n] = float(np.atleast_1d(gains.k)[0])
+    t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
+    t_eval = t_eval[t_eval <= duration + 1e-12]
+    t0 = time.perf_counter()
+    Y, nfev = hl.integrate_loop(P, x0, t_eval, rtol=rtol, atol=atol, max_step=max_step, t_span=(0.0, duration))
+    sec = time.perf_counter() - t0
+    sig = hl.loop_signals(P, t_eval, Y)
+    acc0 = sig["acc"][:, 0]
+    h = {"tau": sig["tau"], "s": sig["s"], "tau_bar": sig["tau_bar"], "theta_ddot": acc0,
+         "tau_d": Jn * acc0 - sig["tau"], "delta": (hp.J_total - Jn) * sig["a"]}   # Eq 6.55 on one axis: dJ a
+    return _hub_plate_run(hp, gains, n, t_eval, Y, h, nfev, sec, "DOP853")
 
 
 def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.ndarray, q0, w0, q_d,

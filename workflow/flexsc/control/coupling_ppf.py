@@ -51,7 +51,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
@@ -293,13 +293,21 @@ class SingleAxisSmcLaw:
 def simulate_coupled(plant, law, ppf: PPF | None, theta0: float, t_end: float,
                      v_limits=(-500.0, 1500.0), torque_limit: float | None = None, drag: float = 0.0,
                      rtol: float = 1e-8, atol: float = 1e-10, output_step: float = 0.01,
-                     max_step: float = 0.01) -> dict:
+                     max_step: float = 0.01, backend: str = "reference") -> dict:
     """The coupled slew of Eq 6.63 (single axis, error coordinates: theta0 -> 0), the attitude
     law and, if given, the PPF with saturated voltages.  ``law`` is a static law
     ``law(theta, omega) -> (tau, s)`` (the SMC of 6.67) or a :class:`LinearAttitudeLaw` (its
     states integrated with the plant; s is NaN).  Continuous time (the 'ideal' simulation);
-    raises if the integrator fails."""
+    raises if the integrator fails.  ``backend``: ``reference`` (solve_ivp, DOP853) or ``fast``
+    (the compiled loop of :mod:`flexsc.control.hub_plate_loop`, the same steps; the SMC given as
+    :func:`smc_law_single_axis`)."""
     from scipy.integrate import solve_ivp
+
+    if backend == "fast":
+        return _simulate_coupled_fast(plant, law, ppf, theta0, t_end, v_limits, torque_limit, drag, rtol, atol,
+                                      output_step, max_step)
+    if backend != "reference":
+        raise ValueError(f"backend {backend!r}: fast or reference")
 
     n = plant.n
     nc = 0 if ppf is None else ppf.n_c
@@ -355,3 +363,40 @@ def simulate_coupled(plant, law, ppf: PPF | None, theta0: float, t_end: float,
             "eps": X[:, 1 + n:N], "tau": np.array([i[0] for i in ins]), "s": np.array([i[1] for i in ins]),
             "V": np.array([i[2] for i in ins]), "tip": eta @ plant.tip, "root_strain": eta @ plant.root_strain,
             "sigma": slew_mrp(X[:, 0]), "nfev": sol.nfev}
+
+
+def _simulate_coupled_fast(plant, law, ppf, theta0, t_end, v_limits, torque_limit, drag, rtol, atol,
+                           output_step, max_step) -> dict:
+    """:func:`simulate_coupled` on the compiled loop (same histories)."""
+    from . import hub_plate_loop as hl
+
+    n = plant.n
+    nc = 0 if ppf is None else ppf.n_c
+    N = 1 + n + nc
+    C = np.diag(np.concatenate([[drag], 2 * plant.zeta * plant.omega]))
+    K = np.diag(np.concatenate([[0.0], plant.omega**2]))
+    kw: dict[str, Any]
+    if isinstance(law, LinearAttitudeLaw):
+        k = law.controller
+        kw = dict(law=hl.LINEAR, controller=(k.A, k.B, k.C, k.D))
+        nk = law.n_states
+    elif isinstance(law, SingleAxisSmcLaw):
+        g: Any = law.gains
+        kw = dict(law=hl.SMC, smc=(g.lam, float(np.ravel(g.k)[0]), g.phi, law.J_nom, 0.0, g.error == "composition",
+                                   g.torque_limit))
+        nk = 0
+    else:
+        raise ValueError("the fast backend runs the laws of smc_law_single_axis and LinearAttitudeLaw; "
+                         f"got {type(law).__name__}")
+    P = hl.loop_params(plant.mass_matrix(), C, K, B_a=plant.B_a, ppf=ppf, v_limits=v_limits,
+                       torque_limit=torque_limit, **kw)
+    x0 = np.zeros(2 * N + nk)
+    x0[0] = theta0
+    t_out = np.arange(0.0, t_end + 0.5 * output_step, output_step)
+    X, nfev = hl.integrate_loop(P, x0, t_out, rtol=rtol, atol=atol, max_step=max_step, t_span=(0.0, t_end))
+    sig = hl.loop_signals(P, t_out, X)
+    eta = X[:, 1:1 + n]
+    V = sig["V"] if ppf is not None else np.zeros((t_out.size, plant.B_a.shape[1]))
+    return {"t": t_out, "theta": X[:, 0], "omega": X[:, N], "eta": eta, "eta_dot": X[:, N + 1:N + 1 + n],
+            "eps": X[:, 1 + n:N], "tau": sig["tau"], "s": sig["s"], "V": V, "tip": eta @ plant.tip,
+            "root_strain": eta @ plant.root_strain, "sigma": slew_mrp(X[:, 0]), "nfev": nfev}

@@ -13,36 +13,22 @@ numpy dispatch:
   ``chebval``), or the nominal inverse dynamics of ``flexible_torque_table`` (platform
   acceleration prescribed per interval, Eq 5.10 / 5.15).
 
-The integrator is scipy's DOP853 (Hairer's 8(5,3) pair, scipy's coefficients, kept in
-:mod:`flexsc.core.tableaus`) rewritten step for step: the same initial-step
-selection, error norm, step-size control (safety 0.9, factors 0.2 ... 10) and 7th-order dense
-output at the requested times, so a run differs from ``solve_ivp(..., method="DOP853")`` only
-by floating-point rounding (in practice far below the tolerance; the benchmark measures it).
-A step size below 10 ulp of t, or a NaN step size, raises (``status`` -1): solve_ivp fails
-on the first and loops forever on the second.
+The integrator is scipy's DOP853 rewritten step for step (:func:`flexsc.core.ode.dop853_segment`:
+the same initial-step selection, error norm, step-size control and 7th-order dense output at
+the requested times), so a run differs from ``solve_ivp(..., method="DOP853")`` only by
+floating-point rounding (in practice far below the tolerance; the benchmark measures it).  A
+step size below 10 ulp of t, or a NaN step size, raises (``status`` -1).
 
 Import of this module compiles nothing; the first call compiles (cached on disk by numba).
 """
 from __future__ import annotations
 
+from collections import namedtuple
+
 import numpy as np
 from numba import njit
 
-from ..core import tableaus as _tb
-from ..core.ode import rms, step_factor
-
-_NS = _tb.DOP853_N_STAGES                             # 12
-_NSE = _tb.DOP853_N_STAGES_EXTENDED                   # 16
-_A = np.ascontiguousarray(_tb.DOP853_A[:_NS, :_NS])
-_B = np.ascontiguousarray(_tb.DOP853_B)
-_C = np.ascontiguousarray(_tb.DOP853_C[:_NS])
-_E3 = np.ascontiguousarray(_tb.DOP853_E3)
-_E5 = np.ascontiguousarray(_tb.DOP853_E5)
-_DD = np.ascontiguousarray(_tb.DOP853_D)
-_AX = np.ascontiguousarray(_tb.DOP853_A[_NS + 1:])
-_CX = np.ascontiguousarray(_tb.DOP853_C[_NS + 1:])
-
-ERR_EXP = -1.0 / 8.0                                  # -1 / (error estimator order 7 + 1)
+from ..core.ode import dop853_segments, register_rhs
 
 # torque modes
 NO_TORQUE, CHEBYSHEV, PRESCRIBED = 0, 1, 2
@@ -226,154 +212,17 @@ def _f(t, x, out, fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2,
     rhs_core(x, g0 + rate * t, rate, 0.0, fo, tau, m, a, F, Gm, KW, fc, g10, lam2, cd, out, ws)
 
 
+RhsParams = namedtuple("RhsParams", "fo g0 rate mode coef tdt tend F Gm KW fc g10 lam2 cd ws")
+
+
 @njit(cache=True)
-def _segment(t0, t1, y0, te, Yout, rtol, atol, fo, g0, rate, mode, coef, tdt, tend,
-             F, Gm, KW, fc, g10, lam2, cd):
-    """solve_ivp(method="DOP853", t_span=(t0, t1), t_eval=te) with ``te`` sorted in [t0, t1]:
-    fills Yout (len(te), n); returns (nfev, status) with status 0 success, -1 step too small."""
-    n = y0.shape[0]
-    ws = np.empty(2 * F.shape[0] + lam2.shape[0] + 27)
-    K = np.empty((_NSE, n))
-    y = y0.copy()
-    f = np.empty(n)
-    _f(t0, y, f, fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2, cd, ws)
-    nfev = 1
-    # select_initial_step (scipy.integrate._ivp.common)
-    L = abs(t1 - t0)
-    if L == 0.0:
-        for i in range(te.shape[0]):
-            Yout[i] = y
-        return nfev, 0
-    sc = atol + np.abs(y) * rtol
-    d0 = rms(y / sc)
-    d1 = rms(f / sc)
-    if d0 < 1e-5 or d1 < 1e-5:
-        h0 = 1e-6
-    else:
-        h0 = 0.01 * d0 / d1
-    if L < h0:                                    # min(h0, L), Python's semantics
-        h0 = L
-    y1 = y + h0 * f
-    f1 = np.empty(n)
-    _f(t0 + h0, y1, f1, fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2, cd, ws)
-    nfev += 1
-    d2 = rms((f1 - f) / sc) / h0
-    if d1 <= 1e-15 and d2 <= 1e-15:
-        h1 = h0 * 1e-3 if h0 * 1e-3 > 1e-6 else 1e-6
-    else:
-        h1 = (0.01 / (d2 if d2 > d1 else d1)) ** (1.0 / 8.0)
-    h_abs = 100 * h0
-    if h1 < h_abs:
-        h_abs = h1
-    if L < h_abs:
-        h_abs = L
-    t = t0
-    ie = 0
-    ne = te.shape[0]
-    ynew = np.empty(n)
-    fnew = np.empty(n)
-    ys = np.empty(n)
-    Fd = np.empty((7, n))
-    while True:
-        if t == t1:
-            break
-        min_step = 10 * abs(np.nextafter(t, np.inf) - t)
-        if h_abs < min_step:
-            h_abs = min_step
-        accepted = False
-        rejected = False
-        while not accepted:
-            if not h_abs >= min_step:                 # too small, or NaN (scipy would loop forever)
-                return nfev, -1
-            t_new = t + h_abs
-            if t_new - t1 > 0:
-                t_new = t1
-            h = t_new - t
-            h_abs = abs(h)
-            # rk_step
-            for i in range(n):
-                K[0, i] = f[i]
-            for s in range(1, _NS):
-                for i in range(n):
-                    acc = 0.0
-                    for r in range(s):
-                        acc += K[r, i] * _A[s, r]
-                    ys[i] = y[i] + acc * h
-                _f(t + _C[s] * h, ys, K[s], fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2, cd, ws)
-            for i in range(n):
-                acc = 0.0
-                for r in range(_NS):
-                    acc += K[r, i] * _B[r]
-                ynew[i] = y[i] + h * acc
-            _f(t + h, ynew, fnew, fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2, cd, ws)
-            for i in range(n):
-                K[_NS, i] = fnew[i]
-            nfev += _NS
-            # error norm (DOP853._estimate_error_norm)
-            e5 = 0.0
-            e3 = 0.0
-            for i in range(n):
-                scl = atol + max(abs(y[i]), abs(ynew[i])) * rtol
-                a5 = 0.0
-                a3 = 0.0
-                for r in range(_NS + 1):
-                    a5 += K[r, i] * _E5[r]
-                    a3 += K[r, i] * _E3[r]
-                a5 /= scl
-                a3 /= scl
-                e5 += a5 * a5
-                e3 += a3 * a3
-            if e5 == 0.0 and e3 == 0.0:
-                err = 0.0
-            else:
-                err = abs(h) * e5 / np.sqrt((e5 + 0.01 * e3) * n)
-            factor, accepted = step_factor(err, rejected, ERR_EXP)
-            h_abs *= factor
-            if not accepted:
-                rejected = True
-        t_old = t
-        t = t_new
-        # dense output at the requested times in (t_old, t] (and t0 on the first step)
-        ie_new = ie
-        while ie_new < ne and te[ie_new] <= t:
-            ie_new += 1
-        if ie_new > ie:
-            for s in range(_NS + 1, _NSE):
-                a_row = s - _NS - 1
-                for i in range(n):
-                    acc = 0.0
-                    for r in range(s):
-                        acc += K[r, i] * _AX[a_row, r]
-                    ys[i] = y[i] + acc * h
-                _f(t_old + _CX[a_row] * h, ys, K[s], fo, g0, rate, mode, coef, tdt, tend,
-                   F, Gm, KW, fc, g10, lam2, cd, ws)
-            nfev += _NSE - _NS - 1
-            for i in range(n):
-                dy = ynew[i] - y[i]
-                Fd[0, i] = dy
-                Fd[1, i] = h * K[0, i] - dy
-                Fd[2, i] = 2 * dy - h * (fnew[i] + K[0, i])
-                for p in range(4):
-                    acc = 0.0
-                    for r in range(_NSE):
-                        acc += _DD[p, r] * K[r, i]
-                    Fd[3 + p, i] = h * acc
-            for m in range(ie, ie_new):
-                xx = (te[m] - t_old) / h
-                for i in range(n):
-                    v = 0.0
-                    for p in range(7):
-                        v += Fd[6 - p, i]
-                        if p % 2 == 0:
-                            v *= xx
-                        else:
-                            v *= 1 - xx
-                    Yout[m, i] = v + y[i]
-            ie = ie_new
-        for i in range(n):
-            y[i] = ynew[i]
-            f[i] = fnew[i]
-    return nfev, 0
+def _f_params(t, x, out, P):
+    """``_f`` on its parameters ``P`` (:class:`RhsParams`, the integrator's view of the model)."""
+    _f(t, x, out, P.fo, P.g0, P.rate, P.mode, P.coef, P.tdt, P.tend, P.F, P.Gm, P.KW, P.fc, P.g10, P.lam2,
+       P.cd, P.ws)
+
+
+register_rhs(RhsParams, _f_params)
 
 
 @njit(cache=True)
@@ -381,34 +230,9 @@ def integrate_segments(edges, t_out, x0, rtol, atol, fo, g0, rate, mode, coef, t
                        F, Gm, KW, fc, g10, lam2, cd):
     """Interval by interval (the input may jump at each edge) as slew._integrate: restart the
     integrator at each edge, samples at t_out (sorted).  Returns (X, x_end, nfev, status)."""
-    n = x0.shape[0]
-    X = np.zeros((t_out.shape[0], n))
-    x = x0.copy()
-    nfev = 0
-    for s in range(edges.shape[0] - 1):
-        a = edges[s]
-        b = edges[s + 1]
-        if b <= a:
-            continue
-        idx = np.flatnonzero((t_out >= a) & (t_out < b))
-        te = np.empty(idx.shape[0] + 1)
-        for i in range(idx.shape[0]):
-            te[i] = t_out[idx[i]]
-        te[idx.shape[0]] = b
-        Y = np.empty((te.shape[0], n))
-        nf, st = _segment(a, b, x, te, Y, rtol, atol, fo, g0, rate, mode, coef, tdt, tend,
-                          F, Gm, KW, fc, g10, lam2, cd)
-        nfev += nf
-        if st != 0:
-            return X, x, nfev, st
-        for i in range(idx.shape[0]):
-            X[idx[i]] = Y[i]
-        x = Y[te.shape[0] - 1].copy()
-    last = edges[edges.shape[0] - 1]
-    for i in range(t_out.shape[0]):
-        if t_out[i] >= last:
-            X[i] = x
-    return X, x, nfev, 0
+    P = RhsParams(fo, g0, rate, mode, coef, tdt, tend, F, Gm, KW, fc, g10, lam2, cd,
+                  np.empty(2 * F.shape[0] + lam2.shape[0] + 27))
+    return dop853_segments(P, edges, t_out, x0, rtol, atol, np.inf)
 
 
 @njit(cache=True)

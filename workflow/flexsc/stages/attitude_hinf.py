@@ -205,12 +205,14 @@ def simulate_hub_plate(hp: HubPlate, K: H.Controller, c: dict, *, slew_deg: floa
     """Closed loop of the hub-plate (hub_plate_rhs) and the controller in error coordinates
     e = theta - theta_target (exact within the linear model, theta not being in the stiffness);
     a Monte Carlo sample adds ``theta0_offset`` (rad) to the initial error and starts at ``rate0``
-    (rad/s)."""
+    (rad/s).  ``c["backend"]``: ``reference`` (flexsc.control.hinf.simulate_loop, solve_ivp) or
+    ``fast`` (the compiled loop of flexsc.control.hub_plate_loop, the same DOP853 steps)."""
     n = hp.n
     x0 = np.zeros(2 * (n + 1))
     x0[0] = -np.radians(slew_deg) + theta0_offset
     x0[n + 1] = rate0
     t = np.arange(0.0, float(c["duration"]) + 1e-9, float(c["output_step"]))
+    rtol, atol, max_step = float(tol["rtol"]), float(tol["atol"]), float(c["output_step"]) * 4
 
     def tau_d(tt):
         if disturbance is None:
@@ -218,15 +220,28 @@ def simulate_hub_plate(hp: HubPlate, K: H.Controller, c: dict, *, slew_deg: floa
         return float(disturbance["torque"]) if disturbance["start"] <= tt < disturbance["stop"] else 0.0
 
     t0 = time.perf_counter()
-    T, X, XK, U = H.simulate_loop(lambda tt, x, u: hub_plate_rhs(hp, x, u[0] + tau_d(tt)),
-                                  lambda tt, x: x[[0, n + 1]], K, x0, t, u_limit=float(c["torque_limit"]),
-                                  rtol=float(tol["rtol"]), atol=float(tol["atol"]),
-                                  max_step=float(c["output_step"]) * 4)
+    if c.get("backend", "reference") == "fast":
+        from ..control import hub_plate_loop as hl
+        M, C, Kq = hp.matrices()
+        P = hl.loop_params(M, C, Kq, law=hl.LINEAR, controller=(K.A, K.B, K.C, K.D),
+                           torque_limit=float(c["torque_limit"]),
+                           pulse=None if disturbance is None else (float(disturbance["start"]), float(disturbance["stop"]),
+                                                                   float(disturbance["torque"])))
+        S, _ = hl.integrate_loop(P, np.concatenate([x0, np.zeros(K.A.shape[0])]), t, rtol=rtol, atol=atol,
+                                 max_step=max_step)
+        T, X, XK = t, S[:, :x0.size], S[:, x0.size:]
+        sig = hl.loop_signals(P, T, S)
+        U, dist = sig["tau"][:, None], sig["pulse"]
+    else:
+        T, X, XK, U = H.simulate_loop(lambda tt, x, u: hub_plate_rhs(hp, x, u[0] + tau_d(tt)),
+                                      lambda tt, x: x[[0, n + 1]], K, x0, t, u_limit=float(c["torque_limit"]),
+                                      rtol=rtol, atol=atol, max_step=max_step)
+        dist = np.array([tau_d(tt) for tt in T])
     eta = X[:, 1:n + 1]
     return {"t": T, "x": X, "xk": XK, "torque": U[:, 0], "error": X[:, 0], "rate": X[:, n + 1],
             "theta": X[:, 0] + np.radians(slew_deg), "target": np.radians(slew_deg),
             "tip": eta @ hp.tip, "strain": eta @ hp.root_strain, "eta": eta,
-            "disturbance": np.array([tau_d(tt) for tt in T]), "time_s": time.perf_counter() - t0}
+            "disturbance": dist, "time_s": time.perf_counter() - t0}
 
 
 def _target_quaternion(e):

@@ -24,7 +24,8 @@ __all__ = ["check_attitude_smc", "gains", "run_hub_plate", "run_spacecraft", "sp
 
 def check_attitude_smc(cfg: dict) -> None:
     """Semantic checks (beyond the schema) of the ``attitude_smc`` section: gains, boundary
-    layer and torque limits > 0, output step <= duration; ConfigError names the dotted key."""
+    layer and torque limits > 0, output step <= duration, the compiled hub-plate loop on DOP853
+    only; ConfigError names the dotted key."""
     def fail(key, val, allowed):
         raise ConfigError(f"config key 'attitude_smc.{key}': value {val!r} not allowed; allowed: {allowed}")
 
@@ -51,6 +52,11 @@ def check_attitude_smc(cfg: dict) -> None:
             fail(f"{case}.solver.output_step", c["solver"]["output_step"], f"<= {case}.duration = {c['duration']}")
     if "hub_plate" in cfg and "n_modes" in cfg["hub_plate"] and cfg["hub_plate"]["n_modes"] < 0:
         fail("hub_plate.n_modes", cfg["hub_plate"]["n_modes"], ">= 0")
+    hp = cfg.get("hub_plate", {})
+    if hp.get("backend") == "fast" and hp.get("solver", {}).get("method", "DOP853") != "DOP853":
+        fail("hub_plate.solver.method", hp["solver"]["method"],
+             "DOP853 with hub_plate.backend: fast (the compiled loop integrates with DOP853; "
+             "backend: reference runs the other solve_ivp methods)")
 
 
 def gains(c: dict, error: str) -> SmcGains:
@@ -84,7 +90,7 @@ def run_hub_plate(hp, cfg: dict, disperse=None, theta0_offset: float = 0.0, rate
     run = simulate_hub_plate(plant, gains(c, cfg["error"]), theta0=math.radians(c["theta0_deg"]) + theta0_offset,
                              theta_d=math.radians(c["theta_target_deg"]),
                              rate0=math.radians(c["rate0_dps"]) + rate0_offset,
-                             J_nom=J_nom, duration=float(c["duration"]), **_solver(c))
+                             J_nom=J_nom, duration=float(c["duration"]), backend=c["backend"], **_solver(c))
     return plant, run
 
 

@@ -207,7 +207,8 @@ def design_slew_voltage(cfg: dict, plant, ppf: cp.PPF) -> tuple[float, float]:
     law = attitude_law(c, plant.J_total)
     sim = cp.simulate_coupled(plant, law, ppf, math.radians(c["theta0_deg"]), d["design_t_end"],
                               v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
-                              rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"])
+                              rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"],
+                              backend=s["backend"])
     return float(sim["V"].min()), float(sim["V"].max())
 
 
@@ -297,7 +298,8 @@ def run_case(cfg: dict, plant, ppf, case: str, sim_plant=None, theta0_offset: fl
     return cp.simulate_coupled(plant if sim_plant is None else sim_plant, law, ppf if c["ppf"] else None,
                                math.radians(c["theta0_deg"]) + theta0_offset, c["t_end"],
                                v_limits=tuple(cfg["voltage_limits"]), torque_limit=c.get("torque_limit"),
-                               rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"])
+                               rtol=s["rtol"], atol=s["atol"], output_step=s["output_step"], max_step=s["max_step"],
+                               backend=s["backend"])
 
 
 def sim_data(sim: dict, theta0: float) -> dict:

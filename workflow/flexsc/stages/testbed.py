@@ -158,7 +158,7 @@ def run_case(cfg: dict, plant, case: str, ppf_design: cp.PPF | None = None, freq
             sim = cp.simulate_coupled(plant, law, ppf, setup.theta0, setup.t_end,
                                       v_limits=tuple(cfg["instruments"]["amplifier"]["v_limits"]),
                                       drag=setup.drag_viscous, rtol=s["rtol"], atol=s["atol"],
-                                      output_step=cfg["record_step"], max_step=s["max_step"])
+                                      output_step=cfg["record_step"], max_step=s["max_step"], backend=cfg["backend"])
             return {"t": sim["t"], "theta": sim["theta"], "omega": sim["omega"], "theta_meas": sim["theta"],
                     "rate_raw": sim["omega"], "rate_filt": sim["omega"], "strain": sim["root_strain"],
                     "strain_raw": sim["root_strain"], "strain_filt": sim["root_strain"], "tau_cmd": sim["tau"],

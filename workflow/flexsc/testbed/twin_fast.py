@@ -20,6 +20,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ..control.hub_plate_loop import smc_torque_1axis
+
 __all__ = ["twin_loop"]
 
 DEG = math.pi / 180.0
@@ -45,17 +47,8 @@ def _biquads(sos, zs, x):
 
 @njit(cache=True)
 def _smc_1axis(theta, w, J, lam, k, phi, torque_limit):
-    """Eq 6.53 on one axis, sigma_d = 0 (control.attitude_smc._torque_1axis, same operations)."""
-    sig = math.tan(theta / 4.0)
-    se = sig
-    sg = sig
-    q = 1.0 + sg * sg
-    sg_dot = 0.25 * q * w
-    s = w + lam * 4.0 * se / q
-    a = -lam * (-8.0 * sg * sg_dot / (q * q) * se + w)
-    tau_bar = -k * min(1.0, max(-1.0, s / phi))
-    tau = J * a + tau_bar
-    tau = min(torque_limit, max(-torque_limit, tau))
+    """Eq 6.53 on one axis, sigma_d = 0 (the compiled law of flexsc.control.hub_plate_loop)."""
+    tau, s, _, _ = smc_torque_1axis(math.tan(theta / 4.0), w, J, lam, k, phi, 0.0, False, torque_limit)
     return tau, s
 
 
