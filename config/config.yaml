@@ -694,11 +694,11 @@ montecarlo:
       requirements:
         - {metric: root_strain_p2p_after_microstrain, comparison: "<=", threshold: 2.0, relative: true}
         - {metric: final_attitude_deg, comparison: ">=", threshold: 0.98, relative: true}
-    coupling_slew_10deg:       # 6.4.3 10 deg slew, SMC alone (continuous simulation, ~2 s of CPU per sample)
+    coupling_slew_10deg:       # 6.4.3 10 deg slew, SMC alone (continuous simulation on the compiled loop)
       subsystem: coupling
       case: slew_10deg
-      samples: 16
-      chunk: 8
+      samples: 200              # ~0.05 s of CPU per sample on the compiled loop (tests/benchmarks/bench_hub_plate_loop.py)
+      chunk: 100
       seed: 2021075
       dispersions: &coupling_plate
         plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
@@ -711,20 +711,20 @@ montecarlo:
     coupling_slew_10deg_ppf:   # the same with the PPF designed on the nominal plate (6.4.3)
       subsystem: coupling
       case: slew_10deg_ppf
-      samples: 16
-      chunk: 8
+      samples: 200              # ~0.05 s of CPU per sample on the compiled loop (tests/benchmarks/bench_hub_plate_loop.py)
+      chunk: 100
       seed: 2021076
       dispersions: *coupling_plate
       requirements:
         - {metric: attitude_reached_s, comparison: "<=", threshold: 1.05, relative: true}
         - {metric: tip_vibration_amplitude_mm, comparison: "<=", threshold: 1.2, relative: true}
-        - {metric: voltage_max_V, comparison: "<=", threshold: 1500.0}                # V, the MFC limit (6.4.3)
-        - {metric: voltage_min_V, comparison: ">=", threshold: -500.0}                # V
+        - {metric: voltage_max_V, comparison: "<", threshold: 1500.0}                 # V, the MFC limit (6.4.3), not touched
+        - {metric: voltage_min_V, comparison: ">", threshold: -500.0}                 # V, a sample at the limit has saturated
     coupling_slew_10deg_hinf:  # 6.4.3 10 deg slew closed by the 6.2 H-infinity controller (law hinf), PPF off
       subsystem: coupling
       case: slew_10deg_hinf
-      samples: 16
-      chunk: 8
+      samples: 200              # ~0.05 s of CPU per sample on the compiled loop (tests/benchmarks/bench_hub_plate_loop.py)
+      chunk: 100
       seed: 2021077
       dispersions: *coupling_plate
       requirements:
@@ -733,8 +733,8 @@ montecarlo:
     smc_hub_plate:             # 6.3.2.1: the 60 deg SMC slew of the bare hub-plate (results/system/hub_plate.h5)
       subsystem: attitude_smc
       case: hub_plate
-      samples: 16
-      chunk: 8
+      samples: 200              # ~0.05 s of CPU per sample on the compiled loop (tests/benchmarks/bench_hub_plate_loop.py)
+      chunk: 100
       seed: 2021078
       dispersions: &hub_plate_run
         plate_frequency_scale: {distribution: uniform, min: 0.95, max: 1.05}          # 1
@@ -749,8 +749,8 @@ montecarlo:
     hinf_hub_plate:            # 6.2: the 10 deg H-infinity slew and disturbance pulse of the bare hub-plate
       subsystem: attitude_hinf
       case: hub_plate
-      samples: 16
-      chunk: 8
+      samples: 200              # ~0.05 s of CPU per sample on the compiled loop (tests/benchmarks/bench_hub_plate_loop.py)
+      chunk: 100
       seed: 2021079
       dispersions: *hub_plate_run
       requirements:

@@ -11,7 +11,7 @@ AH_DESIGN_TV = {k: AH[k] for k in ("epsilon", "gamma_bracket")}   # the robust d
 AH_SIM = {"tolerances": AH["tolerances"]}
 AH_HP, AH_SC = AH["hub_plate"], AH["spacecraft"]
 AH_HP_DESIGN = {k: AH_HP[k] for k in ("n_modes", "weights", "hinfsyn_initial_level")}
-AH_HP_SIM = {k: AH_HP[k] for k in ("n_modes", "torque_limit", "slew_deg", "duration", "output_step", "disturbance")}
+AH_HP_SIM = {k: AH_HP[k] for k in ("n_modes", "torque_limit", "slew_deg", "duration", "output_step", "disturbance", "backend")}
 AH_SC_DESIGN = {k: AH_SC[k] for k in ("gamma_nominal_deg", "damping_ratio", "weights", "hinfsyn_initial_level")}
 AH_SC_DESIGN_TV = {k: AH_SC[k] for k in ("gamma_nominal_deg", "damping_ratio", "weights", "uncertainty_radius",
                                          "frozen_grid_step_deg")}

@@ -220,7 +220,13 @@ def integrate_loop(P: LoopParams, x0, t_eval, *, rtol: float, atol: float, max_s
     want = 2 * P.N + (P.Ak.shape[0] if P.law == LINEAR else int(P.adapt[0]))
     if x0.shape != (want,):
         raise ValueError(f"initial state of shape {x0.shape}; the loop has {want} states")
-    Y, nfev, status = _integrate(P, x0, t_eval, np.array([t0, t1]), float(rtol), float(atol), float(max_step))
+    args = (P, x0, t_eval, np.array([t0, t1]), float(rtol), float(atol), float(max_step))
+    if _integrate.signatures:
+        Y, nfev, status = _integrate(*args)
+    else:                                  # the first call of this process compiles or loads the cached kernel
+        from ..core.kernel_lock import kernel_compile_lock
+        with kernel_compile_lock(__file__):
+            Y, nfev, status = _integrate(*args)
     if status != 0:
         raise RuntimeError("hub-plate loop integration failed (compiled DOP853): the step size fell below "
                            "10 ulp of t")
