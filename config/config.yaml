@@ -466,7 +466,7 @@ attitude_smc:
     torque_limit: null         # N m per axis (null: unlimited)
     adaptive: {enabled: false, gamma_k: 1000.0, k_max: 100.0}   # invented, see hub_plate.adaptive
     duration: 120.0            # s
-    backend: fast              # reference | fast (compiled plant of flexsc.spacecraft.fast)
+    backend: fast              # fast: the compiled loop (flexsc.control.spacecraft_smc_loop; DOP853, error difference) | reference: solve_ivp, the law in Python
     solver: {method: DOP853, rtol: 1.0e-6, atol: 1.0e-9, max_step: 0.1, output_step: 0.05}
 
 # === hub-plate system (book 6.2.2.1 / 6.3.2.1, testbed 7.2; docs/attitude.md, Hub-plate) ===
@@ -760,8 +760,8 @@ montecarlo:
     smc_spacecraft:            # 6.3.2.2: the three-axis SMC slew of the spacecraft with wings turning at 2 deg/s
       subsystem: attitude_smc
       case: spacecraft
-      samples: 8
-      chunk: 4
+      samples: 200              # ~0.15 s of CPU per sample on the compiled loop (tests/benchmarks/bench_hub_plate_loop.py)
+      chunk: 100
       seed: 2021080
       dispersions:
         platform_inertia_scale: {distribution: uniform, min: 0.95, max: 1.05}        # 1

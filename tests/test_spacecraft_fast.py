@@ -186,3 +186,43 @@ def test_system_rule_check_of_the_compiled_backend(fe, monkeypatch):
     monkeypatch.setattr(fe, "fast_arrays", stiffer.fast_arrays)
     with pytest.raises(NumericalFailure, match="compiled backend differs"):
         compiled_backend_check(fe)
+
+
+@pytest.mark.parametrize("adaptive", [False, True])
+def test_compiled_smc_loop_is_as_accurate_as_the_reference(fe, adaptive):
+    """6.3.2.2 on the compiled loop (plant, three-axis law 6.53 and DOP853; flexsc.control.
+    spacecraft_smc_loop) against solve_ivp on the Python plant and law, wings turning, with a
+    torque limit and optionally the adapted gains: against the same run at rtol 1e-11 every
+    history's error is at most 10x the reference's (both integrate to the same tolerance)."""
+    import math
+
+    from flexsc.control import attitude_smc as A
+    from flexsc.spacecraft import kinematics as kin
+    g = A.SmcGains(lam=0.1, k=5.0, phi=0.002, torque_limit=6.0, adaptive=adaptive, gamma_k=50.0, k_max=8.0)
+    J_nom = fe.coefficients(math.radians(45.0), derivatives=False)["J"]
+    q_d = kin.euler321_to_quat(*np.radians([20.0, 10.0, -15.0]))
+
+    def run(backend, rtol=1e-6, atol=1e-9):
+        return A.simulate_spacecraft(fe, g, J_nom=J_nom, q0=np.array([1.0, 0, 0, 0]), w0=np.radians([0.05, -0.2, 0.05]),
+                                     q_d=q_d, wing_rate=math.radians(2.0), duration=20.0, rtol=rtol, atol=atol,
+                                     backend=backend).data
+
+    ref, fast, tight = run("reference"), run("fast"), run("reference", rtol=1e-11, atol=1e-14)
+    assert np.abs(ref["tau"]).max() == pytest.approx(6.0)            # the torque limit acts
+    if adaptive:
+        assert ref["k_hat"][-1].max() > g.k
+    for k, v in tight.items():
+        peak = np.abs(v).max()
+        if peak == 0:
+            assert np.abs(fast[k]).max() == 0, k
+            continue
+        e_ref, e_fast = np.abs(ref[k] - v).max() / peak, np.abs(fast[k] - v).max() / peak
+        assert e_fast <= 10 * e_ref + 1e-9, (k, e_fast, e_ref)
+
+
+def test_compiled_smc_loop_runs_the_difference_error_only(fe):
+    from flexsc.control import attitude_smc as A
+    g = A.SmcGains(lam=0.1, k=5.0, phi=0.002, error="composition")
+    with pytest.raises(ValueError, match="difference"):
+        A.simulate_spacecraft(fe, g, J_nom=np.eye(3) * 1e3, q0=np.array([1.0, 0, 0, 0]), w0=np.zeros(3),
+                              q_d=np.array([1.0, 0, 0, 0]), duration=1.0, backend="fast")

@@ -1,12 +1,14 @@
-"""Benchmark: the compiled hub-plate loops (backend ``fast``, flexsc.control.hub_plate_loop: one
-right-hand side, scipy's DOP853 compiled in flexsc.core.ode) against the reference solve_ivp runs
-(backend ``reference``) in the same run, on the artefacts of a built tree (--workdir: the coupling
-plant results/coupling/plant.h5, the bare hub-plate results/system/hub_plate.h5 and the
-H-infinity design results/control/hinf_hub_plate.h5; ``snakemake results/coupling/plant.h5
-results/control/hinf_hub_plate.h5`` builds them).
+"""Benchmark: the compiled closed loops of chapter 6 (backend ``fast``: the hub-plate loops of
+flexsc.control.hub_plate_loop, one right-hand side with switches, and the spacecraft SMC loop of
+flexsc.control.spacecraft_smc_loop, both on scipy's DOP853 compiled in flexsc.core.ode) against
+the reference solve_ivp runs (backend ``reference``: the Python right-hand sides) in the same
+run, on the artefacts of a built tree (--workdir: the coupling plant results/coupling/plant.h5,
+the bare hub-plate results/system/hub_plate.h5, the H-infinity design
+results/control/hinf_hub_plate.h5 and the spacecraft system results/system/spacecraft_<set>.h5;
+``snakemake results/coupling/plant.h5 results/control/hinf_hub_plate.h5`` builds them).
 
 1. Every run of the default config on these loops: the 6.4 coupling cases (``coupling.cases``),
-   the 6.3.2.1 sliding-mode slew (``attitude_smc.hub_plate``) and the 6.2 H-infinity slew and
+   the 6.3.2.1 and 6.3.2.2 sliding-mode slews (``attitude_smc``) and the 6.2 H-infinity slew and
    disturbance pulse (``attitude_hinf.hub_plate``).  CPU seconds of both (fast: the least of
    --repeat, after one call that compiles or loads the kernel), the ratio, the evaluation counts,
    and for the histories the metrics read the largest difference fast - reference relative to
@@ -15,7 +17,7 @@ results/control/hinf_hub_plate.h5`` builds them).
    below 10 x the reference's plus 1e-9); where the tolerance is loose (the H-infinity runs at
    the config's rtol 1e-5, atol 1e-8) their difference is of the size of that error.
 2. The Monte Carlo campaigns of ``montecarlo.campaigns`` on these runs (subsystems coupling,
-   attitude_smc and attitude_hinf on the hub-plate): --samples samples each on the fast backend
+   attitude_smc and attitude_hinf): --samples samples each on the fast backend
    in --jobs processes of equal chunks (flexsc.stages.montecarlo.run_chunk: dispersed plant,
    every metric), wall seconds and CPU per sample, against --baseline-samples samples on the
    reference backend; the target of 1000 samples in under 5 minutes on 2 cores.
@@ -40,6 +42,7 @@ from flexsc.stages import attitude_hinf as sah  # noqa: E402
 from flexsc.stages import attitude_smc as sas  # noqa: E402
 from flexsc.stages import coupling as stc  # noqa: E402
 from flexsc.stages import montecarlo as smc  # noqa: E402
+from flexsc.stages.spacecraft import model_from_artefact  # noqa: E402
 from flexsc.structures.hub_plate import hub_plate_from_artefact  # noqa: E402
 
 TIGHT = {"rtol": 1e-11, "atol": 1e-14}
@@ -51,9 +54,10 @@ def _cpu(fn):
     return out, time.process_time() - t
 
 
-def _artefacts(workdir: Path) -> dict:
+def _artefacts(workdir: Path, cfg: dict) -> dict:
+    sc = f"system/spacecraft_{cfg['spacecraft']['parameter_set']}.h5"
     paths = {k: workdir / "results" / p for k, p in (("coupling", "coupling/plant.h5"), ("hub_plate", "system/hub_plate.h5"),
-                                                     ("hinf", "control/hinf_hub_plate.h5"))}
+                                                     ("hinf", "control/hinf_hub_plate.h5"), ("spacecraft", sc))}
     missing = [str(p) for p in paths.values() if not p.exists()]
     if missing:
         sys.exit(f"missing {missing}: build them first (snakemake results/coupling/plant.h5 "
@@ -83,6 +87,15 @@ def _runs(cfg: dict, paths: dict) -> dict:
         _, r = sas.run_hub_plate(hp, c)
         return {k: r.data[k] for k in ("theta", "rate", "tip", "tau", "tau_d")}
     runs["6.3.2.1 smc"] = smc_run
+    model = model_from_artefact(load(paths["spacecraft"]))
+
+    def smc_spacecraft(backend, tol=None):
+        c = copy.deepcopy(cfg["attitude_smc"])
+        c["spacecraft"].update(backend=backend)
+        c["spacecraft"]["solver"].update(tol or {})
+        r = sas.run_spacecraft(model, c)[3]
+        return {k: r.data[k] for k in ("principal_error", "omega", "tip", "tau", "tau_d", "delta")}
+    runs["6.3.2.2 smc spacecraft"] = smc_spacecraft
     h = cfg["attitude_hinf"]
     hh = hp.truncated(int(h["hub_plate"]["n_modes"]))
     for what in ("slew", "pulse"):
@@ -109,17 +122,17 @@ def _diff(a: dict, b: dict) -> float:
 
 def _campaign_inputs(cfg: dict, paths: dict, campaign: dict) -> dict:
     sub, case = campaign["subsystem"], campaign["case"]
-    plant = paths["coupling"] if sub == "coupling" else paths["hub_plate"]
+    plant = paths["coupling"] if sub == "coupling" else paths["spacecraft" if case == "spacecraft" else "hub_plate"]
     needs_design = sub == "attitude_hinf" or (sub == "coupling" and cfg["coupling"]["cases"][case].get("law") == "hinf")
     return smc.load_inputs(campaign, str(plant), str(paths["hinf"]) if needs_design else None)
 
 
-def _with_backend(cfg: dict, sub: str, backend: str) -> dict:
-    c = copy.deepcopy(cfg[sub])
-    if sub == "coupling":
+def _with_backend(cfg: dict, campaign: dict, backend: str) -> dict:
+    c = copy.deepcopy(cfg[campaign["subsystem"]])
+    if campaign["subsystem"] == "coupling":
         c["solver"]["backend"] = backend
     else:
-        c["hub_plate"]["backend"] = backend
+        c[campaign["case"]]["backend"] = backend
     return c
 
 
@@ -129,7 +142,7 @@ def _chunk(args):
 
     with threadpool_limits(limits=1, user_api="blas"):
         t = time.process_time()
-        table = smc.run_chunk(_with_backend(cfg, campaign["subsystem"], backend), campaign=campaign, start=start,
+        table = smc.run_chunk(_with_backend(cfg, campaign, backend), campaign=campaign, start=start,
                               stop=stop, **_campaign_inputs(cfg, paths, campaign))
         return table, time.process_time() - t
 
@@ -143,7 +156,7 @@ def main() -> None:
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
     cfg = yaml.safe_load(open(ROOT / "config" / "config.yaml"))
-    paths = _artefacts(a.workdir)
+    paths = _artefacts(a.workdir, cfg)
 
     print("1. runs (CPU s); differences relative to each history's peak")
     print(f"{'run':<26}{'reference':>10}{'fast':>8}{'ratio':>7}{'fast-ref':>10}{'ref error':>10}{'fast error':>11}")
@@ -161,7 +174,7 @@ def main() -> None:
     print(f"{'campaign':<28}{'wall s':>8}{'CPU/sample':>12}{'ref CPU/sample':>16}{'ratio':>7}{'1000 on 2 cores':>17}")
     for name, camp in cfg["montecarlo"]["campaigns"].items():
         sub = camp["subsystem"]
-        if sub not in ("coupling", "attitude_smc", "attitude_hinf") or (sub != "coupling" and camp["case"] != "hub_plate"):
+        if sub not in ("coupling", "attitude_smc", "attitude_hinf"):
             continue
         camp = {**camp, "samples": a.samples}
         edges = np.linspace(0, a.samples, a.jobs + 1).astype(int)

@@ -2,6 +2,8 @@
 # dispersed plants and instruments, the samples in chunks (one job each, scattered), gathered
 # into samples.csv, summary.csv and correlations.csv, with a CDF and a rank-correlation figure.
 # config checks: check_montecarlo (flexsc.stages.montecarlo) at parse time in common.smk
+import math
+
 from flexsc.control.montecarlo import chunk_names as _mc_chunk_names   # a numerics module: no stage at parse time
 
 MONTECARLO = config["montecarlo"]
@@ -18,6 +20,15 @@ _MC_NOMINAL = {"testbed": "testbed/metrics/{case}.csv", "coupling": "coupling/me
                "attitude_smc": "attitude/metrics/smc_{case}.csv", "attitude_hinf": "attitude/metrics/hinf_{case}.csv",
                "shaping": "shaping/metrics/{case}.csv"}
 _MC_RUN_SECTIONS = ("hub_plate", "spacecraft", "spacecraft_tv", "metrics_cases")
+# CPU seconds allowed per sample, about 4x the measured cost (tests/benchmarks/bench_testbed.py,
+# bench_hub_plate_loop.py; the chunk logs print it): the compiled twin ~25 ms, the compiled
+# hub-plate loops of 6.2-6.4 40-65 ms, the compiled spacecraft SMC loop ~0.15 s, the chapter-5
+# slew ~0.13 s
+_MC_SAMPLE_S = {"testbed": 0.1, "coupling": 0.25, "attitude_hinf": 0.25, "attitude_smc": 0.25, "shaping": 0.5}
+MC_SAMPLE_S = {name: 0.6 if (c["subsystem"], c["case"]) == ("attitude_smc", "spacecraft") else _MC_SAMPLE_S[c["subsystem"]]
+               for name, c in MC_CAMPAIGNS.items()}
+
+
 MC_INPUTS = {
     name: {"plant": SC_SYSTEM if c["subsystem"] == "shaping" else _MC_PLANTS.get((c["subsystem"], c["case"]), COUPLING_PLANT),
            "design": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf" else
@@ -53,9 +64,8 @@ rule montecarlo_chunk:
         benchmarks("montecarlo/{campaign}/chunk_{chunk}.tsv")
     resources:
         mem_mb=500,
-        # measured: ~25 ms of CPU per 60 s twin sample with the compiled loop (tests/benchmarks/bench_testbed.py);
-        # 0.1 s allowed per sample
-        runtime=lambda w: 2 + int(MC_CAMPAIGNS[w.campaign]["chunk"]) // 600,
+        # minutes: 2 + the chunk at the allowance per sample of its run (MC_SAMPLE_S)
+        runtime=lambda w: 2 + math.ceil(int(MC_CAMPAIGNS[w.campaign]["chunk"]) * MC_SAMPLE_S[w.campaign] / 60),
     threads: 1
     conda:
         ENV

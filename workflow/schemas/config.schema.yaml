@@ -715,7 +715,7 @@ properties:
           torque_limit: *smc_torque_limit
           adaptive: *smc_adaptive
           duration: *smc_duration
-          backend: {enum: [reference, fast], unit: "-", source: "invented: implementation switch", description: "fast: the compiled plant of flexsc.spacecraft.fast; reference: scipy solve_ivp right-hand side"}
+          backend: {enum: [reference, fast], unit: "-", source: "invented: implementation switch", description: "fast: the compiled loop (plant, law 6.53 with the difference error, DOP853) of flexsc.control.spacecraft_smc_loop; reference: scipy solve_ivp on the Python plant and law (the two agree to the integration tolerance)"}
           solver: *smc_solver
   shaping:
     type: object

@@ -369,12 +369,19 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
     with the nominal inertia J_nom (Eq 6.57).  Histories: q, sigma, omega, euler (3-2-1), s,
     tau, tau_bar, eta, eta_dot, tip (wing 1, wing axes), gamma, k_hat, tau_d (flexible and
     time-varying disturbance w.r.t. J(gamma(t))), delta (Eq 6.55 with dJ = J(gamma(t)) - J_nom),
-    principal_error (rad).  ``backend``: the plant's rhs_factory backend ("fast": compiled)."""
+    principal_error (rad).  ``backend``: ``reference`` (solve_ivp with ``method`` on the
+    rhs_factory plant, the law in Python) or ``fast`` (the compiled loop of
+    :mod:`flexsc.control.spacecraft_smc_loop`: plant, law and DOP853; the "difference" error)."""
     N = model.N
     sigma_d = quat_to_mrp(q_d)
     J_nom = np.asarray(J_nom, float)
     nk = 3 if gains.adaptive else 0
     holder = {"k": None}
+    if backend == "fast":
+        return _simulate_spacecraft_fast(model, gains, J_nom, sigma_d, q0, w0, q_d, gamma0, wing_rate, order, eta0,
+                                         duration, output_step, method, rtol, atol, max_step)
+    if backend != "reference":
+        raise ValueError(f"backend {backend!r}: fast or reference")
 
     def gam(t):
         return gamma0 + wing_rate * t, wing_rate, 0.0
@@ -385,7 +392,7 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
             q = -q
         return smc_torque(q[1:] / (1.0 + q[0]), x[4:7], J_nom, gains, sigma_d=sigma_d, k=khat)
 
-    plant = rhs_factory(model, gam, order=order, torque=lambda t, x: law(x, holder["k"])[0], backend=backend)
+    plant = rhs_factory(model, gam, order=order, torque=lambda t, x: law(x, holder["k"])[0], backend="reference")
     nx = 7 + 2 * N
 
     def f(t, y):
@@ -417,10 +424,51 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
         h["tau_d"][i] = J @ dw + np.cross(w, J @ w) - tau
         h["sigma"][i] = quat_to_mrp(x[:4])
         h["delta"][i] = robustness_delta(h["sigma"][i], w, J, J_nom, gains, sigma_d=sigma_d)
+    return _spacecraft_run(model, gains, q_d, sol.t, Y, h, gamma0, wing_rate, sol.nfev, sec, method)
+
+
+def _spacecraft_run(model, gains: SmcGains, q_d, t, Y, h: dict, gamma0, wing_rate, nfev, sec, method) -> SmcRun:
+    """The SmcRun of a spacecraft run: states Y (nt, 7 + 2N [+ 3]) and the law's histories h."""
+    N = model.N
+    nx = 7 + 2 * N
+    nt = Y.shape[0]
     q = Y[:, :4] / np.linalg.norm(Y[:, :4], axis=1, keepdims=True)
     eta = Y[:, 7:7 + N]
     data = dict(q=q, omega=Y[:, 4:7], euler=dcm_to_euler321(quat_to_dcm(q)), eta=eta, eta_dot=Y[:, 7 + N:nx],
-                tip=model.tip_displacement(eta, 0), gamma=gamma0 + wing_rate * sol.t,
-                k_hat=(Y[:, nx:] if nk else np.broadcast_to(np.asarray(gains.k, float), (nt, 3)).copy()),
+                tip=model.tip_displacement(eta, 0), gamma=gamma0 + wing_rate * t,
+                k_hat=(Y[:, nx:] if gains.adaptive else np.broadcast_to(np.asarray(gains.k, float), (nt, 3)).copy()),
                 principal_error=principal_angle(q, q_d), **h)
-    return SmcRun(t=sol.t, data=data, nfev=int(sol.nfev), seconds=sec, method=method)
+    return SmcRun(t=t, data=data, nfev=int(nfev), seconds=sec, method=method)
+
+
+def _simulate_spacecraft_fast(model, gains: SmcGains, J_nom, sigma_d, q0, w0, q_d, gamma0, wing_rate, order, eta0,
+                              duration, output_step, method, rtol, atol, max_step) -> SmcRun:
+    """:func:`simulate_spacecraft` on the compiled loop (same histories; delta of Eq 6.55 and the
+    disturbance from J(gamma) of the model's harmonics, vectorised)."""
+    from . import spacecraft_smc_loop as sl
+
+    if method != "DOP853":
+        raise ValueError(f"method {method!r}: the fast backend integrates with DOP853 (use backend reference)")
+    N = model.N
+    P = sl.smc_spacecraft_params(model, gains, J_nom=J_nom, sigma_d=sigma_d, gamma0=gamma0, wing_rate=wing_rate,
+                                 order=order)
+    x0 = np.concatenate([np.asarray(q0, float), np.asarray(w0, float),
+                         np.zeros(N) if eta0 is None else np.asarray(eta0, float), np.zeros(N)])
+    if gains.adaptive:
+        x0 = np.concatenate([x0, np.broadcast_to(np.asarray(gains.k, float), (3,))])
+    t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
+    t_eval = t_eval[t_eval <= duration + 1e-12]
+    t0 = time.perf_counter()
+    Y, nfev = sl.integrate_smc_spacecraft(P, x0, t_eval, duration=duration, rtol=rtol, atol=atol, max_step=max_step)
+    sec = time.perf_counter() - t0
+    sig = sl.smc_spacecraft_signals(P, t_eval, Y)
+    w = Y[:, 4:7]
+    J = model.harmonic_coefficients(gamma0 + wing_rate * t_eval)["J"]               # (nt, 3, 3)
+    Jw = np.einsum("tij,tj->ti", J, w)
+    dJ = J - J_nom
+    h = {"tau": sig["tau"], "s": sig["s"], "tau_bar": sig["tau_bar"],
+         "tau_d": np.einsum("tij,tj->ti", J, sig["dw"]) + np.cross(w, Jw) - sig["tau"],
+         "sigma": quat_to_mrp(Y[:, :4]),
+         # Eq 6.55 at the law's sigma (the short set of the normalised attitude, as quat_to_mrp)
+         "delta": np.cross(w, np.einsum("tij,tj->ti", dJ, w)) + np.einsum("tij,tj->ti", dJ, sig["a"])}
+    return _spacecraft_run(model, gains, q_d, t_eval, Y, h, gamma0, wing_rate, nfev, sec, "DOP853")

@@ -52,11 +52,15 @@ def check_attitude_smc(cfg: dict) -> None:
             fail(f"{case}.solver.output_step", c["solver"]["output_step"], f"<= {case}.duration = {c['duration']}")
     if "hub_plate" in cfg and "n_modes" in cfg["hub_plate"] and cfg["hub_plate"]["n_modes"] < 0:
         fail("hub_plate.n_modes", cfg["hub_plate"]["n_modes"], ">= 0")
-    hp = cfg.get("hub_plate", {})
-    if hp.get("backend") == "fast" and hp.get("solver", {}).get("method", "DOP853") != "DOP853":
-        fail("hub_plate.solver.method", hp["solver"]["method"],
-             "DOP853 with hub_plate.backend: fast (the compiled loop integrates with DOP853; "
-             "backend: reference runs the other solve_ivp methods)")
+    for case in ("hub_plate", "spacecraft"):
+        c = cfg.get(case, {})
+        if c.get("backend") == "fast" and c.get("solver", {}).get("method", "DOP853") != "DOP853":
+            fail(f"{case}.solver.method", c["solver"]["method"],
+                 f"DOP853 with {case}.backend: fast (the compiled loop integrates with DOP853; "
+                 "backend: reference runs the other solve_ivp methods)")
+    if cfg.get("spacecraft", {}).get("backend") == "fast" and cfg.get("error", "difference") != "difference":
+        fail("error", cfg["error"], "difference with spacecraft.backend: fast (the compiled three-axis law; "
+             "attitude_smc.spacecraft.backend: reference runs the composition error)")
 
 
 def gains(c: dict, error: str) -> SmcGains:
