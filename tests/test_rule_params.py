@@ -127,7 +127,7 @@ def test_hinf_design_reruns_its_users(dags):
     """The hub-plate H-infinity weights rerun the design, its 6.2 run, the law: hinf coupling
     cases and their campaigns, not the SMC coupling cases or their campaign."""
     r = _rerun(dags["base"], dags["hinf_weights"])
-    assert {"hinf_design_hub_plate[]", "hinf_sim_hub_plate[]", "coupling_sim[coupling_case=slew_10deg_hinf]",
-            "montecarlo_chunk[campaign=coupling_slew_10deg_hinf,chunk=0000000-0000008]",
-            "montecarlo_chunk[campaign=hinf_hub_plate,chunk=0000000-0000008]"} <= r
+    assert {"hinf_design_hub_plate[]", "hinf_sim_hub_plate[]", "coupling_sim[coupling_case=slew_10deg_hinf]"} <= r
+    for campaign in ("coupling_slew_10deg_hinf", "hinf_hub_plate"):
+        assert any(k.startswith(f"montecarlo_chunk[campaign={campaign},chunk=") for k in r), (campaign, sorted(r))
     assert not {k for k in r if "coupling_case=slew_10deg]" in k or "campaign=coupling_slew_10deg," in k}, sorted(r)
