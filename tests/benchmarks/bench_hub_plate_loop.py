@@ -38,6 +38,7 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc.io.artefacts import load  # noqa: E402
+from timing import cpu  # noqa: E402
 from flexsc.stages import attitude_hinf as sah  # noqa: E402
 from flexsc.stages import attitude_smc as sas  # noqa: E402
 from flexsc.stages import coupling as stc  # noqa: E402
@@ -46,12 +47,6 @@ from flexsc.stages.spacecraft import model_from_artefact  # noqa: E402
 from flexsc.structures.hub_plate import hub_plate_from_artefact  # noqa: E402
 
 TIGHT = {"rtol": 1e-11, "atol": 1e-14}
-
-
-def _cpu(fn):
-    t = time.process_time()
-    out = fn()
-    return out, time.process_time() - t
 
 
 def _artefacts(workdir: Path, cfg: dict) -> dict:
@@ -161,9 +156,9 @@ def main() -> None:
     print("1. runs (CPU s); differences relative to each history's peak")
     print(f"{'run':<26}{'reference':>10}{'fast':>8}{'ratio':>7}{'fast-ref':>10}{'ref error':>10}{'fast error':>11}")
     for name, run in _runs(cfg, paths).items():
-        ref, t_ref = _cpu(lambda run=run: run("reference"))
+        ref, t_ref = cpu(lambda run=run: run("reference"))
         run("fast")                                                        # compiles or loads the kernel
-        fast, t_fast = min((_cpu(lambda run=run: run("fast")) for _ in range(a.repeat)), key=lambda r: r[1])
+        fast, t_fast = min((cpu(lambda run=run: run("fast")) for _ in range(a.repeat)), key=lambda r: r[1])
         tight = run("reference", TIGHT)
         d, e, ef = _diff(ref, fast), _diff(tight, ref), _diff(tight, fast)
         print(f"{name:<26}{t_ref:>10.3f}{t_fast:>8.3f}{t_ref / t_fast:>7.0f}{d:>10.1e}{e:>10.1e}{ef:>11.1e}")
@@ -183,11 +178,11 @@ def main() -> None:
         with ProcessPoolExecutor(a.jobs) as pool:
             parts = list(pool.map(_chunk, jobs))
         wall = time.perf_counter() - t0
-        cpu = sum(p[1] for p in parts) / a.samples
+        per_sample = sum(p[1] for p in parts) / a.samples
         _, t_base = _chunk((cfg, paths, camp, "reference", 0, a.baseline_samples))
         base = t_base / a.baseline_samples
         proj = wall * 1000 / a.samples
-        print(f"{name:<28}{wall:>8.1f}{cpu:>12.3f}{base:>16.2f}{base / cpu:>7.0f}{proj:>13.0f} s "
+        print(f"{name:<28}{wall:>8.1f}{per_sample:>12.3f}{base:>16.2f}{base / per_sample:>7.0f}{proj:>13.0f} s "
               f"{'met' if proj < 300 else 'missed'}")
 
 

@@ -27,16 +27,11 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "workflow"))
 
 from flexsc.io.artefacts import load  # noqa: E402
+from timing import cpu  # noqa: E402
 from flexsc.stages import coupling as stc  # noqa: E402
 from flexsc.stages import montecarlo as smc  # noqa: E402
 from flexsc.stages import testbed as st  # noqa: E402
 from flexsc.testbed import twin as tw  # noqa: E402
-
-
-def _cpu(fn):
-    t = time.process_time()
-    out = fn()
-    return out, time.process_time() - t
 
 
 def _plant(workdir: Path):
@@ -78,9 +73,9 @@ def main() -> None:
         def run(backend, case=case):
             return st.run_case({**tb, "backend": backend}, plant, case, ppf_design=ppf)
 
-        ref, t_ref = _cpu(lambda: run("reference"))
+        ref, t_ref = cpu(lambda: run("reference"))
         fast = run("fast")                                                   # compiles or loads the kernel
-        t_fast = min(_cpu(lambda: run("fast"))[1] for _ in range(a.repeat))
+        t_fast = min(cpu(lambda: run("fast"))[1] for _ in range(a.repeat))
         diff = max(float(np.nanmax(np.abs(ref[k] - fast[k])) / max(np.nanmax(np.abs(ref[k])), 1e-300))
                    for k in tw.RECORDED + ("V", "eta") if np.isfinite(ref[k]).any())
         worst = max(worst, diff)
@@ -98,7 +93,7 @@ def main() -> None:
     wall = time.perf_counter() - t0
     n = sum(len(p) for p in parts)
     base = ({**tb, "backend": "reference"}, campaign, 0, a.baseline_samples, a.workdir)
-    _, t_base = _cpu(lambda: _chunk(base))
+    _, t_base = cpu(lambda: _chunk(base))
     scaled = t_base * a.samples / a.baseline_samples / a.jobs
     print(f"\n2. Monte Carlo campaign {name} ({campaign['case']}), {n} samples in {a.jobs} processes")
     print(f"fast: {wall:.1f} s wall ({wall / n * a.jobs * 1e3:.0f} ms CPU per sample, spawn and kernel load included)")

@@ -12,3 +12,10 @@ def best_of(fn, repeat):
         out = fn()
         best = min(best, time.perf_counter() - t)
     return out, best
+
+
+def cpu(fn):
+    """(result, CPU seconds of this process) of one call of ``fn``."""
+    t = time.process_time()
+    out = fn()
+    return out, time.process_time() - t

@@ -241,11 +241,16 @@ def _adapt_rate(s, khat, gains: SmcGains, n_axes: int):
     return np.where(np.atleast_1d(khat) >= gains.k_max, 0.0, rate)
 
 
+def _output_times(duration: float, output_step: float) -> np.ndarray:
+    """The sampling times of a run, 0 ... duration every output_step (s)."""
+    t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
+    return t_eval[t_eval <= duration + 1e-12]
+
+
 def _solve(f, x0, duration, output_step, method, rtol, atol, max_step):
     from scipy.integrate import solve_ivp
 
-    t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
-    t_eval = t_eval[t_eval <= duration + 1e-12]
+    t_eval = _output_times(duration, output_step)
     t0 = time.perf_counter()
     sol = solve_ivp(f, (0.0, duration), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
                     max_step=max_step)
@@ -267,15 +272,16 @@ def simulate_hub_plate(hp, gains: SmcGains, *, theta0: float, theta_d: float = 0
     :mod:`flexsc.control.hub_plate_loop`, the same steps)."""
     M, C, K = hp.matrices()
     n = M.shape[0]
-    Minv = np.linalg.inv(M)
     Jn = float(hp.J_total if J_nom is None else J_nom)
     sd = math.tan(theta_d / 4.0)
-    nk = 1 if gains.adaptive else 0
+    x0 = _hub_plate_x0(n, gains, theta0, rate0)
     if backend == "fast":
-        return _simulate_hub_plate_fast(hp, gains, M, C, K, Jn, sd, theta0, rate0, duration, output_step, method,
+        return _simulate_hub_plate_fast(hp, gains, M, C, K, Jn, sd, x0, duration, output_step, method,
                                         rtol, atol, max_step)
     if backend != "reference":
         raise ValueError(f"backend {backend!r}: fast or reference")
+    Minv = np.linalg.inv(M)
+    nk = 1 if gains.adaptive else 0
 
     def law(x, khat):
         sig = math.tan(x[0] / 4.0)
@@ -294,11 +300,6 @@ def simulate_hub_plate(hp, gains: SmcGains, *, theta0: float, theta_d: float = 0
             out[2 * n:] = _adapt_rate(s, khat, gains, 1)
         return out
 
-    x0 = np.zeros(2 * n + nk)
-    x0[0] = theta0
-    x0[n] = rate0
-    if nk:
-        x0[2 * n] = float(np.atleast_1d(gains.k)[0])
     sol, sec = _solve(f, x0, duration, output_step, method, rtol, atol, max_step)
     Y = sol.y.T
     nt = Y.shape[0]
@@ -316,6 +317,21 @@ def simulate_hub_plate(hp, gains: SmcGains, *, theta0: float, theta_d: float = 0
     return _hub_plate_run(hp, gains, n, sol.t, Y, h, sol.nfev, sec, method)
 
 
+def _fast_method(method: str) -> None:
+    if method != "DOP853":
+        raise ValueError(f"method {method!r}: the fast backend integrates with DOP853 (use backend reference)")
+
+
+def _hub_plate_x0(n: int, gains: SmcGains, theta0: float, rate0: float) -> np.ndarray:
+    """Initial state [theta, eta, theta', eta' (, k_hat)] of a hub-plate run, n = 1 + the modes."""
+    x0 = np.zeros(2 * n + (1 if gains.adaptive else 0))
+    x0[0] = theta0
+    x0[n] = rate0
+    if gains.adaptive:
+        x0[2 * n] = float(np.atleast_1d(gains.k)[0])
+    return x0
+
+
 def _hub_plate_run(hp, gains: SmcGains, n: int, t, Y, h: dict, nfev: int, sec: float, method: str) -> SmcRun:
     """The SmcRun of a hub-plate run: states Y (nt, 2 n [+ 1]), n = 1 + the plate modes, and the
     law's histories h."""
@@ -329,25 +345,18 @@ def _hub_plate_run(hp, gains: SmcGains, n: int, t, Y, h: dict, nfev: int, sec: f
     return SmcRun(t=t, data=data, nfev=int(nfev), seconds=sec, method=method)
 
 
-def _simulate_hub_plate_fast(hp, gains: SmcGains, M, C, K, Jn, sd, theta0, rate0, duration, output_step, method,
+def _simulate_hub_plate_fast(hp, gains: SmcGains, M, C, K, Jn, sd, x0, duration, output_step, method,
                              rtol, atol, max_step) -> SmcRun:
     """:func:`simulate_hub_plate` on the compiled loop (same histories)."""
     from . import hub_plate_loop as hl
 
-    if method != "DOP853":
-        raise ValueError(f"method {method!r}: the fast backend integrates with DOP853 (use backend reference)")
+    _fast_method(method)
     n = M.shape[0]
     P = hl.loop_params(M, C, K, law=hl.SMC, torque_limit=gains.torque_limit,
                        smc=(gains.lam, float(np.atleast_1d(gains.k)[0]), gains.phi, Jn, sd,
                             gains.error == "composition", gains.torque_limit),
                        adapt=(gains.gamma_k, gains.k_max) if gains.adaptive else None)
-    x0 = np.zeros(2 * n + (1 if gains.adaptive else 0))
-    x0[0] = theta0
-    x0[n] = rate0
-    if gains.adaptive:
-        x0[2 * n] = float(np.atleast_1d(gains.k)[0])
-    t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
-    t_eval = t_eval[t_eval <= duration + 1e-12]
+    t_eval = _output_times(duration, output_step)
     t0 = time.perf_counter()
     Y, nfev = hl.integrate_loop(P, x0, t_eval, rtol=rtol, atol=atol, max_step=max_step, t_span=(0.0, duration))
     sec = time.perf_counter() - t0
@@ -375,13 +384,14 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
     N = model.N
     sigma_d = quat_to_mrp(q_d)
     J_nom = np.asarray(J_nom, float)
-    nk = 3 if gains.adaptive else 0
-    holder = {"k": None}
+    x0 = _spacecraft_x0(N, gains, q0, w0, eta0)
     if backend == "fast":
-        return _simulate_spacecraft_fast(model, gains, J_nom, sigma_d, q0, w0, q_d, gamma0, wing_rate, order, eta0,
+        return _simulate_spacecraft_fast(model, gains, J_nom, sigma_d, x0, q_d, gamma0, wing_rate, order,
                                          duration, output_step, method, rtol, atol, max_step)
     if backend != "reference":
         raise ValueError(f"backend {backend!r}: fast or reference")
+    nk = 3 if gains.adaptive else 0
+    holder = {"k": None}
 
     def gam(t):
         return gamma0 + wing_rate * t, wing_rate, 0.0
@@ -404,10 +414,6 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
             out[nx:] = _adapt_rate(s, holder["k"], gains, 3)
         return out
 
-    x0 = np.concatenate([np.asarray(q0, float), np.asarray(w0, float),
-                         np.zeros(N) if eta0 is None else np.asarray(eta0, float), np.zeros(N)])
-    if nk:
-        x0 = np.concatenate([x0, np.broadcast_to(np.asarray(gains.k, float), (3,))])
     sol, sec = _solve(f, x0, duration, output_step, method, rtol, atol, max_step)
     Y = sol.y.T
     nt = Y.shape[0]
@@ -427,6 +433,15 @@ def simulate_spacecraft(model: SpacecraftModel, gains: SmcGains, *, J_nom: np.nd
     return _spacecraft_run(model, gains, q_d, sol.t, Y, h, gamma0, wing_rate, sol.nfev, sec, method)
 
 
+def _spacecraft_x0(N: int, gains: SmcGains, q0, w0, eta0) -> np.ndarray:
+    """Initial state [q, omega, eta, eta' (, k_hat)] of a spacecraft run, N modes."""
+    x0 = np.concatenate([np.asarray(q0, float), np.asarray(w0, float),
+                         np.zeros(N) if eta0 is None else np.asarray(eta0, float), np.zeros(N)])
+    if gains.adaptive:
+        x0 = np.concatenate([x0, np.broadcast_to(np.asarray(gains.k, float), (3,))])
+    return x0
+
+
 def _spacecraft_run(model, gains: SmcGains, q_d, t, Y, h: dict, gamma0, wing_rate, nfev, sec, method) -> SmcRun:
     """The SmcRun of a spacecraft run: states Y (nt, 7 + 2N [+ 3]) and the law's histories h."""
     N = model.N
@@ -441,23 +456,16 @@ def _spacecraft_run(model, gains: SmcGains, q_d, t, Y, h: dict, gamma0, wing_rat
     return SmcRun(t=t, data=data, nfev=int(nfev), seconds=sec, method=method)
 
 
-def _simulate_spacecraft_fast(model, gains: SmcGains, J_nom, sigma_d, q0, w0, q_d, gamma0, wing_rate, order, eta0,
+def _simulate_spacecraft_fast(model, gains: SmcGains, J_nom, sigma_d, x0, q_d, gamma0, wing_rate, order,
                               duration, output_step, method, rtol, atol, max_step) -> SmcRun:
     """:func:`simulate_spacecraft` on the compiled loop (same histories; delta of Eq 6.55 and the
     disturbance from J(gamma) of the model's harmonics, vectorised)."""
     from . import spacecraft_smc_loop as sl
 
-    if method != "DOP853":
-        raise ValueError(f"method {method!r}: the fast backend integrates with DOP853 (use backend reference)")
-    N = model.N
+    _fast_method(method)
     P = sl.smc_spacecraft_params(model, gains, J_nom=J_nom, sigma_d=sigma_d, gamma0=gamma0, wing_rate=wing_rate,
                                  order=order)
-    x0 = np.concatenate([np.asarray(q0, float), np.asarray(w0, float),
-                         np.zeros(N) if eta0 is None else np.asarray(eta0, float), np.zeros(N)])
-    if gains.adaptive:
-        x0 = np.concatenate([x0, np.broadcast_to(np.asarray(gains.k, float), (3,))])
-    t_eval = np.arange(0.0, duration + 0.5 * output_step, output_step)
-    t_eval = t_eval[t_eval <= duration + 1e-12]
+    t_eval = _output_times(duration, output_step)
     t0 = time.perf_counter()
     Y, nfev = sl.integrate_smc_spacecraft(P, x0, t_eval, duration=duration, rtol=rtol, atol=atol, max_step=max_step)
     sec = time.perf_counter() - t0

@@ -279,7 +279,8 @@ def smc_law_single_axis(lam: float, k: float, phi: float, J_nom: float, error: s
 @dataclass(frozen=True)
 class SingleAxisSmcLaw:
     """The single-axis law of :func:`smc_law_single_axis`: ``law(theta, omega) -> (tau, s)``; its
-    gains and nominal inertia are the numbers the twin's compiled loop runs."""
+    gains and nominal inertia are the numbers the compiled loops run (the twin's, and the 6.4
+    slew's with backend fast)."""
 
     gains: object              # flexsc.control.attitude_smc.SmcGains
     J_nom: float               # kg m^2

@@ -29,7 +29,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
-from ..core.ode import dop853_segments, register_rhs
+from ..core.ode import dop853_segments, register_rhs, run_dop853_kernel
 
 __all__ = ["SMC", "LINEAR", "LoopParams", "smc_torque_1axis", "loop_params", "integrate_loop", "loop_signals"]
 
@@ -201,6 +201,8 @@ def loop_params(M, C, K, *, law: int, B_a=None, ppf=None, v_limits=(-500.0, 1500
 
 @njit(cache=True)
 def _integrate(P, x0, t_eval, edges, rtol, atol, max_step):
+    # this module's own cached kernel: numba checks a cache against the kernel's file, so an edit
+    # of the right-hand side above recompiles it
     X, _, nfev, status = dop853_segments(P, edges, t_eval, x0, rtol, atol, max_step)
     return X, nfev, status
 
@@ -220,17 +222,7 @@ def integrate_loop(P: LoopParams, x0, t_eval, *, rtol: float, atol: float, max_s
     want = 2 * P.N + (P.Ak.shape[0] if P.law == LINEAR else int(P.adapt[0]))
     if x0.shape != (want,):
         raise ValueError(f"initial state of shape {x0.shape}; the loop has {want} states")
-    args = (P, x0, t_eval, np.array([t0, t1]), float(rtol), float(atol), float(max_step))
-    if _integrate.signatures:
-        Y, nfev, status = _integrate(*args)
-    else:                                  # the first call of this process compiles or loads the cached kernel
-        from ..core.kernel_lock import kernel_compile_lock
-        with kernel_compile_lock(__file__):
-            Y, nfev, status = _integrate(*args)
-    if status != 0:
-        raise RuntimeError("hub-plate loop integration failed (compiled DOP853): the step size fell below "
-                           "10 ulp of t")
-    return Y, int(nfev)
+    return run_dop853_kernel(_integrate, __file__, P, x0, t_eval, [t0, t1], rtol, atol, max_step, "hub-plate loop")
 
 
 @njit(cache=True)

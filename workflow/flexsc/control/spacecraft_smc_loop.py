@@ -15,7 +15,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
-from ..core.ode import dop853_segments, register_rhs
+from ..core.ode import dop853_segments, register_rhs, run_dop853_kernel
 from ..spacecraft.fast import rhs_core, work_size
 
 __all__ = ["SmcSpacecraftParams", "smc_torque_3axis", "smc_spacecraft_params", "integrate_smc_spacecraft",
@@ -141,6 +141,8 @@ def smc_spacecraft_params(model, gains, *, J_nom, sigma_d, gamma0: float, wing_r
 
 @njit(cache=True)
 def _integrate(P, x0, t_eval, edges, rtol, atol, max_step):
+    # this module's own cached kernel: numba checks a cache against the kernel's file, so an edit
+    # of the right-hand side above recompiles it
     X, _, nfev, status = dop853_segments(P, edges, t_eval, x0, rtol, atol, max_step)
     return X, nfev, status
 
@@ -153,18 +155,8 @@ def integrate_smc_spacecraft(P: SmcSpacecraftParams, x0, t_eval, *, duration: fl
     want = P.nx + (3 if P.adapt[0] else 0)
     if x0.shape != (want,):
         raise ValueError(f"initial state of shape {x0.shape}; the loop has {want} states")
-    args = (P, x0, np.ascontiguousarray(t_eval, float), np.array([0.0, float(duration)]), float(rtol), float(atol),
-            float(max_step))
-    if _integrate.signatures:
-        X, nfev, status = _integrate(*args)
-    else:                                  # the first call of this process compiles or loads the cached kernel
-        from ..core.kernel_lock import kernel_compile_lock
-        with kernel_compile_lock(__file__):
-            X, nfev, status = _integrate(*args)
-    if status != 0:
-        raise RuntimeError("spacecraft SMC loop integration failed (compiled DOP853): the step size fell below "
-                           "10 ulp of t")
-    return X, int(nfev)
+    return run_dop853_kernel(_integrate, __file__, P, x0, t_eval, [0.0, float(duration)], rtol, atol, max_step,
+                             "spacecraft SMC loop")
 
 
 @njit(cache=True)

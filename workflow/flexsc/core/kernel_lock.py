@@ -34,3 +34,13 @@ def kernel_compile_lock(module_file: str | os.PathLike):
         yield
     finally:
         os.close(fd)                                   # closing releases the lock
+
+
+def call_kernel(kernel, module_file: str | os.PathLike, *args, **kwargs):
+    """``kernel(*args, **kwargs)``; the first call of this process (the kernel has no compiled
+    signature yet: numba compiles it or loads it from the cache) holds
+    :func:`kernel_compile_lock` on ``module_file``, the kernel's module."""
+    if kernel.signatures:
+        return kernel(*args, **kwargs)
+    with kernel_compile_lock(module_file):
+        return kernel(*args, **kwargs)

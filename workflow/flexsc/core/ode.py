@@ -302,3 +302,19 @@ def dop853_segments(P, edges, t_out, x0, rtol, atol, max_step):
         if t_out[i] >= last:
             X[i] = x
     return X, x, nfev, 0
+
+
+def run_dop853_kernel(kernel, module_file, P, x0, t_eval, edges, rtol: float, atol: float, max_step: float,
+                      what: str):
+    """(X, nfev) of a model's cached kernel ``kernel(P, x0, t_eval, edges, rtol, atol, max_step)
+    -> (X, nfev, status)`` (its :func:`dop853_segments`), the first call of the process under the
+    compile lock of ``module_file``; raises RuntimeError naming ``what`` where solve_ivp would fail
+    (a step below 10 ulp of t)."""
+    from .kernel_lock import call_kernel
+
+    X, nfev, status = call_kernel(kernel, module_file, P, np.ascontiguousarray(x0, float),
+                                  np.ascontiguousarray(t_eval, float), np.asarray(edges, float), float(rtol),
+                                  float(atol), float(max_step))
+    if status != 0:
+        raise RuntimeError(f"{what} integration failed (compiled DOP853): the step size fell below 10 ulp of t")
+    return X, int(nfev)

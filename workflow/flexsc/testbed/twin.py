@@ -299,13 +299,9 @@ def _run_twin_fast(plant, controller, inst: Instruments, setup: TwinSetup) -> di
             np.asarray(plant.root_strain, float), np.asarray(plant.tip, float), n, nch, noise)
     kw = dict(mode=mode, tau_seq=np.asarray(tau_seq, float), smc=smc, target=target, Ad=np.ascontiguousarray(Ad),
               Bd=np.asarray(Bd, float), Cv=Cv, nc=int(nc), drag_quadratic=float(setup.drag_quadratic), **iv)
-    if twin_loop.signatures:
-        R, RV, RE = twin_loop(*args, **kw)
-    else:                                  # the first call of this process compiles or loads the cached kernel
-        from ..core.kernel_lock import kernel_compile_lock
-        from . import twin_fast
-        with kernel_compile_lock(twin_fast.__file__):
-            R, RV, RE = twin_loop(*args, **kw)
+    from ..core.kernel_lock import call_kernel
+    from . import twin_fast
+    R, RV, RE = call_kernel(twin_loop, twin_fast.__file__, *args, **kw)
     rec: dict[str, Any] = dict(zip(RECORDED, R))
     rec["V"], rec["eta"] = RV, RE
     rec["t"] = np.arange(0, nt, setup.record_every) * dt

@@ -46,13 +46,6 @@ def _biquads(sos, zs, x):
 
 
 @njit(cache=True)
-def _smc_1axis(theta, w, J, lam, k, phi, torque_limit):
-    """Eq 6.53 on one axis, sigma_d = 0 (the compiled law of flexsc.control.hub_plate_loop)."""
-    tau, s, _, _ = smc_torque_1axis(math.tan(theta / 4.0), w, J, lam, k, phi, 0.0, False, torque_limit)
-    return tau, s
-
-
-@njit(cache=True)
 def twin_loop(Phi, Gam, z, nt, dt, rec_every, rs, tip, n, nch, noise,
               fog, strain, adc, sos_rate, rate_on, sos_strain, strain_on, wheel, amp, v_lo, v_hi,
               drag_quadratic, mode, tau_seq, smc, target, Ad, Bd, Cv, nc):
@@ -118,7 +111,9 @@ def twin_loop(Phi, Gam, z, nt, dt, rec_every, rs, tip, n, nch, noise,
             for c in range(nch):
                 V[c] = 0.0
         else:
-            tau_c, s = _smc_1axis(th_m - target, w_f, smc[3], smc[0], smc[1], smc[2], smc[4])
+            # Eq 6.53 on one axis, sigma_d = 0
+            tau_c, s, _, _ = smc_torque_1axis(math.tan((th_m - target) / 4.0), w_f, smc[3], smc[0], smc[1], smc[2],
+                                              0.0, False, smc[4])
             for c in range(nch):
                 acc = 0.0
                 for i in range(nc):
