@@ -613,6 +613,14 @@ testbed:
     frequency_scale: {min: 0.95, max: 1.05, n: 11}   # 1, every plate frequency times the scale
     damping: [0.002, 0.005, 0.01]                    # 1, plate modal damping of the simulated plate
   oscillation_windows: {cases: [smc, smc_ppf], window: 5.0, t_end: 40.0}   # s, s: 7.4 strain oscillation per window
+  ppf_first_swing:             # 7.4 evidence: the in-slew strain oscillation under every PPF of two families (linear loop 6.65, hub free,
+                               # the torque of the SMC-only twin run, voltage unsaturated): table testbed_7_4_ppf_first_swing.csv
+    torque_case: smc           # the twin case (kind smc, no PPF) whose actual wheel torque drives every loop
+    first_window: 5.0          # s, the first window [0, first_window] (the reaching torque's first swing), then the second
+    kappa: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95]   # 1, static softening kappa_s of each PPF (< 1, Eq 6.62)
+    mode1_share: 11            # 1, family book (Omega_c = Omega, zeta_c of the design): shares 0..1 of kappa_s on the mode-1 filter, the rest on mode 2
+    omega_c_scale: [0.8, 1.0, 1.15, 1.3, 1.6, 2.0]   # 1, family single (one filter): Omega_c / Omega_1
+    zeta_c: [0.1, 0.2, 0.4, 0.7, 1.0]                # 1, family single: the filter's damping ratio
   ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}
   trend_window: 2.0            # s
   reached_frac: 0.01           # 1

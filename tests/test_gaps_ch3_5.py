@@ -72,13 +72,31 @@ def test_spinning_damping_at_rest_is_the_nonspinning_one(sb):
     assert np.abs(D - D0).max() < 1e-6 * np.abs(D0).max()
 
 
+def _refined_quadratic_eigenvalues(M, C, K, lam, steps=4):
+    """Newton steps on the quadratic eigenproblem (lam^2 M + lam C + K) x = 0 from the dense
+    eigenvalues ``lam`` of its companion matrix: the companion's norm is ~omega_max^2 (3e11 on the
+    16-element beam), so its eigenvalues carry absolute errors of ~1e-8 that swamp a 1e-9 relative
+    check of the lowest mode; each step uses the singular vectors of the smallest singular value
+    of Q(lam) (lam <- lam - y^H Q x / y^H Q' x)."""
+    out = []
+    for l in lam:
+        for _ in range(steps):
+            Q = l * l * M + l * C + K
+            U, _s, Vh = np.linalg.svd(Q)
+            x, y = Vh[-1].conj(), U[:, -1]
+            l = l - (y.conj() @ Q @ x) / (y.conj() @ (2 * l * M + C) @ x)
+        out.append(l)
+    return np.array(out)
+
+
 def test_nonspinning_damping_model_against_an_independent_reference(cfg, sb):
     """damping_model nonspinning (ppf.damping_model absent): the FE model with the modal damping
     C = Phi^-T diag(2 zeta omega) Phi^-1 of the non-spinning real modes.  The reference is built
     independently of structures.smart_beam: the real modes by scipy.linalg.eig (not eigh) and
     explicit mass normalisation, C by the inverse of Phi (not M Phi diag Phi^T M), the eigenvalues
-    of the spinning model by a dense eig of the first-order companion matrix (not the shift-invert
-    complex modes of the reduced model).  At Omega = 0 every mode has the ratio zeta exactly."""
+    of the spinning model by a dense eig of the first-order companion matrix refined by Newton steps
+    on the quadratic problem (not the shift-invert complex modes of the reduced model).  At
+    Omega = 0 every mode has the ratio zeta exactly."""
     zeta, n = cfg["ppf"]["zeta_structure"], 5
     M, G1, K0, KO = (getattr(sb.mats, k).toarray() for k in ("M", "G1", "K0", "K_Omega"))
     w2, Phi = la.eig(K0, M)
@@ -96,7 +114,7 @@ def test_nonspinning_damping_model_against_an_independent_reference(cfg, sb):
                       [-Minv @ (K0 - Omega**2 * KO), -Minv @ (C + Omega * G1)]])
         ev = la.eigvals(A)
         ev = ev[ev.imag > 0]
-        ev = ev[np.argsort(ev.imag)][:n]
+        ev = _refined_quadratic_eigenvalues(M, C + Omega * G1, K0 - Omega**2 * KO, ev[np.argsort(ev.imag)][:n])
         for rm in (damped_model(sb, Omega, n, "nonspinning", zeta),
                    stage._damped_model(sb, Omega, n, p, D, None, None)):
             lam = rm.lam[:n]

@@ -253,7 +253,13 @@ def test_sensitivity_config_checks_name_the_key():
                         (lambda c: c["sensitivity"]["frequency_scale"].update(min=1.0),
                          "testbed.sensitivity.frequency_scale"),
                         (lambda c: c["oscillation_windows"].update(cases=["bang_bang"]),
-                         "testbed.oscillation_windows.cases")]:
+                         "testbed.oscillation_windows.cases"),
+                        (lambda c: c["ppf_first_swing"].update(torque_case="smc_ppf"),
+                         "testbed.ppf_first_swing.torque_case"),
+                        (lambda c: c["ppf_first_swing"].update(torque_case="shaped"),
+                         "testbed.ppf_first_swing.torque_case"),
+                        (lambda c: c["ppf_first_swing"].update(first_window=45.0),
+                         "testbed.ppf_first_swing.first_window")]:
         c = copy.deepcopy(cfg)
         mutate(c)
         with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
@@ -310,3 +316,54 @@ def test_torque_profiles_sample_as_their_scalar_calls(plant):
     for prof in (mv.bang_bang(0.5, 2.0, 3.5, 0.08), va, rob):
         np.testing.assert_array_equal(prof.sample(t), [prof(x) for x in t])
         np.testing.assert_array_equal(tw.OpenLoopTorque(prof).sequence(t), [prof(x) for x in t])
+
+
+def test_torque_response_is_the_solution_of_the_loop(plant):
+    """coupling_ppf.torque_response (exact ZOH of Eq 6.65, hub free) against solve_ivp on the
+    same second-order system under the same held torque; a PPF of zero gain is no PPF."""
+    ppf = cp.ppf_from_gains(plant, 0.4, [2.0e5, 1.0e5])
+    dt, tau = 0.01, np.r_[np.full(150, 0.1), np.full(150, -0.05)]
+    eta = cp.torque_response(plant, ppf, tau, dt, drag=0.03)
+    M, C, K = cp.second_order_matrices(plant, ppf, 0.0, 0.03)
+    N = M.shape[0]
+
+    def rhs(t, x):
+        f = np.zeros(N)
+        f[0] = tau[min(int(t / dt + 1e-9), tau.size - 1)]
+        return np.r_[x[N:], np.linalg.solve(M, f - C @ x[N:] - K @ x[:N])]
+    t = dt * np.arange(tau.size + 1)
+    ref = solve_ivp(rhs, (0, t[-1]), np.zeros(2 * N), t_eval=t, rtol=1e-11, atol=1e-14, max_step=dt / 4, method="DOP853")
+    np.testing.assert_allclose(eta, ref.y[1:1 + plant.n].T, atol=1e-8 * np.abs(eta).max())
+    zero = cp.ppf_from_gains(plant, 0.4, [0.0, 0.0])
+    np.testing.assert_allclose(cp.torque_response(plant, zero, tau, dt), cp.torque_response(plant, None, tau, dt),
+                               atol=1e-14 * np.abs(eta).max())
+
+
+def test_free_hub_loop_stability_follows_the_static_softening(plant):
+    """Eq 6.65 with the hub free: a PPF of static softening kappa_s < 1 is stable, > 1 diverges
+    statically (a real eigenvalue crosses zero), as in the hub-clamped 6.61 (sensor collocated)."""
+    B_s = plant.B_a[:, 0] * 30.0
+    for kappa, stable in ((0.5, True), (0.95, True), (1.05, False)):
+        lam = cp.free_hub_closed_loop(plant, cp.design_ppf(plant, 0.4, kappa, B_s=B_s), drag=0.03)
+        assert (lam.real.max() <= 1e-9 * np.abs(lam).max()) == stable
+
+
+def test_ppf_first_swing_rows_compare_every_ppf_with_none(plant):
+    """The 7.4 first-swing table: every row's ratios are to the loop without PPF under the same
+    torque; a vanishing gain gives ratios of 1, the design row has the design's static softening;
+    under a torque step a strong PPF softens the plate (strain during > 1.5x at kappa_s 0.9) and
+    damps the swings after the first one more than the first."""
+    from flexsc.stages import testbed as stt
+    fs = {"first_window": 5.0, "kappa": [1e-6, 0.5, 0.9], "mode1_share": 3, "omega_c_scale": [1.0], "zeta_c": [0.4]}
+    design = cp.design_ppf(plant, 0.4, 0.5)
+    tau = np.full(2000, -0.1)
+    rows = stt.ppf_first_swing_rows(fs, plant, design, tau, 0.01, 0.03, [0.0, 20.0], 2 * math.pi / plant.omega[0])
+    assert len(rows) == 1 + 3 * (3 + 1)
+    assert rows[0]["family"] == "design" and rows[0]["kappa_s"] == pytest.approx(0.5)
+    tiny = [r for r in rows if r["kappa_s"] == 1e-6]
+    for r in tiny:
+        for m in ("osc_first_window_ratio", "osc_second_window_ratio", "osc_during_ratio", "strain_during_ratio"):
+            assert r[m] == pytest.approx(1.0, abs=1e-4)
+    big = [r for r in rows if r["kappa_s"] == 0.9 and r["family"] == "single"][0]
+    assert big["stable"] == 1 and big["strain_during_ratio"] > 1.5        # the static softening 1/(1 - 0.9)
+    assert big["osc_second_window_ratio"] < big["osc_first_window_ratio"]  # the PPF acts after the first swing

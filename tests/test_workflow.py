@@ -193,7 +193,8 @@ def test_every_results_table_is_checked(built):
                "shaping_robustness_ordering", "hub_plate_parameters", "hub_plate_calibration",
                "hub_plate_convergence", "attitude_metrics", "table_6_2", "coupling_metrics", "testbed_metrics",
                "sec_4_3_2_readings", "sec_4_3_2_book_rule", "sec_4_3_2_speed_cases", "sec_4_3_2_book_gains",
-               "coupling_attitude_law_study", "testbed_7_3_sensitivity", "testbed_7_4_oscillation_windows"}
+               "coupling_attitude_law_study", "testbed_7_3_sensitivity", "testbed_7_4_oscillation_windows",
+               "testbed_7_4_ppf_first_swing"}
     tables = {p.stem for p in (built / "results" / "tables").glob("*.csv")}
     assert tables == checked, (tables - checked, checked - tables)
 
@@ -446,6 +447,15 @@ def test_chapter_4_and_7_studies(built):
     assert worst["shaped"] < 0.2 * worst["bang_bang"]
     win = pd.read_csv(t / "testbed_7_4_oscillation_windows.csv")
     assert {"smc", "smc_ppf"} <= set(win.case) and (win.value > 0).all()     # and their ratio per window
+    # the idealised loop of the first-swing table (linear, unsaturated, no instruments) closed by the
+    # designed PPF reproduces the twin's own ratios of the in-slew oscillation and strain
+    fsw = pd.read_csv(t / "testbed_7_4_ppf_first_swing.csv")
+    assert len(fsw) == 1 + 2 * (3 + 2) and (fsw.stable == 1).all()
+    tm = pd.read_csv(t / "testbed_metrics.csv").pivot(index="case", columns="metric", values="value")
+    row = fsw[fsw.family == "design"].iloc[0]
+    for ideal, metric in (("osc_during_ratio", "root_strain_oscillation_during_microstrain"),
+                          ("strain_during_ratio", "root_strain_amplitude_during_microstrain")):
+        assert row[ideal] == pytest.approx(tm.loc["smc_ppf", metric] / tm.loc["smc", metric], rel=0.1)
     law = pd.read_csv(t / "coupling_attitude_law_study.csv")
     assert len(law) >= 2 and (law.attitude_reached_s > 0).all()
     hinf = law.set_index("reading").loc["hinf_robust"]          # the "robust control" reading (6.2 H-infinity law)

@@ -279,6 +279,8 @@ testbed_7_3_sensitivity.png: {chapter: 7, section: "7.3 Attitude maneuver", labe
   caption: "Residual root strain (peak-to-peak after the maneuver) of the 7.3 torques over the plate-frequency scale, one panel per plate damping ratio; the torques are designed on the nominal plate (scale 1)."}
 testbed_7_4_oscillation_windows.csv: {chapter: 7, section: "7.4 Coupling control experiment", label: "7.4 oscillation by window",
   caption: "Root-strain oscillation of the 60 deg twin slew (filtered strain minus its one-period moving average, peak-to-peak) in consecutive windows, attitude control alone and with PPF, and their ratio: where in the slew the PPF acts."}
+testbed_7_4_ppf_first_swing.csv: {chapter: 7, section: "7.4 Coupling control experiment", label: "7.4 PPF first swing",
+  caption: "Can a PPF halve the 60 deg slew's strain oscillation? The linear loop 6.65 (hub free, voltage unsaturated, no sensor filter) under the actual wheel torque of the SMC-only twin run, closed by the designed PPF and by every PPF of two families (the book's Omega_c = Omega with kappa_s split between the mode-1 and mode-2 filters; one filter of free frequency and damping): the root-strain oscillation in the first window, the second window and the whole slew window, and the strain during the slew, each as a ratio to the loop without PPF."}
 fig_7_1.png: {chapter: 7, section: "7.2 Testbed hardware", label: "Fig 7.1 (twin)",
   caption: "Fig 7.1 (project's own: the book's figure is a photograph/schematic of the hardware): the signal chain of the testbed's digital twin (FOG, strain gauges, wheel, piezo amplifier)."}
 fig_7_4.png: {chapter: 7, section: "7.3 Bang-bang vs shaped slew", label: "Fig 7.4",

@@ -35,9 +35,11 @@ MC_INPUTS = {
                       COUPLING_CONTROLLER[c["case"]] if c["subsystem"] == "coupling" else
                       [results(f"shaping/{c['case']}.h5")] if c["subsystem"] == "shaping" else []),
            "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
-           # in key order: an overlay moves the keys it touches first in the merged config
-           "cfg": dict(sorted(({**config[c["subsystem"]], "cases": {c["case"]: config[c["subsystem"]]["cases"][c["case"]]}}
-                               if c["subsystem"] in ("testbed", "coupling") else
+           # in key order: an overlay moves the keys it touches first in the merged config; a twin
+           # campaign reads what its case's run reads (TESTBED_CASE_CFG), not the twin's studies
+           "cfg": dict(sorted((TESTBED_CASE_CFG[c["case"]] if c["subsystem"] == "testbed" else
+                               {**config["coupling"], "cases": {c["case"]: config["coupling"]["cases"][c["case"]]}}
+                               if c["subsystem"] == "coupling" else
                                {k: config["shaping"][k] for k in ("maneuver", "design", "solver")}
                                if c["subsystem"] == "shaping" else
                                {k: v for k, v in config[c["subsystem"]].items()

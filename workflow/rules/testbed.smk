@@ -161,7 +161,34 @@ rule testbed_oscillation_windows:
         "../scripts/testbed_oscillation_windows.py"
 
 
+
+rule testbed_ppf_first_swing:
+    input:
+        plant=results("coupling/plant.h5"),
+        sim=results(f"testbed/sim/{TESTBED['ppf_first_swing']['torque_case']}.h5"),
+    output:
+        report_file(results("tables/testbed_7_4_ppf_first_swing.csv")),
+    params:
+        caption=report_caption(results("tables/testbed_7_4_ppf_first_swing.csv")),
+        first_swing=TESTBED["ppf_first_swing"],
+        during=TESTBED["cases"][TESTBED["ppf_first_swing"]["torque_case"]]["during"],
+        zeta=TESTBED["zeta"],
+        drag=TESTBED["drag"]["viscous"],
+    log:
+        logs("tables/testbed_7_4_ppf_first_swing.log"),
+    benchmark:
+        benchmarks("tables/testbed_7_4_ppf_first_swing.tsv")
+    resources:
+        mem_mb=500,
+        runtime=2,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/testbed_ppf_first_swing.py"
+
 TARGETS["testbed"] = ([results("tables/testbed_metrics.csv"), results("figures/fig_7_1.png"),
                        results("tables/testbed_7_3_sensitivity.csv"), results("figures/testbed_7_3_sensitivity.png"),
-                       results("tables/testbed_7_4_oscillation_windows.csv")]
+                       results("tables/testbed_7_4_oscillation_windows.csv"),
+                       results("tables/testbed_7_4_ppf_first_swing.csv")]
                       + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)])

@@ -336,7 +336,7 @@ properties:
     description: "Digital twin of the air-bearing testbed (book chapter 7, Table 7.1; docs/coupling_testbed.md)"
     additionalProperties: false
     required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, sensitivity,
-               oscillation_windows, ideal_solver, trend_window, reached_frac, cases]
+               oscillation_windows, ppf_first_swing, ideal_solver, trend_window, reached_frac, cases]
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
@@ -462,6 +462,18 @@ properties:
           cases: {type: array, minItems: 1, maxItems: 2, items: {type: string}, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md)", description: "twin cases (reference first)"}
           window: {type: number, exclusiveMinimum: 0, maximum: 60, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md)", description: "window length, (0, 60]"}
           t_end: {type: number, exclusiveMinimum: 0, maximum: 600, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md)", description: "end of the last window, (0, 600]"}
+      ppf_first_swing:
+        type: object
+        description: "the 7.4 in-slew strain oscillation under every PPF of two families, idealised (linear loop 6.65, hub free, voltage unsaturated): can any PPF halve it"
+        additionalProperties: false
+        required: [torque_case, first_window, kappa, mode1_share, omega_c_scale, zeta_c]
+        properties:
+          torque_case: {type: string, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "twin case of kind smc without PPF whose actual wheel torque drives every loop"}
+          first_window: {type: number, exclusiveMinimum: 0, maximum: 30, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "length of the first window [0, first_window] and of the second, (0, 30]"}
+          kappa: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "static softening kappa_s of each PPF, (0, 1) (Eq 6.62)"}
+          mode1_share: {type: integer, minimum: 2, maximum: 101, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family book: number of shares 0..1 of kappa_s on the mode-1 filter (the rest on mode 2), [2, 101]"}
+          omega_c_scale: {type: array, minItems: 1, items: {type: number, minimum: 0.1, maximum: 10}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family single: filter frequency over the plate's first, [0.1, 10]"}
+          zeta_c: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family single: filter damping ratio, (0, 5]"}
       ideal_solver:
         type: object
         additionalProperties: false

@@ -61,7 +61,7 @@ if TYPE_CHECKING:
 __all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_decay_rate", "modal_damping_6_61",
            "design_ppf_decay", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
            "coupled_closed_loop_linear", "second_order_matrices", "simulate_coupled", "smc_law_single_axis",
-           "LinearAttitudeLaw", "slew_mrp"]
+           "LinearAttitudeLaw", "slew_mrp", "torque_response", "free_hub_closed_loop"]
 
 
 @dataclass(frozen=True)
@@ -204,6 +204,22 @@ def second_order_matrices(plant, ppf: PPF | None, k_theta: float = 0.0, c_theta:
     return M, C, K
 
 
+def torque_response(plant, ppf: PPF | None, tau, dt: float, drag: float = 0.0) -> np.ndarray:
+    """Modal coordinates eta (n_steps + 1, n) of the linear loop 6.65 with the hub free (no
+    attitude feedback: the torque history ``tau`` (n_steps,), N m, held over each step ``dt``
+    s, is given), viscous hub drag ``drag`` (N m s/rad), the PPF 6.59-6.60 unsaturated, from rest.
+    Exact for the held torque (zero-order hold, :func:`flexsc.control.lti_sim.simulate_lti`).
+    The idealised PPF: no voltage limit, no sensor filter, no sampling."""
+    from .lti_sim import simulate_lti
+
+    M, C, K = second_order_matrices(plant, ppf, 0.0, drag)
+    N = M.shape[0]
+    A = _first_order(M, C, K)
+    B = np.r_[np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])][:, None]
+    Z = simulate_lti(A, B, np.zeros(2 * N), np.asarray(tau, float).reshape(-1, 1), dt)
+    return Z[:, 1:1 + plant.n]
+
+
 def _first_order(M, C, K):
     N = M.shape[0]
     Mi = np.linalg.inv(M)
@@ -215,6 +231,13 @@ def clamped_closed_loop(plant, ppf: PPF) -> np.ndarray:
     M, C, K = second_order_matrices(plant, ppf)
     keep = np.arange(1, M.shape[0])
     return np.linalg.eigvals(_first_order(M[np.ix_(keep, keep)], C[np.ix_(keep, keep)], K[np.ix_(keep, keep)]))
+
+
+def free_hub_closed_loop(plant, ppf: PPF | None, drag: float = 0.0) -> np.ndarray:
+    """Eigenvalues of Eq 6.65 with the hub free (no attitude feedback, viscous drag ``drag``
+    N m s/rad): the loop of :func:`torque_response`.  The attitude angle contributes a zero
+    eigenvalue (and, without drag, a second one): stable means no eigenvalue with Re > 0."""
+    return np.linalg.eigvals(_first_order(*second_order_matrices(plant, ppf, 0.0, drag)))
 
 
 def coupled_closed_loop(plant, ppf: PPF | None, lam: float, k: float, phi: float, J_nom: float) -> np.ndarray:

@@ -18,7 +18,8 @@ from ..testbed import twin as tw
 from . import coupling as stc
 
 __all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
-           "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS"]
+           "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS",
+           "ppf_first_swing_rows"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -67,6 +68,14 @@ def check_testbed(cfg: dict) -> None:
     for name in cfg["oscillation_windows"]["cases"]:
         if name not in cfg["cases"] or cfg["cases"][name]["kind"] != "smc":
             _err("testbed.oscillation_windows.cases", name, "closed-loop cases (kind smc) of testbed.cases")
+    fsw = cfg["ppf_first_swing"]
+    tc = cfg["cases"].get(fsw["torque_case"])
+    if tc is None or tc["kind"] != "smc" or tc.get("ppf", False) or tc.get("ideal", False):
+        _err("testbed.ppf_first_swing.torque_case", fsw["torque_case"],
+             "a twin case of testbed.cases with kind smc, ppf false, not ideal")
+    if 2 * fsw["first_window"] > tc["t_end"]:
+        _err("testbed.ppf_first_swing.first_window", fsw["first_window"],
+             f"<= half the t_end of case {fsw['torque_case']} ({tc['t_end'] / 2} s)")
     fr = sens["frequency_scale"]
     if not fr["min"] < 1.0 < fr["max"]:
         _err("testbed.sensitivity.frequency_scale", fr, "min < 1 < max (the design plant inside the range)")
@@ -237,4 +246,54 @@ def sensitivity_rows(cfg: dict, plant, case: str) -> list[dict]:
             for m in SENSITIVITY_METRICS:
                 rows.append({"case": case, "frequency_scale": float(f), "zeta": float(z), "metric": m,
                              "value": vals[m]["value"], "unit": vals[m]["unit"]})
+    return rows
+
+
+def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: float, during, period: float) -> list[dict]:
+    """Can a PPF halve the twin's in-slew strain oscillation (7.4)?  Config ``testbed.ppf_first_swing``.
+
+    Every PPF of two families, and the designed one (``design``, plant.h5), closes the linear
+    loop 6.65 with the hub free (:func:`flexsc.control.coupling_ppf.torque_response`) under the
+    same hub torque ``tau`` (the actual wheel torque of the SMC-only twin run, held over ``dt``):
+    the voltage unsaturated, no sensor filter, no sampling, so every PPF is at its most
+    effective.  Families: ``book``, Omega_c = Omega and the design's zeta_c, the static softening
+    kappa_s split between the mode-1 and mode-2 filters (share ``mode1_share`` on mode 1);
+    ``single``, one filter of free frequency Omega_c = scale Omega_1 and damping zeta_c.  Each
+    row: the root-strain oscillation (``oscillation_p2p_in_window``, one-``period`` trend) over
+    the first window [0, first_window], the second one and the ``during`` window, and the strain
+    during (half peak-to-peak, trend included), each as a ratio to the loop without PPF.
+    Unstable loops are kept with NaN ratios (``stable`` 0)."""
+    t = dt * np.arange(len(tau) + 1)
+    w = float(fs["first_window"])
+
+    def readings(ppf):
+        e = torque_strain(ppf)
+        return {"osc_first_window": mt.oscillation_p2p_in_window(t, e, 0.0, w, period),
+                "osc_second_window": mt.oscillation_p2p_in_window(t, e, w, 2 * w, period),
+                "osc_during": mt.oscillation_p2p_in_window(t, e, during[0], during[1], period),
+                "strain_during": mt.amplitude_in_window(t, e, during[0], during[1])}
+
+    def torque_strain(ppf):
+        return cp.torque_response(plant, ppf, tau, dt, drag) @ plant.root_strain
+
+    ref = readings(None)
+    b = float(plant.root_strain @ (plant.B_a[:, 0] / plant.omega**2))
+    candidates = [("design", cp.static_softening(plant, design), math.nan, 1.0, design.zeta_c, design)]
+    for k in fs["kappa"]:
+        for share in np.linspace(0.0, 1.0, int(fs["mode1_share"])):
+            candidates.append(("book", k, share, 1.0, design.zeta_c,
+                               cp.ppf_from_gains(plant, design.zeta_c, np.array([share, 1.0 - share]) * k / b)))
+        for scale in fs["omega_c_scale"]:
+            for z in fs["zeta_c"]:
+                wc = np.array([scale * plant.omega[0]])
+                candidates.append(("single", k, 1.0, scale, z,
+                                   cp.PPF(omega_c=wc, zeta_c=float(z), G=np.array([[k / b]]) / wc**2, B_s=plant.root_strain)))
+    rows = []
+    for family, k, share, scale, z, ppf in candidates:
+        lam = cp.free_hub_closed_loop(plant, ppf, drag)
+        stable = bool(lam.real.max() <= 1e-9 * np.abs(lam).max())
+        r = readings(ppf) if stable else dict.fromkeys(ref, math.nan)
+        rows.append({"family": family, "kappa_s": float(k), "mode1_share": float(share), "omega_c_scale": float(scale),
+                     "zeta_c": float(z), "stable": int(stable),
+                     **{f"{m}_ratio": r[m] / ref[m] for m in ref}})
     return rows
