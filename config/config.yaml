@@ -557,7 +557,8 @@ coupling:
       - {x0: 0.005, y_c: 0.15, face: 1}
   ppf:                         # PPF of Eq 6.59-6.60, Omega_c = Omega (6.4.3); gains designed (docs/coupling_testbed.md, PPF design)
     zeta_c: 0.4                # 1, compensator damping ratio (the book's xi_c, Eq 6.59; 6.4.3)
-    rule: designed             # designed: per-filter gains maximising the slowest 6.61 decay rate; equal_share: kappa / n_c each
+    rule: designed             # designed: per-filter gains by the criterion below; equal_share: kappa / n_c each
+    criterion: free_hub_energy # designed rule: free_hub_energy, the least plate energy under a hub torque (H2 norm of 6.65, hub free); clamped_decay, the largest slowest 6.61 decay rate
     kappa: 0.8                 # 1, equal_share rule only: static softening kappa_s (fraction of the 6.62 limit)
     kappa_grid: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8]   # 1, designed rule: static softening kappa_s scanned (trade-off figure)
     kappa_max: 0.5             # 1, bound on kappa_s: a quasi-static load along B_a deflects the plate at most 1/(1-0.5) = 2x more

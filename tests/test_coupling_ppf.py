@@ -79,7 +79,7 @@ def test_designed_ppf_softening_and_metrics():
     rs = np.array([1.4e-3, -8.1e-3, 2.1e-2])
     plant = PiezoHubPlate(J_total=10.0, omega=om, D=np.array([1.57, -0.37, 0.17]), tip=np.ones(3), root_strain=rs,
                           B_a=(3e-2 * rs)[:, None], zeta=0.01, patch_mass=0.0, omega_bare=om)
-    p = cp.design_ppf_decay(plant, 0.4, 0.5, n_steps=10)
+    p = cp.design_ppf_split(plant, 0.4, 0.5, n_steps=10, criterion="clamped_decay")
     assert math.isclose(cp.static_softening(plant, p), 0.5, rel_tol=1e-9)
     assert math.isclose(cp.stability_margin_662(plant, p), 0.5, rel_tol=1e-6)
     eq = cp.design_ppf(plant, 0.4, 0.5)
@@ -141,3 +141,33 @@ def test_dynamic_law_simulation_is_the_matrix_exponential(plant, backend):
     assert np.isnan(run["s"]).all()
     ev = cp.coupled_closed_loop_linear(plant, ppf, law)
     np.testing.assert_allclose(np.sort_complex(ev), np.sort_complex(np.linalg.eigvals(Acl)), rtol=1e-9, atol=1e-12)
+
+
+def test_free_hub_energy_norm_is_the_energy_of_the_impulse_response(plant):
+    """free_hub_energy_norm (a Lyapunov solution) against the time integral of the plate's energy
+    coordinates [Omega eta; eta'] after a short torque impulse on the free hub (torque_response,
+    no drag): ||.||_2^2 = int |y|^2 dt for a unit impulse."""
+    ppf = cp.ppf_from_gains(plant, 0.4, [2.0e5, 1.0e5])
+    dt, T, width = 1e-3, 60.0, 1e-3
+    tau = np.zeros(int(T / dt))
+    tau[0] = 1.0 / width                       # impulse of 1 N m s over one step
+    for p in (None, ppf):
+        eta = cp.torque_response(plant, p, tau, dt)
+        deta = np.gradient(eta, dt, axis=0)
+        y2 = ((eta * plant.omega) ** 2).sum(axis=1) + (deta ** 2).sum(axis=1)
+        energy = np.sqrt(np.trapezoid(y2, dx=dt))
+        assert cp.free_hub_energy_norm(plant, p) == pytest.approx(energy, rel=2e-3)
+
+
+def test_energy_criterion_prefers_the_mode_the_torque_excites(plant):
+    """The free-hub energy split of a fixed softening is at least as good by its own criterion as
+    the clamped-decay split and the equal share, and no worse than no PPF; an unstable loop is inf."""
+    e = cp.design_ppf_split(plant, 0.4, 0.5, n_steps=10)
+    d = cp.design_ppf_split(plant, 0.4, 0.5, n_steps=10, criterion="clamped_decay")
+    eq = cp.design_ppf(plant, 0.4, 0.5)
+    J = lambda p: cp.free_hub_energy_norm(plant, p)  # noqa: E731
+    assert J(e) <= min(J(d), J(eq)) + 1e-15 and J(e) < J(None)
+    assert math.isclose(cp.static_softening(plant, e), 0.5, rel_tol=1e-9)
+    assert cp.free_hub_energy_norm(plant, cp.design_ppf(plant, 0.4, 1.5, B_s=plant.B_a[:, 0] * 30.0)) == math.inf
+    with pytest.raises(ValueError, match="criterion"):
+        cp.design_ppf_split(plant, 0.4, 0.5, criterion="largest")

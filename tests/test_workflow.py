@@ -456,6 +456,12 @@ def test_chapter_4_and_7_studies(built):
     for ideal, metric in (("osc_during_ratio", "root_strain_oscillation_during_microstrain"),
                           ("strain_during_ratio", "root_strain_amplitude_during_microstrain")):
         assert row[ideal] == pytest.approx(tm.loc["smc_ppf", metric] / tm.loc["smc", metric], rel=0.1)
+    # the PPF design (coupling.ppf.criterion free_hub_energy): the chosen kappa_s has the least plate
+    # energy under a hub torque among the feasible ones, below the loop without PPF
+    tr = load(built / "results" / "coupling" / "plant.h5")["ppf_tradeoff"]
+    feas, energy = np.asarray(tr["feasible"]).astype(bool), np.asarray(tr["free_hub_energy_ratio"])
+    chosen = int(np.asarray(tr["chosen"]))
+    assert feas[chosen] and energy[chosen] == energy[feas].min() and (energy < 1).all()
     law = pd.read_csv(t / "coupling_attitude_law_study.csv")
     assert len(law) >= 2 and (law.attitude_reached_s > 0).all()
     hinf = law.set_index("reading").loc["hinf_robust"]          # the "robust control" reading (6.2 H-infinity law)

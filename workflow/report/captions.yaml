@@ -244,7 +244,7 @@ fig_6_20.png: {chapter: 6, section: "6.3 Sliding-mode control", label: "Fig 6.20
 coupling_metrics.csv: {chapter: 6, section: "6.4 Coupling control", label: "coupling metrics",
   caption: "Settling times, peak tip vibration and peak voltages of the coupling-control slews (10 and 60 deg, SMC or the H-infinity law, with and without PPF)."}
 fig_coupling_ppf_tradeoff.png: {chapter: 6, section: "6.4 Coupling control", label: "PPF trade-off",
-  caption: "PPF gain design: slowest decay rate and mode damping of the hub-clamped loop (Eq 6.61), static softening along B_a and the Eq 6.62 margin, and the design slew's voltage range over the static softening kappa_s; the chosen design marked."}
+  caption: "PPF gain design: the plate vibration energy under a hub torque with the hub free (Eq 6.65, the design criterion, relative to no PPF), slowest decay rate and mode damping of the hub-clamped loop (Eq 6.61), static softening along B_a and the Eq 6.62 margin, and the design slew's voltage range over the static softening kappa_s; the chosen design marked."}
 coupling_attitude_law_study.csv: {chapter: 6, section: "6.4 Coupling control", label: "6.4.3 attitude-law study",
   caption: "6.4.3 attitude-law readings (the SMC with the printed and with the 6.3.2.1 gains, the 6.2 H-infinity controller as the robust control) with and without PPF: time to target, vibration amplitude (peak-to-peak), voltage range, torque and rate jitter, and the section's three statements tested."}
 fig_6_22.png: {chapter: 6, section: "6.4 Coupling control", label: "Fig 6.22",

@@ -268,12 +268,13 @@ properties:
         type: object
         description: "PPF compensators (Eq 6.59-6.62), one per retained mode (Lambda_c = Lambda)"
         additionalProperties: false
-        required: [zeta_c, rule, kappa, kappa_grid, kappa_max, voltage_margin, n_steps, design_case, design_t_end]
+        required: [zeta_c, rule, criterion, kappa, kappa_grid, kappa_max, voltage_margin, n_steps, design_case, design_t_end]
         properties:
           zeta_c: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "6.4.3, 7.4 (xi_c of Eq 6.59)", description: "compensator damping ratio"}
           rule: {enum: [designed, equal_share], unit: "-", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed: per-filter gains maximising the slowest 6.61 decay rate under the softening and voltage bounds; equal_share: kappa / n_c per filter"}
           kappa: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: gain rule, 20 % margin (docs/coupling_testbed.md, Invented parts)", description: "equal_share rule: static softening kappa_s (fraction of the 6.62 limit), (0, 1)"}
           kappa_grid: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: static softening values scanned, each in (0, 1)"}
+          criterion: {type: string, enum: [free_hub_energy, clamped_decay], unit: "-", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: free_hub_energy, the split and kappa_s with the least plate vibration energy under a hub torque (H2 norm of 6.65 with the hub free, the chapter-4 trace criterion for a torque impulse); clamped_decay, the largest slowest decay rate of the hub-clamped 6.61"}
           kappa_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: bound on the static softening kappa_s, (0, 1)"}
           voltage_margin: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: the design slew's voltage inside this fraction of each limit, (0, 1]"}
           n_steps: {type: integer, minimum: 1, maximum: 40, unit: "1", source: "invented: PPF design (docs/coupling_testbed.md, PPF design)", description: "designed rule: simplex grid of the per-filter split, step kappa_s / n_steps, 1..40"}

@@ -20,8 +20,9 @@ def main(smk):
         data = {"plant": stage.plant_data(plant), "ppf": stage.ppf_data(plant, ppf, cfg["cases"])}
         if tradeoff is not None:
             data["ppf_tradeoff"] = tradeoff
-            log.info("PPF trade-off: kappa %s, decay %s 1/s, V %s .. %s, chosen %d",
-                     tradeoff["kappa"].value, tradeoff["decay_rate"].value.round(3),
+            log.info("PPF trade-off (%s): kappa %s, energy ratio %s, decay %s 1/s, V %s .. %s, chosen %d",
+                     cfg["ppf"]["criterion"], tradeoff["kappa"].value, tradeoff["free_hub_energy_ratio"].value.round(3),
+                     tradeoff["decay_rate"].value.round(3),
                      tradeoff["voltage_min"].value.round(0), tradeoff["voltage_max"].value.round(0),
                      int(tradeoff["chosen"].value))
         log.info("patched frequencies %s Hz (bare %s), B_a %s, G %s, 6.62 margin %.4f",

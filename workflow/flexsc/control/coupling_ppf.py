@@ -40,11 +40,13 @@ of the plate's static stiffness along B_a that the PPF removes: a quasi-static l
 deflects the plate by 1 / (1 - kappa_s) times more.
 
 Gain rules.  ``design_ppf`` (equal share): G_j = kappa / (n_c Omega_cj^2 b), each filter takes
-kappa / n_c of the softening.  ``design_ppf_decay`` (designed per-mode gains): the split
-kappa_j = g_j b >= 0, sum_j kappa_j = kappa, that maximises the slowest decay rate
-min(-Re lambda) of the hub-clamped closed loop 6.61, searched on the simplex grid of step
-kappa / n_steps (deterministic; every grid point evaluated).  The size kappa itself is chosen
-by the stage from the bound on kappa_s and on the peak voltage of a design slew
+kappa / n_c of the softening.  ``design_ppf_split`` (designed per-mode gains): the split
+kappa_j = g_j b >= 0, sum_j kappa_j = kappa, searched on the simplex grid of step kappa / n_steps
+(deterministic; every grid point evaluated), that minimises the plate's vibration energy under a
+hub torque on the free hub (``free_hub_energy_norm``: the H2 norm of 6.65 from the torque to the
+energy coordinates, the chapter-4 trace criterion for a torque impulse) or, as before, maximises
+the slowest decay rate min(-Re lambda) of the hub-clamped loop 6.61.  The size kappa itself is
+chosen by the stage from the bound on kappa_s and on the peak voltage of a design slew
 (``flexsc.stages.coupling.choose_ppf``).
 """
 from __future__ import annotations
@@ -59,7 +61,8 @@ if TYPE_CHECKING:
     from .hinf import Controller
 
 __all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_decay_rate", "modal_damping_6_61",
-           "design_ppf_decay", "stability_margin_662", "clamped_closed_loop", "coupled_closed_loop",
+           "design_ppf_split", "free_hub_energy_norm", "PPF_CRITERIA", "stability_margin_662", "clamped_closed_loop",
+           "coupled_closed_loop",
            "coupled_closed_loop_linear", "second_order_matrices", "simulate_coupled", "smc_law_single_axis",
            "LinearAttitudeLaw", "slew_mrp", "torque_response", "free_hub_closed_loop"]
 
@@ -143,12 +146,46 @@ def modal_damping_6_61(plant, ppf: PPF | None) -> np.ndarray:
     return out
 
 
-def design_ppf_decay(plant, zeta_c: float, kappa: float, n_c: int | None = None, n_steps: int = 20,
-                     B_s=None) -> PPF:
-    """Per-filter gains that maximise :func:`slowest_decay_rate` for a total static softening
-    kappa (0 < kappa < 1): kappa_j = g_j b on the simplex grid of step kappa / n_steps."""
+def free_hub_energy_norm(plant, ppf: PPF | None) -> float:
+    """H2 norm of the loop 6.65 with the hub free (no attitude feedback, no drag) from the hub
+    torque to the plate's energy coordinates [Omega eta; eta'] (half their squared norm is the
+    plate's modal strain plus kinetic energy): sqrt(b^T P b), P the observability Gramian of that
+    output (A^T P + P A + C^T C = 0), b the state a unit torque impulse gives the loop.  The
+    chapter-4 trace criterion (Eq 4.56-4.61, energy weight, no control weight) for the initial
+    state of a torque impulse: the vibration energy that a hub torque puts into the plate.  The
+    attitude angle and rate feed no other state of the loop without attitude feedback and drag,
+    so they are left out (the rest is exactly the loop's elastic part).  inf if unstable."""
+    import scipy.linalg as la
+
+    n = plant.n
+    M, C, K = second_order_matrices(plant, ppf)
+    N = M.shape[0]
+    A = _first_order(M, C, K)
+    b = np.r_[np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])]
+    keep = np.r_[1:N, N + 1:2 * N]
+    A, b = A[np.ix_(keep, keep)], b[keep]
+    if np.linalg.eigvals(A).real.max() >= 0:
+        return math.inf
+    Cm = np.zeros((2 * n, keep.size))
+    Cm[:n, :n] = np.diag(plant.omega)                   # eta (first n of the kept states)
+    Cm[n:, N - 1:N - 1 + n] = np.eye(n)                 # eta' (after the N - 1 kept positions)
+    P = la.solve_continuous_lyapunov(A.T, -Cm.T @ Cm)
+    return float(np.sqrt(b @ P @ b))
+
+
+PPF_CRITERIA = ("free_hub_energy", "clamped_decay")
+
+
+def design_ppf_split(plant, zeta_c: float, kappa: float, n_c: int | None = None, n_steps: int = 20,
+                     B_s=None, criterion: str = "free_hub_energy") -> PPF:
+    """Per-filter gains for a total static softening kappa (0 < kappa < 1): the split kappa_j =
+    g_j b on the simplex grid of step kappa / n_steps that minimises :func:`free_hub_energy_norm`
+    (``criterion`` free_hub_energy) or maximises :func:`slowest_decay_rate` of the hub-clamped
+    loop 6.61 (clamped_decay).  Every grid point is evaluated (deterministic)."""
     import itertools
 
+    if criterion not in PPF_CRITERIA:
+        raise ValueError(f"criterion {criterion!r}: one of {PPF_CRITERIA}")
     if not 0 < kappa < 1:
         raise ValueError(f"kappa = {kappa}: the static softening must lie in (0, 1)")
     n_c = plant.n if n_c is None else int(n_c)
@@ -156,18 +193,20 @@ def design_ppf_decay(plant, zeta_c: float, kappa: float, n_c: int | None = None,
     b = float(B_s @ (plant.B_a[:, 0] / plant.omega**2))
     if b <= 0:
         raise ValueError("B_s^T Omega^-2 B_a <= 0: sensor and actuator not collocated on the retained modes")
-    best, best_rate = None, -np.inf
+    score = ((lambda p: free_hub_energy_norm(plant, p)) if criterion == "free_hub_energy"
+             else (lambda p: -slowest_decay_rate(plant, p)))
+    best, best_score = None, np.inf
     for head in itertools.product(range(n_steps + 1), repeat=n_c - 1):
         rest = n_steps - sum(head)
         if rest < 0:
             continue
         share = np.array((rest,) + head, float) / n_steps       # mode-1 filter first
         ppf = ppf_from_gains(plant, zeta_c, share * kappa / b, B_s)
-        rate = slowest_decay_rate(plant, ppf)
-        if rate > best_rate + 1e-12:
-            best, best_rate = ppf, rate
+        v = score(ppf)
+        if v < best_score - 1e-12 * abs(best_score if np.isfinite(best_score) else 1.0):
+            best, best_score = ppf, v
     if best is None:
-        raise ValueError(f"no per-filter split of kappa = {kappa} gives a finite decay rate")
+        raise ValueError(f"no per-filter split of kappa = {kappa} gives a stable loop")
     return best
 
 

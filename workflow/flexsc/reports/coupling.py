@@ -86,7 +86,8 @@ def figures(sims: dict, out: dict, config=None, inputs=None) -> None:
 
 
 def ppf_tradeoff_figure(tr, limits, path, config=None, inputs=None) -> None:
-    """The PPF gain trade-off (plant.h5 ``ppf_tradeoff``): slowest decay rate and mode damping,
+    """The PPF gain trade-off (plant.h5 ``ppf_tradeoff``): the plate's vibration energy under a hub
+    torque (the free-hub criterion), slowest decay rate and mode damping,
     static softening, and the design slew's voltage range over the scanned kappa_s; the chosen
     design marked, the infeasible points open."""
     k = np.asarray(tr["kappa"], float)
@@ -94,6 +95,7 @@ def ppf_tradeoff_figure(tr, limits, path, config=None, inputs=None) -> None:
     feas = np.asarray(tr["feasible"]).astype(bool)
     fig, ax = plt.subplots(3, 1, figsize=(6.4, 7.6), sharex=True)
     z = np.asarray(tr["zeta_modes"], float)
+    ax[0].plot(k, tr["free_hub_energy_ratio"], "c-D", label="plate energy under a hub torque, hub free (6.65), / no PPF")
     ax[0].plot(k, tr["decay_rate"], "k-o", label="slowest decay rate of 6.61 (1/s)")
     for j in range(min(z.shape[1], 2)):
         ax[0].plot(k, 10 * z[:, j], "--", label=f"10 x damping ratio, mode {j + 1}")

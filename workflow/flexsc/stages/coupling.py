@@ -214,19 +214,24 @@ def design_slew_voltage(cfg: dict, plant, ppf: cp.PPF) -> tuple[float, float]:
 
 def ppf_tradeoff(cfg: dict, plant) -> dict:
     """The gain scan behind the design: for every kappa of ``ppf.kappa_grid`` the per-mode split of
-    ``design_ppf_decay``, its slowest decay rate (6.61), the damping of each plate mode, the static
-    softening, the 6.62 margin and the voltage range of the design slew.  The chosen kappa is the
-    one with the largest decay rate among those with kappa_s <= ``ppf.kappa_max`` and the design
-    slew's voltage inside ``ppf.voltage_margin`` x each limit (never touching the limits)."""
+    ``design_ppf_split`` by ``ppf.criterion``, its plate vibration energy under a hub torque on the
+    free hub relative to no PPF (``free_hub_energy_norm``), its slowest decay rate (6.61), the
+    damping of each plate mode, the static softening, the 6.62 margin and the voltage range of the
+    design slew.  The chosen kappa is the best by the criterion (smallest energy ratio, or largest
+    decay rate) among those with kappa_s <= ``ppf.kappa_max`` and the design slew's voltage inside
+    ``ppf.voltage_margin`` x each limit (never touching the limits)."""
     d = cfg["ppf"]
     lo, hi = cfg["voltage_limits"]
+    e0 = cp.free_hub_energy_norm(plant, None)
     rows = []
     for kap in d["kappa_grid"]:
-        p = cp.design_ppf_decay(plant, d["zeta_c"], float(kap), n_c=d.get("n_c"), n_steps=d["n_steps"])
+        p = cp.design_ppf_split(plant, d["zeta_c"], float(kap), n_c=d.get("n_c"), n_steps=d["n_steps"],
+                                criterion=d["criterion"])
         vmin, vmax = design_slew_voltage(cfg, plant, p)
         ok = (cp.static_softening(plant, p) <= d["kappa_max"] + 1e-12
               and vmin >= d["voltage_margin"] * lo and vmax <= d["voltage_margin"] * hi)
         rows.append({"kappa": float(kap), "gains": (p.G * p.omega_c**2).ravel(),
+                     "energy": cp.free_hub_energy_norm(plant, p) / e0,
                      "decay": cp.slowest_decay_rate(plant, p), "zeta": cp.modal_damping_6_61(plant, p),
                      "softening": cp.static_softening(plant, p), "margin": cp.stability_margin_662(plant, p),
                      "vmin": vmin, "vmax": vmax, "feasible": ok, "ppf": p})
@@ -234,7 +239,8 @@ def ppf_tradeoff(cfg: dict, plant) -> dict:
     if not feas:
         raise RuntimeError(f"no PPF gain in coupling.ppf.kappa_grid {d['kappa_grid']} meets kappa_s <= "
                            f"{d['kappa_max']} and the voltage {d['voltage_margin']} x {cfg['voltage_limits']} V")
-    best = max(feas, key=lambda r: r["decay"])
+    best = (min(feas, key=lambda r: r["energy"]) if d["criterion"] == "free_hub_energy"
+            else max(feas, key=lambda r: r["decay"]))
     return {"rows": rows, "chosen": rows.index(best), "ppf": best["ppf"]}
 
 
@@ -244,6 +250,8 @@ def choose_ppf(cfg: dict, plant) -> tuple[cp.PPF, dict]:
     R = tr["rows"]
     data = {"kappa": Q(np.array([r["kappa"] for r in R]), "1", "total static softening kappa_s of the scan"),
             "gains": Q(np.array([r["gains"] for r in R]), "V", "per-filter gain g_j = G_j Omega_cj^2 per unit strain"),
+            "free_hub_energy_ratio": Q(np.array([r["energy"] for r in R]), "1",
+                                       "H2 norm hub torque -> plate energy coordinates, hub free (6.65), over no PPF"),
             "decay_rate": Q(np.array([r["decay"] for r in R]), "1/s", "slowest decay rate min(-Re) of 6.61"),
             "zeta_modes": Q(np.array([r["zeta"] for r in R]), "1", "closed-loop damping of each plate mode (6.61)"),
             "margin_6_62": Q(np.array([r["margin"] for r in R]), "1", "Eq 6.62 margin"),
@@ -275,6 +283,8 @@ def ppf_data(plant, ppf: cp.PPF, cases: dict) -> dict:
          "static_softening": Q(cp.static_softening(plant, ppf), "1",
                                "kappa_s = (sum_j G_j Omega_cj^2) B_s^T Omega^-2 B_a: static stiffness lost along B_a"),
          "decay_rate": Q(cp.slowest_decay_rate(plant, ppf), "1/s", "slowest decay rate of 6.61"),
+         "free_hub_energy_ratio": Q(cp.free_hub_energy_norm(plant, ppf) / cp.free_hub_energy_norm(plant, None), "1",
+                                    "H2 norm hub torque -> plate energy coordinates, hub free (6.65), over no PPF"),
          "zeta_modes": Q(cp.modal_damping_6_61(plant, ppf), "1", "closed-loop damping of each plate mode (6.61)"),
          "margin_6_62": Q(margin, "1", "min eig sym(Omega^-1 (Omega^2 - B_a G Omega_c^2 1 B_s^T) Omega^-1)"),
          "eig_6_61": Q(np.column_stack([ev_c.real, ev_c.imag]), "1/s", "closed-loop eigenvalues, hub clamped (re, im)")}
