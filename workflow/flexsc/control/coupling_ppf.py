@@ -64,7 +64,7 @@ __all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_d
            "design_ppf_split", "free_hub_energy_norm", "PPF_CRITERIA", "stability_margin_662", "clamped_closed_loop",
            "coupled_closed_loop",
            "coupled_closed_loop_linear", "second_order_matrices", "simulate_coupled", "smc_law_single_axis",
-           "LinearAttitudeLaw", "slew_mrp", "torque_response", "free_hub_closed_loop"]
+           "LinearAttitudeLaw", "slew_mrp", "torque_response", "free_hub_closed_loop", "collocation_gain"]
 
 
 @dataclass(frozen=True)
@@ -84,6 +84,12 @@ class PPF:
         return np.asarray(eps) @ (self.G * self.omega_c**2).T
 
 
+def collocation_gain(plant, B_s) -> float:
+    """b = B_s^T Omega^-2 B_a (one patch channel): the static strain the sensor row B_s reads
+    per volt on the patch; the PPF's static softening is kappa_s = (sum_j G_j Omega_cj^2) b."""
+    return float(np.asarray(B_s, float) @ (plant.B_a[:, 0] / plant.omega**2))
+
+
 def design_ppf(plant, zeta_c: float, kappa: float, n_c: int | None = None, B_s=None) -> PPF:
     """PPF of Eq 6.59-6.60 with Omega_c = Omega (the first n_c modes), damping zeta_c, sensor
     row B_s (default: the plant's root-strain gauge), gains by the kappa rule above."""
@@ -91,7 +97,7 @@ def design_ppf(plant, zeta_c: float, kappa: float, n_c: int | None = None, B_s=N
     if plant.B_a.shape[1] != 1:
         raise ValueError("the gain rule is written for one patch channel")
     B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
-    b = float(B_s @ (plant.B_a[:, 0] / plant.omega**2))
+    b = collocation_gain(plant, B_s)
     if b == 0:
         raise ValueError("sensor and actuator are orthogonal on the retained modes (B_s^T Omega^-2 B_a = 0)")
     wc = plant.omega[:n_c].copy()
@@ -99,14 +105,16 @@ def design_ppf(plant, zeta_c: float, kappa: float, n_c: int | None = None, B_s=N
     return PPF(omega_c=wc, zeta_c=float(zeta_c), G=G, B_s=B_s, kappa=float(kappa))
 
 
-def ppf_from_gains(plant, zeta_c: float, gains, B_s=None) -> PPF:
-    """PPF with Omega_c = the first n_c = len(gains) plate frequencies and per-filter gains
-    g_j = G_j Omega_cj^2 (V per unit sensor strain; V = sum_j g_j eps_j)."""
+def ppf_from_gains(plant, zeta_c: float, gains, B_s=None, omega_c=None) -> PPF:
+    """PPF with per-filter gains g_j = G_j Omega_cj^2 (V per unit sensor strain; V = sum_j g_j
+    eps_j) and Omega_c = the first n_c = len(gains) plate frequencies, or ``omega_c`` (rad/s)."""
     g = np.asarray(gains, float).ravel()
     if np.any(g < 0):
         raise ValueError(f"PPF gains must be >= 0 (collocated positive feedback), got {g}")
     B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
-    wc = plant.omega[:g.size].copy()
+    wc = plant.omega[:g.size].copy() if omega_c is None else np.asarray(omega_c, float).ravel()
+    if wc.size != g.size:
+        raise ValueError(f"{g.size} PPF gains for {wc.size} filter frequencies")
     ppf = PPF(omega_c=wc, zeta_c=float(zeta_c), G=(g / wc**2)[None, :], B_s=B_s)
     return PPF(omega_c=wc, zeta_c=float(zeta_c), G=ppf.G, B_s=B_s, kappa=static_softening(plant, ppf))
 
@@ -116,8 +124,7 @@ def static_softening(plant, ppf: PPF) -> float:
     along B_a removed by the PPF loop (one channel; < 1 for stability of a collocated pair)."""
     if plant.B_a.shape[1] != 1:
         raise ValueError("static softening is defined here for one patch channel")
-    b = float(ppf.B_s @ (plant.B_a[:, 0] / plant.omega**2))
-    return float((ppf.G * ppf.omega_c**2).sum() * b)
+    return float((ppf.G * ppf.omega_c**2).sum() * collocation_gain(plant, ppf.B_s))
 
 
 def slowest_decay_rate(plant, ppf: PPF) -> float:
@@ -158,12 +165,10 @@ def free_hub_energy_norm(plant, ppf: PPF | None) -> float:
     import scipy.linalg as la
 
     n = plant.n
-    M, C, K = second_order_matrices(plant, ppf)
-    N = M.shape[0]
-    A = _first_order(M, C, K)
-    b = np.r_[np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])]
+    A, B = _free_hub_state_space(plant, ppf)
+    N = A.shape[0] // 2
     keep = np.r_[1:N, N + 1:2 * N]
-    A, b = A[np.ix_(keep, keep)], b[keep]
+    A, b = A[np.ix_(keep, keep)], B[keep, 0]
     if np.linalg.eigvals(A).real.max() >= 0:
         return math.inf
     Cm = np.zeros((2 * n, keep.size))
@@ -190,7 +195,7 @@ def design_ppf_split(plant, zeta_c: float, kappa: float, n_c: int | None = None,
         raise ValueError(f"kappa = {kappa}: the static softening must lie in (0, 1)")
     n_c = plant.n if n_c is None else int(n_c)
     B_s = plant.root_strain if B_s is None else np.asarray(B_s, float)
-    b = float(B_s @ (plant.B_a[:, 0] / plant.omega**2))
+    b = collocation_gain(plant, B_s)
     if b <= 0:
         raise ValueError("B_s^T Omega^-2 B_a <= 0: sensor and actuator not collocated on the retained modes")
     score = ((lambda p: free_hub_energy_norm(plant, p)) if criterion == "free_hub_energy"
@@ -251,12 +256,17 @@ def torque_response(plant, ppf: PPF | None, tau, dt: float, drag: float = 0.0) -
     The idealised PPF: no voltage limit, no sensor filter, no sampling."""
     from .lti_sim import simulate_lti
 
+    A, B = _free_hub_state_space(plant, ppf, drag)
+    Z = simulate_lti(A, B, np.zeros(A.shape[0]), np.asarray(tau, float).reshape(-1, 1), dt)
+    return Z[:, 1:1 + plant.n]
+
+
+def _free_hub_state_space(plant, ppf: PPF | None, drag: float = 0.0):
+    """(A, B) of Eq 6.65 with the hub free (no attitude feedback, viscous hub drag ``drag``
+    N m s/rad) on x = [q; q'], q = [theta; eta; eps], input the hub torque (N m)."""
     M, C, K = second_order_matrices(plant, ppf, 0.0, drag)
     N = M.shape[0]
-    A = _first_order(M, C, K)
-    B = np.r_[np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])][:, None]
-    Z = simulate_lti(A, B, np.zeros(2 * N), np.asarray(tau, float).reshape(-1, 1), dt)
-    return Z[:, 1:1 + plant.n]
+    return _first_order(M, C, K), np.r_[np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])][:, None]
 
 
 def _first_order(M, C, K):
@@ -276,7 +286,7 @@ def free_hub_closed_loop(plant, ppf: PPF | None, drag: float = 0.0) -> np.ndarra
     """Eigenvalues of Eq 6.65 with the hub free (no attitude feedback, viscous drag ``drag``
     N m s/rad): the loop of :func:`torque_response`.  The attitude angle contributes a zero
     eigenvalue (and, without drag, a second one): stable means no eigenvalue with Re > 0."""
-    return np.linalg.eigvals(_first_order(*second_order_matrices(plant, ppf, 0.0, drag)))
+    return np.linalg.eigvals(_free_hub_state_space(plant, ppf, drag)[0])
 
 
 def coupled_closed_loop(plant, ppf: PPF | None, lam: float, k: float, phi: float, J_nom: float) -> np.ndarray:

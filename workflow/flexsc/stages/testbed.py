@@ -267,17 +267,14 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
     w = float(fs["first_window"])
 
     def readings(ppf):
-        e = torque_strain(ppf)
+        e = cp.torque_response(plant, ppf, tau, dt, drag) @ plant.root_strain
         return {"osc_first_window": mt.oscillation_p2p_in_window(t, e, 0.0, w, period),
                 "osc_second_window": mt.oscillation_p2p_in_window(t, e, w, 2 * w, period),
                 "osc_during": mt.oscillation_p2p_in_window(t, e, during[0], during[1], period),
                 "strain_during": mt.amplitude_in_window(t, e, during[0], during[1])}
 
-    def torque_strain(ppf):
-        return cp.torque_response(plant, ppf, tau, dt, drag) @ plant.root_strain
-
     ref = readings(None)
-    b = float(plant.root_strain @ (plant.B_a[:, 0] / plant.omega**2))
+    b = cp.collocation_gain(plant, plant.root_strain)
     candidates = [("design", cp.static_softening(plant, design), math.nan, 1.0, design.zeta_c, design)]
     for k in fs["kappa"]:
         for share in np.linspace(0.0, 1.0, int(fs["mode1_share"])):
@@ -285,9 +282,8 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
                                cp.ppf_from_gains(plant, design.zeta_c, np.array([share, 1.0 - share]) * k / b)))
         for scale in fs["omega_c_scale"]:
             for z in fs["zeta_c"]:
-                wc = np.array([scale * plant.omega[0]])
                 candidates.append(("single", k, 1.0, scale, z,
-                                   cp.PPF(omega_c=wc, zeta_c=float(z), G=np.array([[k / b]]) / wc**2, B_s=plant.root_strain)))
+                                   cp.ppf_from_gains(plant, z, [k / b], omega_c=[scale * plant.omega[0]])))
     rows = []
     for family, k, share, scale, z, ppf in candidates:
         lam = cp.free_hub_closed_loop(plant, ppf, drag)
