@@ -622,6 +622,13 @@ testbed:
     mode1_share: 11            # 1, family book (Omega_c = Omega, zeta_c of the design): shares 0..1 of kappa_s on the mode-1 filter, the rest on mode 2
     omega_c_scale: [0.8, 1.0, 1.15, 1.3, 1.6, 2.0]   # 1, family single (one filter): Omega_c / Omega_1
     zeta_c: [0.1, 0.2, 0.4, 0.7, 1.0]                # 1, family single: the filter's damping ratio
+    optimised:                 # the PPF of a family with the least oscillation during the slew, by differential evolution (rows <family>_optimised)
+      families: [book, single] # book: Omega_c = Omega, zeta_c of the design, a kappa_j >= 0 per filter; single: one filter, kappa_s, Omega_c, zeta_c free
+      strain_bounds: [1.5, null]   # 1, strain during the slew at most this times the loop without PPF (1.5: the 7.4 requirement); null: unbounded
+      kappa_max: 0.95          # 1, largest static softening kappa_s searched (< 1, Eq 6.62)
+      omega_c_scale: [0.2, 5.0]   # 1, family single: search range of Omega_c / Omega_1 (searched in log)
+      zeta_c: [0.02, 2.0]      # 1, family single: search range of the filter's damping ratio
+      de: {seed: 7402, popsize: 12, maxiter: 300, tol: 1.0e-4}   # -, 1, 1, 1: scipy differential_evolution; not converged fails the rule
   ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}
   trend_window: 2.0            # s
   reached_frac: 0.01           # 1

@@ -259,7 +259,11 @@ def test_sensitivity_config_checks_name_the_key():
                         (lambda c: c["ppf_first_swing"].update(torque_case="shaped"),
                          "testbed.ppf_first_swing.torque_case"),
                         (lambda c: c["ppf_first_swing"].update(first_window=45.0),
-                         "testbed.ppf_first_swing.first_window")]:
+                         "testbed.ppf_first_swing.first_window"),
+                        (lambda c: c["ppf_first_swing"]["optimised"].update(zeta_c=[1.0, 0.5]),
+                         "testbed.ppf_first_swing.optimised.zeta_c"),
+                        (lambda c: c["ppf_first_swing"]["optimised"].update(omega_c_scale=[2.0, 2.0]),
+                         "testbed.ppf_first_swing.optimised.omega_c_scale")]:
         c = copy.deepcopy(cfg)
         mutate(c)
         with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
@@ -367,3 +371,30 @@ def test_ppf_first_swing_rows_compare_every_ppf_with_none(plant):
     big = [r for r in rows if r["kappa_s"] == 0.9 and r["family"] == "single"][0]
     assert big["stable"] == 1 and big["strain_during_ratio"] > 1.5        # the static softening 1/(1 - 0.9)
     assert big["osc_second_window_ratio"] < big["osc_first_window_ratio"]  # the PPF acts after the first swing
+
+
+def test_optimised_first_swing_ppf_beats_every_feasible_grid_ppf_of_its_family(plant):
+    """The optimised rows of the 7.4 first-swing table: the single filter found by differential
+    evolution keeps the strain bound and has no more in-slew oscillation than any single-filter
+    grid PPF that keeps it; the book family (Omega_c = Omega, a gain per filter) no more than any
+    of its grid splits; and an optimiser stopped before its tolerance fails instead of reporting."""
+    from flexsc.core.errors import NumericalFailure
+    from flexsc.stages import testbed as stt
+    opt = {"families": ["single", "book"], "strain_bounds": [1.5], "kappa_max": 0.95, "omega_c_scale": [0.5, 2.0],
+           "zeta_c": [0.05, 1.0], "de": {"seed": 3, "popsize": 8, "maxiter": 200, "tol": 1e-3}}
+    fs = {"first_window": 2.5, "kappa": [0.1, 0.2, 0.3, 0.4], "mode1_share": 5, "omega_c_scale": [0.8, 1.0, 1.3],
+          "zeta_c": [0.2, 0.4, 0.7], "optimised": opt}
+    tau = np.full(500, -0.1)
+    period = 2 * math.pi / plant.omega[0]
+    rows = stt.ppf_first_swing_rows(fs, plant, cp.design_ppf(plant, 0.4, 0.3), tau, 0.02, 0.03, [0.0, 10.0], period)
+    assert [r["family"] for r in rows[-2:]] == ["single_optimised", "book_optimised"]
+    for family in ("single", "book"):
+        best = next(r for r in rows if r["family"] == f"{family}_optimised")
+        feasible = [r["osc_during_ratio"] for r in rows
+                    if r["family"] == family and r["stable"] and r["strain_during_ratio"] <= 1.5]
+        assert best["strain_bound"] == 1.5 and best["strain_during_ratio"] <= 1.5 * (1 + 1e-9)
+        assert feasible and best["osc_during_ratio"] <= min(feasible) + 1e-3
+        assert best["kappa_s"] <= 0.95
+    with pytest.raises(NumericalFailure, match="first-swing PPF optimisation"):
+        stt.ppf_first_swing_rows({**fs, "kappa": [], "optimised": {**opt, "de": {**opt["de"], "maxiter": 1}}},
+                                 plant, cp.design_ppf(plant, 0.4, 0.3), tau, 0.02, 0.03, [0.0, 10.0], period)

@@ -450,7 +450,10 @@ def test_chapter_4_and_7_studies(built):
     # the idealised loop of the first-swing table (linear, unsaturated, no instruments) closed by the
     # designed PPF reproduces the twin's own ratios of the in-slew oscillation and strain
     fsw = pd.read_csv(t / "testbed_7_4_ppf_first_swing.csv")
-    assert len(fsw) == 1 + 2 * (3 + 2) and (fsw.stable == 1).all()
+    assert len(fsw) == 1 + 2 * (3 + 2) + 1 and (fsw.stable == 1).all()
+    best = fsw[fsw.family == "single_optimised"].iloc[0]          # the reduced config's one optimisation
+    grid = fsw[(fsw.family == "single") & (fsw.strain_during_ratio <= 1.5)]
+    assert best.strain_during_ratio <= 1.5 * (1 + 1e-9) and best.osc_during_ratio <= grid.osc_during_ratio.min() + 1e-3
     tm = pd.read_csv(t / "testbed_metrics.csv").pivot(index="case", columns="metric", values="value")
     row = fsw[fsw.family == "design"].iloc[0]
     for ideal, metric in (("osc_during_ratio", "root_strain_oscillation_during_microstrain"),

@@ -180,7 +180,7 @@ rule testbed_ppf_first_swing:
         benchmarks("tables/testbed_7_4_ppf_first_swing.tsv")
     resources:
         mem_mb=500,
-        runtime=2,
+        runtime=6,
     threads: 1
     conda:
         ENV

@@ -467,7 +467,7 @@ properties:
         type: object
         description: "the 7.4 in-slew strain oscillation under every PPF of two families, idealised (linear loop 6.65, hub free, voltage unsaturated): can any PPF halve it"
         additionalProperties: false
-        required: [torque_case, first_window, kappa, mode1_share, omega_c_scale, zeta_c]
+        required: [torque_case, first_window, kappa, mode1_share, omega_c_scale, zeta_c, optimised]
         properties:
           torque_case: {type: string, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "twin case of kind smc without PPF whose actual wheel torque drives every loop"}
           first_window: {type: number, exclusiveMinimum: 0, maximum: 30, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "length of the first window [0, first_window] and of the second, (0, 30]"}
@@ -475,6 +475,33 @@ properties:
           mode1_share: {type: integer, minimum: 2, maximum: 101, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family book: number of shares 0..1 of kappa_s on the mode-1 filter (the rest on mode 2), [2, 101]"}
           omega_c_scale: {type: array, minItems: 1, items: {type: number, minimum: 0.1, maximum: 10}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family single: filter frequency over the plate's first, [0.1, 10]"}
           zeta_c: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family single: filter damping ratio, (0, 5]"}
+          optimised:
+            type: object
+            description: "the PPF of a family with the least in-slew oscillation under each strain bound, by differential evolution (rows book_optimised, single_optimised)"
+            additionalProperties: false
+            required: [families, strain_bounds, kappa_max, omega_c_scale, zeta_c, de]
+            properties:
+              families: {type: array, minItems: 0, uniqueItems: true, items: {enum: [book, single]}, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "book: Omega_c = Omega, the design's zeta_c, one free kappa_j per filter; single: one filter, kappa_s, Omega_c and zeta_c free; [] none"}
+              strain_bounds:
+                type: array
+                minItems: 1
+                items: {anyOf: [{type: number, minimum: 1, maximum: 100}, {type: "null"}], description: "a number in [1, 100] or null"}
+                unit: "1"
+                source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)"
+                description: "strain during the slew at most this times the loop without PPF (1.5: the 7.4 requirement), [1, 100], or null: unbounded"
+              kappa_max: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "largest static softening kappa_s searched, (0, 1) (Eq 6.62)"}
+              omega_c_scale: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0.1, maximum: 10}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family single: search range [min, max] of Omega_c / Omega_1, in [0.1, 10]"}
+              zeta_c: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "1", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "family single: search range [min, max] of the filter damping ratio, in (0, 5]"}
+              de:
+                type: object
+                description: "differential evolution (scipy, no polish)"
+                additionalProperties: false
+                required: [seed, popsize, maxiter, tol]
+                properties:
+                  seed: {type: integer, minimum: 0, unit: "-", source: "invented: seed", description: "seed of the differential evolution"}
+                  popsize: {type: integer, minimum: 2, maximum: 1000, unit: "1", source: "invented: optimiser setting", description: "population size (times the number of parameters)"}
+                  maxiter: {type: integer, minimum: 1, maximum: 100000, unit: "1", source: "invented: optimiser setting", description: "generations; not converged within them fails the rule"}
+                  tol: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "1", source: "invented: optimiser setting", description: "relative tolerance of the convergence test"}
       ideal_solver:
         type: object
         additionalProperties: false

@@ -10,7 +10,7 @@ import numpy as np
 from ..control import coupling_ppf as cp
 from ..control import metrics as mt
 from ..io.artefacts import Q
-from ..core.errors import controlled_by
+from ..core.errors import NumericalFailure, controlled_by
 from ..io.config import ConfigError
 from ..testbed import instruments as ins
 from ..testbed import maneuvers as mv
@@ -19,7 +19,7 @@ from . import coupling as stc
 
 __all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
            "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS",
-           "ppf_first_swing_rows"]
+           "ppf_first_swing_rows", "optimise_first_swing_ppf"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -76,6 +76,10 @@ def check_testbed(cfg: dict) -> None:
     if 2 * fsw["first_window"] > tc["t_end"]:
         _err("testbed.ppf_first_swing.first_window", fsw["first_window"],
              f"<= half the t_end of case {fsw['torque_case']} ({tc['t_end'] / 2} s)")
+    for key in ("omega_c_scale", "zeta_c"):
+        lo, hi = fsw["optimised"][key]
+        if not lo < hi:
+            _err(f"testbed.ppf_first_swing.optimised.{key}", [lo, hi], "[min, max] with min < max")
     fr = sens["frequency_scale"]
     if not fr["min"] < 1.0 < fr["max"]:
         _err("testbed.sensitivity.frequency_scale", fr, "min < 1 < max (the design plant inside the range)")
@@ -262,7 +266,10 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
     row: the root-strain oscillation (``oscillation_p2p_in_window``, one-``period`` trend) over
     the first window [0, first_window], the second one and the ``during`` window, and the strain
     during (half peak-to-peak, trend included), each as a ratio to the loop without PPF.
-    Unstable loops are kept with NaN ratios (``stable`` 0)."""
+    Unstable loops are kept with NaN ratios (``stable`` 0).  Then, for each family of
+    ``optimised.families`` and each bound of ``optimised.strain_bounds``, the family's PPF with
+    the least oscillation during the slew (:func:`optimise_first_swing_ppf`, families
+    ``book_optimised`` and ``single_optimised``, the bound in ``strain_bound``)."""
     t = dt * np.arange(len(tau) + 1)
     w = float(fs["first_window"])
 
@@ -286,10 +293,90 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
                                    cp.ppf_from_gains(plant, z, [k / b], omega_c=[scale * plant.omega[0]])))
     rows = []
     for family, k, share, scale, z, ppf in candidates:
-        lam = cp.free_hub_closed_loop(plant, ppf, drag)
-        stable = bool(lam.real.max() <= 1e-9 * np.abs(lam).max())
+        stable = _free_hub_stable(plant, ppf, drag)
         r = readings(ppf) if stable else dict.fromkeys(ref, math.nan)
         rows.append({"family": family, "kappa_s": float(k), "mode1_share": float(share), "omega_c_scale": float(scale),
-                     "zeta_c": float(z), "stable": int(stable),
+                     "zeta_c": float(z), "stable": int(stable), "strain_bound": math.nan, "at_search_bound": "",
                      **{f"{m}_ratio": r[m] / ref[m] for m in ref}})
+    opt = fs.get("optimised")
+    for family in ([] if opt is None else opt["families"]):
+        for bound in opt["strain_bounds"]:
+            best = optimise_first_swing_ppf(opt, family, math.inf if bound is None else float(bound), plant,
+                                            design.zeta_c, readings, ref, drag)
+            ppf = best["ppf"]
+            r = readings(ppf)
+            kappa = cp.static_softening(plant, ppf)
+            gk = (ppf.G * ppf.omega_c**2).ravel() * b
+            rows.append({"family": f"{family}_optimised", "kappa_s": kappa, "mode1_share": float(gk[0] / kappa),
+                         "omega_c_scale": float(ppf.omega_c[0] / plant.omega[0]), "zeta_c": float(ppf.zeta_c),
+                         "stable": 1, "strain_bound": math.inf if bound is None else float(bound),
+                         "at_search_bound": " ".join(best["at_bound"]),
+                         **{f"{m}_ratio": r[m] / ref[m] for m in ref}})
     return rows
+
+
+def _free_hub_stable(plant, ppf, drag: float) -> bool:
+    """No eigenvalue of Eq 6.65 with the hub free in the right half plane (the attitude's zero
+    eigenvalue allowed, relative tolerance 1e-9)."""
+    lam = cp.free_hub_closed_loop(plant, ppf, drag)
+    return bool(lam.real.max() <= 1e-9 * np.abs(lam).max())
+
+
+def optimise_first_swing_ppf(opt: dict, family: str, strain_bound: float, plant, zeta_c: float, readings, ref: dict,
+                             drag: float) -> dict:
+    """The PPF of ``family`` with the least in-slew oscillation (``readings(ppf)["osc_during"]``
+    over ``ref``'s) whose strain during the slew is at most ``strain_bound`` times ``ref``'s, by
+    differential evolution (scipy, seeded, no polish).  Config ``testbed.ppf_first_swing.optimised``.
+
+    Families: ``book``, Omega_c = Omega (a filter per retained mode, 6.59) and ``zeta_c``, one
+    static softening kappa_j >= 0 per filter, sum kappa_j <= ``kappa_max``; ``single``, one filter
+    with kappa_s in [0, ``kappa_max``], Omega_c / Omega_1 in ``omega_c_scale`` (searched in log)
+    and zeta_c in ``zeta_c``.  Constraints by exact penalty: an unstable loop (Eq 6.65, hub free)
+    or kappa_s > kappa_max scores 1e3, an excess strain ratio costs 20 per unit (the oscillation
+    ratio falls by less than that per unit of strain ratio, so the optimum is feasible).
+    Raises :class:`~flexsc.core.errors.NumericalFailure` if DE does not converge to ``tol`` or
+    its best PPF breaks the strain bound.  ``at_bound``: the parameters within 1e-3 of the
+    search range's width of a bound (the optimum may lie beyond the range)."""
+    from scipy.optimize import differential_evolution
+
+    b = cp.collocation_gain(plant, plant.root_strain)
+    kmax = float(opt["kappa_max"])
+    if family == "book":
+        names = [f"kappa_{j + 1}" for j in range(plant.n)]
+        bounds = [(0.0, kmax)] * plant.n
+
+        def make(x):
+            return cp.ppf_from_gains(plant, zeta_c, np.asarray(x) / b)
+    elif family == "single":
+        names = ["kappa_s", "omega_c_scale", "zeta_c"]
+        bounds = [(0.0, kmax), tuple(np.log(opt["omega_c_scale"])), tuple(opt["zeta_c"])]
+
+        def make(x):
+            return cp.ppf_from_gains(plant, x[2], [x[0] / b], omega_c=[math.exp(x[1]) * plant.omega[0]])
+    else:
+        raise ValueError(f"PPF family {family!r}: allowed book, single")
+
+    def cost(x):
+        if (np.sum(x) if family == "book" else x[0]) > kmax:
+            return 1e3
+        ppf = make(x)
+        if not _free_hub_stable(plant, ppf, drag):
+            return 1e3
+        r = readings(ppf)
+        return r["osc_during"] / ref["osc_during"] + 20.0 * max(0.0, r["strain_during"] / ref["strain_during"]
+                                                                 - strain_bound)
+
+    de = opt["de"]
+    res = differential_evolution(cost, bounds, seed=int(de["seed"]), popsize=int(de["popsize"]),
+                                 tol=float(de["tol"]), maxiter=int(de["maxiter"]), polish=False)
+    ppf = make(res.x)
+    r = readings(ppf)
+    ratio = r["strain_during"] / ref["strain_during"]
+    if not res.success or res.fun >= 1e3 or not ratio <= strain_bound * (1 + 1e-9):
+        raise NumericalFailure(f"7.4 first-swing PPF optimisation ({family}, strain bound {strain_bound}): "
+                               f"{res.message}; nit={res.nit}, nfev={res.nfev}, best {res.fun:.6g}, "
+                               f"strain ratio {ratio:.6g}, x={res.x}", {"testbed.ppf_first_swing.optimised": opt})
+    lo, hi = np.array(bounds, float).T
+    at = np.abs(res.x - lo) <= 1e-3 * (hi - lo)
+    at |= np.abs(res.x - hi) <= 1e-3 * (hi - lo)
+    return {"ppf": ppf, "at_bound": [n for n, a in zip(names, at) if a], "nfev": int(res.nfev), "nit": int(res.nit)}
