@@ -29,21 +29,26 @@ MC_SAMPLE_S = {name: 0.6 if (c["subsystem"], c["case"]) == ("attitude_smc", "spa
                for name, c in MC_CAMPAIGNS.items()}
 
 
+_MC_DESIGNS = {"attitude_hinf": lambda case: [results("control/hinf_hub_plate.h5")],
+               "coupling": lambda case: COUPLING_CONTROLLER[case],
+               "shaping": lambda case: [results(f"shaping/{case}.h5")]}
+
+
+# the config a campaign's runs read: a twin case what its run reads (TESTBED_CASE_CFG), not the
+# twin's studies; a 6.4 slew the coupling config with its case alone; chapter 5 the slew, the design
+# intervals and the solver; an attitude subsystem its config without the other runs' sections
+_MC_RUN_CFG = {"testbed": lambda sub, case: TESTBED_CASE_CFG[case],
+               "coupling": lambda sub, case: {**config["coupling"], "cases": {case: config["coupling"]["cases"][case]}},
+               "shaping": lambda sub, case: {k: config["shaping"][k] for k in ("maneuver", "design", "solver")}}
+_MC_ATTITUDE_CFG = lambda sub, case: {k: v for k, v in config[sub].items() if k not in _MC_RUN_SECTIONS or k == case}
+
+
 MC_INPUTS = {
     name: {"plant": SC_SYSTEM if c["subsystem"] == "shaping" else _MC_PLANTS.get((c["subsystem"], c["case"]), COUPLING_PLANT),
-           "design": ([results("control/hinf_hub_plate.h5")] if c["subsystem"] == "attitude_hinf" else
-                      COUPLING_CONTROLLER[c["case"]] if c["subsystem"] == "coupling" else
-                      [results(f"shaping/{c['case']}.h5")] if c["subsystem"] == "shaping" else []),
+           "design": _MC_DESIGNS.get(c["subsystem"], lambda case: [])(c["case"]),
            "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
-           # in key order: an overlay moves the keys it touches first in the merged config; a twin
-           # campaign reads what its case's run reads (TESTBED_CASE_CFG), not the twin's studies
-           "cfg": dict(sorted((TESTBED_CASE_CFG[c["case"]] if c["subsystem"] == "testbed" else
-                               {**config["coupling"], "cases": {c["case"]: config["coupling"]["cases"][c["case"]]}}
-                               if c["subsystem"] == "coupling" else
-                               {k: config["shaping"][k] for k in ("maneuver", "design", "solver")}
-                               if c["subsystem"] == "shaping" else
-                               {k: v for k, v in config[c["subsystem"]].items()
-                                if k not in _MC_RUN_SECTIONS or k == c["case"]}).items()))}
+           # in key order: an overlay moves the keys it touches first in the merged config
+           "cfg": dict(sorted(_MC_RUN_CFG.get(c["subsystem"], _MC_ATTITUDE_CFG)(c["subsystem"], c["case"]).items()))}
     for name, c in MC_CAMPAIGNS.items()
 }
 
