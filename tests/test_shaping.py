@@ -114,6 +114,52 @@ def test_va_zv_suppresses_the_designed_modes_unlike_bang_bang():
         assert shaped < 1e-6 * unshaped and unshaped > 1e-4
 
 
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_va_shaper_about_one_body_axis_equals_the_eigen_axis_posing(order):
+    """A slew about the body x axis alone (a0 = (a, 0, 0): no decision variables on y, z and the
+    attitude's y, z components identically zero) gives the staircase of the same slew posed about
+    the eigen-axis (1, 1, 1)/sqrt 3 with equal coupling rows (the 7.3 twin's posing): there the
+    modal force is -sqrt 3 |a0| chi, so a single-axis row sqrt 3 times as large is the same plant."""
+    from flexsc.spacecraft.kinematics import axis_angle_to_quat
+    angle, n, modes = np.radians(60.0), 40, 2 * np.pi * np.array([0.5, 1.4])
+    ones = np.ones((3, modes.size))
+
+    def solve(axis, coupling):
+        q = axis_angle_to_quat(axis, angle)
+        return sh.solve_va_shaper(sh.VAProblem(duration=20.0, n_intervals=n, a0=sh.eigenaxis_bang_bang(q, 20.0),
+                                               q_target=q, coupling=lambda t: coupling, omegas=modes,
+                                               zetas=np.full(2, 0.01), order=order), tol=1e-12, maxiter=300)
+    eigen = solve(np.ones(3) / np.sqrt(3.0), ones)
+    single = solve(np.array([1.0, 0.0, 0.0]), np.sqrt(3.0) * ones * np.array([[1.0], [0.0], [0.0]]))
+    assert single.success and eigen.success
+    assert max(single.residuals[k] for k in ("vibration", "final_rate", "attitude")) < 1e-9
+    assert np.all(single.torque_accel[1:] == 0.0) and np.all(single.chi[1:] == 0.0)
+    # the eigen-axis objective sums three equal rows; SQP stops at ftol 1e-12, so the optimum agrees
+    # to ~1e-11 in the objective and to its square root in chi
+    assert 3 * single.objective == pytest.approx(eigen.objective, rel=1e-9)
+    assert single.chi[0] == pytest.approx(eigen.chi.mean(axis=0), abs=1e-4)
+    assert np.abs(single.chi[0]).max() > 1.0 + 1e-3          # shaped: not the bang-bang's +-1
+
+
+def test_shaping_figures_of_a_slew_that_leaves_eta1_unexcited(tmp_path):
+    """A slew about an axis that does not couple to mode 1 (every residual peak of eta1 exactly 0)
+    still gets its sensitivity map and trade-off figure, on a linear scale, saying so."""
+    import matplotlib.pyplot as plt
+    import pandas as pd
+
+    from flexsc.reports import shaping as rep
+    grid = [(s, e, z) for s in ("unshaped", "zv") for e in (-5.0, 0.0, 5.0) for z in (0.0, 0.01)]
+    sweep = pd.DataFrame([{"shaper": s, "freq_error_pct": e, "damping_ratio": z, "quantity": q, "peak": p}
+                          for s, e, z in grid for q, p in (("eta1", 0.0), ("eta3", 1e-3 * (1 + abs(e))))])
+    rep.plot_sensitivity_maps(sweep, tmp_path / "map.png")
+    rep.plot_sensitivity_maps(sweep, tmp_path / "map3.png", quantity="eta3")
+    trade = pd.DataFrame([{"shaper": s, "duration_s": d, "eta1_peak": 0.0, "peak_torque_Nm": 1.0 / d}
+                          for s in ("unshaped", "zv") for d in (10.0, 20.0)])
+    rep.plot_tradeoff(trade, tmp_path / "trade.png")
+    for name in ("map.png", "map3.png", "trade.png"):
+        assert plt.imread(tmp_path / name).shape[0] > 100
+
 # ------------------------------------------------ the design follows the plant (configs not the book's)
 def test_design_damping_follows_the_plant_unless_set(default_config):
     import copy

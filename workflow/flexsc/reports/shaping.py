@@ -79,15 +79,18 @@ def _schematic(spec, path, plt):
 
 def plot_sensitivity_maps(df, path, quantity: str = "eta1") -> None:
     """Heat maps of the residual peak of ``quantity`` over (frequency error, damping), one
-    panel per shaper, shared log colour scale."""
-    from matplotlib.colors import LogNorm
+    panel per shaper, shared log colour scale.  A slew that leaves ``quantity`` unexcited (every
+    peak 0, e.g. a mode the slew's axis does not couple to) is drawn on a linear scale and says so."""
+    from matplotlib.colors import LogNorm, Normalize
     d = df[df["quantity"] == quantity]
     shapers = list(dict.fromkeys(d["shaper"]))
     fig, axes = plt.subplots(1, len(shapers), figsize=(3.4 * len(shapers), 3.4), constrained_layout=True,
                              sharey=True)
     axes = np.atleast_1d(axes)
     vals = d["peak"].to_numpy()
-    norm = LogNorm(vmin=max(vals[vals > 0].min(), vals.max() * 1e-6), vmax=vals.max())
+    excited = bool((vals > 0).any())
+    norm = (LogNorm(vmin=max(vals[vals > 0].min(), vals.max() * 1e-6), vmax=vals.max()) if excited
+            else Normalize(vmin=0.0, vmax=1.0))
     for ax, shaper in zip(axes, shapers):
         g = d[d["shaper"] == shaper].pivot_table(index="damping_ratio", columns="freq_error_pct", values="peak")
         im = ax.pcolormesh(g.columns, g.index, np.maximum(g.to_numpy(), norm.vmin), norm=norm, shading="nearest")
@@ -95,15 +98,18 @@ def plot_sensitivity_maps(df, path, quantity: str = "eta1") -> None:
         ax.set_xlabel("frequency error [%]")
     axes[0].set_ylabel("damping ratio")
     fig.colorbar(im, ax=list(axes), label=f"residual peak of {quantity} after the slew")
+    if not excited:
+        fig.suptitle(f"{quantity} is not excited by this slew: every residual peak is 0", fontsize=10)
     save_figure(fig, path, dpi=110)
 
 
 def plot_tradeoff(df, path) -> None:
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4), constrained_layout=True)
+    excited = bool((df["eta1_peak"] > 0).any())        # a slew that leaves eta1 unexcited: linear axis, said
     for shaper, g in df.groupby("shaper", sort=False):
-        a1.semilogy(g["duration_s"], g["eta1_peak"], "o-", label=_NAMES[shaper])
+        (a1.semilogy if excited else a1.plot)(g["duration_s"], g["eta1_peak"], "o-", label=_NAMES[shaper])
         a2.plot(g["duration_s"], g["peak_torque_Nm"], "o-", label=_NAMES[shaper])
-    a1.set_ylabel("residual peak of η1")
+    a1.set_ylabel("residual peak of η1" if excited else "residual peak of η1 (0: not excited)")
     a2.set_ylabel("peak torque [N m]")
     for a in (a1, a2):
         a.set_xlabel("slew duration [s]")

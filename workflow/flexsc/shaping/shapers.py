@@ -334,12 +334,25 @@ def _rates(chi: np.ndarray, p: VAProblem) -> np.ndarray:
 
 def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAResult:
     """Minimise the smoothness function (Eq 5.30) subject to the vibration constraints
-    (Eq 5.24 / 5.36-5.47), zero final rate and the quaternion end state (Eq 5.29), by SQP."""
+    (Eq 5.24 / 5.36-5.47), zero final rate and the quaternion end state (Eq 5.29), by SQP.
+
+    Only the axes with a0 != 0 carry decision variables (on the others chi = 0: no acceleration,
+    hence no rate, whatever chi).  A slew about one body axis is a rotation about that axis
+    throughout, so the two other components of the attitude condition vanish identically and
+    are left out of the SQP (their residual is still reported)."""
     from scipy.optimize import minimize
 
     n = p.n_intervals
+    a0 = np.asarray(p.a0, float)
+    active = np.flatnonzero(a0 != 0.0)
+    if active.size == 0:
+        raise ValueError("VA shaper: a0 is zero on every axis (no slew to shape)")
+    cols = (active[:, None] * n + np.arange(n)).ravel()      # the active axes' chi in x = chi.ravel()
+    keep = active if active.size == 1 else np.arange(3)      # attitude components that can be nonzero
     G, m_list, rounding = _vibration_constraints(p)
-    rate_rows = np.kron(np.diag(p.a0) * p.dt, np.ones((1, n)))          # final rate = 0
+    rate_rows = np.kron(np.diag(a0) * p.dt, np.ones((1, n)))                 # final rate = 0
+    if active.size < 3:
+        G, rate_rows = G[:, cols], rate_rows[np.ix_(active, cols)]
     qt = np.asarray(p.q_target, float)
     qt_conj = quat_conjugate(qt / np.linalg.norm(qt[_VF]))
     # the vector part of qt^* (x) q as a linear map of u (the solver's order; exact entries)
@@ -349,26 +362,37 @@ def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAR
     # d rate_k / d a_l: dt for l < k, dt/2 for l = k
     W = np.tril(np.ones((n, n)), -1) * p.dt + np.eye(n) * (p.dt / 2)
 
-    def attitude(x):
-        chi = x.reshape(3, n)
+    def full(x):
+        if active.size == 3:
+            return x
+        xf = np.zeros(3 * n)
+        xf[cols] = x
+        return xf
+
+    def attitude_all(x):
+        chi = full(x).reshape(3, n)
         return Lq @ _propagate(_rates(chi, p), p.dt, u0)
 
+    def attitude(x):
+        return attitude_all(x) if active.size == 3 else attitude_all(x)[keep]
+
     def attitude_jac(x):
-        chi = x.reshape(3, n)
+        chi = full(x).reshape(3, n)
         _, J = _propagate(_rates(chi, p), p.dt, u0, jacobian=True)   # (n, 4, 3)
-        dq = np.einsum("kic,kl->icl", J, W) * p.a0[None, :, None]              # (4, 3, n)
-        return Lq @ dq.reshape(4, 3 * n)
+        dq = np.einsum("kic,kl->icl", J, W) * a0[None, :, None]              # (4, 3, n)
+        jac = Lq @ dq.reshape(4, 3 * n)
+        return jac if active.size == 3 else jac[np.ix_(keep, cols)]
 
     def objective(x):
-        chi = x.reshape(3, n)
+        chi = x.reshape(active.size, n)
         dev = chi - chi.mean(axis=1, keepdims=True)
         return float(np.sum(dev**2)) / n
 
     def objective_grad(x):
-        chi = x.reshape(3, n)
+        chi = x.reshape(active.size, n)
         return (2.0 * (chi - chi.mean(axis=1, keepdims=True)) / n).ravel()
 
-    x0 = np.concatenate([np.r_[np.ones(n // 2), -np.ones(n - n // 2)]] * 3)
+    x0 = np.concatenate([np.r_[np.ones(n // 2), -np.ones(n - n // 2)]] * active.size)
     # the book's class conditions are linearly dependent (each mode's classes sum to the
     # total increment, which is zero for a rest-to-rest staircase): keep an orthonormal
     # basis of their row space, so SQP sees independent, well-scaled equations
@@ -380,10 +404,10 @@ def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAR
             {"type": "eq", "fun": attitude, "jac": attitude_jac}]
     res = minimize(objective, x0, jac=objective_grad, constraints=cons, method="SLSQP",
                    options={"ftol": tol, "maxiter": maxiter})
-    chi = res.x.reshape(3, n)
+    chi = full(res.x).reshape(3, n)
     residuals = {"vibration": float(np.abs(G @ res.x).max()) if G.size else 0.0,
                  "final_rate": float(np.abs(rate_rows @ res.x).max()),
-                 "attitude": float(np.abs(attitude(res.x)).max())}
+                 "attitude": float(np.abs(attitude_all(res.x)).max())}
     residuals["independent_linear_constraints"] = rank
     return VAResult(chi=chi, torque_accel=chi * p.a0[:, None], success=bool(res.success), message=str(res.message),
                     iterations=int(res.nit), objective=float(res.fun), residuals=residuals,
