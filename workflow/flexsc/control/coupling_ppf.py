@@ -64,7 +64,8 @@ __all__ = ["PPF", "design_ppf", "ppf_from_gains", "static_softening", "slowest_d
            "design_ppf_split", "free_hub_energy_norm", "PPF_CRITERIA", "stability_margin_662", "clamped_closed_loop",
            "coupled_closed_loop",
            "coupled_closed_loop_linear", "second_order_matrices", "simulate_coupled", "smc_law_single_axis",
-           "LinearAttitudeLaw", "slew_mrp", "torque_response", "free_hub_closed_loop", "collocation_gain"]
+           "LinearAttitudeLaw", "slew_mrp", "torque_response", "free_hub_closed_loop", "free_hub_stable",
+           "collocation_gain"]
 
 
 @dataclass(frozen=True)
@@ -287,6 +288,13 @@ def free_hub_closed_loop(plant, ppf: PPF | None, drag: float = 0.0) -> np.ndarra
     N m s/rad): the loop of :func:`torque_response`.  The attitude angle contributes a zero
     eigenvalue (and, without drag, a second one): stable means no eigenvalue with Re > 0."""
     return np.linalg.eigvals(_free_hub_state_space(plant, ppf, drag)[0])
+
+
+def free_hub_stable(plant, ppf: PPF | None, drag: float = 0.0) -> bool:
+    """No eigenvalue of :func:`free_hub_closed_loop` in the right half plane (the attitude's zero
+    eigenvalue allowed, relative tolerance 1e-9)."""
+    lam = free_hub_closed_loop(plant, ppf, drag)
+    return bool(lam.real.max() <= 1e-9 * np.abs(lam).max())
 
 
 def coupled_closed_loop(plant, ppf: PPF | None, lam: float, k: float, phi: float, J_nom: float) -> np.ndarray:

@@ -349,9 +349,10 @@ def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAR
         raise ValueError("VA shaper: a0 is zero on every axis (no slew to shape)")
     cols = (active[:, None] * n + np.arange(n)).ravel()      # the active axes' chi in x = chi.ravel()
     keep = active if active.size == 1 else np.arange(3)      # attitude components that can be nonzero
+    reduced = active.size < 3                                # else the full problem, unindexed (bit-identical)
     G, m_list, rounding = _vibration_constraints(p)
     rate_rows = np.kron(np.diag(a0) * p.dt, np.ones((1, n)))                 # final rate = 0
-    if active.size < 3:
+    if reduced:
         G, rate_rows = G[:, cols], rate_rows[np.ix_(active, cols)]
     qt = np.asarray(p.q_target, float)
     qt_conj = quat_conjugate(qt / np.linalg.norm(qt[_VF]))
@@ -363,7 +364,7 @@ def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAR
     W = np.tril(np.ones((n, n)), -1) * p.dt + np.eye(n) * (p.dt / 2)
 
     def full(x):
-        if active.size == 3:
+        if not reduced:
             return x
         xf = np.zeros(3 * n)
         xf[cols] = x
@@ -374,14 +375,14 @@ def solve_va_shaper(p: VAProblem, tol: float = 1e-10, maxiter: int = 200) -> VAR
         return Lq @ _propagate(_rates(chi, p), p.dt, u0)
 
     def attitude(x):
-        return attitude_all(x) if active.size == 3 else attitude_all(x)[keep]
+        return attitude_all(x)[keep] if reduced else attitude_all(x)
 
     def attitude_jac(x):
         chi = full(x).reshape(3, n)
         _, J = _propagate(_rates(chi, p), p.dt, u0, jacobian=True)   # (n, 4, 3)
         dq = np.einsum("kic,kl->icl", J, W) * a0[None, :, None]              # (4, 3, n)
         jac = Lq @ dq.reshape(4, 3 * n)
-        return jac if active.size == 3 else jac[np.ix_(keep, cols)]
+        return jac[np.ix_(keep, cols)] if reduced else jac
 
     def objective(x):
         chi = x.reshape(active.size, n)

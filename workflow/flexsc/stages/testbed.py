@@ -291,35 +291,25 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
             for z in fs["zeta_c"]:
                 candidates.append(("single", k, 1.0, scale, z,
                                    cp.ppf_from_gains(plant, z, [k / b], omega_c=[scale * plant.omega[0]])))
+    def row(family, k, share, scale, z, stable, r, strain_bound=math.nan, at_bound=""):
+        return {"family": family, "kappa_s": float(k), "mode1_share": float(share), "omega_c_scale": float(scale),
+                "zeta_c": float(z), "stable": int(stable), "strain_bound": strain_bound, "at_search_bound": at_bound,
+                **{f"{m}_ratio": r[m] / ref[m] for m in ref}}
+
     rows = []
     for family, k, share, scale, z, ppf in candidates:
-        stable = _free_hub_stable(plant, ppf, drag)
-        r = readings(ppf) if stable else dict.fromkeys(ref, math.nan)
-        rows.append({"family": family, "kappa_s": float(k), "mode1_share": float(share), "omega_c_scale": float(scale),
-                     "zeta_c": float(z), "stable": int(stable), "strain_bound": math.nan, "at_search_bound": "",
-                     **{f"{m}_ratio": r[m] / ref[m] for m in ref}})
+        stable = cp.free_hub_stable(plant, ppf, drag)
+        rows.append(row(family, k, share, scale, z, stable, readings(ppf) if stable else dict.fromkeys(ref, math.nan)))
     opt = fs.get("optimised")
     for family in ([] if opt is None else opt["families"]):
         for bound in opt["strain_bounds"]:
-            best = optimise_first_swing_ppf(opt, family, math.inf if bound is None else float(bound), plant,
-                                            design.zeta_c, readings, ref, drag)
+            bound = math.inf if bound is None else float(bound)
+            best = optimise_first_swing_ppf(opt, family, bound, plant, design.zeta_c, readings, ref, drag)
             ppf = best["ppf"]
-            r = readings(ppf)
-            kappa = cp.static_softening(plant, ppf)
-            gk = (ppf.G * ppf.omega_c**2).ravel() * b
-            rows.append({"family": f"{family}_optimised", "kappa_s": kappa, "mode1_share": float(gk[0] / kappa),
-                         "omega_c_scale": float(ppf.omega_c[0] / plant.omega[0]), "zeta_c": float(ppf.zeta_c),
-                         "stable": 1, "strain_bound": math.inf if bound is None else float(bound),
-                         "at_search_bound": " ".join(best["at_bound"]),
-                         **{f"{m}_ratio": r[m] / ref[m] for m in ref}})
+            share = (ppf.G * ppf.omega_c**2).ravel()[0] * b / ppf.kappa      # kappa_1 / kappa_s
+            rows.append(row(f"{family}_optimised", ppf.kappa, share, ppf.omega_c[0] / plant.omega[0], ppf.zeta_c, True,
+                            best["readings"], bound, " ".join(best["at_bound"])))
     return rows
-
-
-def _free_hub_stable(plant, ppf, drag: float) -> bool:
-    """No eigenvalue of Eq 6.65 with the hub free in the right half plane (the attitude's zero
-    eigenvalue allowed, relative tolerance 1e-9)."""
-    lam = cp.free_hub_closed_loop(plant, ppf, drag)
-    return bool(lam.real.max() <= 1e-9 * np.abs(lam).max())
 
 
 def optimise_first_swing_ppf(opt: dict, family: str, strain_bound: float, plant, zeta_c: float, readings, ref: dict,
@@ -334,8 +324,9 @@ def optimise_first_swing_ppf(opt: dict, family: str, strain_bound: float, plant,
     and zeta_c in ``zeta_c``.  Constraints by exact penalty: an unstable loop (Eq 6.65, hub free)
     or kappa_s > kappa_max scores 1e3, an excess strain ratio costs 20 per unit (the oscillation
     ratio falls by less than that per unit of strain ratio, so the optimum is feasible).
-    Raises :class:`~flexsc.core.errors.NumericalFailure` if DE does not converge to ``tol`` or
-    its best PPF breaks the strain bound.  ``at_bound``: the parameters within 1e-3 of the
+    Returns the PPF, its ``readings`` and ``at_bound``.  Raises
+    :class:`~flexsc.core.errors.NumericalFailure` if DE does not converge to ``tol`` or its best
+    PPF breaks the strain bound.  ``at_bound``: the parameters within 1e-3 of the
     search range's width of a bound (the optimum may lie beyond the range)."""
     from scipy.optimize import differential_evolution
 
@@ -360,7 +351,7 @@ def optimise_first_swing_ppf(opt: dict, family: str, strain_bound: float, plant,
         if (np.sum(x) if family == "book" else x[0]) > kmax:
             return 1e3
         ppf = make(x)
-        if not _free_hub_stable(plant, ppf, drag):
+        if not cp.free_hub_stable(plant, ppf, drag):
             return 1e3
         r = readings(ppf)
         return r["osc_during"] / ref["osc_during"] + 20.0 * max(0.0, r["strain_during"] / ref["strain_during"]
@@ -379,4 +370,4 @@ def optimise_first_swing_ppf(opt: dict, family: str, strain_bound: float, plant,
     lo, hi = np.array(bounds, float).T
     at = np.abs(res.x - lo) <= 1e-3 * (hi - lo)
     at |= np.abs(res.x - hi) <= 1e-3 * (hi - lo)
-    return {"ppf": ppf, "at_bound": [n for n, a in zip(names, at) if a], "nfev": int(res.nfev), "nit": int(res.nit)}
+    return {"ppf": ppf, "readings": r, "at_bound": [n for n, a in zip(names, at) if a]}
