@@ -2,8 +2,8 @@
 and 3.4, the hub-plate chain up to its SMC simulation and a Monte Carlo campaign of the twin, its two
 chunks each a job, 15 jobs) run through the real
 cluster-generic executor plugin with ``--profile workflow/profiles/local-cluster`` (every job its own
-detached process started from its jobscript) gives the same HDF5 datasets and CSV tables as a local
-run: the jobs share no hidden state.  And ``snakemake -n --profile workflow/profiles/slurm`` parses
+detached process started from its jobscript) gives the same HDF5 datasets and CSV tables as the local
+reduced build: the jobs share no hidden state.  And ``snakemake -n --profile workflow/profiles/slurm`` parses
 and plans the whole reduced workflow (the SLURM plugin is in the test extras)."""
 import re
 import subprocess
@@ -44,12 +44,12 @@ def _datasets(path):
 
 
 @pytest.mark.integration
-def test_cluster_executor_matches_local_run(root, tmp_path):
-    local, cluster = tmp_path / "local", tmp_path / "cluster"
-    local.mkdir()
+def test_cluster_executor_matches_local_run(root, reduced_build, tmp_path):
+    """The local run is the reduced build of the session (the same config, --cores 2); the slice is
+    built again, from nothing, through the executor."""
+    local, cluster = reduced_build, tmp_path / "cluster"
     cluster.mkdir()
-    assert _planned(_snakemake(root, local, *SLICE, "-n", "--quiet", "rules")) == SLICE_JOBS
-    _snakemake(root, local, *SLICE, "--cores", "2")
+    assert _planned(_snakemake(root, cluster, *SLICE, "-n", "--quiet", "rules")) == SLICE_JOBS
     out = _snakemake(root, cluster, *SLICE, "--profile", str(root / "workflow" / "profiles" / "local-cluster"),
                      "--seconds-between-status-checks", "1")
     # every job was submitted through the executor as its own process (external job id = its pid)
@@ -57,16 +57,16 @@ def test_cluster_executor_matches_local_run(root, tmp_path):
     pids = re.findall(r"Submitted job \d+ with external jobid '(\d+)'", out)
     assert len(pids) == len(set(pids)) == sum(SLICE_JOBS.values()), out[-2000:]
     assert f"{sum(SLICE_JOBS.values())} of {sum(SLICE_JOBS.values())} steps (100%) done" in out, out[-2000:]
-    h5 = sorted(p.relative_to(local) for p in (local / "results").rglob("*.h5"))
-    assert len(h5) >= 7 and h5 == sorted(p.relative_to(cluster) for p in (cluster / "results").rglob("*.h5"))
+    h5 = sorted(p.relative_to(cluster) for p in (cluster / "results").rglob("*.h5"))
+    assert len(h5) >= 7 and all((local / rel).is_file() for rel in h5), h5
     for rel in h5:
         (a, ra), (b, rb) = _datasets(local / rel), _datasets(cluster / rel)
         assert a.keys() == b.keys(), rel
         for name in a:
             np.testing.assert_array_equal(a[name], b[name], err_msg=f"{rel}:{name}")
         assert ra == rb, rel
-    csv = sorted(p.relative_to(local) for p in (local / "results").rglob("*.csv"))
-    assert csv == sorted(p.relative_to(cluster) for p in (cluster / "results").rglob("*.csv"))
+    csv = sorted(p.relative_to(cluster) for p in (cluster / "results").rglob("*.csv"))
+    assert len(csv) >= 5 and all((local / rel).is_file() for rel in csv), csv
     for rel in csv:
         pd.testing.assert_frame_equal(pd.read_csv(local / rel), pd.read_csv(cluster / rel), check_exact=True)
 

@@ -1,6 +1,10 @@
 """Every subsystem's config is checked when the Snakefile is parsed: `snakemake -n` with one
 bad value refuses before any job, naming the dotted key and the allowed range, and writes
-nothing (docs/conventions.md, section 4).  One subprocess dry run per case (~3.5 s of CPU each)."""
+nothing (docs/conventions.md, section 4).  Every case runs in-process through the parse-time
+path of common.smk (Snakemake's own merge of the overlay, the schema with its defaults, the
+semantic checks); a few of them, one of each kind, also as a subprocess dry run of the whole
+workflow (~3.5 s of CPU each), which shows that the same message reaches the user before any
+job and that nothing is written."""
 import copy
 import re
 import subprocess
@@ -81,12 +85,39 @@ CASES = {
 }
 
 
-@pytest.mark.integration          # a dry run of the whole workflow per case
-@pytest.mark.parametrize("case", list(CASES))
-def test_dry_run_refuses_a_bad_value_before_any_job(root, default_config, tmp_path, case):
+def _overlay(default_config, case):
     overlay, words = CASES[case]
-    if callable(overlay):
-        overlay = overlay(default_config)
+    return (overlay(default_config) if callable(overlay) else overlay), words
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_parse_time_checks_refuse_a_bad_value_naming_its_key(root, default_config, schema_path, case):
+    """The parse-time path of common.smk on the default config with the overlay merged in as
+    `--configfile` merges it (snakemake.utils.update_config; the overlay through YAML, as a file)."""
+    from snakemake.utils import update_config
+
+    from flexsc.io.config import ConfigError, validate_config
+    from flexsc.stages.checks import check_config
+
+    overlay, words = _overlay(default_config, case)
+    cfg = copy.deepcopy(default_config)
+    update_config(cfg, yaml.safe_load(yaml.safe_dump(overlay)))
+    with pytest.raises(ConfigError) as err:
+        validate_config(cfg, schema_path, fill_defaults=True)
+        check_config(cfg)
+    for w in ["config key", *words]:
+        assert w in str(err.value), f"{w!r} not in: {err.value}"
+
+
+# one case of each kind: the schema, a non-finite value, a semantic check that builds a model
+# at parse time (the FE beam's critical speed), the run name
+DRY_RUN_CASES = ["beam_negative_EI", "beam_mass_nan", "smart_beam_speed_past_critical", "run_named_after_a_book_directory"]
+
+
+@pytest.mark.integration          # a dry run of the whole workflow per case
+@pytest.mark.parametrize("case", DRY_RUN_CASES)
+def test_dry_run_refuses_a_bad_value_before_any_job(root, default_config, tmp_path, case):
+    overlay, words = _overlay(default_config, case)
     cfg = tmp_path / "bad.yaml"
     cfg.write_text(yaml.safe_dump(overlay))
     work = tmp_path / "work"

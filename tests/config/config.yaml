@@ -66,16 +66,16 @@ testbed:
   sensitivity: {frequency_scale: {min: 0.95, max: 1.05, n: 3}, damping: [0.005]}   # 3 plates instead of 33
   ppf_first_swing: {kappa: [0.3, 0.9], mode1_share: 3, omega_c_scale: [1.0, 1.3], zeta_c: [0.4],   # 11 PPFs instead of 411
                     optimised: {families: [single], strain_bounds: [1.5], de: {popsize: 6, tol: 1.0e-3}}}   # one optimisation instead of 4
-montecarlo:                          # Monte Carlo: 2 samples in chunks of 1 per campaign (gathered from 2 jobs)
+montecarlo:                          # Monte Carlo: 2 samples per campaign; twin_smc in chunks of 1 (gathered from 2 jobs), the others in one chunk job
   campaigns:
     twin_smc: {samples: 2, chunk: 1}
-    twin_smc_ppf: {samples: 2, chunk: 1}
-    twin_bang_bang: {samples: 2, chunk: 1}
-    twin_shaped: {samples: 2, chunk: 1}
-    coupling_slew_10deg_ppf: {samples: 2, chunk: 1}
-    coupling_slew_10deg: {samples: 2, chunk: 1}
-    coupling_slew_10deg_hinf: {samples: 2, chunk: 1}
-    smc_hub_plate: {samples: 2, chunk: 1}
-    hinf_hub_plate: {samples: 2, chunk: 1}
-    smc_spacecraft: {samples: 2, chunk: 1}
-    shaping_zv: {samples: 2, chunk: 1}
+    twin_smc_ppf: {samples: 2, chunk: 2}
+    twin_bang_bang: {samples: 2, chunk: 2}
+    twin_shaped: {samples: 2, chunk: 2}
+    coupling_slew_10deg_ppf: {samples: 2, chunk: 2}
+    coupling_slew_10deg: {samples: 2, chunk: 2}
+    coupling_slew_10deg_hinf: {samples: 2, chunk: 2}
+    smc_hub_plate: {samples: 2, chunk: 2}
+    hinf_hub_plate: {samples: 2, chunk: 2}
+    smc_spacecraft: {samples: 2, chunk: 2}
+    shaping_zv: {samples: 2, chunk: 2}
