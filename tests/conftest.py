@@ -67,7 +67,8 @@ def expect_config_error(cfg, schema, path, value, words, root_key=None):
 @pytest.fixture(scope="session")
 def reduced_build(root, tmp_path_factory):
     """The whole workflow on the reduced config (tests/config/config.yaml) in a temp directory,
-    built once per test session (tests/test_workflow.py, tests/test_report.py)."""
+    built once per test session (the workflow, report, overlay and cluster tests; under
+    pytest-xdist all of them on one worker, see pytest_collection_modifyitems)."""
     import subprocess
     import sys
 
@@ -77,3 +78,11 @@ def reduced_build(root, tmp_path_factory):
     run = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     return work
+
+
+def pytest_collection_modifyitems(config, items):
+    """Under pytest-xdist (`--dist loadgroup`, pyproject.toml) every test of the reduced build runs
+    on one worker, so the build is made once per session; the other worker takes the rest."""
+    for item in items:
+        if {"reduced_build", "built"} & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.xdist_group("reduced_build"))

@@ -144,6 +144,7 @@ def test_report_of_a_built_subset(tmp_path):
 
 
 @pytest.mark.integration
+@pytest.mark.xdist_group("reduced_build")      # the session's reduced build (conftest.py)
 def test_report_of_a_full_reduced_build(tmp_path, request):
     """Every figure and table of the default targets is in the report of a full build (the
     session's reduced build, or the directory FLEXSC_REPORT_BUILD names)."""
