@@ -114,7 +114,6 @@ def test_va_zv_suppresses_the_designed_modes_unlike_bang_bang():
         assert shaped < 1e-6 * unshaped and unshaped > 1e-4
 
 
-
 @pytest.mark.parametrize("order", [1, 2])
 def test_va_shaper_about_one_body_axis_equals_the_eigen_axis_posing(order):
     """A slew about the body x axis alone (a0 = (a, 0, 0): no decision variables on y, z and the

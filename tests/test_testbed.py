@@ -358,7 +358,8 @@ def test_ppf_first_swing_rows_compare_every_ppf_with_none(plant):
     under a torque step a strong PPF softens the plate (strain during > 1.5x at kappa_s 0.9) and
     damps the swings after the first one more than the first."""
     from flexsc.stages import testbed as stt
-    fs = {"first_window": 5.0, "kappa": [1e-6, 0.5, 0.9], "mode1_share": 3, "omega_c_scale": [1.0], "zeta_c": [0.4]}
+    fs = {"first_window": 5.0, "kappa": [1e-6, 0.5, 0.9], "mode1_share": 3, "omega_c_scale": [1.0], "zeta_c": [0.4],
+          "optimised": {"families": []}}
     design = cp.design_ppf(plant, 0.4, 0.5)
     tau = np.full(2000, -0.1)
     rows = stt.ppf_first_swing_rows(fs, plant, design, tau, 0.01, 0.03, [0.0, 20.0], 2 * math.pi / plant.omega[0])

@@ -37,9 +37,9 @@ _MC_DESIGNS = {"attitude_hinf": lambda case: [results("control/hinf_hub_plate.h5
 # the config a campaign's runs read: a twin case what its run reads (TESTBED_CASE_CFG), not the
 # twin's studies; a 6.4 slew the coupling config with its case alone; chapter 5 the slew, the design
 # intervals and the solver; an attitude subsystem its config without the other runs' sections
-_MC_RUN_CFG = {"testbed": lambda sub, case: TESTBED_CASE_CFG[case],
-               "coupling": lambda sub, case: {**config["coupling"], "cases": {case: config["coupling"]["cases"][case]}},
-               "shaping": lambda sub, case: {k: config["shaping"][k] for k in ("maneuver", "design", "solver")}}
+_MC_RUN_CFG = {"testbed": lambda case: TESTBED_CASE_CFG[case],
+               "coupling": lambda case: {**config["coupling"], "cases": {case: config["coupling"]["cases"][case]}},
+               "shaping": lambda case: {k: config["shaping"][k] for k in ("maneuver", "design", "solver")}}
 _MC_ATTITUDE_CFG = lambda sub, case: {k: v for k, v in config[sub].items() if k not in _MC_RUN_SECTIONS or k == case}
 
 
@@ -48,7 +48,8 @@ MC_INPUTS = {
            "design": _MC_DESIGNS.get(c["subsystem"], lambda case: [])(c["case"]),
            "nominal": results(_MC_NOMINAL[c["subsystem"]].format(case=c["case"])),
            # in key order: an overlay moves the keys it touches first in the merged config
-           "cfg": dict(sorted(_MC_RUN_CFG.get(c["subsystem"], _MC_ATTITUDE_CFG)(c["subsystem"], c["case"]).items()))}
+           "cfg": dict(sorted((_MC_RUN_CFG[c["subsystem"]](c["case"]) if c["subsystem"] in _MC_RUN_CFG else
+                               _MC_ATTITUDE_CFG(c["subsystem"], c["case"])).items()))}
     for name, c in MC_CAMPAIGNS.items()
 }
 

@@ -300,8 +300,8 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
     for family, k, share, scale, z, ppf in candidates:
         stable = cp.free_hub_stable(plant, ppf, drag)
         rows.append(row(family, k, share, scale, z, stable, readings(ppf) if stable else dict.fromkeys(ref, math.nan)))
-    opt = fs.get("optimised")
-    for family in ([] if opt is None else opt["families"]):
+    opt = fs["optimised"]
+    for family in opt["families"]:
         for bound in opt["strain_bounds"]:
             bound = math.inf if bound is None else float(bound)
             best = optimise_first_swing_ppf(opt, family, bound, plant, design.zeta_c, readings, ref, drag)
