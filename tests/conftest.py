@@ -65,24 +65,48 @@ def expect_config_error(cfg, schema, path, value, words, root_key=None):
 
 
 @pytest.fixture(scope="session")
-def reduced_build(root, tmp_path_factory):
+def reduced_build(root, tmp_path_factory, request):
     """The whole workflow on the reduced config (tests/config/config.yaml) in a temp directory,
-    built once per test session (the workflow, report, overlay and cluster tests; under
-    pytest-xdist all of them on one worker, see pytest_collection_modifyitems)."""
+    built once per test session and read, never changed, by the tests that use it (the cluster,
+    report and stage-table tests; a test that runs Snakemake in the tree takes
+    ``reduced_build_copy``).  Under pytest-xdist the workers share it: the first to ask builds
+    it (``--cores 2``) under an exclusive lock and the others wait on the lock."""
+    import fcntl
     import subprocess
     import sys
 
-    work = tmp_path_factory.mktemp("workflow")
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(work),
-           "--configfile", str(root / "tests" / "config" / "config.yaml"), "--cores", "2"]
-    run = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
+    shared = tmp_path_factory.getbasetemp()
+    if hasattr(request.config, "workerinput"):
+        shared = shared.parent                 # the run's base directory, above every worker's own
+    work, status = shared / "reduced_build", shared / "reduced_build.status"
+    with open(shared / "reduced_build.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)       # released when the file closes
+        if not status.is_file():
+            work.mkdir()
+            cmd = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(work),
+                   "--configfile", str(root / "tests" / "config" / "config.yaml"), "--cores", "2"]
+            try:
+                run = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+            except subprocess.TimeoutExpired as err:    # the waiting workers fail too, with the reason
+                status.write_text(f"timed out after {err.timeout} s")
+                raise
+            status.write_text("built" if run.returncode == 0 else
+                              f"returncode {run.returncode}\n{run.stdout[-3000:]}{run.stderr[-3000:]}")
+    text = status.read_text()
+    assert text == "built", text
     return work
 
 
-def pytest_collection_modifyitems(config, items):
-    """Under pytest-xdist (`--dist loadgroup`, pyproject.toml) every test of the reduced build runs
-    on one worker, so the build is made once per session; the other worker takes the rest."""
-    for item in items:
-        if {"reduced_build", "built"} & set(getattr(item, "fixturenames", ())):
-            item.add_marker(pytest.mark.xdist_group("reduced_build"))
+@pytest.fixture
+def reduced_build_copy(reduced_build, tmp_path):
+    """A private copy of the session's reduced build (contents and times, as ``cp -a``) for a test
+    that runs Snakemake in it: tests on other workers keep reading the original unchanged.  The copy
+    sits beside the original, at the same depth: the metadata records the checkout's files (the
+    book values) relative to the working directory, so the tree is up to date wherever it goes with
+    the checkout at the same relative place (docs/conventions.md); removed after the test."""
+    import shutil
+
+    copy = reduced_build.with_name(f"{reduced_build.name}-{tmp_path.parent.name}-{tmp_path.name}")
+    shutil.copytree(reduced_build, copy, symlinks=True)
+    yield copy
+    shutil.rmtree(copy, ignore_errors=True)

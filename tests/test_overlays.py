@@ -1,7 +1,7 @@
 """A researcher's overlays on the reduced config, each as its own named run beside the reduced
 build: each builds with changed results (the table it should move does move: no silent no-op) or
 is refused at parse time naming its key (the refusals are the CASES of
-tests/test_parse_time_validation.py).  The book's tree of the reduced build is left alone."""
+tests/test_parse_time_validation.py).  Each runs in its own copy of the session's build."""
 import subprocess
 import sys
 
@@ -43,16 +43,17 @@ def _numbers(df, columns):
 
 
 @pytest.mark.parametrize("name", list(OVERLAYS))
-def test_overlay_builds_with_changed_results(root, reduced_build, tmp_path, name):
+def test_overlay_builds_with_changed_results(root, reduced_build_copy, tmp_path, name):
     overlay, table, columns = OVERLAYS[name]
+    build = reduced_build_copy
     path = tmp_path / f"{name}.yaml"
     path.write_text(yaml.safe_dump({**overlay, "run": {"name": f"overlay_{name}"}}))
-    run = _run(root, reduced_build, path, f"results/overlay_{name}/{table}")
+    run = _run(root, build, path, f"results/overlay_{name}/{table}")
     out = run.stdout + run.stderr
     assert run.returncode == 0, out[-3000:]
     assert "Traceback" not in out
-    book = pd.read_csv(reduced_build / "results" / table)
-    mine = pd.read_csv(reduced_build / "results" / f"overlay_{name}" / table)
+    book = pd.read_csv(build / "results" / table)
+    mine = pd.read_csv(build / "results" / f"overlay_{name}" / table)
     a, b = _numbers(book, columns), _numbers(mine, columns)
     assert a.shape == b.shape and a.size > 0, (a.shape, b.shape)
     assert not a.fillna(-1.2345e300).equals(b.fillna(-1.2345e300)), f"{name}: {table} did not change"

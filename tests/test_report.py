@@ -144,11 +144,10 @@ def test_report_of_a_built_subset(tmp_path):
 
 
 @pytest.mark.integration
-@pytest.mark.xdist_group("reduced_build")      # the session's reduced build (conftest.py)
 def test_report_of_a_full_reduced_build(tmp_path, request):
-    """Every figure and table of the default targets is in the report of a full build (the
+    """Every figure and table of the default targets is in the report of a full build (a copy of the
     session's reduced build, or the directory FLEXSC_REPORT_BUILD names)."""
-    build = Path(os.environ.get("FLEXSC_REPORT_BUILD") or request.getfixturevalue("reduced_build"))
+    build = Path(os.environ.get("FLEXSC_REPORT_BUILD") or request.getfixturevalue("reduced_build_copy"))
     cwd = os.getcwd()
     try:
         wf = _parse(TEST_CONFIG, tmp_path)

@@ -1,6 +1,7 @@
 """Integration: the workflow on a reduced config (tests/config/config.yaml) in a temporary
 directory: every table and figure is built, the tables agree with the book, a second call
-has nothing to do, a beam change re-runs only that beam's rules, and reruns are identical."""
+has nothing to do, a beam change re-runs only that beam's rules, and reruns are identical
+(the tests that run Snakemake do so in a private copy of the session's build)."""
 import re
 import subprocess
 import sys
@@ -32,6 +33,12 @@ def built(reduced_build):
     return reduced_build
 
 
+@pytest.fixture
+def tree(reduced_build_copy):
+    """The build for a test that runs Snakemake in it: a private copy."""
+    return reduced_build_copy
+
+
 def test_every_table_and_figure_is_built(built):
     for t in ("table_3_2", "table_3_3", "table_3_3_saint_venant", "table_3_4", "table_3_5", "table_3_6"):
         assert (built / "results" / "tables" / f"{t}.csv").stat().st_size > 0
@@ -54,16 +61,16 @@ def test_tables_agree_with_the_book(built):
     assert not past.stable.iloc[0] and np.isnan(past.value.iloc[0])   # diverged: reported, not garbage
 
 
-def test_nothing_to_do_on_second_call(root, built):
-    out = _snakemake(root, built, "-n")
+def test_nothing_to_do_on_second_call(root, tree):
+    out = _snakemake(root, tree, "-n")
     assert "Nothing to be done" in out
 
 
-def test_beam_change_reruns_only_that_beam(root, built, tmp_path):
+def test_beam_change_reruns_only_that_beam(root, tree, tmp_path):
     cfg = (root / "tests" / "config" / "config.yaml").read_text()
     changed = tmp_path / "changed.yaml"
     changed.write_text(cfg.replace("example_3: {n_elements: 12}", "example_3: {n_elements: 12, EI_y: 190.0}"))
-    jobs = _planned_jobs(_snakemake(root, built, "-n", "--quiet", "rules", configfile=changed))
+    jobs = _planned_jobs(_snakemake(root, tree, "-n", "--quiet", "rules", configfile=changed))
     # the errata table reads every Table 3.1 beam, so it depends on this one too; the validation report
     # (rule validation_report) reads every results table, so also Table 3.4; Example III is the smart
     # beam's host (smart_beam.beam), so the chapter-4 chain reruns as well, and nothing else
@@ -78,28 +85,28 @@ def _tree_bytes(top):
     return {p.relative_to(top): p.read_bytes() for p in top.rglob("*") if p.is_file()}
 
 
-def test_named_run_leaves_the_book_tree_alone(root, built, tmp_path):
+def test_named_run_leaves_the_book_tree_alone(root, tree, tmp_path):
     """`run: {name: ...}` in an overlay builds under results/<name>/ (logs/<name>/, benchmarks/<name>/)
     with the changed value, and the default run's results/ stays byte-identical."""
     cfg = (root / "tests" / "config" / "config.yaml").read_text()
     overlay = tmp_path / "stiffer.yaml"
     overlay.write_text(cfg.replace("symmetric: {n_elements: 12}", "symmetric: {n_elements: 12, EI_y: 600.0}")
                        + "\nrun: {name: stiffer_beam}\n")
-    before = _tree_bytes(built / "results")
-    _snakemake(root, built, "--cores", "2", "results/stiffer_beam/tables/table_3_2.csv", configfile=overlay)
-    after = {k: v for k, v in _tree_bytes(built / "results").items() if k.parts[0] != "stiffer_beam"}
+    before = _tree_bytes(tree / "results")
+    _snakemake(root, tree, "--cores", "2", "results/stiffer_beam/tables/table_3_2.csv", configfile=overlay)
+    after = {k: v for k, v in _tree_bytes(tree / "results").items() if k.parts[0] != "stiffer_beam"}
     assert after == before
-    assert (built / "logs" / "stiffer_beam" / "tables").is_dir() and (built / "benchmarks" / "stiffer_beam").is_dir()
-    book = pd.read_csv(built / "results/tables/table_3_2.csv")
-    mine = pd.read_csv(built / "results/stiffer_beam/tables/table_3_2.csv")
+    assert (tree / "logs" / "stiffer_beam" / "tables").is_dir() and (tree / "benchmarks" / "stiffer_beam").is_dir()
+    book = pd.read_csv(tree / "results/tables/table_3_2.csv")
+    mine = pd.read_csv(tree / "results/stiffer_beam/tables/table_3_2.csv")
     assert len(mine) == len(book) and not np.allclose(mine["value"], book["value"], equal_nan=True)
-    assert "Nothing to be done" in _snakemake(root, built, "-n")          # the default run is still up to date
+    assert "Nothing to be done" in _snakemake(root, tree, "-n")          # the default run is still up to date
 
 
-def test_rerun_gives_identical_datasets(root, built):
-    path = built / "results/modal/beam_example_3.h5"
+def test_rerun_gives_identical_datasets(root, tree):
+    path = tree / "results/modal/beam_example_3.h5"
     before = load(path)
-    _snakemake(root, built, "--cores", "1", "--forcerun", "modal_sweep", "--until", "modal_sweep",
+    _snakemake(root, tree, "--cores", "1", "--forcerun", "modal_sweep", "--until", "modal_sweep",
                "results/modal/beam_example_3.h5")
     after = load(path)
     for key in ("modes/lam", "modes/Phi", "modes/Psi", "modes/frequency", "modes/branch"):
