@@ -108,8 +108,9 @@ def smc_spacecraft_rhs(t, x, out, P):
     _law(x, P)
     for i in range(3):
         P.tau[i] = P.law[0, i]
-    rhs_core(x, P.g0 + P.rate * t, P.rate, 0.0, P.fo, P.tau, 0, P.spare, P.F, P.Gm, P.KW, P.fc, P.g10, P.lam2,
-             P.cd, out, P.ws)
+    # mode an int64, not the literal 0: the rhs_core compiled for every other caller
+    rhs_core(x, P.g0 + P.rate * t, P.rate, 0.0, P.fo, P.tau, np.int64(0), P.spare, P.F, P.Gm, P.KW, P.fc, P.g10,
+             P.lam2, P.cd, out, P.ws)
     if P.adapt[0] != 0.0:
         for i in range(3):
             a = abs(P.law[1, i])

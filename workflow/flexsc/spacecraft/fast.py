@@ -250,7 +250,8 @@ def prescribed_torques(ts, X, coef, tdt, fo, g0, rate, F, Gm, KW, fc, g10, lam2,
         for j in range(3):
             a[j] = coef[k, 0, j]
         tau = np.zeros(3)
-        rhs_core(X[i], g0 + rate * t, rate, 0.0, fo, tau, 2, a, F, Gm, KW, fc, g10, lam2, cd, out, ws)
+        # mode an int64, not the literal 2: numba would compile rhs_core once more for a literal
+        rhs_core(X[i], g0 + rate * t, rate, 0.0, fo, tau, np.int64(2), a, F, Gm, KW, fc, g10, lam2, cd, out, ws)
         for j in range(3):
             T[i, j] = tau[j]
     return T

@@ -266,8 +266,8 @@ def compiled_backend_check(model: SpacecraftModel, t_end: float = 2.0, rtol: flo
                                                             atol=atol)
         # prescribed platform acceleration a on one interval: the compiled inverse dynamics
         a = np.array([[1e-3, -2e-3, 5e-4]])
-        tau = fast.prescribed_torques(t, runs["reference"], np.ascontiguousarray(a[:, None, :]), float(t_end), 1.0,
-                                      g0, rate, *model.fast_arrays())
+        tau = fast.prescribed_torques(t, np.ascontiguousarray(runs["reference"]), np.ascontiguousarray(a[:, None, :]),
+                                      float(t_end), 1.0, g0, rate, *model.fast_arrays())   # C order: one compiled kernel
     ref = runs["reference"]
     peak = np.maximum(np.abs(ref).max(axis=0), 1e-300)
     out = {k: float((np.abs(v - ref) / peak).max()) for k, v in runs.items() if k != "reference"}

@@ -297,8 +297,9 @@ def _run_twin_fast(plant, controller, inst: Instruments, setup: TwinSetup) -> di
         raise ValueError(f"twin fast backend: no compiled form of {type(controller).__name__}; use backend reference")
     args = (np.ascontiguousarray(Phi), np.ascontiguousarray(Gam), z, nt, dt, int(setup.record_every),
             np.asarray(plant.root_strain, float), np.asarray(plant.tip, float), n, nch, noise)
+    # every array C-contiguous (Bd of discrete_ppf is a strided column): one compiled twin_loop for all cases
     kw = dict(mode=mode, tau_seq=np.asarray(tau_seq, float), smc=smc, target=target, Ad=np.ascontiguousarray(Ad),
-              Bd=np.asarray(Bd, float), Cv=Cv, nc=int(nc), drag_quadratic=float(setup.drag_quadratic), **iv)
+              Bd=np.ascontiguousarray(Bd, float), Cv=Cv, nc=int(nc), drag_quadratic=float(setup.drag_quadratic), **iv)
     from ..core.kernel_lock import call_kernel
     from . import twin_fast
     R, RV, RE = call_kernel(twin_loop, twin_fast.__file__, *args, **kw)
