@@ -67,10 +67,10 @@ def expect_config_error(cfg, schema, path, value, words, root_key=None):
 @pytest.fixture(scope="session")
 def reduced_build(root, tmp_path_factory, request):
     """The whole workflow on the reduced config (tests/config/config.yaml) in a temp directory,
-    built once per test session and read, never changed, by the tests that use it (the cluster,
-    report and stage-table tests; a test that runs Snakemake in the tree takes
-    ``reduced_build_copy``).  Under pytest-xdist the workers share it: the first to ask builds
-    it (``--cores 2``) under an exclusive lock and the others wait on the lock."""
+    built once per test session and read, never changed, by the tests that use it (the cluster
+    and stage-table tests; a test that runs Snakemake in the tree takes ``reduced_build_copy``).
+    Under pytest-xdist the workers share it: the first to ask builds it (``--cores 2``) under an
+    exclusive lock and the others wait on the lock."""
     import fcntl
     import subprocess
     import sys
