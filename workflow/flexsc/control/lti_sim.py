@@ -4,12 +4,15 @@ A linear time-invariant system z' = A z + B f with f held constant over each ste
 (zero-order hold) is advanced exactly by z_{k+1} = Ad z_k + Bd f_k with
 [[Ad, Bd], [0, I]] = expm([[A, B], [0, 0]] dt).  Complex modal states stay complex; the
 physical outputs are their real parts (exactly real up to round-off for conjugate-structured
-states).
+states).  The step recursion is a compiled loop (numba; an LTI run of the testbed's 1 kHz
+records has 60 000 steps, each a small matrix-vector product that numpy would dispatch from
+Python).
 """
 from __future__ import annotations
 
 import numpy as np
 import scipy.linalg as la
+from numba import njit
 
 from ..core.errors import NumericalFailure
 
@@ -25,15 +28,27 @@ def zoh(A, B, dt):
     return X[:n, :n], X[:n, n:]
 
 
+@njit(cache=True)
+def _zoh_recursion(Ad, Bf, Z):
+    """Z[k + 1] = Ad Z[k] + Bf[k] for k = 0..len(Bf) - 1, in place (Z[0] the initial state)."""
+    n = Ad.shape[0]
+    for k in range(Bf.shape[0]):
+        for i in range(n):
+            acc = Ad[i, 0] * Z[k, 0]
+            for j in range(1, n):
+                acc += Ad[i, j] * Z[k, j]
+            Z[k + 1, i] = acc + Bf[k, i]
+
+
 def simulate_lti(A, B, z0, f, dt):
     """States at t_k = k dt, k = 0..len(f): f is (n_steps, m), held over each step."""
     Ad, Bd = zoh(A, B, dt)
     f = np.asarray(f)
-    Z = np.empty((f.shape[0] + 1, A.shape[0]), dtype=np.result_type(Ad, Bd, z0))
+    dtype = np.result_type(Ad, Bd, z0, float)
+    Z = np.empty((f.shape[0] + 1, A.shape[0]), dtype=dtype)
     Z[0] = z0
-    Bf = f @ Bd.T
-    for k in range(f.shape[0]):
-        Z[k + 1] = Ad @ Z[k] + Bf[k]
+    # one kernel signature per dtype (float64, complex128): every array of the recursion alike
+    _zoh_recursion(np.ascontiguousarray(Ad, dtype), np.ascontiguousarray(f @ Bd.T, dtype), Z)
     if not np.all(np.isfinite(Z)):
         bad = int(np.flatnonzero(~np.isfinite(Z).all(axis=1))[0])
         raise NumericalFailure(f"LTI simulation: non-finite state at step {bad} of {f.shape[0]} "
