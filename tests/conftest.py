@@ -1,4 +1,6 @@
 import copy
+import re
+import subprocess
 import sys
 from pathlib import Path
 
@@ -49,6 +51,36 @@ def smart_beam_cfg(default_config):
     return c
 
 
+def run_snakemake(checkout, workdir, *args, configfiles=None, timeout=600, check=True):
+    """``python -m snakemake *args`` on ``checkout``'s Snakefile in ``workdir`` (made if missing; also
+    the current directory) with ``configfiles`` (default: the checkout's reduced config, tests/config/config.yaml).
+    The options and targets go first: --configfile takes several values and would swallow them.
+    Returns the CompletedProcess; with ``check``, a non-zero return code fails the test with the
+    command and the end of its output."""
+    configfiles = configfiles or [checkout / "tests" / "config" / "config.yaml"]
+    cmd = [sys.executable, "-m", "snakemake", *map(str, args), "-s", str(checkout / "Snakefile"),
+           "--directory", str(workdir), "--configfile", *map(str, configfiles)]
+    Path(workdir).mkdir(parents=True, exist_ok=True)
+    run = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout)
+    assert not check or run.returncode == 0, f"{' '.join(cmd)}\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}"
+    return run
+
+
+def snakemake_output(*args, **kwargs) -> str:
+    """stdout + stderr of :func:`run_snakemake` (which must succeed)."""
+    run = run_snakemake(*args, **kwargs)
+    return run.stdout + run.stderr
+
+
+def planned_jobs(text: str) -> dict:
+    """{rule: jobs} of a Snakemake dry run's "Job stats" (``-n --quiet rules`` or ``-n``); {} when
+    it has nothing to do."""
+    if "Nothing to be done" in text:
+        return {}
+    stats = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", stats, re.M)}
+
+
 def expect_config_error(cfg, schema, path, value, words, root_key=None):
     """Set cfg[root_key][path...] = value in a copy and check that validation fails with
     every one of ``words`` in the message."""
@@ -72,8 +104,6 @@ def reduced_build(root, tmp_path_factory, request):
     Under pytest-xdist the workers share it: the first to ask builds it (``--cores 2``) under an
     exclusive lock and the others wait on the lock."""
     import fcntl
-    import subprocess
-    import sys
 
     shared = tmp_path_factory.getbasetemp()
     if hasattr(request.config, "workerinput"):
@@ -83,10 +113,8 @@ def reduced_build(root, tmp_path_factory, request):
         fcntl.flock(lock, fcntl.LOCK_EX)       # released when the file closes
         if not status.is_file():
             work.mkdir()
-            cmd = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(work),
-                   "--configfile", str(root / "tests" / "config" / "config.yaml"), "--cores", "2"]
             try:
-                run = subprocess.run(cmd, capture_output=True, text=True, timeout=1800)
+                run = run_snakemake(root, work, "--cores", "2", timeout=1800, check=False)
             except subprocess.TimeoutExpired as err:    # the waiting workers fail too, with the reason
                 status.write_text(f"timed out after {err.timeout} s")
                 raise

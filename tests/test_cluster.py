@@ -6,33 +6,18 @@ detached process started from its jobscript) gives the same HDF5 datasets and CS
 reduced build: the jobs share no hidden state.  And ``snakemake -n --profile workflow/profiles/slurm`` parses
 and plans the whole reduced workflow (the SLURM plugin is in the test extras)."""
 import re
-import subprocess
-import sys
 
 import h5py
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import planned_jobs, snakemake_output
 
 SLICE = ["results/tables/table_3_2.csv", "results/tables/table_3_4.csv", "results/tables/hub_plate_parameters.csv",
          "results/sim/smc_hub_plate.h5", "results/montecarlo/twin_smc/summary.csv"]
 SLICE_JOBS = {"mesh_beam": 2, "modal_sweep": 2, "table_3_2": 1, "table_3_4": 1, "mesh_hub_plate": 1,
               "modal_hub_plate": 1, "hub_plate_parameters": 1, "smc_hub_plate": 1, "coupling_plant": 1,
               "testbed_sim": 1, "montecarlo_chunk": 2, "montecarlo_gather": 1}
-
-
-def _snakemake(root, workdir, *args, timeout=600):
-    # targets and options first: --configfile takes several values and would swallow the targets
-    cmd = [sys.executable, "-m", "snakemake", *args, "-s", str(root / "Snakefile"), "--directory", str(workdir),
-           "--configfile", str(root / "tests" / "config" / "config.yaml")]
-    run = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=workdir)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
-    return run.stdout + run.stderr
-
-
-def _planned(text):
-    stats = text.split("Job stats:")[1].split("total")[0]
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", stats, re.M)}
 
 
 def _datasets(path):
@@ -49,9 +34,9 @@ def test_cluster_executor_matches_local_run(root, reduced_build, tmp_path):
     built again, from nothing, through the executor."""
     local, cluster = reduced_build, tmp_path / "cluster"
     cluster.mkdir()
-    assert _planned(_snakemake(root, cluster, *SLICE, "-n", "--quiet", "rules")) == SLICE_JOBS
-    out = _snakemake(root, cluster, *SLICE, "--profile", str(root / "workflow" / "profiles" / "local-cluster"),
-                     "--seconds-between-status-checks", "1")
+    assert planned_jobs(snakemake_output(root, cluster, *SLICE, "-n", "--quiet", "rules")) == SLICE_JOBS
+    out = snakemake_output(root, cluster, *SLICE, "--profile", str(root / "workflow" / "profiles" / "local-cluster"),
+                           "--seconds-between-status-checks", "1")
     # every job was submitted through the executor as its own process (external job id = its pid)
     assert "Provided remote nodes" in out, out[-2000:]
     pids = re.findall(r"Submitted job \d+ with external jobid '(\d+)'", out)
@@ -74,8 +59,8 @@ def test_cluster_executor_matches_local_run(root, reduced_build, tmp_path):
 def test_slurm_profile_dry_run(root, tmp_path):
     pytest.importorskip("snakemake_executor_plugin_slurm",
                         reason="the optional SLURM executor plugin (pip install -e '.[slurm]')")
-    out = _snakemake(root, tmp_path, "-n", "--quiet", "rules", "--profile",
-                     str(root / "workflow" / "profiles" / "slurm"), timeout=120)
-    jobs = _planned(out)
+    out = snakemake_output(root, tmp_path, "-n", "--quiet", "rules", "--profile",
+                           str(root / "workflow" / "profiles" / "slurm"), timeout=120)
+    jobs = planned_jobs(out)
     assert jobs["all"] == 1 and sum(jobs.values()) > 100
     assert not any((tmp_path / d).exists() for d in ("results", "logs"))     # planned, nothing run

@@ -2,12 +2,10 @@
 build: each builds with changed results (the table it should move does move: no silent no-op) or
 is refused at parse time naming its key (the refusals are the CASES of
 tests/test_parse_time_validation.py).  Each runs in its own copy of the session's build."""
-import subprocess
-import sys
-
 import pandas as pd
 import pytest
 import yaml
+from conftest import snakemake_output
 
 pytestmark = pytest.mark.integration
 
@@ -32,12 +30,6 @@ OVERLAYS = {
 }
 
 
-def _run(root, workdir, overlay_path, *targets):
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(workdir),
-           "--configfile", str(root / "tests" / "config" / "config.yaml"), str(overlay_path), "--cores", "2", *targets]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
-
-
 def _numbers(df, columns):
     return df[[c for c in columns if c in df.columns]].apply(pd.to_numeric, errors="coerce")
 
@@ -48,9 +40,8 @@ def test_overlay_builds_with_changed_results(root, reduced_build_copy, tmp_path,
     build = reduced_build_copy
     path = tmp_path / f"{name}.yaml"
     path.write_text(yaml.safe_dump({**overlay, "run": {"name": f"overlay_{name}"}}))
-    run = _run(root, build, path, f"results/overlay_{name}/{table}")
-    out = run.stdout + run.stderr
-    assert run.returncode == 0, out[-3000:]
+    out = snakemake_output(root, build, "--cores", "2", f"results/overlay_{name}/{table}", timeout=900,
+                           configfiles=[root / "tests" / "config" / "config.yaml", path])
     assert "Traceback" not in out
     book = pd.read_csv(build / "results" / table)
     mine = pd.read_csv(build / "results" / f"overlay_{name}" / table)

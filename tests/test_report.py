@@ -12,13 +12,12 @@ to a directory where the reduced config was built in full (``snakemake --cores 2
 DIR --configfile tests/config/config.yaml``) to check the report of every default target.
 """
 import os
-import subprocess
-import sys
 import zipfile
 from pathlib import Path
 
 import pytest
 import yaml
+from conftest import run_snakemake
 
 ROOT = Path(__file__).resolve().parents[1]
 TEST_CONFIG = ROOT / "tests" / "config" / "config.yaml"
@@ -112,14 +111,6 @@ def test_multi_output_caption_names_each_file():
     assert "fig_6_8.png" in html and "fig_6_9.png" in html
 
 
-def _snakemake(workdir, *args, timeout=600):
-    cmd = [sys.executable, "-m", "snakemake", "--directory", str(workdir), "--configfile", str(TEST_CONFIG),
-           *args]
-    run = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=timeout)
-    assert run.returncode == 0, f"{' '.join(cmd)}\n{run.stdout[-3000:]}\n{run.stderr[-3000:]}"
-    return run
-
-
 def _report_names(report_zip):
     with zipfile.ZipFile(report_zip) as z:
         names = z.namelist()
@@ -130,9 +121,9 @@ def _report_names(report_zip):
 @pytest.mark.integration
 def test_report_of_a_built_subset(tmp_path):
     work = tmp_path / "build"
-    _snakemake(work, "--cores", "2", *SUBSET)
+    run_snakemake(ROOT, work, "--cores", "2", *SUBSET)
     report = tmp_path / "report.zip"
-    _snakemake(work, "--report", str(report), *SUBSET)
+    run_snakemake(ROOT, work, "--report", str(report), *SUBSET)
     names, text = _report_names(report)
     for target in SUBSET:  # the zip holds report/data/raw/<id>/<file name>
         assert any(n.endswith("/" + Path(target).name) for n in names), (target, names[:20])
@@ -155,7 +146,7 @@ def test_report_of_a_full_reduced_build(tmp_path, request):
     finally:
         os.chdir(cwd)
     report = tmp_path / "report.zip"
-    _snakemake(build, "--report", str(report))
+    run_snakemake(ROOT, build, "--report", str(report))
     names, _ = _report_names(report)
     expected = _book_results(targets) + ["results/validation/index.html"]
     missing = [t for t in expected if not any(n.endswith("/" + Path(t).name) for n in names)]

@@ -13,6 +13,7 @@ import textwrap
 from pathlib import Path
 
 import pytest
+from conftest import planned_jobs, snakemake_output
 
 pytestmark = pytest.mark.integration
 
@@ -38,16 +39,7 @@ def _run(cmd, cwd, timeout=300):
 
 
 def _snakemake(checkout, *args):
-    # args first: --configfile and --quiet take several values and would swallow the targets
-    return _run([sys.executable, "-m", "snakemake", *args, "-s", str(checkout / "Snakefile"), "--directory",
-                 str(checkout), "--configfile", str(checkout / "tests" / "config" / "config.yaml")], checkout)
-
-
-def _planned(text):
-    if "Nothing to be done" in text:
-        return {}
-    stats = text.split("Job stats:")[1].split("total")[0]
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", stats, re.M)}
+    return snakemake_output(checkout, checkout, *args, timeout=300)
 
 
 def _rule_scripts(checkout):
@@ -77,7 +69,7 @@ def checkout(root, tmp_path_factory):
             (dst / rel).parent.mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, dst / rel)
     _snakemake(dst, "--cores", "2", *TARGETS)
-    assert _planned(_snakemake(dst, *TARGETS, "-n", "--quiet", "rules")) == {}
+    assert planned_jobs(_snakemake(dst, *TARGETS, "-n", "--quiet", "rules")) == {}
     return dst
 
 
@@ -115,7 +107,7 @@ def test_module_edit_plans_exactly_its_importers(checkout, module):
     path = checkout / "workflow" / Path(*module.split(".")).with_suffix(".py")
     with _appended(path, "\n_STALENESS_TEST_EDIT = 1\n"):
         out = _snakemake(checkout, *TARGETS, "-n")
-    jobs, reasons = _planned(out), _reasons(out)
+    jobs, reasons = planned_jobs(out), _reasons(out)
     assert set(jobs) == downstream and all(n == 1 for n in jobs.values()), (jobs, importers)
     assert reasons.keys() == jobs.keys()
     for rule, reason in reasons.items():
@@ -123,7 +115,7 @@ def test_module_edit_plans_exactly_its_importers(checkout, module):
             assert reason.startswith("Input files updated by another job"), (rule, reason)
         else:
             assert rule in importers and reason.startswith("Params have changed"), (rule, reason)
-    assert _planned(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}    # edit undone: up to date
+    assert planned_jobs(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}    # edit undone: up to date
 
 
 def test_unrelated_module_edit_plans_nothing(checkout):
@@ -131,11 +123,11 @@ def test_unrelated_module_edit_plans_nothing(checkout):
     scripts = _rule_scripts(checkout)
     assert not any(module in _imports(scripts[r], checkout) for r in BUILT_RULES)
     with _appended(checkout / "workflow" / "flexsc" / "testbed" / "twin.py", "\n_STALENESS_TEST_EDIT = 1\n"):
-        assert _planned(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}
+        assert planned_jobs(_snakemake(checkout, *TARGETS, "-n", "--quiet", "rules")) == {}
 
 
 def _relocated_plan(tree):
-    return _planned(_snakemake(tree, *TARGETS, "-n", "--quiet", "rules"))
+    return planned_jobs(_snakemake(tree, *TARGETS, "-n", "--quiet", "rules"))
 
 
 def test_copied_or_moved_tree_plans_nothing(checkout, tmp_path):

@@ -9,23 +9,11 @@ import sys
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import planned_jobs, run_snakemake, snakemake_output
 
 from flexsc.io.artefacts import load
 
 pytestmark = pytest.mark.integration
-
-
-def _snakemake(root, workdir, *args, configfile=None):
-    cmd = [sys.executable, "-m", "snakemake", "-s", str(root / "Snakefile"), "--directory", str(workdir),
-           "--configfile", str(configfile or root / "tests" / "config" / "config.yaml"), *args]
-    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
-    return run.stdout + run.stderr
-
-
-def _planned_jobs(text):
-    stats = text.split("Job stats:")[1].split("total")[0]
-    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", stats, re.M)}
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +50,7 @@ def test_tables_agree_with_the_book(built):
 
 
 def test_nothing_to_do_on_second_call(root, tree):
-    out = _snakemake(root, tree, "-n")
+    out = snakemake_output(root, tree, "-n")
     assert "Nothing to be done" in out
 
 
@@ -70,7 +58,7 @@ def test_beam_change_reruns_only_that_beam(root, tree, tmp_path):
     cfg = (root / "tests" / "config" / "config.yaml").read_text()
     changed = tmp_path / "changed.yaml"
     changed.write_text(cfg.replace("example_3: {n_elements: 12}", "example_3: {n_elements: 12, EI_y: 190.0}"))
-    jobs = _planned_jobs(_snakemake(root, tree, "-n", "--quiet", "rules", configfile=changed))
+    jobs = planned_jobs(snakemake_output(root, tree, "-n", "--quiet", "rules", configfiles=[changed]))
     # the errata table reads every Table 3.1 beam, so it depends on this one too; the validation report
     # (rule validation_report) reads every results table, so also Table 3.4; Example III is the smart
     # beam's host (smart_beam.beam), so the chapter-4 chain reruns as well, and nothing else
@@ -93,21 +81,21 @@ def test_named_run_leaves_the_book_tree_alone(root, tree, tmp_path):
     overlay.write_text(cfg.replace("symmetric: {n_elements: 12}", "symmetric: {n_elements: 12, EI_y: 600.0}")
                        + "\nrun: {name: stiffer_beam}\n")
     before = _tree_bytes(tree / "results")
-    _snakemake(root, tree, "--cores", "2", "results/stiffer_beam/tables/table_3_2.csv", configfile=overlay)
+    run_snakemake(root, tree, "--cores", "2", "results/stiffer_beam/tables/table_3_2.csv", configfiles=[overlay])
     after = {k: v for k, v in _tree_bytes(tree / "results").items() if k.parts[0] != "stiffer_beam"}
     assert after == before
     assert (tree / "logs" / "stiffer_beam" / "tables").is_dir() and (tree / "benchmarks" / "stiffer_beam").is_dir()
     book = pd.read_csv(tree / "results/tables/table_3_2.csv")
     mine = pd.read_csv(tree / "results/stiffer_beam/tables/table_3_2.csv")
     assert len(mine) == len(book) and not np.allclose(mine["value"], book["value"], equal_nan=True)
-    assert "Nothing to be done" in _snakemake(root, tree, "-n")          # the default run is still up to date
+    assert "Nothing to be done" in snakemake_output(root, tree, "-n")          # the default run is still up to date
 
 
 def test_rerun_gives_identical_datasets(root, tree):
     path = tree / "results/modal/beam_example_3.h5"
     before = load(path)
-    _snakemake(root, tree, "--cores", "1", "--forcerun", "modal_sweep", "--until", "modal_sweep",
-               "results/modal/beam_example_3.h5")
+    run_snakemake(root, tree, "--cores", "1", "--forcerun", "modal_sweep", "--until", "modal_sweep",
+                  "results/modal/beam_example_3.h5")
     after = load(path)
     for key in ("modes/lam", "modes/Phi", "modes/Psi", "modes/frequency", "modes/branch"):
         np.testing.assert_array_equal(before[key], after[key])
