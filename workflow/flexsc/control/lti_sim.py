@@ -15,6 +15,7 @@ import scipy.linalg as la
 from numba import njit
 
 from ..core.errors import NumericalFailure
+from ..core.kernel_lock import call_kernel
 
 __all__ = ["zoh", "simulate_lti", "envelope_reduction", "impulse_load", "random_load", "random_tip_load",
            "open_closed_responses"]
@@ -48,7 +49,7 @@ def simulate_lti(A, B, z0, f, dt):
     Z = np.empty((f.shape[0] + 1, A.shape[0]), dtype=dtype)
     Z[0] = z0
     # one kernel signature per dtype (float64, complex128): every array of the recursion alike
-    _zoh_recursion(np.ascontiguousarray(Ad, dtype), np.ascontiguousarray(f @ Bd.T, dtype), Z)
+    call_kernel(_zoh_recursion, __file__, np.ascontiguousarray(Ad, dtype), np.ascontiguousarray(f @ Bd.T, dtype), Z)
     if not np.all(np.isfinite(Z)):
         bad = int(np.flatnonzero(~np.isfinite(Z).all(axis=1))[0])
         raise NumericalFailure(f"LTI simulation: non-finite state at step {bad} of {f.shape[0]} "
