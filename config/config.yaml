@@ -629,6 +629,9 @@ testbed:
       omega_c_scale: [0.2, 5.0]   # 1, family single: search range of Omega_c / Omega_1 (searched in log)
       zeta_c: [0.02, 2.0]      # 1, family single: search range of the filter's damping ratio
       de: {seed: 7402, popsize: 12, maxiter: 300, tol: 1.0e-4}   # -, 1, 1, 1: scipy differential_evolution; not converged fails the rule
+  wheel_lag_study:             # 7.4 evidence: the in-slew strain against the wheel's torque lag (table testbed_7_4_wheel_lag.csv)
+    cases: [smc, smc_ppf]      # -, twin cases of kind smc: without PPF (the reference of the ratios), then with PPF
+    time_constant: [0.05, 0.2, 0.5, 1.0, 2.0]   # s, wheel torque lags (instruments.wheel.time_constant, 0.05 nominal), (0, 5]
   ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}
   trend_window: 2.0            # s
   reached_frac: 0.01           # 1

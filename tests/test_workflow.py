@@ -189,7 +189,7 @@ def test_every_results_table_is_checked(built):
                "hub_plate_convergence", "attitude_metrics", "table_6_2", "coupling_metrics", "testbed_metrics",
                "sec_4_3_2_readings", "sec_4_3_2_book_rule", "sec_4_3_2_speed_cases", "sec_4_3_2_book_gains",
                "coupling_attitude_law_study", "testbed_7_3_sensitivity", "testbed_7_4_oscillation_windows",
-               "testbed_7_4_ppf_first_swing"}
+               "testbed_7_4_ppf_first_swing", "testbed_7_4_wheel_lag"}
     tables = {p.stem for p in (built / "results" / "tables").glob("*.csv")}
     assert tables == checked, (tables - checked, checked - tables)
 
@@ -454,6 +454,16 @@ def test_chapter_4_and_7_studies(built):
     for ideal, metric in (("osc_during_ratio", "root_strain_oscillation_during_microstrain"),
                           ("strain_during_ratio", "root_strain_amplitude_during_microstrain")):
         assert row[ideal] == pytest.approx(tm.loc["smc_ppf", metric] / tm.loc["smc", metric], rel=0.1)
+    # the wheel-lag study at the nominal lag is the twin cases' own runs; its ratios are to SMC alone
+    wl = pd.read_csv(t / "testbed_7_4_wheel_lag.csv")
+    assert len(wl) == 5 * 2 * 3 and set(wl.case) == {"smc", "smc_ppf"}
+    nominal = wl[wl.time_constant_s == 0.05].pivot(index="case", columns="metric", values="value")
+    for case in ("smc", "smc_ppf"):
+        for metric in nominal.columns:
+            assert nominal.loc[case, metric] == pytest.approx(tm.loc[case, metric], rel=1e-9)
+    ref = wl[wl.case == "smc"].set_index(["time_constant_s", "metric"]).value
+    mine = wl[wl.case == "smc_ppf"].set_index(["time_constant_s", "metric"])
+    np.testing.assert_allclose(mine.ratio, mine.value / ref.loc[mine.index], rtol=1e-9)
     # the PPF design (coupling.ppf.criterion free_hub_energy): the chosen kappa_s has the least plate
     # energy under a hub torque among the feasible ones, below the loop without PPF
     tr = load(built / "results" / "coupling" / "plant.h5")["ppf_tradeoff"]

@@ -187,8 +187,33 @@ rule testbed_ppf_first_swing:
     script:
         "../scripts/testbed_ppf_first_swing.py"
 
+
+rule testbed_wheel_lag:
+    input:
+        plant=results("coupling/plant.h5"),
+    output:
+        report_file(results("tables/testbed_7_4_wheel_lag.csv")),
+    params:
+        caption=report_caption(results("tables/testbed_7_4_wheel_lag.csv")),
+        cfg={**{k: TESTBED[k] for k in TESTBED_RUN_KEYS + TESTBED_KIND_KEYS["smc"]},
+             "cases": {c: TESTBED["cases"][c] for c in TESTBED["wheel_lag_study"]["cases"]}},
+        study=TESTBED["wheel_lag_study"],
+    log:
+        logs("tables/testbed_7_4_wheel_lag.log"),
+    benchmark:
+        benchmarks("tables/testbed_7_4_wheel_lag.tsv")
+    resources:
+        mem_mb=500,
+        runtime=3,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/testbed_wheel_lag.py"
+
+
 TARGETS["testbed"] = ([results("tables/testbed_metrics.csv"), results("figures/fig_7_1.png"),
                        results("tables/testbed_7_3_sensitivity.csv"), results("figures/testbed_7_3_sensitivity.png"),
                        results("tables/testbed_7_4_oscillation_windows.csv"),
-                       results("tables/testbed_7_4_ppf_first_swing.csv")]
+                       results("tables/testbed_7_4_ppf_first_swing.csv"), results("tables/testbed_7_4_wheel_lag.csv")]
                       + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)])

@@ -337,7 +337,7 @@ properties:
     description: "Digital twin of the air-bearing testbed (book chapter 7, Table 7.1; docs/coupling_testbed.md)"
     additionalProperties: false
     required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, sensitivity,
-               oscillation_windows, ppf_first_swing, ideal_solver, trend_window, reached_frac, cases]
+               oscillation_windows, ppf_first_swing, wheel_lag_study, ideal_solver, trend_window, reached_frac, cases]
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
@@ -502,6 +502,14 @@ properties:
                   popsize: {type: integer, minimum: 2, maximum: 1000, unit: "1", source: "invented: optimiser setting", description: "population size (times the number of parameters)"}
                   maxiter: {type: integer, minimum: 1, maximum: 100000, unit: "1", source: "invented: optimiser setting", description: "generations; not converged within them fails the rule"}
                   tol: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "1", source: "invented: optimiser setting", description: "relative tolerance of the convergence test"}
+      wheel_lag_study:
+        type: object
+        description: "the 7.4 in-slew strain of attitude control alone and with PPF against the wheel's torque lag: does the first swing that the PPF cannot halve hang on the invented lag"
+        additionalProperties: false
+        required: [cases, time_constant]
+        properties:
+          cases: {type: array, minItems: 2, maxItems: 2, items: {type: string}, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "two twin cases of kind smc: without PPF (the reference), then with PPF"}
+          time_constant: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "wheel torque lags (instruments.wheel.time_constant) of the study, (0, 5]"}
       ideal_solver:
         type: object
         additionalProperties: false

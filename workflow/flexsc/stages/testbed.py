@@ -3,6 +3,7 @@
 ideal simulation of 7.4.3, and their metrics (the same metric functions as the coupling stage)."""
 from __future__ import annotations
 
+import copy
 import math
 
 import numpy as np
@@ -19,7 +20,7 @@ from . import coupling as stc
 
 __all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
            "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS",
-           "ppf_first_swing_rows", "optimise_first_swing_ppf"]
+           "ppf_first_swing_rows", "optimise_first_swing_ppf", "wheel_lag_rows", "WHEEL_LAG_METRICS"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -80,6 +81,12 @@ def check_testbed(cfg: dict) -> None:
         lo, hi = fsw["optimised"][key]
         if not lo < hi:
             _err(f"testbed.ppf_first_swing.optimised.{key}", [lo, hi], "[min, max] with min < max")
+    wl = cfg["wheel_lag_study"]["cases"]
+    for name, ppf in zip(wl, (False, True)):
+        c = cfg["cases"].get(name)
+        if c is None or c["kind"] != "smc" or bool(c.get("ppf", False)) != ppf or c.get("ideal", False):
+            _err("testbed.wheel_lag_study.cases", wl, "[a twin case of kind smc without PPF, one with PPF] of testbed.cases, "
+                 "neither ideal")
     fr = sens["frequency_scale"]
     if not fr["min"] < 1.0 < fr["max"]:
         _err("testbed.sensitivity.frequency_scale", fr, "min < 1 < max (the design plant inside the range)")
@@ -250,6 +257,33 @@ def sensitivity_rows(cfg: dict, plant, case: str) -> list[dict]:
             for m in SENSITIVITY_METRICS:
                 rows.append({"case": case, "frequency_scale": float(f), "zeta": float(z), "metric": m,
                              "value": vals[m]["value"], "unit": vals[m]["unit"]})
+    return rows
+
+
+WHEEL_LAG_METRICS = ("root_strain_oscillation_during_microstrain", "root_strain_amplitude_during_microstrain",
+                     "attitude_reached_s")
+
+
+def wheel_lag_rows(cfg: dict, plant, ppf_design: cp.PPF, study: dict) -> list[dict]:
+    """Does the 7.4 first swing, which no PPF halves, hang on the wheel's invented torque lag?  Config
+    ``testbed.wheel_lag_study``: the twin cases ``study["cases"]`` (SMC alone, then SMC + PPF, the
+    design ``ppf_design``) run with every wheel time constant of ``study["time_constant"]`` (s),
+    every other value of ``cfg`` as configured (the nominal lag gives the cases' own runs).  A slower
+    torque rise excites a smaller first swing.  Rows: time_constant_s, case, metric
+    (:data:`WHEEL_LAG_METRICS`, :func:`case_metrics`), value, unit and ratio, the value over the
+    first case's at the same lag."""
+    ref, with_ppf = study["cases"]
+    rows = []
+    for tc in study["time_constant"]:
+        c = copy.deepcopy(cfg)
+        c["instruments"]["wheel"]["time_constant"] = float(tc)
+        vals = {case: {r["metric"]: r for r in case_metrics(c, case, run_case(c, plant, case, ppf_design), plant, {})}
+                for case in (ref, with_ppf)}
+        for case in (ref, with_ppf):
+            for m in WHEEL_LAG_METRICS:
+                v = vals[case][m]
+                rows.append({"time_constant_s": float(tc), "case": case, "metric": m, "value": v["value"],
+                             "unit": v["unit"], "ratio": v["value"] / vals[ref][m]["value"]})
     return rows
 
 
