@@ -195,7 +195,8 @@ rule testbed_wheel_lag:
         report_file(results("tables/testbed_7_4_wheel_lag.csv")),
     params:
         caption=report_caption(results("tables/testbed_7_4_wheel_lag.csv")),
-        cfg={**{k: TESTBED[k] for k in TESTBED_RUN_KEYS + TESTBED_KIND_KEYS["smc"]},
+        # a twin run's config (both cases are of kind smc, check_testbed) with the two cases
+        cfg={**TESTBED_CASE_CFG[TESTBED["wheel_lag_study"]["cases"][0]],
              "cases": {c: TESTBED["cases"][c] for c in TESTBED["wheel_lag_study"]["cases"]}},
         study=TESTBED["wheel_lag_study"],
     log:

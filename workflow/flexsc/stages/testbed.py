@@ -29,6 +29,12 @@ def _err(key, value, allowed):
     raise ConfigError(f"config key '{key}': {value!r}; allowed: {allowed}")
 
 
+def _is_twin_smc_case(cfg: dict, name: str, ppf: bool) -> bool:
+    """``name`` is a twin case of testbed.cases of kind smc, with PPF or not as ``ppf``, not ideal."""
+    c = cfg["cases"].get(name)
+    return c is not None and c["kind"] == "smc" and bool(c.get("ppf", False)) == ppf and not c.get("ideal", False)
+
+
 def check_testbed(cfg: dict) -> None:
     """Parse-time checks a schema cannot make (dotted key, value, allowed range)."""
     fs = cfg["sample_rate_hz"]
@@ -70,10 +76,10 @@ def check_testbed(cfg: dict) -> None:
         if name not in cfg["cases"] or cfg["cases"][name]["kind"] != "smc":
             _err("testbed.oscillation_windows.cases", name, "closed-loop cases (kind smc) of testbed.cases")
     fsw = cfg["ppf_first_swing"]
-    tc = cfg["cases"].get(fsw["torque_case"])
-    if tc is None or tc["kind"] != "smc" or tc.get("ppf", False) or tc.get("ideal", False):
+    if not _is_twin_smc_case(cfg, fsw["torque_case"], ppf=False):
         _err("testbed.ppf_first_swing.torque_case", fsw["torque_case"],
              "a twin case of testbed.cases with kind smc, ppf false, not ideal")
+    tc = cfg["cases"][fsw["torque_case"]]
     if 2 * fsw["first_window"] > tc["t_end"]:
         _err("testbed.ppf_first_swing.first_window", fsw["first_window"],
              f"<= half the t_end of case {fsw['torque_case']} ({tc['t_end'] / 2} s)")
@@ -83,8 +89,7 @@ def check_testbed(cfg: dict) -> None:
             _err(f"testbed.ppf_first_swing.optimised.{key}", [lo, hi], "[min, max] with min < max")
     wl = cfg["wheel_lag_study"]["cases"]
     for name, ppf in zip(wl, (False, True)):
-        c = cfg["cases"].get(name)
-        if c is None or c["kind"] != "smc" or bool(c.get("ppf", False)) != ppf or c.get("ideal", False):
+        if not _is_twin_smc_case(cfg, name, ppf):
             _err("testbed.wheel_lag_study.cases", wl, "[a twin case of kind smc without PPF, one with PPF] of testbed.cases, "
                  "neither ideal")
     fr = sens["frequency_scale"]
