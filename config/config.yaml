@@ -632,6 +632,10 @@ testbed:
   wheel_lag_study:             # 7.4 evidence: the in-slew strain against the wheel's torque lag (table testbed_7_4_wheel_lag.csv)
     cases: [smc, smc_ppf]      # -, twin cases of kind smc: without PPF (the reference of the ratios), then with PPF
     time_constant: [0.05, 0.2, 0.5, 1.0, 2.0]   # s, wheel torque lags (instruments.wheel.time_constant, 0.05 nominal), (0, 5]
+  voltage_bound:               # 7.4 evidence: the least in-slew strain oscillation any patch voltage leaves under the torque of
+                               # ppf_first_swing.torque_case (a linear programme, torque known in advance): testbed_7_4_voltage_bound.csv
+    hold: [0.5, 0.2, 0.1, 0.05]   # s, voltage held over each step (multiples of the twin's record step), one row each, (0, 5]
+    strain_bound: 1.5          # 1, strain during the slew at most this times the value without voltage (the 7.4 requirement), >= 1 or null
   ideal_solver: {rtol: 1.0e-8, atol: 1.0e-10, max_step: 0.05}
   trend_window: 2.0            # s
   reached_frac: 0.01           # 1

@@ -66,6 +66,7 @@ testbed:
   sensitivity: {frequency_scale: {min: 0.95, max: 1.05, n: 3}, damping: [0.005]}   # 3 plates instead of 33
   ppf_first_swing: {kappa: [0.3, 0.9], mode1_share: 3, omega_c_scale: [1.0, 1.3], zeta_c: [0.4],   # 11 PPFs instead of 411
                     optimised: {families: [single], strain_bounds: [1.5], de: {popsize: 6, tol: 1.0e-3}}}   # one optimisation instead of 4
+  voltage_bound: {hold: [0.5]}        # one linear programme instead of 4
 montecarlo:                          # Monte Carlo: 2 samples per campaign; twin_smc in chunks of 1 (gathered from 2 jobs), the others in one chunk job
   campaigns:
     twin_smc: {samples: 2, chunk: 1}

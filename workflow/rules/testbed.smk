@@ -213,8 +213,37 @@ rule testbed_wheel_lag:
         "../scripts/testbed_wheel_lag.py"
 
 
+rule testbed_voltage_bound:
+    input:
+        plant=results("coupling/plant.h5"),
+        sim=results(f"testbed/sim/{TESTBED['ppf_first_swing']['torque_case']}.h5"),
+    output:
+        report_file(results("tables/testbed_7_4_voltage_bound.csv")),
+    params:
+        caption=report_caption(results("tables/testbed_7_4_voltage_bound.csv")),
+        voltage_bound=TESTBED["voltage_bound"],
+        during=TESTBED["cases"][TESTBED["ppf_first_swing"]["torque_case"]]["during"],
+        first_window=TESTBED["ppf_first_swing"]["first_window"],
+        v_limits=TESTBED["instruments"]["amplifier"]["v_limits"],
+        zeta=TESTBED["zeta"],
+        drag=TESTBED["drag"]["viscous"],
+    log:
+        logs("tables/testbed_7_4_voltage_bound.log"),
+    benchmark:
+        benchmarks("tables/testbed_7_4_voltage_bound.tsv")
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    threads: 1
+    conda:
+        ENV
+    script:
+        "../scripts/testbed_voltage_bound.py"
+
+
 TARGETS["testbed"] = ([results("tables/testbed_metrics.csv"), results("figures/fig_7_1.png"),
                        results("tables/testbed_7_3_sensitivity.csv"), results("figures/testbed_7_3_sensitivity.png"),
                        results("tables/testbed_7_4_oscillation_windows.csv"),
-                       results("tables/testbed_7_4_ppf_first_swing.csv"), results("tables/testbed_7_4_wheel_lag.csv")]
+                       results("tables/testbed_7_4_ppf_first_swing.csv"), results("tables/testbed_7_4_wheel_lag.csv"),
+                       results("tables/testbed_7_4_voltage_bound.csv")]
                       + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)])

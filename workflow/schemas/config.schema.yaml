@@ -337,7 +337,8 @@ properties:
     description: "Digital twin of the air-bearing testbed (book chapter 7, Table 7.1; docs/coupling_testbed.md)"
     additionalProperties: false
     required: [sample_rate_hz, record_step, seed, zeta, drag, instruments, bang_bang, shaped, sensitivity,
-               oscillation_windows, ppf_first_swing, wheel_lag_study, ideal_solver, trend_window, reached_frac, cases]
+               oscillation_windows, ppf_first_swing, wheel_lag_study, voltage_bound, ideal_solver, trend_window, reached_frac,
+               cases]
     properties:
       sample_rate_hz: {type: number, minimum: 10, maximum: 20000, unit: "Hz", source: "invented: the dSPACE rate is not in the book", description: "controller rate"}
       record_step: {type: number, exclusiveMinimum: 0, maximum: 1, unit: "s", source: "invented: output step", description: "stored history step"}
@@ -510,6 +511,18 @@ properties:
         properties:
           cases: {type: array, minItems: 2, maxItems: 2, items: {type: string}, unit: "-", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "two twin cases of kind smc: without PPF (the reference), then with PPF"}
           time_constant: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "wheel torque lags (instruments.wheel.time_constant) of the study, (0, 5]"}
+      voltage_bound:
+        type: object
+        description: "the 7.4 evidence of what the patch could do at best: the least in-slew strain oscillation that any patch voltage within the amplifier's limits leaves under the torque of ppf_first_swing.torque_case, known in advance (a linear programme per hold)"
+        additionalProperties: false
+        required: [hold, strain_bound]
+        properties:
+          hold: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 5}, unit: "s", source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)", description: "voltage held over each step, one row each: multiples of the twin's record step, (0, 5]"}
+          strain_bound:
+            anyOf: [{type: number, minimum: 1, maximum: 100}, {type: "null"}]
+            unit: "1"
+            source: "invented: 7.4 evidence table (docs/coupling_testbed.md, Deviations)"
+            description: "the strain during the slew at most this times the value without voltage (1.5: the 7.4 requirement), [1, 100], or null: unbounded"
       ideal_solver:
         type: object
         additionalProperties: false

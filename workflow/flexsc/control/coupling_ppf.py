@@ -249,25 +249,36 @@ def second_order_matrices(plant, ppf: PPF | None, k_theta: float = 0.0, c_theta:
     return M, C, K
 
 
-def torque_response(plant, ppf: PPF | None, tau, dt: float, drag: float = 0.0) -> np.ndarray:
+def torque_response(plant, ppf: PPF | None, tau, dt: float, drag: float = 0.0, voltage=None) -> np.ndarray:
     """Modal coordinates eta (n_steps + 1, n) of the linear loop 6.65 with the hub free (no
     attitude feedback: the torque history ``tau`` (n_steps,), N m, held over each step ``dt``
     s, is given), viscous hub drag ``drag`` (N m s/rad), the PPF 6.59-6.60 unsaturated, from rest.
-    Exact for the held torque (zero-order hold, :func:`flexsc.control.lti_sim.simulate_lti`).
-    The idealised PPF: no voltage limit, no sensor filter, no sampling."""
+    ``voltage`` (n_steps,) or (n_steps, n_ch), V, held likewise, is a patch voltage given on top
+    of the PPF's (the modal force B_a V of Eq 6.61).  Exact for the held inputs (zero-order hold,
+    :func:`flexsc.control.lti_sim.simulate_lti`).  The idealised PPF: no voltage limit, no sensor
+    filter, no sampling."""
     from .lti_sim import simulate_lti
 
     A, B = _free_hub_state_space(plant, ppf, drag)
-    Z = simulate_lti(A, B, np.zeros(A.shape[0]), np.asarray(tau, float).reshape(-1, 1), dt)
+    u = np.asarray(tau, float).reshape(-1, 1)
+    if voltage is None:
+        B = B[:, :1]
+    else:
+        u = np.column_stack([u, np.asarray(voltage, float).reshape(u.shape[0], -1)])
+    Z = simulate_lti(A, B, np.zeros(A.shape[0]), u, dt)
     return Z[:, 1:1 + plant.n]
 
 
 def _free_hub_state_space(plant, ppf: PPF | None, drag: float = 0.0):
     """(A, B) of Eq 6.65 with the hub free (no attitude feedback, viscous hub drag ``drag``
-    N m s/rad) on x = [q; q'], q = [theta; eta; eps], input the hub torque (N m)."""
+    N m s/rad) on x = [q; q'], q = [theta; eta; eps]; the inputs (columns of B) are the hub torque
+    (N m) and given voltages on the patch channels (V, the modal force B_a V)."""
     M, C, K = second_order_matrices(plant, ppf, 0.0, drag)
     N = M.shape[0]
-    return _first_order(M, C, K), np.r_[np.zeros(N), np.linalg.solve(M, np.eye(N)[:, 0])][:, None]
+    F = np.zeros((N, 1 + plant.B_a.shape[1]))
+    F[0, 0] = 1.0
+    F[1:1 + plant.n, 1:] = plant.B_a
+    return _first_order(M, C, K), np.r_[np.zeros_like(F), np.linalg.solve(M, F)]
 
 
 def _first_order(M, C, K):

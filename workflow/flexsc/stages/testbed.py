@@ -20,7 +20,8 @@ from . import coupling as stc
 
 __all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
            "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS",
-           "ppf_first_swing_rows", "optimise_first_swing_ppf", "wheel_lag_rows", "WHEEL_LAG_METRICS"]
+           "ppf_first_swing_rows", "optimise_first_swing_ppf", "wheel_lag_rows", "WHEEL_LAG_METRICS",
+           "voltage_bound_rows"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -92,6 +93,10 @@ def check_testbed(cfg: dict) -> None:
         if not _is_twin_smc_case(cfg, name, ppf):
             _err("testbed.wheel_lag_study.cases", wl, "[a twin case of kind smc without PPF, one with PPF] of testbed.cases, "
                  "neither ideal")
+    rec = max(int(round(cfg["record_step"] * fs)), 1) / fs          # the step of the twin's stored torque
+    for h in cfg["voltage_bound"]["hold"]:
+        if abs(h / rec - round(h / rec)) > 1e-9 * (h / rec):
+            _err("testbed.voltage_bound.hold", h, f"multiples of the twin's record step {rec} s (testbed.record_step)")
     fr = sens["frequency_scale"]
     if not fr["min"] < 1.0 < fr["max"]:
         _err("testbed.sensitivity.frequency_scale", fr, "min < 1 < max (the design plant inside the range)")
@@ -348,6 +353,35 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
             share = (ppf.G * ppf.omega_c**2).ravel()[0] * b / ppf.kappa      # kappa_1 / kappa_s
             rows.append(row(f"{family}_optimised", ppf.kappa, share, ppf.omega_c[0] / plant.omega[0], ppf.zeta_c, True,
                             best["readings"], bound, " ".join(best["at_bound"])))
+    return rows
+
+
+def voltage_bound_rows(vb: dict, plant, tau, dt: float, drag: float, during, period: float, v_limits,
+                       first_window: float) -> list[dict]:
+    """Could any patch voltage halve the twin's in-slew strain oscillation (7.4)?  Config
+    ``testbed.voltage_bound``.  For each hold of ``vb["hold"]``: the voltage history within
+    ``v_limits`` with the least root-strain oscillation over ``during`` under the hub torque
+    ``tau`` (the SMC-only twin run's, the torque of :func:`ppf_first_swing_rows`), its strain
+    during the slew (half peak-to-peak, trend included) at most ``vb["strain_bound"]`` times the
+    value without voltage (:func:`flexsc.control.patch_bound.least_oscillation_voltage`; the
+    whole torque known in advance, so a bound on every controller of the patch).  Each row: the
+    oscillation over the slew and the first window [0, first_window] and the strain during, as
+    values and as ratios to the loop without voltage, and the voltage range."""
+    from ..control.patch_bound import least_oscillation_voltage
+
+    bound = vb["strain_bound"]
+    rows = []
+    for hold in vb["hold"]:
+        r = least_oscillation_voltage(plant, tau, dt, float(hold), v_limits, period, during,
+                                      None if bound is None else float(bound), drag)
+        first = [mt.oscillation_p2p_in_window(r["t"], y, 0.0, first_window, period)
+                 for y in (r["signal"], r["signal_ref"])]
+        rows.append({"hold_s": float(hold), "strain_bound": math.nan if bound is None else float(bound),
+                     "osc_during_microstrain": r["osc"] * 1e6, "osc_during_ratio": r["osc"] / r["osc_ref"],
+                     "osc_first_window_ratio": first[0] / first[1],
+                     "strain_during_microstrain": 0.5e6 * r["p2p"], "strain_during_ratio": r["p2p"] / r["p2p_ref"],
+                     "osc_during_without_microstrain": r["osc_ref"] * 1e6,
+                     "voltage_min_V": float(r["voltage"].min()), "voltage_max_V": float(r["voltage"].max())})
     return rows
 
 

@@ -1,0 +1,40 @@
+"""Rule testbed_voltage_bound: the least 7.4 in-slew root-strain oscillation that any patch voltage
+within the amplifier's limits leaves under the SMC-only twin run's wheel torque (linear loop 6.65
+with the hub free, the torque known in advance; a linear programme per voltage hold)
+-> results/tables/testbed_7_4_voltage_bound.csv."""
+import _checkout  # noqa: F401  (the checkout's flexsc first)
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from flexsc.io.artefacts import load, write_table
+from flexsc.io.rule_io import rule_log
+from flexsc.stages import coupling as stc
+from flexsc.stages import testbed as stage
+
+
+def main(smk):
+    with rule_log(smk) as log:
+        vb, during = dict(smk.params.voltage_bound), list(smk.params.during)
+        art = load(smk.input.plant)
+        plant = stage.twin_plant({"zeta": smk.params.zeta}, stc.plant_from_data(art["plant"]))
+        sim = load(smk.input.sim)
+        t, tau = np.asarray(sim["t"]), np.asarray(sim["tau_wheel"]).ravel()
+        dt = float(np.median(np.diff(t)))
+        n = int(np.searchsorted(t, during[1] + 0.5 * dt))          # the torque up to the end of the window
+        table = pd.DataFrame(stage.voltage_bound_rows(vb, plant, tau[:n], dt, float(smk.params.drag), during,
+                                                      2 * math.pi / float(plant.omega[0]), smk.params.v_limits,
+                                                      float(smk.params.first_window)))
+        log.info("\n%s", table.to_string())
+        write_table(smk.output[0], table, config={"voltage_bound": vb, "during": during, "zeta": smk.params.zeta,
+                                                  "drag": smk.params.drag, "v_limits": list(smk.params.v_limits),
+                                                  "first_window": smk.params.first_window},
+                    inputs=[smk.input.plant, smk.input.sim])
+
+
+if __name__ == "__main__":
+    from flexsc.io.debug import run_rule_script
+
+    run_rule_script(main, globals(), __file__)   # under Snakemake or from the command line (--target, --help)
