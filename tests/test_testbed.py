@@ -263,7 +263,9 @@ def test_sensitivity_config_checks_name_the_key():
                         (lambda c: c["ppf_first_swing"]["optimised"].update(zeta_c=[1.0, 0.5]),
                          "testbed.ppf_first_swing.optimised.zeta_c"),
                         (lambda c: c["ppf_first_swing"]["optimised"].update(omega_c_scale=[2.0, 2.0]),
-                         "testbed.ppf_first_swing.optimised.omega_c_scale")]:
+                         "testbed.ppf_first_swing.optimised.omega_c_scale"),
+                        (lambda c: c["voltage_bound"].update(hold=[0.5, 0.015]),     # record step 0.01 s
+                         "testbed.voltage_bound.hold")]:
         c = copy.deepcopy(cfg)
         mutate(c)
         with pytest.raises(ConfigError, match=key.replace(".", r"\.")):

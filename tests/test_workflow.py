@@ -189,7 +189,7 @@ def test_every_results_table_is_checked(built):
                "hub_plate_convergence", "attitude_metrics", "table_6_2", "coupling_metrics", "testbed_metrics",
                "sec_4_3_2_readings", "sec_4_3_2_book_rule", "sec_4_3_2_speed_cases", "sec_4_3_2_book_gains",
                "coupling_attitude_law_study", "testbed_7_3_sensitivity", "testbed_7_4_oscillation_windows",
-               "testbed_7_4_ppf_first_swing", "testbed_7_4_wheel_lag"}
+               "testbed_7_4_ppf_first_swing", "testbed_7_4_wheel_lag", "testbed_7_4_voltage_bound"}
     tables = {p.stem for p in (built / "results" / "tables").glob("*.csv")}
     assert tables == checked, (tables - checked, checked - tables)
 
@@ -464,6 +464,12 @@ def test_chapter_4_and_7_studies(built):
     ref = wl[wl.case == "smc"].set_index(["time_constant_s", "metric"]).value
     mine = wl[wl.case == "smc_ppf"].set_index(["time_constant_s", "metric"])
     np.testing.assert_allclose(mine.ratio, mine.value / ref.loc[mine.index], rtol=1e-9)
+    # the patch-voltage bound under the same torque: within the amplifier's limits and the strain
+    # bound, and no worse than no voltage (a feasible point of its programme)
+    vb = pd.read_csv(t / "testbed_7_4_voltage_bound.csv").iloc[0]
+    assert vb.hold_s == 0.5 and vb.voltage_min_V >= -500 - 1e-6 and vb.voltage_max_V <= 1500 + 1e-6
+    assert vb.strain_during_ratio <= 1.5 * (1 + 1e-6) and vb.osc_during_ratio <= 1.0 + 1e-9
+    assert vb.osc_during_microstrain == pytest.approx(vb.osc_during_ratio * vb.osc_during_without_microstrain, rel=1e-9)
     # the PPF design (coupling.ppf.criterion free_hub_energy): the chosen kappa_s has the least plate
     # energy under a hub torque among the feasible ones, below the loop without PPF
     tr = load(built / "results" / "coupling" / "plant.h5")["ppf_tradeoff"]

@@ -275,10 +275,11 @@ def _free_hub_state_space(plant, ppf: PPF | None, drag: float = 0.0):
     (N m) and given voltages on the patch channels (V, the modal force B_a V)."""
     M, C, K = second_order_matrices(plant, ppf, 0.0, drag)
     N = M.shape[0]
-    F = np.zeros((N, 1 + plant.B_a.shape[1]))
-    F[0, 0] = 1.0
-    F[1:1 + plant.n, 1:] = plant.B_a
-    return _first_order(M, C, K), np.r_[np.zeros_like(F), np.linalg.solve(M, F)]
+    F = np.zeros((N, plant.B_a.shape[1]))
+    F[1:1 + plant.n] = plant.B_a
+    # the torque column solved on its own: its round-off does not depend on the patch channels
+    b = np.column_stack([np.linalg.solve(M, np.eye(N)[:, 0]), np.linalg.solve(M, F)])
+    return _first_order(M, C, K), np.r_[np.zeros_like(b), b]
 
 
 def _first_order(M, C, K):
