@@ -470,6 +470,7 @@ def test_chapter_4_and_7_studies(built):
     assert vb.hold_s == 0.5 and vb.voltage_min_V >= -500 - 1e-6 and vb.voltage_max_V <= 1500 + 1e-6
     assert vb.strain_during_ratio <= 1.5 * (1 + 1e-6) and vb.osc_during_ratio <= 1.0 + 1e-9
     assert vb.osc_during_microstrain == pytest.approx(vb.osc_during_ratio * vb.osc_during_without_microstrain, rel=1e-9)
+    assert (built / "results" / "figures" / "testbed_7_4_voltage_bound.png").stat().st_size > 5000
     # the PPF design (coupling.ppf.criterion free_hub_energy): the chosen kappa_s has the least plate
     # energy under a hub torque among the feasible ones, below the loop without PPF
     tr = load(built / "results" / "coupling" / "plant.h5")["ppf_tradeoff"]

@@ -218,9 +218,11 @@ rule testbed_voltage_bound:
         plant=results("coupling/plant.h5"),
         sim=results(f"testbed/sim/{TESTBED['ppf_first_swing']['torque_case']}.h5"),
     output:
-        report_file(results("tables/testbed_7_4_voltage_bound.csv")),
+        table=report_file(results("tables/testbed_7_4_voltage_bound.csv")),
+        figure=report_file(results("figures/testbed_7_4_voltage_bound.png")),
     params:
-        caption=report_caption(results("tables/testbed_7_4_voltage_bound.csv")),
+        caption=report_caption([results("tables/testbed_7_4_voltage_bound.csv"),
+                                results("figures/testbed_7_4_voltage_bound.png")]),
         voltage_bound=TESTBED["voltage_bound"],
         during=TESTBED["cases"][TESTBED["ppf_first_swing"]["torque_case"]]["during"],
         first_window=TESTBED["ppf_first_swing"]["first_window"],
@@ -245,5 +247,6 @@ TARGETS["testbed"] = ([results("tables/testbed_metrics.csv"), results("figures/f
                        results("tables/testbed_7_3_sensitivity.csv"), results("figures/testbed_7_3_sensitivity.png"),
                        results("tables/testbed_7_4_oscillation_windows.csv"),
                        results("tables/testbed_7_4_ppf_first_swing.csv"), results("tables/testbed_7_4_wheel_lag.csv"),
-                       results("tables/testbed_7_4_voltage_bound.csv")]
+                       results("tables/testbed_7_4_voltage_bound.csv"),
+                       results("figures/testbed_7_4_voltage_bound.png")]
                       + [results(f"figures/fig_7_{n}.png") for n in range(4, 29)])

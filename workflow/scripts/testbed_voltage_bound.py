@@ -1,7 +1,7 @@
 """Rule testbed_voltage_bound: the least 7.4 in-slew root-strain oscillation that any patch voltage
 within the amplifier's limits leaves under the SMC-only twin run's wheel torque (linear loop 6.65
 with the hub free, the torque known in advance; a linear programme per voltage hold)
--> results/tables/testbed_7_4_voltage_bound.csv."""
+-> results/tables/testbed_7_4_voltage_bound.csv and its figure results/figures/testbed_7_4_voltage_bound.png."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
 import math
@@ -11,6 +11,7 @@ import pandas as pd
 
 from flexsc.io.artefacts import load, write_table
 from flexsc.io.rule_io import rule_log
+from flexsc.reports import testbed as rep
 from flexsc.stages import coupling as stc
 from flexsc.stages import testbed as stage
 
@@ -24,15 +25,17 @@ def main(smk):
         t, tau = np.asarray(sim["t"]), np.asarray(sim["tau_wheel"]).ravel()
         dt = float(np.median(np.diff(t)))
         n = int(np.searchsorted(t, during[1] + 0.5 * dt))          # the torque up to the end of the window
-        table = pd.DataFrame(stage.voltage_bound_rows(vb, plant, tau[:n], dt, float(smk.params.drag), during,
-                                                      2 * math.pi / float(plant.omega[0]), smk.params.v_limits,
-                                                      float(smk.params.first_window)))
+        rows, hist = stage.voltage_bound_study(vb, plant, stc.ppf_from_data(art["ppf"]), tau[:n], dt,
+                                               float(smk.params.drag), during, 2 * math.pi / float(plant.omega[0]),
+                                               smk.params.v_limits, float(smk.params.first_window))
+        table = pd.DataFrame(rows)
         log.info("\n%s", table.to_string())
-        write_table(smk.output[0], table, config={"voltage_bound": vb, "during": during, "zeta": smk.params.zeta,
-                                                  "drag": smk.params.drag, "v_limits": list(smk.params.v_limits),
-                                                  "first_window": smk.params.first_window},
-                    inputs=[smk.input.plant, smk.input.sim])
-
+        config = {"voltage_bound": vb, "during": during, "zeta": smk.params.zeta, "drag": smk.params.drag,
+                  "v_limits": list(smk.params.v_limits), "first_window": smk.params.first_window}
+        inputs = [smk.input.plant, smk.input.sim]
+        rep.voltage_bound_figure(hist, smk.params.v_limits, 2 * float(smk.params.first_window), smk.output.figure,
+                                 config=config, inputs=inputs)
+        write_table(smk.output.table, table, config=config, inputs=inputs)
 
 if __name__ == "__main__":
     from flexsc.io.debug import run_rule_script

@@ -7,7 +7,8 @@ import numpy as np
 from ..io.figures import plt, save_figure
 from .coupling import overlay
 
-__all__ = ["block_diagram", "figures", "sensitivity_table", "sensitivity_figure", "oscillation_windows"]
+__all__ = ["block_diagram", "figures", "sensitivity_table", "sensitivity_figure", "oscillation_windows",
+           "voltage_bound_figure"]
 
 R2D = 180 / np.pi
 
@@ -213,3 +214,33 @@ def oscillation_windows(sims: dict, period: float, window: float, t_end: float):
                                            value=b["value"] / a["value"], unit="1")
         table = pd.concat([table, ratio[table.columns]], ignore_index=True)
     return table
+
+
+def voltage_bound_figure(hist: dict, v_limits, t_max: float, path, config=None, inputs=None) -> None:
+    """The 7.4 patch-voltage bound (stages.testbed.voltage_bound_study): (a) the root-strain
+    oscillation over [0, t_max] s without voltage, with the designed PPF (idealised loop) and with
+    each hold's best voltage; (b) those voltages against the amplifier's limits."""
+    t = hist["t"]
+    m = t <= t_max
+    fig, (a, b) = plt.subplots(2, 1, figsize=(7.0, 5.6), sharex=True)
+    a.plot(t[m], 1e6 * hist["without"][m], "k-", lw=1.0, label="attitude control alone (no voltage)")
+    a.plot(t[m], 1e6 * hist["ppf"][m], "--", color="0.5", lw=1.0, label="designed PPF (idealised)")
+    for hold, osc in hist["best"].items():
+        line, = a.plot(t[m], 1e6 * osc[m], lw=0.9, label=f"best voltage, held {hold:g} s")
+        v = hist["voltage"][hold]
+        b.step(t[:-1][m[:-1]], v[m[:-1]], where="post", lw=0.9, color=line.get_color(), label=f"held {hold:g} s")
+    a.set_ylabel("root strain oscillation (micro strain)")
+    a.set_title("(a) strain minus its one-period moving average", fontsize=9)
+    a.legend(fontsize=7)
+    for lim in v_limits:
+        b.axhline(lim, color="0.6", lw=0.8, ls=":")
+    b.set_xlabel("t (s)")
+    b.set_ylabel("patch voltage (V)")
+    b.set_title("(b) the best voltage within the amplifier's limits (dotted)", fontsize=9)
+    b.legend(fontsize=7, ncol=2)
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+    fig.suptitle("7.4: what the patch could do knowing the torque in advance (60 deg slew, SMC alone's torque)",
+                 fontsize=10)
+    fig.tight_layout()
+    save_figure(fig, path, config=config, inputs=inputs)

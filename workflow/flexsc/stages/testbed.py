@@ -21,7 +21,7 @@ from . import coupling as stc
 __all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
            "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS",
            "ppf_first_swing_rows", "optimise_first_swing_ppf", "wheel_lag_rows", "WHEEL_LAG_METRICS",
-           "voltage_bound_rows"]
+           "voltage_bound_study"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -356,33 +356,45 @@ def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: 
     return rows
 
 
-def voltage_bound_rows(vb: dict, plant, tau, dt: float, drag: float, during, period: float, v_limits,
-                       first_window: float) -> list[dict]:
+def voltage_bound_study(vb: dict, plant, design: cp.PPF, tau, dt: float, drag: float, during, period: float,
+                        v_limits, first_window: float) -> tuple[list[dict], dict]:
     """Could any patch voltage halve the twin's in-slew strain oscillation (7.4)?  Config
     ``testbed.voltage_bound``.  For each hold of ``vb["hold"]``: the voltage history within
     ``v_limits`` with the least root-strain oscillation over ``during`` under the hub torque
     ``tau`` (the SMC-only twin run's, the torque of :func:`ppf_first_swing_rows`), its strain
     during the slew (half peak-to-peak, trend included) at most ``vb["strain_bound"]`` times the
     value without voltage (:func:`flexsc.control.patch_bound.least_oscillation_voltage`; the
-    whole torque known in advance, so a bound on every controller of the patch).  Each row: the
-    oscillation over the slew and the first window [0, first_window] and the strain during, as
-    values and as ratios to the loop without voltage, and the voltage range."""
+    whole torque known in advance, so a bound on every controller of the patch).
+
+    Returns the rows (per hold: the oscillation over the slew and the first window [0,
+    first_window] and the strain during, as values and as ratios to the loop without voltage,
+    and the voltage range) and the histories of the figure: ``t`` (s), the root-strain
+    oscillation (strain minus its one-``period`` moving average) without voltage (``without``),
+    with the designed PPF in the same idealised loop (``ppf``) and with each hold's best voltage
+    (``best``, hold -> array), and those voltages (``voltage``, hold -> array, V)."""
     from ..control.patch_bound import least_oscillation_voltage
 
     bound = vb["strain_bound"]
-    rows = []
+    t = dt * np.arange(len(tau) + 1)
+
+    def oscillation(e):
+        return e - mt.moving_average(t, e, period)
+
+    e_ppf = cp.torque_response(plant, design, tau, dt, drag) @ plant.root_strain
+    rows, hist = [], {"t": t, "ppf": oscillation(e_ppf), "best": {}, "voltage": {}}
     for hold in vb["hold"]:
         r = least_oscillation_voltage(plant, tau, dt, float(hold), v_limits, period, during,
                                       None if bound is None else float(bound), drag)
-        first = [mt.oscillation_p2p_in_window(r["t"], y, 0.0, first_window, period)
-                 for y in (r["signal"], r["signal_ref"])]
+        first = [mt.oscillation_p2p_in_window(t, y, 0.0, first_window, period) for y in (r["signal"], r["signal_ref"])]
         rows.append({"hold_s": float(hold), "strain_bound": math.nan if bound is None else float(bound),
                      "osc_during_microstrain": r["osc"] * 1e6, "osc_during_ratio": r["osc"] / r["osc_ref"],
                      "osc_first_window_ratio": first[0] / first[1],
                      "strain_during_microstrain": 0.5e6 * r["p2p"], "strain_during_ratio": r["p2p"] / r["p2p_ref"],
                      "osc_during_without_microstrain": r["osc_ref"] * 1e6,
                      "voltage_min_V": float(r["voltage"].min()), "voltage_max_V": float(r["voltage"].max())})
-    return rows
+        hist["without"] = oscillation(r["signal_ref"])
+        hist["best"][float(hold)], hist["voltage"][float(hold)] = oscillation(r["signal"]), r["voltage"]
+    return rows, hist
 
 
 def optimise_first_swing_ppf(opt: dict, family: str, strain_bound: float, plant, zeta_c: float, readings, ref: dict,
