@@ -43,7 +43,7 @@ def test_least_oscillation_voltage_beats_every_feasible_voltage_tried(plant, sle
     dt, tau, period, window = slew
     hold, lim = 0.2, (-500.0, 1500.0)
     r = pb.least_oscillation_voltage(plant, tau, dt, hold, lim, period, window)
-    assert r["voltage"].min() >= lim[0] - 1e-6 and r["voltage"].max() <= lim[1] + 1e-6
+    assert r["voltage"].min() >= lim[0] and r["voltage"].max() <= lim[1]
     assert r["osc"] == pytest.approx(r["lp"], abs=1e-6 * r["osc_ref"])
     assert r["osc"] < 0.9 * r["osc_ref"]
     m, nv = 20, tau.size // 20
@@ -67,7 +67,7 @@ def test_strain_bound_and_voltage_limits_are_honoured(plant, slew):
     tight = pb.least_oscillation_voltage(plant, tau, dt, 0.2, (-500.0, 1500.0), period, window, strain_bound=1.0)
     assert tight["p2p"] <= tight["p2p_ref"] * (1 + 1e-6) and tight["osc"] >= free["osc"] * (1 - 1e-6)
     small = pb.least_oscillation_voltage(plant, tau, dt, 0.2, (-5.0, 5.0), period, window)
-    assert small["osc"] >= free["osc"] * (1 - 1e-6) and np.abs(small["voltage"]).max() <= 5.0 + 1e-9
+    assert small["osc"] >= free["osc"] * (1 - 1e-6) and np.abs(small["voltage"]).max() <= 5.0
     none = pb.least_oscillation_voltage(plant, tau, dt, 0.2, (-1e-9, 1e-9), period, window)
     assert none["osc"] == pytest.approx(none["osc_ref"], rel=1e-6)
 

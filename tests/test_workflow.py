@@ -467,7 +467,7 @@ def test_chapter_4_and_7_studies(built):
     # the patch-voltage bound under the same torque: within the amplifier's limits and the strain
     # bound, and no worse than no voltage (a feasible point of its programme)
     vb = pd.read_csv(t / "testbed_7_4_voltage_bound.csv").iloc[0]
-    assert vb.hold_s == 0.5 and vb.voltage_min_V >= -500 - 1e-6 and vb.voltage_max_V <= 1500 + 1e-6
+    assert vb.hold_s == 0.5 and vb.voltage_min_V >= -500 and vb.voltage_max_V <= 1500
     assert vb.strain_during_ratio <= 1.5 * (1 + 1e-6) and vb.osc_during_ratio <= 1.0 + 1e-9
     assert vb.osc_during_microstrain == pytest.approx(vb.osc_during_ratio * vb.osc_during_without_microstrain, rel=1e-9)
     assert (built / "results" / "figures" / "testbed_7_4_voltage_bound.png").stat().st_size > 5000

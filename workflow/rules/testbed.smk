@@ -234,8 +234,8 @@ rule testbed_voltage_bound:
     benchmark:
         benchmarks("tables/testbed_7_4_voltage_bound.tsv")
     resources:
-        mem_mb=1500,
-        runtime=10,
+        mem_mb=2000,
+        runtime=5,
     threads: 1
     conda:
         ENV

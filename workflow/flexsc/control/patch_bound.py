@@ -39,7 +39,8 @@ def least_oscillation_voltage(plant, tau, dt: float, hold: float, v_limits, peri
     (and p - q <= strain_bound with q <= e_k <= p, e normalised likewise).  The optimum is
     simulated again (exact zero-order hold); the rule fails
     (:class:`~flexsc.core.errors.NumericalFailure`) unless HiGHS reports optimal and the simulated
-    metric equals the programme's value to 1e-6 of the value without voltage.
+    metric equals the programme's value to 1e-6 of the value without voltage (the voltage clipped
+    to its limits first, which the interior point may pass by round-off).
 
     Returns ``voltage`` (n_steps,) V and ``t`` (n_steps + 1,) s, ``signal`` and ``signal_ref``
     (n_steps + 1,), with and without the voltage, the
@@ -97,7 +98,7 @@ def least_oscillation_voltage(plant, tau, dt: float, hold: float, v_limits, peri
     args = {"hold": hold, "v_limits": (lo, hi), "strain_bound": strain_bound, "window": tuple(window)}
     if res.status != 0:
         raise NumericalFailure(f"least-oscillation patch voltage: HiGHS status {res.status}, {res.message}", args)
-    V = np.repeat(res.x[:nv] * vmax, m)[:n]
+    V = np.repeat(np.clip(res.x[:nv] * vmax, lo, hi), m)[:n]        # the interior point's ~1e-8 past a bound
     signal = cp.torque_response(plant, None, tau, dt, drag, voltage=V) @ B_s
     osc = mt.oscillation_p2p_in_window(t, signal, window[0], window[1], period)
     p2p = mt.peak_to_peak_in_window(t, signal, window[0], window[1])
