@@ -90,6 +90,10 @@ def test_designed_ppf_softening_and_metrics():
     assert abs(mt.vibration_amplitude(t, y, 2.0) - 1.0) < 0.01
     assert abs(mt.oscillation_p2p_in_window(t, y, 5, 15, 2.0) - 1.0) < 0.01
     assert abs(mt.peak_to_peak_in_window(t, y, 5, 15) - 1.0) < 0.01
+    # the trend of a ramp plus a sinusoid over one period is the ramp: detrend leaves the sinusoid
+    ramp = 0.3 * t + 0.5 * np.sin(2 * np.pi * t / 2.0)
+    inner = (t > 1.5) & (t < 18.5)
+    np.testing.assert_allclose(mt.detrend(t, ramp, 2.0)[inner], 0.5 * np.sin(2 * np.pi * t[inner] / 2.0), atol=5e-3)
 
 
 def test_linear_law_closed_loop_is_the_linearised_smc(plant):

@@ -18,7 +18,7 @@ import numpy as np
 
 __all__ = ["settling_time", "SETTLING_SAMPLES", "boundary_layer_entry", "final_value", "peak_abs",
            "amplitude_in_window", "amplitude_at", "rate_jitter", "reached_time", "metric_rows", "moving_average",
-           "peak_to_peak_in_window", "vibration_amplitude", "oscillation_p2p_in_window", "rate_jitter_p2p"]
+           "peak_to_peak_in_window", "vibration_amplitude", "oscillation_p2p_in_window", "rate_jitter_p2p", "detrend"]
 
 
 def _arrays(t, y):
@@ -123,6 +123,14 @@ def moving_average(t, y, window: float) -> np.ndarray:
     return np.convolve(yp, np.ones(n) / n, mode="valid")
 
 
+def detrend(t, y, window: float) -> np.ndarray:
+    """y minus its slow trend, the centred moving average over ``window`` seconds
+    (:func:`moving_average`): the oscillation of a record about its drift.  Over one period of a
+    mode, the trend keeps the quasi-static part and the difference is the vibration."""
+    t, y = _arrays(t, y)
+    return y - moving_average(t, y, window)
+
+
 def peak_to_peak_in_window(t, y, t0: float, t1: float) -> float:
     """max(y) - min(y) on [t0, t1]; NaN if the window holds fewer than two samples."""
     return 2.0 * amplitude_in_window(t, y, t0, t1)
@@ -132,14 +140,14 @@ def rate_jitter(t, y, t0: float, t1: float, trend_window: float) -> float:
     """Half peak-to-peak on [t0, t1] of y minus its slow trend (centred moving average over
     ``trend_window`` seconds): the oscillation of a measured rate about its drift."""
     t, y = _arrays(t, y)
-    return amplitude_in_window(t, y - moving_average(t, y, trend_window), t0, t1)
+    return amplitude_in_window(t, detrend(t, y, trend_window), t0, t1)
 
 
 def rate_jitter_p2p(t, y, t0: float, t1: float, trend_window: float) -> float:
     """Peak-to-peak on [t0, t1] of y minus its centred moving average over ``trend_window``
     seconds (twice :func:`rate_jitter`)."""
     t, y = _arrays(t, y)
-    return peak_to_peak_in_window(t, y - moving_average(t, y, trend_window), t0, t1)
+    return peak_to_peak_in_window(t, detrend(t, y, trend_window), t0, t1)
 
 
 def oscillation_p2p_in_window(t, y, t0: float, t1: float, period: float) -> float:
@@ -147,7 +155,7 @@ def oscillation_p2p_in_window(t, y, t0: float, t1: float, period: float) -> floa
     one ``period`` (the average over one period of a sinusoid of that period is zero, so the
     trend keeps the quasi-static part and drops the vibration)."""
     t, y = _arrays(t, y)
-    return peak_to_peak_in_window(t, y - moving_average(t, y, period), t0, t1)
+    return peak_to_peak_in_window(t, detrend(t, y, period), t0, t1)
 
 
 def vibration_amplitude(t, y, period: float) -> float:
@@ -155,7 +163,7 @@ def vibration_amplitude(t, y, period: float) -> float:
     window of one ``period`` in the record, of the oscillation of y (y minus its centred moving
     average over one period).  NaN if the record is shorter than one period."""
     t, y = _arrays(t, y)
-    r = y - moving_average(t, y, period)
+    r = detrend(t, y, period)
     dt = float(np.median(np.diff(t)))
     n = int(round(period / dt)) + 1
     if n > r.size or n < 2:

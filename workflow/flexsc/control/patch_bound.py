@@ -5,7 +5,7 @@ first swing).
 The loop is Eq 6.65 with the hub free (:func:`flexsc.control.coupling_ppf.torque_response`):
 the torque history is given, and the voltage enters as the modal force B_a V of Eq 6.61 with no
 PPF.  The strain at every sample is linear in the held voltages, and so is its oscillation (the
-strain minus its one-period moving average, :func:`flexsc.control.metrics.moving_average`), so
+strain minus its one-period moving average, :func:`flexsc.control.metrics.detrend`), so
 the least peak-to-peak of that oscillation over a window is a linear programme (scipy's HiGHS).
 The whole torque history is known in advance, the model is exact and nothing is measured: the
 optimum bounds from below what any controller driving the patch, causal or not, can reach on
@@ -70,14 +70,11 @@ def least_oscillation_voltage(plant, tau, dt: float, hold: float, v_limits, peri
         if b < n:
             H[b:, j] -= step[:n + 1 - b]
 
-    def oscillation(y):
-        return y - mt.moving_average(t, y, period)
-
-    r0 = oscillation(e0)
+    r0 = mt.detrend(t, e0, period)
     osc_ref = float(np.ptp(r0[sel]))
     p2p_ref = float(np.ptp(e0[sel]))
     vmax = max(abs(lo), abs(hi))
-    R = np.column_stack([oscillation(H[:, j]) for j in range(nv)])[sel] * (vmax / osc_ref)
+    R = np.column_stack([mt.detrend(t, H[:, j], period) for j in range(nv)])[sel] * (vmax / osc_ref)
     r0s = r0[sel] / osc_ref
     k = int(sel.sum())
     ones, zeros = np.ones((k, 1)), np.zeros((k, 1))

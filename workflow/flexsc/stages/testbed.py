@@ -377,11 +377,8 @@ def voltage_bound_study(vb: dict, plant, design: cp.PPF, tau, dt: float, drag: f
     bound = vb["strain_bound"]
     t = dt * np.arange(len(tau) + 1)
 
-    def oscillation(e):
-        return e - mt.moving_average(t, e, period)
-
     e_ppf = cp.torque_response(plant, design, tau, dt, drag) @ plant.root_strain
-    rows, hist = [], {"t": t, "ppf": oscillation(e_ppf), "best": {}, "voltage": {}}
+    rows, hist = [], {"t": t, "ppf": mt.detrend(t, e_ppf, period), "best": {}, "voltage": {}}
     for hold in vb["hold"]:
         r = least_oscillation_voltage(plant, tau, dt, float(hold), v_limits, period, during,
                                       None if bound is None else float(bound), drag)
@@ -392,8 +389,8 @@ def voltage_bound_study(vb: dict, plant, design: cp.PPF, tau, dt: float, drag: f
                      "strain_during_microstrain": 0.5e6 * r["p2p"], "strain_during_ratio": r["p2p"] / r["p2p_ref"],
                      "osc_during_without_microstrain": r["osc_ref"] * 1e6,
                      "voltage_min_V": float(r["voltage"].min()), "voltage_max_V": float(r["voltage"].max())})
-        hist["without"] = oscillation(r["signal_ref"])
-        hist["best"][float(hold)], hist["voltage"][float(hold)] = oscillation(r["signal"]), r["voltage"]
+        hist["without"] = mt.detrend(t, r["signal_ref"], period)
+        hist["best"][float(hold)], hist["voltage"][float(hold)] = mt.detrend(t, r["signal"], period), r["voltage"]
     return rows, hist
 
 
