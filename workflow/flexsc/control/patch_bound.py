@@ -36,8 +36,10 @@ def least_oscillation_voltage(plant, tau, dt: float, hold: float, v_limits, peri
 
     Linear programme on x = [V / v_max; u; l (; p; q)]: minimise u - l subject to l <= r_k <= u
     for every sample k in the window, r = the oscillation normalised by the one without voltage
-    (and p - q <= strain_bound with q <= e_k <= p, e normalised likewise).  The optimum is
-    simulated again (exact zero-order hold); the rule fails
+    (and p - q <= strain_bound with q <= e_k <= p, e normalised likewise).  The optimal set is a
+    face of the polytope, so a second programme picks from it (u - l within 1e-7 of the optimum)
+    the voltage of least peak |V|, a well-defined answer to "how many volts".  It is simulated
+    again (exact zero-order hold); the rule fails
     (:class:`~flexsc.core.errors.NumericalFailure`) unless HiGHS reports optimal and the simulated
     metric equals the programme's value to 1e-6 of the value without voltage (the voltage clipped
     to its limits first, which the interior point may pass by round-off).
@@ -90,17 +92,30 @@ def least_oscillation_voltage(plant, tau, dt: float, hold: float, v_limits, peri
         n_extra = 4
     c = np.zeros(nv + n_extra)
     c[nv], c[nv + 1] = 1.0, -1.0
+    A, b = np.vstack(blocks), np.concatenate(rhs)
     bounds = [(lo / vmax, hi / vmax)] * nv + [(None, None)] * n_extra
-    res = linprog(c, A_ub=np.vstack(blocks), b_ub=np.concatenate(rhs), bounds=bounds, method="highs-ipm")
     args = {"hold": hold, "v_limits": (lo, hi), "strain_bound": strain_bound, "window": tuple(window)}
-    if res.status != 0:
-        raise NumericalFailure(f"least-oscillation patch voltage: HiGHS status {res.status}, {res.message}", args)
-    V = np.repeat(np.clip(res.x[:nv] * vmax, lo, hi), m)[:n]        # the interior point's ~1e-8 past a bound
+
+    def solve(c, A, b, bounds):
+        res = linprog(c, A_ub=A, b_ub=b, bounds=bounds, method="highs-ipm")
+        if res.status != 0:
+            raise NumericalFailure(f"least-oscillation patch voltage: HiGHS status {res.status}, {res.message}", args)
+        return res
+
+    best = solve(c, A, b, bounds).fun
+    # the optimal set is a face, not a point: of its voltages, the one of least peak |V| (variable w)
+    eye, col = np.eye(nv), np.zeros((nv, n_extra))
+    A2 = np.vstack([np.hstack([A, np.zeros((A.shape[0], 1))]),
+                    np.r_[np.zeros(nv), 1.0, -1.0, np.zeros(n_extra - 2), 0.0][None, :],      # u - l <= best
+                    np.hstack([eye, col, -np.ones((nv, 1))]), np.hstack([-eye, col, -np.ones((nv, 1))])])
+    b2 = np.r_[b, best * (1 + 1e-7), np.zeros(2 * nv)]
+    x = solve(np.r_[np.zeros(nv + n_extra), 1.0], A2, b2, bounds + [(0.0, None)]).x
+    V = np.repeat(np.clip(x[:nv] * vmax, lo, hi), m)[:n]        # the interior point's ~1e-8 past a bound
     signal = cp.torque_response(plant, None, tau, dt, drag, voltage=V) @ B_s
     osc = mt.oscillation_p2p_in_window(t, signal, window[0], window[1], period)
     p2p = mt.peak_to_peak_in_window(t, signal, window[0], window[1])
-    if not math.isclose(osc, res.fun * osc_ref, rel_tol=0.0, abs_tol=1e-6 * osc_ref):
+    if not math.isclose(osc, best * osc_ref, rel_tol=0.0, abs_tol=1e-6 * osc_ref):
         raise NumericalFailure(f"least-oscillation patch voltage: the simulated optimum {osc:.9g} is not the "
-                               f"programme's {res.fun * osc_ref:.9g}", args)
+                               f"programme's {best * osc_ref:.9g}", args)
     return {"voltage": V, "t": t, "signal": signal, "signal_ref": e0, "osc": osc, "p2p": p2p, "osc_ref": osc_ref,
-            "p2p_ref": p2p_ref, "lp": float(res.fun * osc_ref)}
+            "p2p_ref": p2p_ref, "lp": float(best * osc_ref)}
