@@ -235,7 +235,7 @@ rule testbed_voltage_bound:
         benchmarks("tables/testbed_7_4_voltage_bound.tsv")
     resources:
         mem_mb=2000,
-        runtime=5,
+        runtime=10,
     threads: 1
     conda:
         ENV
