@@ -363,8 +363,9 @@ def voltage_bound_study(vb: dict, plant, design: cp.PPF, tau, dt: float, drag: f
     ``v_limits`` with the least root-strain oscillation over ``during`` under the hub torque
     ``tau`` (the SMC-only twin run's, the torque of :func:`ppf_first_swing_rows`), its strain
     during the slew (half peak-to-peak, trend included) at most ``vb["strain_bound"]`` times the
-    value without voltage (:func:`flexsc.control.patch_bound.least_oscillation_voltage`; the
-    whole torque known in advance, so a bound on every controller of the patch).
+    value without voltage, and of those voltages the one of least peak |V|
+    (:func:`flexsc.control.patch_bound.least_oscillation_voltage`; the whole torque known in
+    advance, so a bound on every controller of the patch).
 
     Returns the rows (per hold: the oscillation over the slew and the first window [0,
     first_window] and the strain during, as values and as ratios to the loop without voltage,
@@ -376,7 +377,6 @@ def voltage_bound_study(vb: dict, plant, design: cp.PPF, tau, dt: float, drag: f
 
     bound = vb["strain_bound"]
     t = dt * np.arange(len(tau) + 1)
-
     e_ppf = cp.torque_response(plant, design, tau, dt, drag) @ plant.root_strain
     rows, hist = [], {"t": t, "ppf": mt.detrend(t, e_ppf, period), "best": {}, "voltage": {}}
     for hold in vb["hold"]:
