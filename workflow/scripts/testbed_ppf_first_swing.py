@@ -3,28 +3,19 @@ families, idealised (linear loop 6.65 with the hub free under the SMC-only twin 
 voltage unsaturated) -> results/tables/testbed_7_4_ppf_first_swing.csv."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-import math
-
-import numpy as np
 import pandas as pd
 
 from flexsc.io.artefacts import load, write_table
 from flexsc.io.rule_io import rule_log
-from flexsc.stages import coupling as stc
 from flexsc.stages import testbed as stage
 
 
 def main(smk):
     with rule_log(smk) as log:
         fs, during = dict(smk.params.first_swing), list(smk.params.during)
-        art = load(smk.input.plant)
-        plant = stage.twin_plant({"zeta": smk.params.zeta}, stc.plant_from_data(art["plant"]))
-        sim = load(smk.input.sim)
-        t, tau = np.asarray(sim["t"]), np.asarray(sim["tau_wheel"]).ravel()
-        dt = float(np.median(np.diff(t)))
-        n = int(np.searchsorted(t, during[1] + 0.5 * dt))          # the torque up to the end of the window
-        table = pd.DataFrame(stage.ppf_first_swing_rows(fs, plant, stc.ppf_from_data(art["ppf"]), tau[:n], dt,
-                                                        float(smk.params.drag), during, 2 * math.pi / float(plant.omega[0])))
+        loop = stage.first_swing_loop(load(smk.input.plant), load(smk.input.sim), smk.params.zeta, during)
+        table = pd.DataFrame(stage.ppf_first_swing_rows(fs, loop["plant"], loop["design"], loop["tau"], loop["dt"],
+                                                        float(smk.params.drag), during, loop["period"]))
         log.info("\n%s", table.sort_values("osc_during_ratio").head(10).to_string())
         write_table(smk.output[0], table, config={"ppf_first_swing": fs, "during": during, "zeta": smk.params.zeta,
                                                   "drag": smk.params.drag}, inputs=[smk.input.plant, smk.input.sim])

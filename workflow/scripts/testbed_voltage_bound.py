@@ -4,30 +4,21 @@ with the hub free, the torque known in advance; a linear programme per voltage h
 -> results/tables/testbed_7_4_voltage_bound.csv and its figure results/figures/testbed_7_4_voltage_bound.png."""
 import _checkout  # noqa: F401  (the checkout's flexsc first)
 
-import math
-
-import numpy as np
 import pandas as pd
 
 from flexsc.io.artefacts import load, write_table
 from flexsc.io.rule_io import rule_log
 from flexsc.reports import testbed as rep
-from flexsc.stages import coupling as stc
 from flexsc.stages import testbed as stage
 
 
 def main(smk):
     with rule_log(smk) as log:
         vb, during = dict(smk.params.voltage_bound), list(smk.params.during)
-        art = load(smk.input.plant)
-        plant = stage.twin_plant({"zeta": smk.params.zeta}, stc.plant_from_data(art["plant"]))
-        sim = load(smk.input.sim)
-        t, tau = np.asarray(sim["t"]), np.asarray(sim["tau_wheel"]).ravel()
-        dt = float(np.median(np.diff(t)))
-        n = int(np.searchsorted(t, during[1] + 0.5 * dt))          # the torque up to the end of the window
-        rows, hist = stage.voltage_bound_study(vb, plant, stc.ppf_from_data(art["ppf"]), tau[:n], dt,
-                                               float(smk.params.drag), during, 2 * math.pi / float(plant.omega[0]),
-                                               smk.params.v_limits, float(smk.params.first_window))
+        loop = stage.first_swing_loop(load(smk.input.plant), load(smk.input.sim), smk.params.zeta, during)
+        rows, hist = stage.voltage_bound_study(vb, loop["plant"], loop["design"], loop["tau"], loop["dt"],
+                                               float(smk.params.drag), during, loop["period"], smk.params.v_limits,
+                                               float(smk.params.first_window))
         table = pd.DataFrame(rows)
         log.info("\n%s", table.to_string())
         config = {"voltage_bound": vb, "during": during, "zeta": smk.params.zeta, "drag": smk.params.drag,
@@ -36,6 +27,7 @@ def main(smk):
         rep.voltage_bound_figure(hist, smk.params.v_limits, 2 * float(smk.params.first_window), smk.output.figure,
                                  config=config, inputs=inputs)
         write_table(smk.output.table, table, config=config, inputs=inputs)
+
 
 if __name__ == "__main__":
     from flexsc.io.debug import run_rule_script

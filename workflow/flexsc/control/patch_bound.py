@@ -73,8 +73,8 @@ def least_oscillation_voltage(plant, tau, dt: float, hold: float, v_limits, peri
             H[b:, j] -= step[:n + 1 - b]
 
     r0 = mt.detrend(t, e0, period)
-    osc_ref = float(np.ptp(r0[sel]))
-    p2p_ref = float(np.ptp(e0[sel]))
+    osc_ref = mt.oscillation_p2p_in_window(t, e0, window[0], window[1], period)
+    p2p_ref = mt.peak_to_peak_in_window(t, e0, window[0], window[1])
     vmax = max(abs(lo), abs(hi))
     R = np.column_stack([mt.detrend(t, H[:, j], period) for j in range(nv)])[sel] * (vmax / osc_ref)
     r0s = r0[sel] / osc_ref

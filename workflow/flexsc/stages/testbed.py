@@ -21,7 +21,7 @@ from . import coupling as stc
 __all__ = ["check_testbed", "instruments_from_config", "twin_plant", "setup_for", "shaped_torque", "torque_profile", "run_case",
            "run_data", "case_metrics", "sensitivity_grid", "sensitivity_rows", "SENSITIVITY_METRICS",
            "ppf_first_swing_rows", "optimise_first_swing_ppf", "wheel_lag_rows", "WHEEL_LAG_METRICS",
-           "voltage_bound_study"]
+           "first_swing_loop", "voltage_bound_study"]
 
 KINDS = ("bang_bang", "shaped", "smc")
 
@@ -297,6 +297,20 @@ def wheel_lag_rows(cfg: dict, plant, ppf_design: cp.PPF, study: dict) -> list[di
     return rows
 
 
+def first_swing_loop(art: dict, sim: dict, zeta, during) -> dict:
+    """The inputs of the idealised 7.4 studies (:func:`ppf_first_swing_rows`,
+    :func:`voltage_bound_study`) from the coupling artefact ``art`` (plant.h5) and the SMC-only
+    twin run ``sim``: the ``plant`` with the twin's damping ``zeta`` (:func:`twin_plant`), the
+    designed PPF ``design``, the run's wheel torque ``tau`` (N m) up to the end of the ``during``
+    window, its record step ``dt`` (s) and the ``period`` of mode 1 (s)."""
+    plant = twin_plant({"zeta": zeta}, stc.plant_from_data(art["plant"]))
+    t, tau = np.asarray(sim["t"]), np.asarray(sim["tau_wheel"]).ravel()
+    dt = float(np.median(np.diff(t)))
+    n = int(np.searchsorted(t, during[1] + 0.5 * dt))          # the torque up to the end of the window
+    return {"plant": plant, "design": stc.ppf_from_data(art["ppf"]), "tau": tau[:n], "dt": dt,
+            "period": 2 * math.pi / float(plant.omega[0])}
+
+
 def ppf_first_swing_rows(fs: dict, plant, design: cp.PPF, tau, dt: float, drag: float, during, period: float) -> list[dict]:
     """Can a PPF halve the twin's in-slew strain oscillation (7.4)?  Config ``testbed.ppf_first_swing``.
 
@@ -389,8 +403,8 @@ def voltage_bound_study(vb: dict, plant, design: cp.PPF, tau, dt: float, drag: f
                      "strain_during_microstrain": 0.5e6 * r["p2p"], "strain_during_ratio": r["p2p"] / r["p2p_ref"],
                      "osc_during_without_microstrain": r["osc_ref"] * 1e6,
                      "voltage_min_V": float(r["voltage"].min()), "voltage_max_V": float(r["voltage"].max())})
-        hist["without"] = mt.detrend(t, r["signal_ref"], period)
         hist["best"][float(hold)], hist["voltage"][float(hold)] = mt.detrend(t, r["signal"], period), r["voltage"]
+    hist["without"] = mt.detrend(t, r["signal_ref"], period)          # the same loop without voltage for every hold
     return rows, hist
 
 
